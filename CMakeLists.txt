@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.16)
+project(ompl_dirt VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(OMPL_DIRT_BUILD_TESTS "Build the test suite" ON)
+option(OMPL_DIRT_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(OMPL_DIRT_BUILD_DEMOS "Build the command-line tools" ON)
+option(OMPL_DIRT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(OMPL_DIRT_SANITIZE)
+    add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+    add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(GNUInstallDirs)
+include(cmake/Dependencies.cmake)
+
+add_subdirectory(src)
+if(OMPL_DIRT_BUILD_DEMOS)
+    add_subdirectory(demos)
+endif()
+if(OMPL_DIRT_BUILD_BENCHMARKS)
+    add_subdirectory(benchmarks)
+endif()
+if(OMPL_DIRT_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+endif()
+
+include(cmake/Install.cmake)

@@ -1,0 +1,60 @@
+#pragma once
+
+#include "ompl_dirt/collision/FclWorldCollision.h"
+#include "ompl_dirt/collision/ObstacleDistanceGrid.h"
+
+#include <ompl/base/StateValidityChecker.h>
+
+#include <optional>
+
+namespace ompl_dirt
+{
+    /// Options of the treaded vehicle's validity check.
+    struct ValidityCheckOptions
+    {
+        bool useDistanceGrid = true;  ///< answer clear-cut states from the grid; FCL decides the rest
+        double gridResolution = 0.1;  ///< spacing of the distance grid (m)
+    };
+
+    /// Counts of how each isValid() call was decided, for benchmarks.
+    struct ValidityCheckCounters
+    {
+        unsigned long long calls = 0, outOfBounds = 0, gridFree = 0, gridCollision = 0, fclCalls = 0;
+    };
+
+    /// A state of the treaded vehicle is valid when its numbers are finite, (x, y) lies within the world's
+    /// bounds and the body does not touch an obstacle. The grid pre-check only ever answers where FCL would
+    /// give the same answer (tests compare them on random states). Not thread-safe: one per planner.
+    class WorldValidityChecker : public ompl::base::StateValidityChecker
+    {
+    public:
+        WorldValidityChecker(const ompl::base::SpaceInformationPtr &si, const World &world,
+                             const Footprint &footprint = {}, const ValidityCheckOptions &options = {});
+
+        bool isValid(const ompl::base::State *state) const override;
+
+        /// The same decision on a raw pose, without an OMPL state.
+        bool isPoseValid(double x, double y, double theta) const;
+        /// The FCL answer alone (bounds included), for tests and benchmarks.
+        bool isPoseValidFclOnly(double x, double y, double theta) const;
+
+        const ValidityCheckCounters &counters() const
+        {
+            return counters_;
+        }
+        const World &world() const
+        {
+            return world_;
+        }
+
+    private:
+        bool inBounds(double x, double y) const;
+
+        World world_;
+        Footprint footprint_;
+        double innerRadius_, outerRadius_;
+        FclWorldCollision fcl_;
+        std::optional<ObstacleDistanceGrid> grid_;
+        mutable ValidityCheckCounters counters_;
+    };
+}  // namespace ompl_dirt

@@ -1,0 +1,122 @@
+#pragma once
+
+#include "ompl_dirt/collision/WorldValidityChecker.h"
+#include "ompl_dirt/vehicle/TreadedVehicle.h"
+#include "ompl_dirt/world/World.h"
+
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/base/OptimizationObjective.h>
+#include <ompl/control/SimpleSetup.h>
+
+#include <memory>
+
+namespace ompl_dirt
+{
+    /// Options of a treaded-vehicle planning problem. Defaults follow docs/treaded-vehicle.md.
+    struct ProblemOptions
+    {
+        double propagationStep = 0.1;      ///< control/collision resolution dt (s)
+        unsigned int minControlSteps = 1;  ///< shortest maneuver, in steps of dt
+        unsigned int maxControlSteps = 50; ///< longest maneuver, in steps of dt
+        TreadedVehicleParameters vehicle;  ///< dynamics, footprint and integrator
+        ValidityCheckOptions validity;     ///< collision checking
+
+        /// Throws ompl::Exception naming the first inconsistent field.
+        void validate() const;
+    };
+
+    /// The goal: a disc on (x, y); heading and tread speeds are free. Sampleable, so goal-biased
+    /// planners can use it. distanceGoal() is the planar distance to the disc (0 inside).
+    class GoalDisc : public ompl::base::GoalSampleableRegion
+    {
+    public:
+        GoalDisc(const ompl::base::SpaceInformationPtr &si, Point2 centre, double radius);
+
+        double distanceGoal(const ompl::base::State *state) const override;
+        void sampleGoal(ompl::base::State *state) const override;
+        unsigned int maxSampleCount() const override;
+
+        Point2 centre() const
+        {
+            return centre_;
+        }
+        double radius() const
+        {
+            return radius_;
+        }
+
+    private:
+        Point2 centre_;
+        double radius_;
+        mutable ompl::RNG rng_;
+    };
+
+    /// Cost is time (s). costToGo is the admissible time heuristic: planar distance to the goal disc over
+    /// the top forward speed. motionCost between two states is the same lower bound (OMPL 1.5 cannot pass the
+    /// control to an objective), so planners that use it (SST) optimise a lower bound of the duration.
+    class MinimumDurationObjective : public ompl::base::OptimizationObjective
+    {
+    public:
+        MinimumDurationObjective(const ompl::base::SpaceInformationPtr &si, double topSpeed);
+
+        ompl::base::Cost stateCost(const ompl::base::State *state) const override;
+        ompl::base::Cost motionCost(const ompl::base::State *s1, const ompl::base::State *s2) const override;
+        /// The admissible time-to-go, installed as the objective's cost-to-go heuristic.
+        ompl::base::Cost timeToGo(const ompl::base::State *state, const ompl::base::Goal *goal) const;
+
+    private:
+        double topSpeed_;
+    };
+
+    /// A world turned into a ready OMPL control problem (state and control spaces, propagator, validity
+    /// checker, start, goal disc, objective) plus the problem-specific pieces an informed planner wants.
+    /// Owns its SimpleSetup; not copyable.
+    class TreadedVehicleProblem
+    {
+    public:
+        TreadedVehicleProblem(const World &world, const ProblemOptions &options = {});
+        TreadedVehicleProblem(const TreadedVehicleProblem &) = delete;
+        TreadedVehicleProblem &operator=(const TreadedVehicleProblem &) = delete;
+
+        ompl::control::SimpleSetup &setup()
+        {
+            return *setup_;
+        }
+        const ompl::control::SimpleSetupPtr &setupPtr() const
+        {
+            return setup_;
+        }
+        const ompl::control::SpaceInformationPtr &spaceInformation() const
+        {
+            return setup_->getSpaceInformation();
+        }
+        const World &world() const
+        {
+            return world_;
+        }
+        const ProblemOptions &options() const
+        {
+            return options_;
+        }
+        const WorldValidityChecker &validityChecker() const
+        {
+            return *validity_;
+        }
+        const std::shared_ptr<GoalDisc> &goal() const
+        {
+            return goal_;
+        }
+
+        /// Admissible time-to-goal (s): max(0, |(x, y) - goal centre| - goal radius) / top speed.
+        double heuristic(const ompl::base::State *state) const;
+        /// Planar Euclidean distance between the two states' (x, y) (m): DIRT's region metric here.
+        static double planarDistance(const ompl::base::State *a, const ompl::base::State *b);
+
+    private:
+        World world_;
+        ProblemOptions options_;
+        ompl::control::SimpleSetupPtr setup_;
+        std::shared_ptr<WorldValidityChecker> validity_;
+        std::shared_ptr<GoalDisc> goal_;
+    };
+}  // namespace ompl_dirt

@@ -1,0 +1,95 @@
+#pragma once
+
+#include <ompl/base/spaces/RealVectorBounds.h>
+#include <ompl/base/StateSpace.h>
+#include <ompl/control/SpaceInformation.h>
+#include <ompl/control/StatePropagator.h>
+#include <ompl/control/spaces/RealVectorControlSpace.h>
+
+#include <memory>
+
+namespace ompl_dirt
+{
+    /// How the pose is integrated over one propagation step. Tread speeds are always exact.
+    enum class Integrator
+    {
+        RungeKutta4,  ///< classic RK4 on the pose, with the exact (saturated) tread speeds at each stage
+        Euler         ///< explicit Euler, for parity with other implementations
+    };
+
+    /// Parameters of the skid-steer vehicle (ICR model, Pentzer et al. 2014). Units: m, s, rad.
+    struct TreadedVehicleParameters
+    {
+        double icrLeft = 0.3;           ///< y_l: lateral offset of the left tread ICR (m), > 0
+        double icrRight = -0.3;         ///< y_r: lateral offset of the right tread ICR (m), < 0
+        double icrLongitudinal = 0.0;   ///< x_v: longitudinal offset of the body ICR (m), side slip
+        double maxTreadSpeed = 0.7;     ///< |v_l|, |v_r| bound (m/s); speeds saturate at it
+        double maxTreadAcceleration = 0.2;  ///< |a_l|, |a_r| bound (m/s^2): the control bounds
+        double bodyLength = 0.9;        ///< footprint along the heading (m)
+        double bodyWidth = 0.6;         ///< footprint across the heading (m)
+        Integrator integrator = Integrator::RungeKutta4;
+        /// Integration sub-step (s); 0 means one step per propagate() call, i.e. the propagation step.
+        double integrationStep = 0.0;
+
+        /// Throws ompl::Exception naming the first inconsistent field.
+        void validate() const;
+    };
+
+    /// Pose and tread speeds as plain numbers: (x, y, theta, v_l, v_r).
+    struct TreadedState
+    {
+        double x = 0, y = 0, theta = 0, vLeft = 0, vRight = 0;
+    };
+
+    /// State space SE(2) x [-v_max, v_max]^2 with typed accessors.
+    /// Subspace 0 is SE(2) (position bounds from the world), subspace 1 holds (v_l, v_r).
+    class TreadedStateSpace : public ompl::base::CompoundStateSpace
+    {
+    public:
+        TreadedStateSpace(const ompl::base::RealVectorBounds &positionBounds, double maxTreadSpeed);
+
+        static TreadedState read(const ompl::base::State *state);
+        static void write(const TreadedState &values, ompl::base::State *state);
+    };
+
+    /// Control space (a_l, a_r) in [-a_max, a_max]^2.
+    class TreadedControlSpace : public ompl::control::RealVectorControlSpace
+    {
+    public:
+        TreadedControlSpace(const ompl::base::StateSpacePtr &stateSpace, double maxTreadAcceleration);
+    };
+
+    /// Body-frame velocities of the ICR model for given tread speeds.
+    struct BodyVelocity
+    {
+        double forward;  ///< v_x (m/s)
+        double lateral;  ///< v_y (m/s)
+        double yawRate;  ///< omega (rad/s), counter-clockwise positive
+    };
+
+    /// The kinematic map of the ICR model; also the inverse map, for tests and tools.
+    BodyVelocity bodyVelocity(const TreadedVehicleParameters &params, double vLeft, double vRight);
+
+    /// Advances a state by `duration` seconds under constant tread accelerations (a_l, a_r).
+    /// Pure function of its inputs; allocates nothing. theta of the result is wrapped to [-pi, pi).
+    TreadedState integrateTreaded(const TreadedVehicleParameters &params, const TreadedState &start, double aLeft,
+                                  double aRight, double duration, double integrationStep);
+
+    /// OMPL state propagator for the treaded vehicle. propagate() does not allocate.
+    class TreadedVehiclePropagator : public ompl::control::StatePropagator
+    {
+    public:
+        TreadedVehiclePropagator(const ompl::control::SpaceInformationPtr &si, const TreadedVehicleParameters &params);
+
+        void propagate(const ompl::base::State *state, const ompl::control::Control *control, double duration,
+                       ompl::base::State *result) const override;
+
+        const TreadedVehicleParameters &parameters() const
+        {
+            return params_;
+        }
+
+    private:
+        TreadedVehicleParameters params_;
+    };
+}  // namespace ompl_dirt

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package ompl_dirt needs to build, test and benchmark.
+# Idempotent: packages already present are left as they are.
+set -euo pipefail
+
+packages=(
+    build-essential cmake pkg-config
+    libompl-dev ompl-demos
+    # libompl-dev's CMake config names these dev links but does not depend on them.
+    libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
+    libboost-program-options-dev
+    libfcl-dev libccd-dev libeigen3-dev
+    libgtest-dev libgmock-dev googletest libbenchmark-dev
+    libsqlite3-dev sqlite3
+)
+
+missing=()
+for p in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if [ "${#missing[@]}" -gt 0 ]; then
+    SUDO=""
+    [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+    export DEBIAN_FRONTEND=noninteractive
+    $SUDO apt-get update -q
+    $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi

@@ -1,0 +1,134 @@
+#include "ompl_dirt/problem/TreadedVehicleProblem.h"
+
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/util/Exception.h>
+
+#include <cmath>
+
+namespace ob = ompl::base;
+namespace oc = ompl::control;
+
+namespace ompl_dirt
+{
+    void ProblemOptions::validate() const
+    {
+        if (!(std::isfinite(propagationStep) && propagationStep > 0))
+            throw ompl::Exception("ProblemOptions", "propagationStep must be finite and > 0");
+        if (minControlSteps < 1 || maxControlSteps < minControlSteps)
+            throw ompl::Exception("ProblemOptions", "need 1 <= minControlSteps <= maxControlSteps");
+        if (!(validity.gridResolution > 0))
+            throw ompl::Exception("ProblemOptions", "validity.gridResolution must be > 0");
+        vehicle.validate();
+    }
+
+    namespace
+    {
+        Point2 planarPosition(const ob::State *state)
+        {
+            const TreadedState s = TreadedStateSpace::read(state);
+            return {s.x, s.y};
+        }
+    }  // namespace
+
+    GoalDisc::GoalDisc(const ob::SpaceInformationPtr &si, Point2 centre, double radius)
+      : ob::GoalSampleableRegion(si), centre_(centre), radius_(radius)
+    {
+        setThreshold(0.0);
+    }
+
+    double GoalDisc::distanceGoal(const ob::State *state) const
+    {
+        const double d = distance(planarPosition(state), centre_) - radius_;
+        return std::isnan(d) ? std::numeric_limits<double>::infinity() : std::max(0.0, d);
+    }
+
+    void GoalDisc::sampleGoal(ob::State *state) const
+    {
+        si_->getStateSpace()->allocDefaultStateSampler()->sampleUniform(state);
+        TreadedState s = TreadedStateSpace::read(state);
+        const double r = radius_ * std::sqrt(rng_.uniform01()), a = rng_.uniformReal(-M_PI, M_PI);
+        s.x = centre_.x + r * std::cos(a);
+        s.y = centre_.y + r * std::sin(a);
+        TreadedStateSpace::write(s, state);
+    }
+
+    unsigned int GoalDisc::maxSampleCount() const
+    {
+        return std::numeric_limits<unsigned int>::max();
+    }
+
+    MinimumDurationObjective::MinimumDurationObjective(const ob::SpaceInformationPtr &si, double topSpeed)
+      : ob::OptimizationObjective(si), topSpeed_(topSpeed)
+    {
+        description_ = "Minimum duration";
+        setCostToGoHeuristic([this](const ob::State *s, const ob::Goal *g) { return timeToGo(s, g); });
+    }
+
+    ob::Cost MinimumDurationObjective::stateCost(const ob::State *) const
+    {
+        return identityCost();
+    }
+
+    ob::Cost MinimumDurationObjective::motionCost(const ob::State *s1, const ob::State *s2) const
+    {
+        return ob::Cost(distance(planarPosition(s1), planarPosition(s2)) / topSpeed_);
+    }
+
+    ob::Cost MinimumDurationObjective::timeToGo(const ob::State *state, const ob::Goal *goal) const
+    {
+        const auto *region = dynamic_cast<const ob::GoalRegion *>(goal);
+        if (region == nullptr)
+            return identityCost();
+        return ob::Cost(std::max(0.0, region->distanceGoal(state)) / topSpeed_);
+    }
+
+    TreadedVehicleProblem::TreadedVehicleProblem(const World &world, const ProblemOptions &options)
+      : world_(world), options_(options)
+    {
+        options_.validate();
+        const Footprint footprint{options.vehicle.bodyLength, options.vehicle.bodyWidth};
+        try
+        {
+            validateWorld(world_, world_.name, footprint);
+        }
+        catch (const WorldFileError &e)
+        {
+            throw ompl::Exception(e.what());
+        }
+
+        ob::RealVectorBounds bounds(2);
+        bounds.setLow(0, world.xMin);
+        bounds.setHigh(0, world.xMax);
+        bounds.setLow(1, world.yMin);
+        bounds.setHigh(1, world.yMax);
+        auto stateSpace = std::make_shared<TreadedStateSpace>(bounds, options.vehicle.maxTreadSpeed);
+        auto controlSpace = std::make_shared<TreadedControlSpace>(stateSpace, options.vehicle.maxTreadAcceleration);
+        setup_ = std::make_shared<oc::SimpleSetup>(controlSpace);
+        const oc::SpaceInformationPtr &si = setup_->getSpaceInformation();
+        si->setPropagationStepSize(options.propagationStep);
+        si->setMinMaxControlDuration(options.minControlSteps, options.maxControlSteps);
+        setup_->setStatePropagator(std::make_shared<TreadedVehiclePropagator>(si, options.vehicle));
+        validity_ = std::make_shared<WorldValidityChecker>(si, world, footprint, options.validity);
+        setup_->setStateValidityChecker(validity_);
+        si->setStateValidityCheckingResolution(1.0);  // control planners check every propagation step anyway
+
+        ob::ScopedState<> start(stateSpace);
+        TreadedStateSpace::write({world.startX, world.startY, world.startTheta, world.startVLeft, world.startVRight},
+                                 start.get());
+        setup_->setStartState(start);
+        goal_ = std::make_shared<GoalDisc>(si, world.goalCentre, world.goalRadius);
+        setup_->setGoal(goal_);
+        setup_->setOptimizationObjective(
+            std::make_shared<MinimumDurationObjective>(si, options.vehicle.maxTreadSpeed));
+    }
+
+    double TreadedVehicleProblem::heuristic(const ob::State *state) const
+    {
+        return goal_->distanceGoal(state) / options_.vehicle.maxTreadSpeed;
+    }
+
+    double TreadedVehicleProblem::planarDistance(const ob::State *a, const ob::State *b)
+    {
+        return distance(planarPosition(a), planarPosition(b));
+    }
+}  // namespace ompl_dirt

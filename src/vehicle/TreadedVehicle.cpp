@@ -1,0 +1,161 @@
+#include "ompl_dirt/vehicle/TreadedVehicle.h"
+
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/util/Exception.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace ob = ompl::base;
+namespace oc = ompl::control;
+
+namespace ompl_dirt
+{
+    void TreadedVehicleParameters::validate() const
+    {
+        auto require = [](bool ok, const char *what) {
+            if (!ok)
+                throw ompl::Exception("TreadedVehicleParameters", what);
+        };
+        require(std::isfinite(icrLeft) && icrLeft > 0.0, "icrLeft (y_l) must be finite and > 0");
+        require(std::isfinite(icrRight) && icrRight < 0.0, "icrRight (y_r) must be finite and < 0");
+        require(std::isfinite(icrLongitudinal), "icrLongitudinal (x_v) must be finite");
+        require(std::isfinite(maxTreadSpeed) && maxTreadSpeed > 0.0, "maxTreadSpeed must be finite and > 0");
+        require(std::isfinite(maxTreadAcceleration) && maxTreadAcceleration > 0.0,
+                "maxTreadAcceleration must be finite and > 0");
+        require(std::isfinite(bodyLength) && bodyLength > 0.0, "bodyLength must be finite and > 0");
+        require(std::isfinite(bodyWidth) && bodyWidth > 0.0, "bodyWidth must be finite and > 0");
+        require(std::isfinite(integrationStep) && integrationStep >= 0.0, "integrationStep must be finite and >= 0");
+    }
+
+    TreadedStateSpace::TreadedStateSpace(const ob::RealVectorBounds &positionBounds, double maxTreadSpeed)
+    {
+        setName("TreadedVehicle" + getName());
+        auto se2 = std::make_shared<ob::SE2StateSpace>();
+        se2->setBounds(positionBounds);
+        auto speeds = std::make_shared<ob::RealVectorStateSpace>(2);
+        speeds->setBounds(-maxTreadSpeed, maxTreadSpeed);
+        addSubspace(se2, 1.0);
+        addSubspace(speeds, 0.0);
+        lock();
+    }
+
+    TreadedState TreadedStateSpace::read(const ob::State *state)
+    {
+        const auto *compound = state->as<ob::CompoundState>();
+        const auto *pose = compound->as<ob::SE2StateSpace::StateType>(0);
+        const auto *speeds = compound->as<ob::RealVectorStateSpace::StateType>(1);
+        return {pose->getX(), pose->getY(), pose->getYaw(), speeds->values[0], speeds->values[1]};
+    }
+
+    void TreadedStateSpace::write(const TreadedState &values, ob::State *state)
+    {
+        auto *compound = state->as<ob::CompoundState>();
+        auto *pose = compound->as<ob::SE2StateSpace::StateType>(0);
+        auto *speeds = compound->as<ob::RealVectorStateSpace::StateType>(1);
+        pose->setXY(values.x, values.y);
+        pose->setYaw(values.theta);
+        speeds->values[0] = values.vLeft;
+        speeds->values[1] = values.vRight;
+    }
+
+    TreadedControlSpace::TreadedControlSpace(const ob::StateSpacePtr &stateSpace, double maxTreadAcceleration)
+      : oc::RealVectorControlSpace(stateSpace, 2)
+    {
+        setName("TreadedAcceleration" + getName());
+        ob::RealVectorBounds bounds(2);
+        bounds.setLow(-maxTreadAcceleration);
+        bounds.setHigh(maxTreadAcceleration);
+        setBounds(bounds);
+    }
+
+    BodyVelocity bodyVelocity(const TreadedVehicleParameters &params, double vLeft, double vRight)
+    {
+        const double track = params.icrLeft - params.icrRight;
+        const double omega = (vRight - vLeft) / track;
+        const double forward = (vRight * params.icrLeft - vLeft * params.icrRight) / track;
+        return {forward, -omega * params.icrLongitudinal, omega};
+    }
+
+    namespace
+    {
+        struct PoseRate
+        {
+            double dx, dy, dtheta;
+        };
+
+        PoseRate poseRate(const TreadedVehicleParameters &params, double theta, double vLeft, double vRight)
+        {
+            const BodyVelocity body = bodyVelocity(params, vLeft, vRight);
+            const double c = std::cos(theta), s = std::sin(theta);
+            return {body.forward * c - body.lateral * s, body.forward * s + body.lateral * c, body.yawRate};
+        }
+
+        double wrapAngle(double angle)
+        {
+            if (angle >= -M_PI && angle < M_PI)
+                return angle;
+            const double wrapped = std::remainder(angle, 2.0 * M_PI);  // in [-pi, pi]
+            return wrapped >= M_PI ? wrapped - 2.0 * M_PI : wrapped;
+        }
+    }  // namespace
+
+    TreadedState integrateTreaded(const TreadedVehicleParameters &params, const TreadedState &start, double aLeft,
+                                  double aRight, double duration, double integrationStep)
+    {
+        const double vmax = params.maxTreadSpeed;
+        // Tread speeds are exact under constant acceleration with saturation.
+        const auto speedsAt = [&](const TreadedState &s, double tau, double &vl, double &vr) {
+            vl = std::clamp(s.vLeft + aLeft * tau, -vmax, vmax);
+            vr = std::clamp(s.vRight + aRight * tau, -vmax, vmax);
+        };
+
+        const int steps = integrationStep > 0.0 ? std::max(1, static_cast<int>(std::lround(duration / integrationStep))) : 1;
+        const double h = duration / steps;
+        TreadedState s = start;
+        for (int i = 0; i < steps; ++i)
+        {
+            double vl0, vr0;
+            speedsAt(s, 0.0, vl0, vr0);
+            PoseRate k1 = poseRate(params, s.theta, vl0, vr0);
+            if (params.integrator == Integrator::Euler)
+            {
+                s.x += h * k1.dx;
+                s.y += h * k1.dy;
+                s.theta += h * k1.dtheta;
+            }
+            else
+            {
+                double vlm, vrm, vl1, vr1;
+                speedsAt(s, 0.5 * h, vlm, vrm);
+                speedsAt(s, h, vl1, vr1);
+                PoseRate k2 = poseRate(params, s.theta + 0.5 * h * k1.dtheta, vlm, vrm);
+                PoseRate k3 = poseRate(params, s.theta + 0.5 * h * k2.dtheta, vlm, vrm);
+                PoseRate k4 = poseRate(params, s.theta + h * k3.dtheta, vl1, vr1);
+                s.x += h / 6.0 * (k1.dx + 2.0 * k2.dx + 2.0 * k3.dx + k4.dx);
+                s.y += h / 6.0 * (k1.dy + 2.0 * k2.dy + 2.0 * k3.dy + k4.dy);
+                s.theta += h / 6.0 * (k1.dtheta + 2.0 * k2.dtheta + 2.0 * k3.dtheta + k4.dtheta);
+            }
+            speedsAt(s, h, s.vLeft, s.vRight);
+        }
+        s.theta = wrapAngle(s.theta);
+        return s;
+    }
+
+    TreadedVehiclePropagator::TreadedVehiclePropagator(const oc::SpaceInformationPtr &si,
+                                                       const TreadedVehicleParameters &params)
+      : oc::StatePropagator(si), params_(params)
+    {
+        params_.validate();
+    }
+
+    void TreadedVehiclePropagator::propagate(const ob::State *state, const oc::Control *control, double duration,
+                                             ob::State *result) const
+    {
+        const double *u = control->as<oc::RealVectorControlSpace::ControlType>()->values;
+        const TreadedState next =
+            integrateTreaded(params_, TreadedStateSpace::read(state), u[0], u[1], duration, params_.integrationStep);
+        TreadedStateSpace::write(next, result);
+    }
+}  // namespace ompl_dirt

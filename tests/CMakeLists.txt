@@ -1,0 +1,18 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Unit tests: every tests/unit/*Test.cpp goes into one gtest binary.
+file(GLOB unit_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*Test.cpp)
+add_executable(ompl_dirt_unit_tests ${unit_test_sources})
+target_link_libraries(ompl_dirt_unit_tests PRIVATE ompl_dirt GTest::gtest GTest::gtest_main)
+target_compile_definitions(ompl_dirt_unit_tests PRIVATE OMPL_DIRT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_options(ompl_dirt_unit_tests PRIVATE -Wall -Wextra)
+gtest_discover_tests(ompl_dirt_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
+# Command-line tools, run as a user would.
+if(OMPL_DIRT_BUILD_DEMOS)
+    include(${CMAKE_CURRENT_SOURCE_DIR}/cli/CliTests.cmake OPTIONAL)
+endif()
+
+# A downstream project built against the installed package.
+include(${CMAKE_CURRENT_SOURCE_DIR}/consumer/ConsumerTest.cmake OPTIONAL)
