@@ -42,6 +42,19 @@ namespace ompl_dirt
         return std::isnan(d) ? std::numeric_limits<double>::infinity() : std::max(0.0, d);
     }
 
+    bool GoalDisc::isSatisfied(const ob::State *state) const
+    {
+        return isSatisfied(state, nullptr);
+    }
+
+    bool GoalDisc::isSatisfied(const ob::State *state, double *distanceToGoal) const
+    {
+        const double d = distance(planarPosition(state), centre_);
+        if (distanceToGoal != nullptr)
+            *distanceToGoal = std::isnan(d) ? std::numeric_limits<double>::infinity() : std::max(0.0, d - radius_);
+        return d <= radius_;
+    }
+
     void GoalDisc::sampleGoal(ob::State *state) const
     {
         si_->getStateSpace()->allocDefaultStateSampler()->sampleUniform(state);
@@ -110,7 +123,6 @@ namespace ompl_dirt
         setup_->setStatePropagator(std::make_shared<TreadedVehiclePropagator>(si, options.vehicle));
         validity_ = std::make_shared<WorldValidityChecker>(si, world, footprint, options.validity);
         setup_->setStateValidityChecker(validity_);
-        si->setStateValidityCheckingResolution(1.0);  // control planners check every propagation step anyway
 
         ob::ScopedState<> start(stateSpace);
         TreadedStateSpace::write({world.startX, world.startY, world.startTheta, world.startVLeft, world.startVRight},

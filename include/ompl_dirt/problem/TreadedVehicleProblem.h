@@ -33,6 +33,9 @@ namespace ompl_dirt
         GoalDisc(const ompl::base::SpaceInformationPtr &si, Point2 centre, double radius);
 
         double distanceGoal(const ompl::base::State *state) const override;
+        /// Inside or on the disc (GoalRegion's own test is strict, which a clamped distance never passes).
+        bool isSatisfied(const ompl::base::State *state) const override;
+        bool isSatisfied(const ompl::base::State *state, double *distance) const override;
         void sampleGoal(ompl::base::State *state) const override;
         unsigned int maxSampleCount() const override;
 

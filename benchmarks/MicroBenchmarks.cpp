@@ -1,0 +1,137 @@
+// Kernels of the planning loop on the treaded vehicle: one propagation step, one 27-step maneuver,
+// one validity check (FCL alone and with the distance-grid pre-check).
+// Run: build/benchmarks/ompl_dirt_microbenchmarks [--benchmark_min_time=0.2]
+#include "ompl_dirt/problem/TreadedVehicleProblem.h"
+#include "ompl_dirt/world/RandomWorldGenerator.h"
+
+#include <benchmark/benchmark.h>
+#include <ompl/util/Console.h>
+
+#include <random>
+#include <vector>
+
+namespace
+{
+    using namespace ompl_dirt;
+
+    World worldByIndex(int index)
+    {
+        switch (index)
+        {
+            case 0:
+                return defaultWorld("Greedy");
+            case 1:
+                return defaultWorld("Explore");
+            default:
+                return generateRandomWorld(7, 0);
+        }
+    }
+
+    const char *worldLabel(int index)
+    {
+        return index == 0 ? "Greedy" : index == 1 ? "Explore" : "Random(7,0)";
+    }
+
+    /// A problem, a random control and a start state moving at a typical speed.
+    struct PropagationFixture
+    {
+        TreadedVehicleProblem problem{defaultWorld("Greedy")};
+        ompl::base::State *from = problem.spaceInformation()->allocState();
+        ompl::base::State *to = problem.spaceInformation()->allocState();
+        ompl::control::Control *control = problem.spaceInformation()->allocControl();
+
+        PropagationFixture()
+        {
+            TreadedStateSpace::write({0, 0, 0.3, 0.4, 0.5}, from);
+            double *u = control->as<ompl::control::RealVectorControlSpace::ControlType>()->values;
+            u[0] = 0.13;
+            u[1] = -0.07;
+        }
+        ~PropagationFixture()
+        {
+            problem.spaceInformation()->freeState(from);
+            problem.spaceInformation()->freeState(to);
+            problem.spaceInformation()->freeControl(control);
+        }
+    };
+
+    void BM_PropagateOneStep(benchmark::State &bm)
+    {
+        PropagationFixture f;
+        const auto &propagator = f.problem.spaceInformation()->getStatePropagator();
+        for (auto _ : bm)
+        {
+            propagator->propagate(f.from, f.control, 0.1, f.to);
+            benchmark::DoNotOptimize(f.to);
+        }
+    }
+    BENCHMARK(BM_PropagateOneStep);
+
+    void BM_PropagateManeuver27Steps(benchmark::State &bm)
+    {
+        PropagationFixture f;
+        for (auto _ : bm)
+        {
+            f.problem.spaceInformation()->propagate(f.from, f.control, 27, f.to);
+            benchmark::DoNotOptimize(f.to);
+        }
+    }
+    BENCHMARK(BM_PropagateManeuver27Steps);
+
+    void BM_PropagateManeuver27StepsWhileValid(benchmark::State &bm)
+    {
+        PropagationFixture f;
+        for (auto _ : bm)
+        {
+            benchmark::DoNotOptimize(f.problem.spaceInformation()->propagateWhileValid(f.from, f.control, 27, f.to));
+        }
+    }
+    BENCHMARK(BM_PropagateManeuver27StepsWhileValid);
+
+    /// Poses uniformly in the world's bounds, fixed seed.
+    std::vector<std::array<double, 3>> randomPoses(const World &world, std::size_t count)
+    {
+        std::mt19937 rng(42);
+        std::uniform_real_distribution<double> ux(world.xMin, world.xMax), uy(world.yMin, world.yMax),
+            ut(-M_PI, M_PI);
+        std::vector<std::array<double, 3>> poses(count);
+        for (auto &p : poses)
+            p = {ux(rng), uy(rng), ut(rng)};
+        return poses;
+    }
+
+    template <bool withGrid>
+    void BM_ValidityCheck(benchmark::State &bm)
+    {
+        const World world = worldByIndex(static_cast<int>(bm.range(0)));
+        TreadedVehicleProblem problem(world);
+        const WorldValidityChecker &checker = problem.validityChecker();
+        const auto poses = randomPoses(world, 4096);
+        std::size_t i = 0, valid = 0;
+        for (auto _ : bm)
+        {
+            const auto &p = poses[i++ & 4095];
+            valid += withGrid ? checker.isPoseValid(p[0], p[1], p[2]) : checker.isPoseValidFclOnly(p[0], p[1], p[2]);
+        }
+        benchmark::DoNotOptimize(valid);
+        bm.SetLabel(worldLabel(static_cast<int>(bm.range(0))));
+        if (withGrid)
+        {
+            const auto &c = checker.counters();
+            bm.counters["grid_decided"] = static_cast<double>(c.gridFree + c.gridCollision) / c.calls;
+        }
+    }
+    BENCHMARK_TEMPLATE(BM_ValidityCheck, false)->Name("BM_ValidityCheck_FclOnly")->DenseRange(0, 2);
+    BENCHMARK_TEMPLATE(BM_ValidityCheck, true)->Name("BM_ValidityCheck_GridThenFcl")->DenseRange(0, 2);
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv))
+        return 2;
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}

@@ -1,0 +1,171 @@
+#pragma once
+
+#include "ompl_dirt/planner/DirtStatistics.h"
+#include "ompl_dirt/samplers/ManeuverSampler.h"
+
+#include <ompl/base/Planner.h>
+#include <ompl/base/StateSampler.h>
+#include <ompl/control/SpaceInformation.h>
+#include <ompl/util/Time.h>
+
+#include <array>
+#include <functional>
+#include <memory>
+#include <vector>
+
+namespace ompl_dirt
+{
+    /// Region metric d(a, b) of DIRT's dominance regions.
+    using RegionMetricFn = std::function<double(const ompl::base::State *, const ompl::base::State *)>;
+    /// Planar projection of a state, for the planar (grid-indexed) region metric.
+    using PlanarProjectionFn = std::function<std::array<double, 2>(const ompl::base::State *)>;
+
+    /// Called for every node DIRT gives a maneuver set: its state, and the set (controls and steps).
+    /// The pointers are valid during the call only.
+    using ManeuverSetObserver = std::function<void(const ompl::base::State *, const std::vector<Maneuver> &)>;
+
+    /**
+       @anchor DIRT
+       @par Short description
+       DIRT (Dominance-Informed Region Tree) is an asymptotically optimal, heuristic-guided kinodynamic tree
+       planner. Each node owns a dominance region whose radius shrinks as better nodes appear nearby;
+       selection picks nodes whose regions contain a random sample, with a greedy descent whenever the last
+       child improved the heuristic; each node propagates an informed maneuver set best-heuristic-first
+       before falling back to random maneuvers (which keep it asymptotically optimal); branch and bound and
+       region-containment pruning keep the tree small. Cost is duration.
+       The maneuver set comes from a ManeuverSampler (random, curated or learned).
+       @par External documentation
+       Z. Littlefield, K. E. Bekris, Efficient and Asymptotically Optimal Kinodynamic Motion Planning via
+       Dominance-Informed Regions, IROS 2018.
+       A. Sivaramakrishnan, Z. Littlefield, K. E. Bekris, Towards Learning Efficient Maneuver Sets for
+       Kinodynamic Motion Planning, 2019. See docs/dirt.md.
+    */
+    class DIRT : public ompl::base::Planner
+    {
+    public:
+        explicit DIRT(const ompl::control::SpaceInformationPtr &si);
+        ~DIRT() override;
+
+        void setup() override;
+        void clear() override;
+        ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
+        using ompl::base::Planner::solve;
+        void getPlannerData(ompl::base::PlannerData &data) const override;
+
+        /// Size B of a node's first (informed) maneuver set. >= 1.
+        void setBlossomNumber(unsigned int b);
+        unsigned int getBlossomNumber() const
+        {
+            return blossomNumber_;
+        }
+        /// Region-containment pruning and deactivation of dominated nodes.
+        void setPruning(bool pruning)
+        {
+            pruning_ = pruning;
+        }
+        bool getPruning() const
+        {
+            return pruning_;
+        }
+        /// Probability of sampling the selection target in the goal (needs a GoalSampleableRegion).
+        void setGoalBias(double bias);
+        double getGoalBias() const
+        {
+            return goalBias_;
+        }
+        /// Iterations per solve() call; 0 = no limit (the termination condition alone decides).
+        void setMaxIterations(unsigned int n)
+        {
+            maxIterations_ = n;
+        }
+        unsigned int getMaxIterations() const
+        {
+            return maxIterations_;
+        }
+
+        /// Admissible estimate of the remaining duration (s). Default: 0 everywhere (uninformed but admissible).
+        void setHeuristic(HeuristicFn heuristic);
+        /// Region metric on states. Default: the state space distance, indexed by OMPL's GNAT.
+        void setRegionMetric(RegionMetricFn metric);
+        /// Region metric = Euclidean distance of a planar projection, indexed by a grid with cells of
+        /// `cellSize` (faster than GNAT, removal is O(1)).
+        void setPlanarRegionMetric(PlanarProjectionFn projection, double cellSize = 2.0);
+        /// Where maneuver sets come from. Default: RandomManeuverSampler.
+        void setManeuverSamplerAllocator(ManeuverSamplerAllocator allocator);
+        /// Observe every maneuver set given to a node (e.g. to record training data).
+        void setManeuverSetObserver(ManeuverSetObserver observer)
+        {
+            observer_ = std::move(observer);
+        }
+
+        const DirtStatistics &statistics() const
+        {
+            return stats_;
+        }
+        /// The sampler of the current tree (allocated by the first solve() after clear()).
+        const ManeuverSamplerPtr &maneuverSampler() const
+        {
+            return maneuverSampler_;
+        }
+
+        /// Structural facts for tests: nodes reachable from the root, and whether every node on the best
+        /// path is still in the tree.
+        std::size_t treeSize() const;
+        bool bestPathIntact() const;
+
+    private:
+        struct Node;
+        struct Candidate;
+        class NodeIndex;
+        class PlanarIndex;
+        class MetricIndex;
+        struct Storage;
+
+        Node *selectNode();
+        void giveManeuverSet(Node *node);
+        bool expand(Node *node);
+        bool tryCandidate(Node *node, Candidate &candidate);
+        Node *addChild(Node *parent, Candidate &candidate, double radius);
+        void shrinkDominated(Node *child);
+        void deactivate(Node *node);
+        void freeUpwards(Node *node);
+        void freeSubtree(Node *node);
+        void onGoalReached(Node *node);
+        void branchAndBound();
+        void publishPath(Node *node, bool approximate, double goalDistance);
+        void collectNeighbours(const ompl::base::State *state, double radius);
+        double metric(const ompl::base::State *a, const ompl::base::State *b) const;
+        void propagateCandidate(const ompl::base::State *from, Candidate &candidate);
+        void updateNodeCounts();
+
+        const ompl::control::SpaceInformation *siC_;
+        unsigned int blossomNumber_ = 5;
+        bool pruning_ = true;
+        double goalBias_ = 0.0;
+        unsigned int maxIterations_ = 0;
+        HeuristicFn heuristic_;
+        RegionMetricFn regionMetric_;
+        PlanarProjectionFn projection_;
+        double cellSize_ = 2.0;
+        ManeuverSamplerAllocator samplerAllocator_;
+        ManeuverSamplerPtr maneuverSampler_;
+        ManeuverSetObserver observer_;
+
+        std::unique_ptr<Storage> storage_;
+        std::unique_ptr<NodeIndex> index_;
+        ompl::base::StateSamplerPtr stateSampler_;
+        ompl::RNG rng_;
+
+        Node *root_ = nullptr;
+        Node *greedyNext_ = nullptr;
+        Node *bestGoalNode_ = nullptr;
+        Node *closestNode_ = nullptr;  ///< nearest to the goal, for approximate solutions
+        double closestGoalDistance_;
+        double bestCost_;
+        double maxRadius_ = 0.0;
+        ompl::time::point solveStart_;
+        DirtStatistics stats_;
+        std::vector<std::pair<Node *, double>> neighbours_;  ///< scratch: last neighbourhood query
+        std::vector<Maneuver> setSlots_;                     ///< scratch: slots given to the sampler
+    };
+}  // namespace ompl_dirt

@@ -1,0 +1,108 @@
+#pragma once
+
+#include <ompl/base/State.h>
+#include <ompl/control/Control.h>
+#include <ompl/control/ControlSampler.h>
+#include <ompl/control/DirectedControlSampler.h>
+#include <ompl/control/SpaceInformation.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace ompl_dirt
+{
+    /// A maneuver slot: a control (storage owned by the caller) held for `steps` propagation steps.
+    struct Maneuver
+    {
+        ompl::control::Control *control = nullptr;
+        unsigned int steps = 0;
+    };
+
+    /// Estimated remaining cost (s) from a state; must be admissible for DIRT's branch and bound.
+    using HeuristicFn = std::function<double(const ompl::base::State *)>;
+
+    /// @anchor ManeuverSampler
+    /// The maneuver-sampler family: it proposes the informed maneuver set that DIRT propagates first from a
+    /// node (sampleManeuverSet) and the uniform random maneuvers that follow once the set is used up
+    /// (sampleRandom). As an OMPL DirectedControlSampler it also serves RRT, EST and PDST through
+    /// SpaceInformation::setDirectedControlSamplerAllocator.
+    ///
+    /// Thread-safety: one sampler per planner (it keeps an RNG and work buffers).
+    class ManeuverSampler : public ompl::control::DirectedControlSampler
+    {
+    public:
+        explicit ManeuverSampler(const ompl::control::SpaceInformation *si);
+        ~ManeuverSampler() override;
+
+        /// Writes up to maneuvers.size() maneuvers for `state` into the given slots (their controls are
+        /// preallocated by the caller) and returns how many it wrote. Fewer than asked is allowed (e.g. few
+        /// collision-free candidates); 0 means none. Steps lie in the space information's duration range.
+        std::size_t sampleManeuverSet(const ompl::base::State *state, std::vector<Maneuver> &maneuvers);
+
+        /// One maneuver with the control uniform in the control bounds and the duration uniform in steps.
+        void sampleRandom(Maneuver &maneuver);
+
+        /// True if sampleManeuverSet() returns informed maneuvers (statistics tell them from random ones).
+        virtual bool informed() const = 0;
+
+        /// A short name for logs and planner names ("Random", "Curated", ...).
+        virtual std::string name() const = 0;
+
+        /// DirectedControlSampler: a maneuver from `source` towards `dest`; `dest` is overwritten with the
+        /// state reached, and the number of valid steps is returned. The default takes the best of the
+        /// informed set by distance to `dest`.
+        unsigned int sampleTo(ompl::control::Control *control, const ompl::base::State *source,
+                              ompl::base::State *dest) override;
+        unsigned int sampleTo(ompl::control::Control *control, const ompl::control::Control *previous,
+                              const ompl::base::State *source, ompl::base::State *dest) override;
+
+        /// Seeds this sampler's RNG (for tests and reproducible runs).
+        void setLocalSeed(std::uint_fast32_t seed)
+        {
+            rng_.setLocalSeed(seed);
+        }
+
+    protected:
+        /// Implementations fill the slots; `maneuvers` is non-empty.
+        virtual std::size_t doSampleManeuverSet(const ompl::base::State *state, std::vector<Maneuver> &maneuvers) = 0;
+
+        /// Steers towards `dest`; the default samples the informed set and keeps the maneuver whose end state
+        /// is closest to `dest`. Returns the number of valid steps and writes the end state into `dest`.
+        virtual unsigned int doSampleTo(ompl::control::Control *control, const ompl::base::State *source,
+                                        ompl::base::State *dest);
+
+        const ompl::control::SpaceInformation *siC_;
+        ompl::control::ControlSamplerPtr controlSampler_;
+        ompl::RNG rng_;
+
+    private:
+        std::vector<ompl::control::Control *> sampleToControls_;
+        std::vector<Maneuver> sampleToSlots_;
+        ompl::base::State *sampleToState_ = nullptr;
+    };
+
+    using ManeuverSamplerPtr = std::shared_ptr<ManeuverSampler>;
+    using ManeuverSamplerAllocator = std::function<ManeuverSamplerPtr(const ompl::control::SpaceInformation *)>;
+
+    /// "DIRT - Random": the set is `setSize` uniform random maneuvers (DIRT asks for blossom_number).
+    class RandomManeuverSampler : public ManeuverSampler
+    {
+    public:
+        explicit RandomManeuverSampler(const ompl::control::SpaceInformation *si);
+
+        bool informed() const override
+        {
+            return false;
+        }
+        std::string name() const override
+        {
+            return "Random";
+        }
+
+    protected:
+        std::size_t doSampleManeuverSet(const ompl::base::State *state, std::vector<Maneuver> &maneuvers) override;
+    };
+}  // namespace ompl_dirt

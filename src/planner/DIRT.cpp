@@ -1,0 +1,831 @@
+#include "ompl_dirt/planner/DIRT.h"
+
+#include "ompl_dirt/planner/PlanarGrid.h"
+
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/base/OptimizationObjective.h>
+#include <ompl/control/PathControl.h>
+#include <ompl/control/PlannerData.h>
+#include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
+#include <ompl/tools/config/SelfConfig.h>
+#include <ompl/util/Exception.h>
+#include <ompl/util/Time.h>
+
+#include <algorithm>
+#include <deque>
+#include <limits>
+#include <sstream>
+
+namespace ob = ompl::base;
+namespace oc = ompl::control;
+
+namespace ompl_dirt
+{
+    namespace
+    {
+        constexpr double kInfinity = std::numeric_limits<double>::infinity();
+        /// PlannerData vertex tag of nodes that are in the tree but no longer selectable.
+        constexpr int kInactiveTag = 1;
+    }  // namespace
+
+    /// A propagated maneuver waiting to be tried from its node.
+    struct DIRT::Candidate
+    {
+        oc::Control *control = nullptr;
+        ob::State *end = nullptr;  ///< state after `steps` steps, collision not yet checked
+        unsigned int steps = 0;
+        double h = 0;              ///< heuristic of the end state
+        bool informed = false;
+    };
+
+    struct DIRT::Node
+    {
+        ob::State *state = nullptr;
+        oc::Control *control = nullptr;  ///< edge from the parent (nullptr at the root)
+        unsigned int steps = 0;
+        double g = 0, h = 0, radius = 0;
+        double px = 0, py = 0;  ///< planar projection, when the planar index is used
+        Node *parent = nullptr;
+        std::vector<Node *> children;
+        std::vector<Candidate> pending;  ///< untried maneuvers, best heuristic last
+        bool blossomUsed = false, inactive = false, onBestPath = false, alive = false, informedEdge = false;
+
+        double f() const
+        {
+            return g + h;
+        }
+    };
+
+    /// Owns every state, control and node DIRT ever allocates. Released objects go to free lists and are
+    /// reused, so the planner stops allocating once its tree stops growing. Destroying it frees everything.
+    struct DIRT::Storage
+    {
+        explicit Storage(const oc::SpaceInformation *si) : si(si)
+        {
+        }
+        ~Storage()
+        {
+            for (ob::State *s : states)
+                si->freeState(s);
+            for (oc::Control *c : controls)
+                si->freeControl(c);
+        }
+        Storage(const Storage &) = delete;
+        Storage &operator=(const Storage &) = delete;
+
+        ob::State *takeState()
+        {
+            if (freeStates.empty())
+            {
+                states.push_back(si->allocState());
+                return states.back();
+            }
+            ob::State *s = freeStates.back();
+            freeStates.pop_back();
+            return s;
+        }
+        oc::Control *takeControl()
+        {
+            if (freeControls.empty())
+            {
+                controls.push_back(si->allocControl());
+                return controls.back();
+            }
+            oc::Control *c = freeControls.back();
+            freeControls.pop_back();
+            return c;
+        }
+        void give(ob::State *s)
+        {
+            if (s != nullptr)
+                freeStates.push_back(s);
+        }
+        void give(oc::Control *c)
+        {
+            if (c != nullptr)
+                freeControls.push_back(c);
+        }
+        void give(Candidate &c)
+        {
+            give(c.end);
+            give(c.control);
+            c.end = nullptr;
+            c.control = nullptr;
+        }
+
+        Node *takeNode()
+        {
+            Node *n;
+            if (freeNodes.empty())
+            {
+                nodes.emplace_back();
+                n = &nodes.back();
+            }
+            else
+            {
+                n = freeNodes.back();
+                freeNodes.pop_back();
+            }
+            n->alive = true;
+            ++alive;
+            return n;
+        }
+        /// Returns the node's storage (state, control, pending maneuvers) and recycles the slot.
+        void release(Node *n)
+        {
+            give(n->state);
+            give(n->control);
+            for (Candidate &c : n->pending)
+                give(c);
+            n->pending.clear();
+            n->children.clear();
+            n->state = nullptr;
+            n->control = nullptr;
+            n->parent = nullptr;
+            n->blossomUsed = n->inactive = n->onBestPath = n->alive = n->informedEdge = false;
+            freeNodes.push_back(n);
+            --alive;
+        }
+
+        const oc::SpaceInformation *si;
+        std::vector<ob::State *> states, freeStates;
+        std::vector<oc::Control *> controls, freeControls;
+        std::deque<Node> nodes;  // stable addresses
+        std::vector<Node *> freeNodes;
+        std::size_t alive = 0;
+    };
+
+    /// Nearest-neighbour index over the active nodes, in the region metric.
+    class DIRT::NodeIndex
+    {
+    public:
+        virtual ~NodeIndex() = default;
+        virtual void add(Node *n) = 0;
+        virtual void remove(Node *n) = 0;
+        virtual Node *nearest(const ob::State *s) = 0;
+        /// Appends (node, distance) for every node within `radius` of s.
+        virtual void within(const ob::State *s, double radius, std::vector<std::pair<Node *, double>> &out) = 0;
+        virtual std::size_t size() const = 0;
+        virtual void clear() = 0;
+    };
+
+    class DIRT::PlanarIndex : public DIRT::NodeIndex
+    {
+    public:
+        PlanarIndex(PlanarProjectionFn projection, double cellSize) : projection_(std::move(projection)), grid_(cellSize)
+        {
+        }
+        void add(Node *n) override
+        {
+            const auto p = projection_(n->state);
+            n->px = p[0];
+            n->py = p[1];
+            grid_.add(n->px, n->py, n);
+        }
+        void remove(Node *n) override
+        {
+            grid_.remove(n->px, n->py, n);
+        }
+        Node *nearest(const ob::State *s) override
+        {
+            const auto p = projection_(s);
+            const auto *e = grid_.nearest(p[0], p[1]);
+            return e == nullptr ? nullptr : e->item;
+        }
+        void within(const ob::State *s, double radius, std::vector<std::pair<Node *, double>> &out) override
+        {
+            const auto p = projection_(s);
+            grid_.forEachWithin(p[0], p[1], radius, [&out](const auto &e, double d) { out.emplace_back(e.item, d); });
+        }
+        std::size_t size() const override
+        {
+            return grid_.size();
+        }
+        void clear() override
+        {
+            grid_.clear();
+        }
+
+    private:
+        PlanarProjectionFn projection_;
+        PlanarGrid<Node *> grid_;
+    };
+
+    class DIRT::MetricIndex : public DIRT::NodeIndex
+    {
+    public:
+        explicit MetricIndex(RegionMetricFn metric) : metric_(std::move(metric))
+        {
+            nn_.setDistanceFunction([this](const Node *a, const Node *b) { return metric_(a->state, b->state); });
+        }
+        void add(Node *n) override
+        {
+            nn_.add(n);
+        }
+        void remove(Node *n) override
+        {
+            nn_.remove(n);
+        }
+        Node *nearest(const ob::State *s) override
+        {
+            if (nn_.size() == 0)
+                return nullptr;
+            query_.state = const_cast<ob::State *>(s);
+            return nn_.nearest(&query_);
+        }
+        void within(const ob::State *s, double radius, std::vector<std::pair<Node *, double>> &out) override
+        {
+            if (nn_.size() == 0)
+                return;
+            query_.state = const_cast<ob::State *>(s);
+            nn_.nearestR(&query_, radius, found_);
+            for (Node *n : found_)
+                out.emplace_back(n, metric_(s, n->state));
+        }
+        std::size_t size() const override
+        {
+            return nn_.size();
+        }
+        void clear() override
+        {
+            nn_.clear();
+        }
+
+    private:
+        RegionMetricFn metric_;
+        ompl::NearestNeighborsGNATNoThreadSafety<Node *> nn_;
+        Node query_;
+        std::vector<Node *> found_;
+    };
+
+    std::string DirtStatistics::summary() const
+    {
+        std::ostringstream out;
+        out << "iterations " << iterations << ", planning time " << planningTime << " s\n";
+        if (solved())
+            out << "first solution: iteration " << firstSolutionIteration << ", " << firstSolutionTime << " s, cost "
+                << firstSolutionCost << " s\nbest solution: iteration " << bestSolutionIteration << ", "
+                << bestSolutionTime << " s, cost " << bestSolutionCost << " s (" << solutionsFound
+                << " improvements)\n";
+        else
+            out << "no solution\n";
+        out << "nodes: " << activeNodes << " active, " << inactiveNodes << " inactive, " << freedNodes << " freed\n";
+        for (const auto &[label, e] : {std::pair<const char *, EdgeOutcomes>{"informed", informedEdges},
+                                       std::pair<const char *, EdgeOutcomes>{"random", randomEdges}})
+            out << label << " edges: " << e.accepted << " accepted, " << e.collision << " collision, " << e.pruned
+                << " pruned, " << e.branchAndBound << " branch-and-bound\n";
+        return out.str();
+    }
+
+    DIRT::DIRT(const oc::SpaceInformationPtr &si)
+      : ob::Planner(si, "DIRT"), siC_(si.get()), closestGoalDistance_(kInfinity), bestCost_(kInfinity)
+    {
+        specs_.approximateSolutions = true;
+        specs_.optimizingPaths = true;
+        specs_.canReportIntermediateSolutions = true;
+        specs_.directed = true;
+
+        declareParam<unsigned int>("blossom_number", this, &DIRT::setBlossomNumber, &DIRT::getBlossomNumber, "1:1:50");
+        declareParam<bool>("pruning", this, &DIRT::setPruning, &DIRT::getPruning, "0,1");
+        declareParam<double>("goal_bias", this, &DIRT::setGoalBias, &DIRT::getGoalBias, "0.:.05:1.");
+        declareParam<unsigned int>("max_iterations", this, &DIRT::setMaxIterations, &DIRT::getMaxIterations,
+                                   "0:1000:1000000");
+
+        addPlannerProgressProperty("best cost REAL", [this] { return std::to_string(bestCost_); });
+        addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(stats_.iterations); });
+    }
+
+    DIRT::~DIRT() = default;
+
+    void DIRT::setBlossomNumber(unsigned int b)
+    {
+        if (b < 1)
+            throw ompl::Exception(getName(), "blossom_number must be at least 1");
+        blossomNumber_ = b;
+    }
+
+    void DIRT::setGoalBias(double bias)
+    {
+        if (!(bias >= 0.0 && bias <= 1.0))
+            throw ompl::Exception(getName(), "goal_bias must be in [0, 1]");
+        goalBias_ = bias;
+    }
+
+    void DIRT::setHeuristic(HeuristicFn heuristic)
+    {
+        heuristic_ = std::move(heuristic);
+    }
+
+    void DIRT::setRegionMetric(RegionMetricFn metric)
+    {
+        regionMetric_ = std::move(metric);
+        projection_ = nullptr;
+        setup_ = false;
+    }
+
+    void DIRT::setPlanarRegionMetric(PlanarProjectionFn projection, double cellSize)
+    {
+        if (!projection || !(cellSize > 0))
+            throw ompl::Exception(getName(), "planar region metric needs a projection and a positive cell size");
+        projection_ = std::move(projection);
+        cellSize_ = cellSize;
+        regionMetric_ = [p = projection_](const ob::State *a, const ob::State *b) {
+            const auto pa = p(a), pb = p(b);
+            return std::hypot(pa[0] - pb[0], pa[1] - pb[1]);
+        };
+        setup_ = false;
+    }
+
+    void DIRT::setManeuverSamplerAllocator(ManeuverSamplerAllocator allocator)
+    {
+        samplerAllocator_ = std::move(allocator);
+        maneuverSampler_.reset();
+        setup_ = false;
+    }
+
+    void DIRT::setup()
+    {
+        ob::Planner::setup();
+        if (!heuristic_)
+        {
+            OMPL_INFORM("%s: no heuristic set; using 0 (admissible, uninformed)", getName().c_str());
+            heuristic_ = [](const ob::State *) { return 0.0; };
+        }
+        if (!regionMetric_)
+            regionMetric_ = [si = si_.get()](const ob::State *a, const ob::State *b) { return si->distance(a, b); };
+        if (!storage_ || !index_)
+            clear();
+    }
+
+    void DIRT::clear()
+    {
+        ob::Planner::clear();
+        index_.reset();
+        storage_ = std::make_unique<Storage>(siC_);
+        if (projection_)
+            index_ = std::make_unique<PlanarIndex>(projection_, cellSize_);
+        else
+            index_ = std::make_unique<MetricIndex>(regionMetric_ ? regionMetric_ :
+                                                                   [si = si_.get()](const ob::State *a,
+                                                                                    const ob::State *b) {
+                                                                       return si->distance(a, b);
+                                                                   });
+        stateSampler_.reset();
+        maneuverSampler_.reset();
+        root_ = greedyNext_ = bestGoalNode_ = closestNode_ = nullptr;
+        closestGoalDistance_ = kInfinity;
+        bestCost_ = kInfinity;
+        maxRadius_ = 0.0;
+        stats_ = DirtStatistics();
+    }
+
+    double DIRT::metric(const ob::State *a, const ob::State *b) const
+    {
+        return regionMetric_(a, b);
+    }
+
+    void DIRT::collectNeighbours(const ob::State *state, double radius)
+    {
+        neighbours_.clear();
+        index_->within(state, radius, neighbours_);
+    }
+
+    void DIRT::propagateCandidate(const ob::State *from, Candidate &candidate)
+    {
+        siC_->propagate(from, candidate.control, static_cast<int>(candidate.steps), candidate.end);
+        candidate.h = heuristic_(candidate.end);
+    }
+
+    DIRT::Node *DIRT::selectNode()
+    {
+        if (greedyNext_ != nullptr)
+        {
+            Node *next = greedyNext_;
+            greedyNext_ = nullptr;
+            if (next->alive && !next->inactive)
+                return next;
+        }
+        ob::State *target = storage_->takeState();
+        auto *goal = dynamic_cast<ob::GoalSampleableRegion *>(pdef_->getGoal().get());
+        if (goal != nullptr && goalBias_ > 0 && goal->canSample() && rng_.uniform01() < goalBias_)
+            goal->sampleGoal(target);
+        else
+            stateSampler_->sampleUniform(target);
+
+        Node *nearest = index_->nearest(target);
+        collectNeighbours(target, maxRadius_);
+        auto containing = std::remove_if(neighbours_.begin(), neighbours_.end(),
+                                         [](const auto &nd) { return nd.second > nd.first->radius; });
+        neighbours_.erase(containing, neighbours_.end());
+        if (neighbours_.empty())
+        {
+            collectNeighbours(nearest->state, maxRadius_);
+            containing = std::remove_if(neighbours_.begin(), neighbours_.end(),
+                                        [](const auto &nd) { return nd.second > nd.first->radius; });
+            neighbours_.erase(containing, neighbours_.end());
+        }
+        storage_->give(target);
+        if (neighbours_.empty())
+            return nearest;
+        return neighbours_[rng_.uniformInt(0, static_cast<int>(neighbours_.size()) - 1)].first;
+    }
+
+    void DIRT::giveManeuverSet(Node *node)
+    {
+        node->blossomUsed = true;
+        ++stats_.maneuverSets;
+        setSlots_.resize(blossomNumber_);
+        for (Maneuver &slot : setSlots_)
+            slot = {storage_->takeControl(), 0};
+        const std::size_t count = maneuverSampler_->sampleManeuverSet(node->state, setSlots_);
+        if (observer_)
+        {
+            const std::vector<Maneuver> given(setSlots_.begin(), setSlots_.begin() + static_cast<long>(count));
+            observer_(node->state, given);
+        }
+        const bool informed = maneuverSampler_->informed();
+        for (std::size_t i = 0; i < setSlots_.size(); ++i)
+        {
+            if (i >= count)
+            {
+                storage_->give(setSlots_[i].control);
+                continue;
+            }
+            Candidate c;
+            c.control = setSlots_[i].control;
+            c.steps = setSlots_[i].steps;
+            c.end = storage_->takeState();
+            c.informed = informed;
+            propagateCandidate(node->state, c);
+            node->pending.push_back(c);
+        }
+        // Best heuristic last, so that pop_back() takes it; ties keep the sampler's order.
+        std::stable_sort(node->pending.begin(), node->pending.end(),
+                         [](const Candidate &a, const Candidate &b) { return a.h > b.h; });
+    }
+
+    bool DIRT::expand(Node *node)
+    {
+        if (!node->blossomUsed)
+            giveManeuverSet(node);
+        if (!node->pending.empty())
+        {
+            while (!node->pending.empty())
+            {
+                Candidate c = node->pending.back();
+                node->pending.pop_back();
+                if (tryCandidate(node, c))
+                    return true;
+                storage_->give(c);
+                if (!node->alive || node->inactive)
+                    return false;
+            }
+            return false;
+        }
+        Candidate c;
+        c.control = storage_->takeControl();
+        c.end = storage_->takeState();
+        Maneuver m{c.control, 0};
+        maneuverSampler_->sampleRandom(m);
+        c.steps = m.steps;
+        propagateCandidate(node->state, c);
+        if (tryCandidate(node, c))
+            return true;
+        storage_->give(c);
+        return false;
+    }
+
+    bool DIRT::tryCandidate(Node *node, Candidate &candidate)
+    {
+        EdgeOutcomes &outcome = candidate.informed ? stats_.informedEdges : stats_.randomEdges;
+        const double cost = candidate.steps * siC_->getPropagationStepSize();
+        const double g = node->g + cost;
+        const double f = g + candidate.h;
+        // a. branch and bound, with the child's heuristic
+        if (bestGoalNode_ != nullptr && f > bestCost_)
+        {
+            ++outcome.branchAndBound;
+            return false;
+        }
+        // b. radius: shrunk by every neighbour that dominates the new node
+        double radius = metric(candidate.end, node->state);
+        collectNeighbours(candidate.end, std::max(radius, maxRadius_));
+        for (const auto &[n, d] : neighbours_)
+            if (n->f() < f)
+                radius = std::min(radius, d);
+        // c. pruning: a dominating region swallows the new one. An edge that would improve the best solution
+        // is exempt: its end state is in the goal, so no region can offer a better way to finish there.
+        const bool improvesSolution = g < bestCost_ && pdef_->getGoal()->isSatisfied(candidate.end);
+        if (pruning_ && !improvesSolution)
+            for (const auto &[n, d] : neighbours_)
+                if (n->f() < f && radius + d < n->radius)
+                {
+                    ++outcome.pruned;
+                    return false;
+                }
+        // d. validity of every propagation step
+        const unsigned int validSteps = siC_->propagateWhileValid(node->state, candidate.control,
+                                                                  static_cast<int>(candidate.steps), candidate.end);
+        if (validSteps != candidate.steps)
+        {
+            ++outcome.collision;
+            return false;
+        }
+        ++outcome.accepted;
+        Node *child = addChild(node, candidate, radius);
+        if (child->h < node->h)
+            greedyNext_ = child;
+        onGoalReached(child);
+        return true;
+    }
+
+    DIRT::Node *DIRT::addChild(Node *parent, Candidate &candidate, double radius)
+    {
+        Node *child = storage_->takeNode();
+        child->state = candidate.end;
+        child->control = candidate.control;
+        candidate.end = nullptr;
+        candidate.control = nullptr;
+        child->steps = candidate.steps;
+        child->g = parent->g + candidate.steps * siC_->getPropagationStepSize();
+        child->h = candidate.h;
+        child->radius = radius;
+        child->parent = parent;
+        child->informedEdge = candidate.informed;
+        parent->children.push_back(child);
+        maxRadius_ = std::max(maxRadius_, radius);
+        shrinkDominated(child);
+        index_->add(child);
+        return child;
+    }
+
+    void DIRT::shrinkDominated(Node *child)
+    {
+        // neighbours_ holds the active nodes within max(radius, max_radius) of the child: every node whose
+        // region could contain the child.
+        const double f = child->f();
+        for (const auto &[n, d] : neighbours_)
+        {
+            if (!n->alive || n->inactive || !(f < n->f()))
+                continue;
+            n->radius = std::min(n->radius, d);
+            if (pruning_ && n->radius + d < child->radius)
+                deactivate(n);
+        }
+    }
+
+    void DIRT::deactivate(Node *node)
+    {
+        node->inactive = true;
+        index_->remove(node);
+        freeUpwards(node);
+    }
+
+    void DIRT::freeUpwards(Node *node)
+    {
+        while (node != nullptr && node != root_ && node->inactive && node->children.empty() && !node->onBestPath)
+        {
+            Node *parent = node->parent;
+            auto &siblings = parent->children;
+            siblings.erase(std::find(siblings.begin(), siblings.end(), node));
+            if (greedyNext_ == node)
+                greedyNext_ = nullptr;
+            if (closestNode_ == node)
+                closestNode_ = nullptr;
+            storage_->release(node);
+            ++stats_.freedNodes;
+            node = parent;
+        }
+    }
+
+    void DIRT::freeSubtree(Node *top)
+    {
+        std::vector<Node *> stack{top};
+        while (!stack.empty())
+        {
+            Node *n = stack.back();
+            stack.pop_back();
+            stack.insert(stack.end(), n->children.begin(), n->children.end());
+            if (!n->inactive)
+                index_->remove(n);
+            if (greedyNext_ == n)
+                greedyNext_ = nullptr;
+            if (closestNode_ == n)
+                closestNode_ = nullptr;
+            storage_->release(n);
+            ++stats_.freedNodes;
+        }
+    }
+
+    void DIRT::onGoalReached(Node *node)
+    {
+        double distance = kInfinity;
+        const bool satisfied = pdef_->getGoal()->isSatisfied(node->state, &distance);
+        if (!satisfied)
+        {
+            if (distance < closestGoalDistance_)
+            {
+                closestGoalDistance_ = distance;
+                closestNode_ = node;
+            }
+            return;
+        }
+        if (!(node->g < bestCost_))
+            return;
+
+        Node *previous = bestGoalNode_;
+        for (Node *n = previous; n != nullptr; n = n->parent)
+            n->onBestPath = false;
+        for (Node *n = node; n != nullptr; n = n->parent)
+            n->onBestPath = true;
+        bestGoalNode_ = node;
+        bestCost_ = node->g;
+        closestGoalDistance_ = 0;
+        closestNode_ = node;
+        if (previous != nullptr)
+            freeUpwards(previous);
+
+        const double now = stats_.planningTime + ompl::time::seconds(ompl::time::now() - solveStart_);
+        ++stats_.solutionsFound;
+        if (stats_.firstSolutionIteration == 0)
+        {
+            stats_.firstSolutionIteration = stats_.iterations + 1;
+            stats_.firstSolutionTime = now;
+            stats_.firstSolutionCost = bestCost_;
+        }
+        stats_.bestSolutionIteration = stats_.iterations + 1;
+        stats_.bestSolutionTime = now;
+        stats_.bestSolutionCost = bestCost_;
+        publishPath(node, false, 0.0);
+        branchAndBound();
+    }
+
+    void DIRT::branchAndBound()
+    {
+        std::vector<Node *> overBound;
+        for (Node &n : storage_->nodes)
+            if (n.alive && !n.onBestPath && n.f() > bestCost_ && (n.parent == nullptr || n.parent->f() <= bestCost_ ||
+                                                                  n.parent->onBestPath))
+                overBound.push_back(&n);
+        for (Node *n : overBound)
+        {
+            Node *parent = n->parent;
+            if (parent == nullptr)
+                continue;  // the root is never removed
+            auto &siblings = parent->children;
+            siblings.erase(std::find(siblings.begin(), siblings.end(), n));
+            freeSubtree(n);
+            freeUpwards(parent);
+        }
+    }
+
+    void DIRT::publishPath(Node *node, bool approximate, double goalDistance)
+    {
+        std::vector<Node *> chain;
+        for (Node *n = node; n != nullptr; n = n->parent)
+            chain.push_back(n);
+        std::reverse(chain.begin(), chain.end());
+        auto path = std::make_shared<oc::PathControl>(si_);
+        for (std::size_t i = 0; i + 1 < chain.size(); ++i)
+            path->append(chain[i]->state, chain[i + 1]->control,
+                         chain[i + 1]->steps * siC_->getPropagationStepSize());
+        path->append(chain.back()->state);
+        pdef_->addSolutionPath(path, approximate, goalDistance, getName());
+    }
+
+    void DIRT::updateNodeCounts()
+    {
+        stats_.activeNodes = index_->size();
+        stats_.inactiveNodes = storage_->alive - index_->size();
+    }
+
+    ob::PlannerStatus DIRT::solve(const ob::PlannerTerminationCondition &ptc)
+    {
+        checkValidity();
+        solveStart_ = ompl::time::now();
+        if (root_ == nullptr)
+        {
+            const ob::State *start = pis_.nextStart();
+            if (start == nullptr)
+            {
+                OMPL_ERROR("%s: there is no valid start state", getName().c_str());
+                return ob::PlannerStatus::INVALID_START;
+            }
+            // Fresh random streams for a fresh tree: a run depends only on the global seed at its start.
+            rng_ = ompl::RNG();
+            stateSampler_ = si_->allocStateSampler();
+            maneuverSampler_ = samplerAllocator_ ? samplerAllocator_(siC_) :
+                                                   std::make_shared<RandomManeuverSampler>(siC_);
+            if (!maneuverSampler_)
+                throw ompl::Exception(getName(), "the maneuver sampler allocator returned null");
+            root_ = storage_->takeNode();
+            root_->state = storage_->takeState();
+            si_->copyState(root_->state, start);
+            root_->h = heuristic_(root_->state);
+            index_->add(root_);
+            onGoalReached(root_);
+        }
+
+        const ob::OptimizationObjectivePtr objective =
+            pdef_->hasOptimizationObjective() ? pdef_->getOptimizationObjective() : nullptr;
+        unsigned long long iterationsThisCall = 0;
+        while (!ptc && (maxIterations_ == 0 || iterationsThisCall < maxIterations_))
+        {
+            if (bestGoalNode_ != nullptr && objective && objective->isSatisfied(ob::Cost(bestCost_)))
+                break;
+            expand(selectNode());
+            ++stats_.iterations;
+            ++iterationsThisCall;
+        }
+        stats_.planningTime += ompl::time::seconds(ompl::time::now() - solveStart_);
+        updateNodeCounts();
+
+        if (bestGoalNode_ != nullptr)
+            return ob::PlannerStatus::EXACT_SOLUTION;
+        if (closestNode_ != nullptr && closestNode_ != root_)
+        {
+            publishPath(closestNode_, true, closestGoalDistance_);
+            return ob::PlannerStatus::APPROXIMATE_SOLUTION;
+        }
+        return ob::PlannerStatus::TIMEOUT;
+    }
+
+    std::size_t DIRT::treeSize() const
+    {
+        if (root_ == nullptr)
+            return 0;
+        std::size_t count = 0;
+        std::vector<const Node *> stack{root_};
+        while (!stack.empty())
+        {
+            const Node *n = stack.back();
+            stack.pop_back();
+            ++count;
+            stack.insert(stack.end(), n->children.begin(), n->children.end());
+        }
+        return count;
+    }
+
+    bool DIRT::bestPathIntact() const
+    {
+        if (bestGoalNode_ == nullptr)
+            return true;
+        const Node *n = bestGoalNode_;
+        for (; n != nullptr; n = n->parent)
+            if (!n->alive || !n->onBestPath || (n->parent == nullptr && n != root_))
+                return false;
+        return true;
+    }
+
+    void DIRT::getPlannerData(ob::PlannerData &data) const
+    {
+        ob::Planner::getPlannerData(data);
+        if (root_ == nullptr)
+            return;
+        const double dt = siC_->getPropagationStepSize();
+        std::vector<const Node *> stack{root_};
+        data.addStartVertex(ob::PlannerDataVertex(root_->state, root_->inactive ? kInactiveTag : 0));
+        while (!stack.empty())
+        {
+            const Node *n = stack.back();
+            stack.pop_back();
+            for (const Node *c : n->children)
+            {
+                const ob::PlannerDataVertex child(c->state, c->inactive ? kInactiveTag : 0);
+                if (c == bestGoalNode_)
+                    data.addGoalVertex(child);
+                data.addEdge(ob::PlannerDataVertex(n->state, n->inactive ? kInactiveTag : 0), child,
+                             oc::PlannerDataEdgeControl(c->control, c->steps * dt));
+                stack.push_back(c);
+            }
+        }
+
+        const DirtStatistics &s = stats_;
+        auto put = [&data](const std::string &name, const auto &value) {
+            std::ostringstream v;
+            v.precision(17);
+            v << value;
+            data.properties[name] = v.str();
+        };
+        put("iterations INTEGER", s.iterations);
+        put("first solution iterations INTEGER", s.firstSolutionIteration);
+        put("first solution time REAL", s.firstSolutionTime);
+        put("first solution cost REAL", s.firstSolutionCost);
+        put("best solution iterations INTEGER", s.bestSolutionIteration);
+        put("best solution time REAL", s.bestSolutionTime);
+        put("best solution cost REAL", s.bestSolutionCost);
+        put("solution improvements INTEGER", s.solutionsFound);
+        put("active nodes INTEGER", index_->size());
+        put("inactive nodes INTEGER", storage_->alive - index_->size());
+        put("freed nodes INTEGER", s.freedNodes);
+        put("maneuver sets INTEGER", s.maneuverSets);
+        for (const auto &[label, e] : {std::pair<std::string, EdgeOutcomes>{"informed", s.informedEdges},
+                                       std::pair<std::string, EdgeOutcomes>{"random", s.randomEdges}})
+        {
+            put(label + " edges accepted INTEGER", e.accepted);
+            put(label + " edges collision INTEGER", e.collision);
+            put(label + " edges pruned INTEGER", e.pruned);
+            put(label + " edges branch and bound INTEGER", e.branchAndBound);
+        }
+    }
+}  // namespace ompl_dirt

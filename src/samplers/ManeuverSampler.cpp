@@ -1,0 +1,106 @@
+#include "ompl_dirt/samplers/ManeuverSampler.h"
+
+#include <ompl/util/Exception.h>
+
+#include <limits>
+
+namespace ob = ompl::base;
+namespace oc = ompl::control;
+
+namespace ompl_dirt
+{
+    ManeuverSampler::ManeuverSampler(const oc::SpaceInformation *si)
+      : oc::DirectedControlSampler(si), siC_(si), controlSampler_(si->allocControlSampler())
+    {
+    }
+
+    ManeuverSampler::~ManeuverSampler()
+    {
+        for (oc::Control *c : sampleToControls_)
+            siC_->freeControl(c);
+        if (sampleToState_ != nullptr)
+            siC_->freeState(sampleToState_);
+    }
+
+    std::size_t ManeuverSampler::sampleManeuverSet(const ob::State *state, std::vector<Maneuver> &maneuvers)
+    {
+        if (maneuvers.empty())
+            return 0;
+        const std::size_t count = doSampleManeuverSet(state, maneuvers);
+        if (count > maneuvers.size())
+            throw ompl::Exception(name() + " maneuver sampler", "returned more maneuvers than slots");
+        for (std::size_t i = 0; i < count; ++i)
+            if (maneuvers[i].steps < siC_->getMinControlDuration() || maneuvers[i].steps > siC_->getMaxControlDuration())
+                throw ompl::Exception(name() + " maneuver sampler", "returned a duration outside the step range");
+        return count;
+    }
+
+    void ManeuverSampler::sampleRandom(Maneuver &maneuver)
+    {
+        controlSampler_->sample(maneuver.control);
+        maneuver.steps = static_cast<unsigned int>(
+            rng_.uniformInt(static_cast<int>(siC_->getMinControlDuration()), static_cast<int>(siC_->getMaxControlDuration())));
+    }
+
+    unsigned int ManeuverSampler::sampleTo(oc::Control *control, const ob::State *source, ob::State *dest)
+    {
+        return doSampleTo(control, source, dest);
+    }
+
+    unsigned int ManeuverSampler::sampleTo(oc::Control *control, const oc::Control * /*previous*/,
+                                           const ob::State *source, ob::State *dest)
+    {
+        return doSampleTo(control, source, dest);
+    }
+
+    unsigned int ManeuverSampler::doSampleTo(oc::Control *control, const ob::State *source, ob::State *dest)
+    {
+        constexpr std::size_t kSetSize = 5;
+        if (sampleToControls_.empty())
+        {
+            for (std::size_t i = 0; i < kSetSize; ++i)
+            {
+                sampleToControls_.push_back(siC_->allocControl());
+                sampleToSlots_.push_back({sampleToControls_.back(), 0});
+            }
+            sampleToState_ = siC_->allocState();
+        }
+        for (std::size_t i = 0; i < kSetSize; ++i)
+            sampleToSlots_[i].control = sampleToControls_[i];
+        const std::size_t count = sampleManeuverSet(source, sampleToSlots_);
+        double best = std::numeric_limits<double>::infinity();
+        unsigned int bestSteps = 0;
+        for (std::size_t i = 0; i < count; ++i)
+        {
+            const unsigned int steps =
+                siC_->propagateWhileValid(source, sampleToSlots_[i].control, static_cast<int>(sampleToSlots_[i].steps),
+                                          sampleToState_);
+            const double d = siC_->distance(sampleToState_, dest);
+            if (steps > 0 && d < best)
+            {
+                best = d;
+                bestSteps = steps;
+                siC_->copyControl(control, sampleToSlots_[i].control);
+            }
+        }
+        if (bestSteps == 0)
+        {
+            // Nothing valid: report zero steps, as OMPL's SimpleDirectedControlSampler does.
+            siC_->copyState(dest, source);
+            return 0;
+        }
+        siC_->propagate(source, control, static_cast<int>(bestSteps), dest);
+        return bestSteps;
+    }
+
+    RandomManeuverSampler::RandomManeuverSampler(const oc::SpaceInformation *si) : ManeuverSampler(si)
+    {
+    }
+
+    std::size_t RandomManeuverSampler::doSampleManeuverSet(const ob::State * /*state*/, std::vector<Maneuver> &maneuvers)
+    {
+        for (Maneuver &m : maneuvers)
+            sampleRandom(m);
+        return maneuvers.size();
+    }
+}  // namespace ompl_dirt
