@@ -1,0 +1,5 @@
+# Command-line tools.
+add_executable(ompl_dirt_plan ompl_dirt_plan.cpp)
+target_link_libraries(ompl_dirt_plan PRIVATE ompl_dirt Boost::program_options)
+target_compile_options(ompl_dirt_plan PRIVATE -Wall -Wextra -Wpedantic)
+install(TARGETS ompl_dirt_plan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

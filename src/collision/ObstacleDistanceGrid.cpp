@@ -10,6 +10,12 @@ namespace ompl_dirt
     {
         // Float storage and rounding: keep verdicts strictly inside the exact decision boundary.
         constexpr double kMargin = 1e-4;
+
+        /// floor(v) clamped to [lo, hi], computed in double so that huge or infinite v cannot overflow an int.
+        int clampedFloor(double v, int lo, int hi)
+        {
+            return static_cast<int>(std::clamp(std::floor(v), static_cast<double>(lo), static_cast<double>(hi)));
+        }
     }
 
     ObstacleDistanceGrid::ObstacleDistanceGrid(const World &world, double resolution, double cap)
@@ -30,10 +36,10 @@ namespace ompl_dirt
                 ly = std::min(ly, c.y);
                 hy = std::max(hy, c.y);
             }
-            const int i0 = std::max(0, static_cast<int>(std::floor((lx - cap - xMin_) / resolution)));
-            const int i1 = std::min(nx_ - 1, static_cast<int>(std::ceil((hx + cap - xMin_) / resolution)));
-            const int j0 = std::max(0, static_cast<int>(std::floor((ly - cap - yMin_) / resolution)));
-            const int j1 = std::min(ny_ - 1, static_cast<int>(std::ceil((hy + cap - yMin_) / resolution)));
+            const int i0 = clampedFloor((lx - cap - xMin_) / resolution, 0, nx_ - 1);
+            const int i1 = clampedFloor((hx + cap - xMin_) / resolution + 1.0, 0, nx_ - 1);
+            const int j0 = clampedFloor((ly - cap - yMin_) / resolution, 0, ny_ - 1);
+            const int j1 = clampedFloor((hy + cap - yMin_) / resolution + 1.0, 0, ny_ - 1);
             for (int j = j0; j <= j1; ++j)
                 for (int i = i0; i <= i1; ++i)
                 {

@@ -287,6 +287,8 @@ namespace ompl_dirt
 
         declareParam<unsigned int>("blossom_number", this, &DIRT::setBlossomNumber, &DIRT::getBlossomNumber, "1:1:50");
         declareParam<bool>("pruning", this, &DIRT::setPruning, &DIRT::getPruning, "0,1");
+        declareParam<bool>("goal_pruning_exemption", this, &DIRT::setGoalPruningExemption,
+                           &DIRT::getGoalPruningExemption, "0,1");
         declareParam<double>("goal_bias", this, &DIRT::setGoalBias, &DIRT::getGoalBias, "0.:.05:1.");
         declareParam<unsigned int>("max_iterations", this, &DIRT::setMaxIterations, &DIRT::getMaxIterations,
                                    "0:1000:1000000");
@@ -515,7 +517,8 @@ namespace ompl_dirt
                 radius = std::min(radius, d);
         // c. pruning: a dominating region swallows the new one. An edge that would improve the best solution
         // is exempt: its end state is in the goal, so no region can offer a better way to finish there.
-        const bool improvesSolution = g < bestCost_ && pdef_->getGoal()->isSatisfied(candidate.end);
+        const bool improvesSolution =
+            goalPruningExemption_ && g < bestCost_ && pdef_->getGoal()->isSatisfied(candidate.end);
         if (pruning_ && !improvesSolution)
             for (const auto &[n, d] : neighbours_)
                 if (n->f() < f && radius + d < n->radius)

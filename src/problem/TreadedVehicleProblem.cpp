@@ -109,6 +109,11 @@ namespace ompl_dirt
             throw ompl::Exception(e.what());
         }
 
+        const double vmax = options.vehicle.maxTreadSpeed;
+        if (std::abs(world.startVLeft) > vmax || std::abs(world.startVRight) > vmax)
+            throw ompl::Exception(world_.name + ": start tread speeds exceed the vehicle's limit of " +
+                                  std::to_string(vmax) + " m/s");
+
         ob::RealVectorBounds bounds(2);
         bounds.setLow(0, world.xMin);
         bounds.setHigh(0, world.xMax);
@@ -127,6 +132,9 @@ namespace ompl_dirt
         ob::ScopedState<> start(stateSpace);
         TreadedStateSpace::write({world.startX, world.startY, world.startTheta, world.startVLeft, world.startVRight},
                                  start.get());
+        // Any heading is accepted in a world file; the state space wants it in [-pi, pi].
+        stateSpace->as<ob::SE2StateSpace>(0)->getSubspace(1)->enforceBounds(
+            start->as<ob::CompoundState>()->as<ob::SE2StateSpace::StateType>(0)->as<ob::SO2StateSpace::StateType>(1));
         setup_->setStartState(start);
         goal_ = std::make_shared<GoalDisc>(si, world.goalCentre, world.goalRadius);
         setup_->setGoal(goal_);

@@ -101,24 +101,30 @@ namespace ompl_dirt
         }
     }  // namespace
 
-    TreadedState integrateTreaded(const TreadedVehicleParameters &params, const TreadedState &start, double aLeft,
-                                  double aRight, double duration, double integrationStep)
+    namespace
     {
-        const double vmax = params.maxTreadSpeed;
-        // Tread speeds are exact under constant acceleration with saturation.
-        const auto speedsAt = [&](const TreadedState &s, double tau, double &vl, double &vr) {
-            vl = std::clamp(s.vLeft + aLeft * tau, -vmax, vmax);
-            vr = std::clamp(s.vRight + aRight * tau, -vmax, vmax);
-        };
-
-        const int steps = integrationStep > 0.0 ? std::max(1, static_cast<int>(std::lround(duration / integrationStep))) : 1;
-        const double h = duration / steps;
-        TreadedState s = start;
-        for (int i = 0; i < steps; ++i)
+        /// Time in (0, h) at which a tread speed v + a t reaches the saturation bound, or h if it does not.
+        double saturationTime(double v, double a, double vmax, double h)
         {
+            if (a > 0 && v < vmax)
+                return std::min(h, (vmax - v) / a);
+            if (a < 0 && v > -vmax)
+                return std::min(h, (-vmax - v) / a);
+            return h;
+        }
+
+        /// One integrator step of length h over which the tread speeds are affine (no saturation inside).
+        void smoothStep(const TreadedVehicleParameters &params, TreadedState &s, double aLeft, double aRight, double h)
+        {
+            const double vmax = params.maxTreadSpeed;
+            // Speeds are exact: clamping only removes rounding beyond the bound.
+            const auto speedsAt = [&](double tau, double &vl, double &vr) {
+                vl = std::clamp(s.vLeft + aLeft * tau, -vmax, vmax);
+                vr = std::clamp(s.vRight + aRight * tau, -vmax, vmax);
+            };
             double vl0, vr0;
-            speedsAt(s, 0.0, vl0, vr0);
-            PoseRate k1 = poseRate(params, s.theta, vl0, vr0);
+            speedsAt(0.0, vl0, vr0);
+            const PoseRate k1 = poseRate(params, s.theta, vl0, vr0);
             if (params.integrator == Integrator::Euler)
             {
                 s.x += h * k1.dx;
@@ -128,16 +134,49 @@ namespace ompl_dirt
             else
             {
                 double vlm, vrm, vl1, vr1;
-                speedsAt(s, 0.5 * h, vlm, vrm);
-                speedsAt(s, h, vl1, vr1);
-                PoseRate k2 = poseRate(params, s.theta + 0.5 * h * k1.dtheta, vlm, vrm);
-                PoseRate k3 = poseRate(params, s.theta + 0.5 * h * k2.dtheta, vlm, vrm);
-                PoseRate k4 = poseRate(params, s.theta + h * k3.dtheta, vl1, vr1);
+                speedsAt(0.5 * h, vlm, vrm);
+                speedsAt(h, vl1, vr1);
+                const PoseRate k2 = poseRate(params, s.theta + 0.5 * h * k1.dtheta, vlm, vrm);
+                const PoseRate k3 = poseRate(params, s.theta + 0.5 * h * k2.dtheta, vlm, vrm);
+                const PoseRate k4 = poseRate(params, s.theta + h * k3.dtheta, vl1, vr1);
                 s.x += h / 6.0 * (k1.dx + 2.0 * k2.dx + 2.0 * k3.dx + k4.dx);
                 s.y += h / 6.0 * (k1.dy + 2.0 * k2.dy + 2.0 * k3.dy + k4.dy);
                 s.theta += h / 6.0 * (k1.dtheta + 2.0 * k2.dtheta + 2.0 * k3.dtheta + k4.dtheta);
             }
-            speedsAt(s, h, s.vLeft, s.vRight);
+            speedsAt(h, s.vLeft, s.vRight);
+        }
+    }  // namespace
+
+    TreadedState integrateTreaded(const TreadedVehicleParameters &params, const TreadedState &start, double aLeft,
+                                  double aRight, double duration, double integrationStep)
+    {
+        const int steps =
+            integrationStep > 0.0 ? std::max(1, static_cast<int>(std::lround(duration / integrationStep))) : 1;
+        const double h = duration / steps;
+        const double vmax = params.maxTreadSpeed;
+        TreadedState s = start;
+        for (int i = 0; i < steps; ++i)
+        {
+            if (params.integrator == Integrator::Euler)
+            {
+                smoothStep(params, s, aLeft, aRight, h);
+                continue;
+            }
+            // A tread that saturates inside the step puts a kink in the speed; RK4 is only accurate on smooth
+            // pieces, so the step is split at the saturation instants (at most two extra pieces, rarely any).
+            const double tl = saturationTime(s.vLeft, aLeft, vmax, h), tr = saturationTime(s.vRight, aRight, vmax, h);
+            const double first = std::min(tl, tr), second = std::max(tl, tr);
+            double done = 0.0;
+            for (const double until : {first, second, h})
+            {
+                const double piece = until - done;
+                if (piece <= 1e-12 * h)
+                    continue;
+                const double al = std::abs(s.vLeft) >= vmax && aLeft * s.vLeft > 0 ? 0.0 : aLeft;
+                const double ar = std::abs(s.vRight) >= vmax && aRight * s.vRight > 0 ? 0.0 : aRight;
+                smoothStep(params, s, al, ar, piece);
+                done = until;
+            }
         }
         s.theta = wrapAngle(s.theta);
         return s;

@@ -56,10 +56,13 @@ namespace ompl_dirt
                     ly = std::min(ly, c.y);
                     hy = std::max(hy, c.y);
                 }
-                const int i0 = std::max(0, static_cast<int>(std::floor((lx - xMin_) / resolution_)));
-                const int i1 = std::min(nx_ - 1, static_cast<int>(std::floor((hx - xMin_) / resolution_)));
-                const int j0 = std::max(0, static_cast<int>(std::floor((ly - yMin_) / resolution_)));
-                const int j1 = std::min(ny_ - 1, static_cast<int>(std::floor((hy - yMin_) / resolution_)));
+                // Clamped in double first: a huge box must not overflow the int conversion.
+                const auto cell = [this](double v, double origin, int count) {
+                    return static_cast<int>(
+                        std::clamp(std::floor((v - origin) / resolution_), 0.0, static_cast<double>(count - 1)));
+                };
+                const int i0 = cell(lx, xMin_, nx_), i1 = cell(hx, xMin_, nx_);
+                const int j0 = cell(ly, yMin_, ny_), j1 = cell(hy, yMin_, ny_);
                 for (int j = j0; j <= j1; ++j)
                     for (int i = i0; i <= i1; ++i)
                     {
@@ -119,8 +122,13 @@ namespace ompl_dirt
                           rng.uniform(o.yMin + o.clearance, o.yMax - o.clearance)};
         };
         Point2 start = samplePoint(), goal = samplePoint();
-        while (distance(start, goal) < o.minStartGoalDistance)
+        for (int attempt = 0; distance(start, goal) < o.minStartGoalDistance; ++attempt)
+        {
+            if (attempt == o.maxBoxAttempts)
+                throw std::runtime_error("generateRandomWorld: no goal " + std::to_string(o.minStartGoalDistance) +
+                                         " m from the start found");
             goal = samplePoint();
+        }
         world.startX = start.x;
         world.startY = start.y;
         world.startTheta = rng.uniform(-M_PI, M_PI);

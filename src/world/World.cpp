@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <iomanip>
 #include <limits>
@@ -42,16 +43,10 @@ namespace ompl_dirt
 
         double toNumber(const std::string &word, const std::string &key, const std::string &source, int line)
         {
-            std::size_t used = 0;
-            double value = 0;
-            try
-            {
-                value = std::stod(word, &used);
-            }
-            catch (const std::exception &)
-            {
-                used = 0;
-            }
+            // strtod, not stod: stod throws on subnormal numbers, which writeWorld can produce.
+            char *end = nullptr;
+            const double value = std::strtod(word.c_str(), &end);
+            const std::size_t used = static_cast<std::size_t>(end - word.c_str());
             if (used != word.size() || used == 0)
                 fail(source, line, "'" + key + "': '" + word + "' is not a number");
             if (!std::isfinite(value))
@@ -95,8 +90,10 @@ namespace ompl_dirt
         }
     }  // namespace
 
-    World parseWorldText(const std::string &text, const std::string &source, const Footprint &footprint)
+    World parseWorldText(const std::string &textWithBom, const std::string &source, const Footprint &footprint)
     {
+        // Editors on some systems start UTF-8 files with a byte-order mark; it is not content.
+        const std::string text = textWithBom.rfind("\xEF\xBB\xBF", 0) == 0 ? textWithBom.substr(3) : textWithBom;
         requireText(text, source);
         World world;
         std::map<std::string, int> seenAt;  // singleton key -> line
@@ -234,6 +231,9 @@ namespace ompl_dirt
 
     void writeWorld(std::ostream &output, const World &world)
     {
+        // The format's name is one word; anything else would not read back as written.
+        if (world.name.empty() || world.name.find_first_of(" \t\r\n\v\f#") != std::string::npos)
+            throw WorldFileError("writeWorld: name '" + world.name + "' must be one word without '#'");
         const auto flags = output.flags();
         const auto precision = output.precision();
         output << std::setprecision(std::numeric_limits<double>::max_digits10);

@@ -67,6 +67,16 @@ namespace ompl_dirt
         {
             return pruning_;
         }
+        /// Exempt candidates that reach the goal with a better cost from region pruning (default true; false
+        /// gives the published algorithm exactly). See docs/dirt.md.
+        void setGoalPruningExemption(bool exempt)
+        {
+            goalPruningExemption_ = exempt;
+        }
+        bool getGoalPruningExemption() const
+        {
+            return goalPruningExemption_;
+        }
         /// Probability of sampling the selection target in the goal (needs a GoalSampleableRegion).
         void setGoalBias(double bias);
         double getGoalBias() const
@@ -141,6 +151,7 @@ namespace ompl_dirt
         const ompl::control::SpaceInformation *siC_;
         unsigned int blossomNumber_ = 5;
         bool pruning_ = true;
+        bool goalPruningExemption_ = true;
         double goalBias_ = 0.0;
         unsigned int maxIterations_ = 0;
         HeuristicFn heuristic_;

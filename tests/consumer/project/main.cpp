@@ -1,6 +1,7 @@
-#include <ompl_dirt/problem/TreadedVehicleProblem.h>
+// The README's library example, built against the installed package.
+#include <ompl_dirt/problem/PlannerFactory.h>
+#include <ompl_dirt/problem/Seeding.h>
 
-#include <ompl/control/planners/rrt/RRT.h>
 #include <ompl/util/Console.h>
 
 #include <iostream>
@@ -8,11 +9,12 @@
 int main()
 {
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-    ompl_dirt::TreadedVehicleProblem problem(ompl_dirt::defaultWorld("Greedy"));
-    problem.setup().setPlanner(std::make_shared<ompl::control::RRT>(problem.spaceInformation()));
-    problem.setup().setup();
-    // Only linking and running the installed package matters here; the plan is a smoke check.
-    const auto status = problem.setup().solve(1.0);
-    std::cout << "consumer: " << status.asString() << std::endl;
-    return problem.spaceInformation()->getPropagationStepSize() == 0.1 ? 0 : 1;
+    ompl_dirt::reseedOmpl(1);
+    ompl_dirt::TreadedVehicleProblem problem(ompl_dirt::defaultWorld("Explore"));
+    auto dirt = ompl_dirt::makeDirt(problem);
+    dirt->setMaxIterations(50000);
+    problem.setup().setPlanner(dirt);
+    const bool solved = problem.setup().solve(60.0) == ompl::base::PlannerStatus::EXACT_SOLUTION;
+    std::cout << dirt->statistics().summary();
+    return solved && problem.setup().getSolutionPath().check() ? 0 : 1;
 }

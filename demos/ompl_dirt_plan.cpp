@@ -1,0 +1,566 @@
+// ompl_dirt_plan: plans one treaded-vehicle problem with an OMPL control planner, prints the outcome and
+// optionally draws it as SVG. Run with --help for the flags.
+//
+// The path of one plan through this file: main() -> parseCommandLine() -> loadWorldByPathOrName() ->
+// TreadedVehicleProblem (state/control spaces, propagator, validity checker, goal) -> makePlanner() ->
+// SimpleSetup::solve(terminationCondition()) -> printReport() -> SvgWriter.
+
+#include "ompl_dirt/io/SvgWriter.h"
+#include "ompl_dirt/problem/PlannerFactory.h"
+#include "ompl_dirt/problem/Seeding.h"
+#include "ompl_dirt/problem/TreadedVehicleProblem.h"
+#include "ompl_dirt/world/World.h"
+
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/control/PlannerData.h>
+#include <ompl/control/planners/rrt/RRT.h>
+#include <ompl/control/planners/sst/SST.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/Exception.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <boost/program_options.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace ob = ompl::base;
+namespace oc = ompl::control;
+namespace po = boost::program_options;
+
+namespace
+{
+    constexpr const char *kProgram = "ompl_dirt_plan";
+    constexpr int kExitExact = 0, kExitNoExactSolution = 1, kExitUsage = 2;
+    constexpr double kDefaultSeconds = 10.0;
+    constexpr double kMaxSeconds = 1e7;  // beyond this, seconds-to-chrono conversions overflow soon
+    constexpr const char *kDefaultWorld = "Greedy";
+    constexpr const char *kDefaultPlanner = "dirt";
+    constexpr const char *kNoArgumentSvg = "greedy_plan.svg";
+
+    /// A command line or input file that cannot be used. main() prints it as one line, exit code 2.
+    class UsageError : public std::runtime_error
+    {
+    public:
+        using std::runtime_error::runtime_error;
+    };
+
+    // ---- Planner choice ------------------------------------------------------------------------------------
+
+    /// OMPL's control SST with one leak fixed: in 1.5.2 SST::freeMemory() deletes the witnesses without
+    /// freeing the state and control each allocated (SST::findClosestWitness), so every clear() and the
+    /// destructor leak two allocations per witness and the sanitizer build's leak check fails. This frees
+    /// them first; planning is untouched.
+    class WitnessFreeingSST : public oc::SST
+    {
+    public:
+        using oc::SST::SST;
+        ~WitnessFreeingSST() override
+        {
+            freeWitnessMemory();
+        }
+        void clear() override
+        {
+            freeWitnessMemory();
+            oc::SST::clear();
+        }
+
+    private:
+        void freeWitnessMemory()
+        {
+            if (!witnesses_)
+                return;
+            std::vector<Motion *> witnesses;
+            witnesses_->list(witnesses);
+            for (Motion *witness : witnesses)
+            {
+                if (witness->state_ != nullptr)
+                    si_->freeState(witness->state_);
+                if (witness->control_ != nullptr)
+                    siC_->freeControl(witness->control_);
+                witness->state_ = nullptr;
+                witness->control_ = nullptr;
+            }
+        }
+    };
+
+    /// One entry of --planner. To add a planner (DIRT: ompl_dirt::makeDirt(problem)), add a line to
+    /// plannerChoices(); --help, the --planner check and the error messages follow from the list.
+    struct PlannerChoice
+    {
+        std::string name;     ///< the --planner value
+        std::string summary;  ///< one line for --help
+        std::function<ob::PlannerPtr(const ompl_dirt::TreadedVehicleProblem &)> make;
+    };
+
+    const std::vector<PlannerChoice> &plannerChoices()
+    {
+        static const std::vector<PlannerChoice> choices = {
+            {"dirt", "DIRT with random maneuvers, keeps improving until the budget is spent",
+             [](const ompl_dirt::TreadedVehicleProblem &problem) { return ompl_dirt::makeDirt(problem); }},
+            {"rrt", "OMPL control RRT, stops at its first solution",
+             [](const ompl_dirt::TreadedVehicleProblem &problem) {
+                 return std::make_shared<oc::RRT>(problem.spaceInformation());
+             }},
+            {"sst", "OMPL control SST, keeps improving until the budget is spent",
+             [](const ompl_dirt::TreadedVehicleProblem &problem) {
+                 return std::make_shared<WitnessFreeingSST>(problem.spaceInformation());
+             }},
+        };
+        return choices;
+    }
+
+    std::string plannerNames()
+    {
+        std::string names;
+        for (const PlannerChoice &choice : plannerChoices())
+            names += (names.empty() ? "" : ", ") + choice.name;
+        return names;
+    }
+
+    std::string plannerSummaries()
+    {
+        std::string text;
+        for (const PlannerChoice &choice : plannerChoices())
+            text += "; " + choice.name + ": " + choice.summary;
+        return text;
+    }
+
+    const PlannerChoice *findPlanner(const std::string &name)
+    {
+        for (const PlannerChoice &choice : plannerChoices())
+            if (choice.name == name)
+                return &choice;
+        return nullptr;
+    }
+
+    /// The planner for `problem`; the problem outlives it (planners may keep references into the problem).
+    ob::PlannerPtr makePlanner(const std::string &name, const ompl_dirt::TreadedVehicleProblem &problem)
+    {
+        const PlannerChoice *choice = findPlanner(name);
+        if (choice == nullptr)
+            throw UsageError("unknown planner '" + name + "' (expected one of: " + plannerNames() + ")");
+        return choice->make(problem);
+    }
+
+    // ---- Termination -----------------------------------------------------------------------------------------
+
+    /// Stops a planner after `iterations` loop iterations. OMPL's RRT and SST keep no iteration counter one
+    /// could bound, but their loop, `while (ptc == false)`, evaluates the condition exactly once per iteration:
+    /// the condition counts its own evaluations and reports true on evaluation iterations + 1. Copies share
+    /// the counter. Only meaningful for planners that check the condition once per iteration.
+    ob::PlannerTerminationCondition iterationTerminationCondition(unsigned long long iterations)
+    {
+        auto evaluations = std::make_shared<unsigned long long>(0);
+        return ob::PlannerTerminationCondition([evaluations, iterations] { return ++*evaluations > iterations; });
+    }
+
+    // ---- Command line --------------------------------------------------------------------------------------
+
+    struct CommandLine
+    {
+        bool help = false;
+        std::string world = kDefaultWorld;             ///< a world file, or the name of an embedded world
+        std::string planner = kDefaultPlanner;         ///< a PlannerChoice name
+        std::optional<std::uint32_t> seed;             ///< unseeded when empty
+        std::optional<double> seconds;                 ///< planning time budget (s); kDefaultSeconds when empty
+        std::optional<unsigned long long> iterations;  ///< planner loop iteration budget; excludes seconds
+        std::string svg;                               ///< output picture; none when empty
+        bool quiet = false;                            ///< OMPL log level warn
+        ompl_dirt::ProblemOptions problem;             ///< integrator and maneuver step range
+    };
+
+    [[noreturn]] void badValue(const std::string &flag, const std::string &value, const std::string &expected)
+    {
+        throw UsageError("--" + flag + ": '" + value + "' is not " + expected);
+    }
+
+    /// Digits only (no sign, no blanks), at most `max`.
+    unsigned long long parseUnsigned(const std::string &flag, const std::string &value, unsigned long long max,
+                                     const std::string &expected)
+    {
+        if (value.empty() || !std::all_of(value.begin(), value.end(), [](unsigned char c) { return std::isdigit(c); }))
+            badValue(flag, value, expected);
+        try
+        {
+            std::size_t used = 0;
+            const unsigned long long parsed = std::stoull(value, &used);
+            if (used == value.size() && parsed <= max)
+                return parsed;
+        }
+        catch (const std::exception &)
+        {
+        }
+        badValue(flag, value, expected);
+    }
+
+    unsigned long long parsePositive(const std::string &flag, const std::string &value, unsigned long long max)
+    {
+        const std::string expected = "an integer from 1 to " + std::to_string(max);
+        const unsigned long long parsed = parseUnsigned(flag, value, max, expected);
+        if (parsed == 0)
+            badValue(flag, value, expected);
+        return parsed;
+    }
+
+    double parseSeconds(const std::string &flag, const std::string &value)
+    {
+        std::ostringstream expected;
+        expected << "a number of seconds > 0 and <= " << kMaxSeconds;
+        double parsed = std::numeric_limits<double>::quiet_NaN();
+        try
+        {
+            std::size_t used = 0;
+            parsed = std::stod(value, &used);
+            if (used != value.size())
+                parsed = std::numeric_limits<double>::quiet_NaN();
+        }
+        catch (const std::exception &)
+        {
+        }
+        if (!(std::isfinite(parsed) && parsed > 0.0 && parsed <= kMaxSeconds))
+            badValue(flag, value, expected.str());
+        return parsed;
+    }
+
+    std::string formatNumber(double value)
+    {
+        std::ostringstream text;
+        text << value;
+        return text.str();
+    }
+
+    po::options_description optionsDescription()
+    {
+        const ompl_dirt::ProblemOptions defaults;
+        po::options_description options("Options", 110, 60);
+        // Values are taken as text and parsed here, so every bad value gets a message naming its flag
+        // (program_options would accept "-5" for an unsigned, wrapping it around).
+        options.add_options()
+            ("world", po::value<std::string>()->value_name("FILE"),
+             "world file (format: docs/world-format.md). When no file FILE exists, FILE may name an embedded "
+             "world instead: Greedy or Explore (case-insensitive). Default: Greedy.")
+            ("planner", po::value<std::string>()->value_name("NAME"),
+             ("control planner, one of " + plannerNames() + " (default " + kDefaultPlanner + ")" + plannerSummaries())
+                 .c_str())
+            ("seed", po::value<std::string>()->value_name("N"),
+             "seed OMPL's random number generators (1 to 4294967295) before anything is built; with "
+             "--iterations the run is then reproducible. Default: unseeded.")
+            ("time", po::value<std::string>()->value_name("S"),
+             "planning time budget in seconds (default 10)")
+            ("iterations", po::value<std::string>()->value_name("N"),
+             "planning budget in planner loop iterations instead of time: counts the evaluations of the "
+             "termination condition, which RRT and SST make once per loop iteration. Excludes --time.")
+            ("svg", po::value<std::string>()->value_name("OUT.svg"),
+             "draw the world, the search tree and the solution into OUT.svg")
+            ("quiet", po::bool_switch(), "show only OMPL warnings and errors (OMPL log level warn)")
+            ("integrator", po::value<std::string>()->value_name("rk4|euler"),
+             "pose integration over one propagation step (default rk4)")
+            ("min-steps", po::value<std::string>()->value_name("N"),
+             ("shortest maneuver, in propagation steps of " + formatNumber(defaults.propagationStep) +
+              " s (default " + std::to_string(defaults.minControlSteps) + ")").c_str())
+            ("max-steps", po::value<std::string>()->value_name("N"),
+             ("longest maneuver, in propagation steps (default " + std::to_string(defaults.maxControlSteps) + ")")
+                 .c_str())
+            ("help", "print this help and exit");
+        return options;
+    }
+
+    void printHelp(std::ostream &out)
+    {
+        out << "Usage: " << kProgram << " [options]\n"
+            << "\n"
+            << "Plans a treaded-vehicle problem with an OMPL control planner and prints the status\n"
+            << "(EXACT_SOLUTION, APPROXIMATE_SOLUTION, TIMEOUT, ...), the solution's duration, the planning time,\n"
+            << "the tree size and whether the solution passes PathControl::check().\n"
+            << "\n"
+            << "Without any argument it plans the embedded Greedy world with DIRT for 10 s and writes\n"
+            << kNoArgumentSvg << " in the current directory. With arguments, an SVG is written only with --svg.\n"
+            << "\n"
+            << optionsDescription() << "\n"
+            << "Exit status: 0 exact solution found; 1 no exact solution (approximate or none);\n"
+            << "             2 bad command line or unusable world file (one line on stderr).\n";
+    }
+
+    CommandLine parseCommandLine(int argc, char **argv)
+    {
+        CommandLine line;
+        if (argc <= 1)
+        {
+            line.svg = kNoArgumentSvg;
+            return line;
+        }
+
+        po::variables_map vm;
+        try
+        {
+            // No positional arguments: an empty description makes program_options reject them.
+            const po::positional_options_description noPositionals;
+            po::store(po::command_line_parser(argc, argv).options(optionsDescription()).positional(noPositionals).run(),
+                      vm);
+            po::notify(vm);
+        }
+        catch (const po::error &e)
+        {
+            throw UsageError(std::string(e.what()) + " (see --help)");
+        }
+
+        if (vm.count("help"))
+        {
+            line.help = true;
+            return line;
+        }
+        const auto text = [&vm](const char *flag) -> std::optional<std::string> {
+            if (!vm.count(flag))
+                return std::nullopt;
+            return vm[flag].as<std::string>();
+        };
+
+        if (const auto world = text("world"))
+        {
+            if (world->empty())
+                throw UsageError("--world: empty file name");
+            line.world = *world;
+        }
+        if (const auto planner = text("planner"))
+        {
+            if (findPlanner(*planner) == nullptr)
+                throw UsageError("--planner: unknown planner '" + *planner + "' (expected one of: " +
+                                 plannerNames() + ")");
+            line.planner = *planner;
+        }
+        if (const auto seed = text("seed"))
+            line.seed = static_cast<std::uint32_t>(parsePositive("seed", *seed, 4294967295ULL));
+        if (vm.count("time") && vm.count("iterations"))
+            throw UsageError("--time and --iterations exclude each other: give one budget");
+        if (const auto seconds = text("time"))
+            line.seconds = parseSeconds("time", *seconds);
+        if (const auto iterations = text("iterations"))
+            line.iterations = parsePositive("iterations", *iterations, std::numeric_limits<long long>::max());
+        if (const auto svg = text("svg"))
+        {
+            if (svg->empty())
+                throw UsageError("--svg: empty file name");
+            line.svg = *svg;
+        }
+        line.quiet = vm["quiet"].as<bool>();
+        if (const auto integrator = text("integrator"))
+        {
+            if (*integrator == "rk4")
+                line.problem.vehicle.integrator = ompl_dirt::Integrator::RungeKutta4;
+            else if (*integrator == "euler")
+                line.problem.vehicle.integrator = ompl_dirt::Integrator::Euler;
+            else
+                throw UsageError("--integrator: unknown integrator '" + *integrator + "' (expected rk4 or euler)");
+        }
+        constexpr unsigned long long kMaxSteps = 100000;
+        if (const auto steps = text("min-steps"))
+            line.problem.minControlSteps = static_cast<unsigned int>(parsePositive("min-steps", *steps, kMaxSteps));
+        if (const auto steps = text("max-steps"))
+            line.problem.maxControlSteps = static_cast<unsigned int>(parsePositive("max-steps", *steps, kMaxSteps));
+        if (line.problem.minControlSteps > line.problem.maxControlSteps)
+            throw UsageError("--min-steps (" + std::to_string(line.problem.minControlSteps) +
+                             ") exceeds --max-steps (" + std::to_string(line.problem.maxControlSteps) + ")");
+
+        if (!line.svg.empty())
+        {
+            // Fail before planning, not after a minute of it.
+            const std::filesystem::path parent = std::filesystem::path(line.svg).parent_path();
+            std::error_code error;
+            if (!parent.empty() && !std::filesystem::is_directory(parent, error))
+                throw UsageError("--svg: directory '" + parent.string() + "' does not exist");
+        }
+        return line;
+    }
+
+    // ---- World ---------------------------------------------------------------------------------------------
+
+    bool equalsIgnoringCase(const std::string &a, const std::string &b)
+    {
+        return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](unsigned char x, unsigned char y) {
+                   return std::tolower(x) == std::tolower(y);
+               });
+    }
+
+    /// A world file when one exists at `spec`, else an embedded world of that name. Throws WorldFileError
+    /// for a file that does not parse and UsageError when `spec` is neither.
+    ompl_dirt::World loadWorldByPathOrName(const std::string &spec, const ompl_dirt::Footprint &footprint)
+    {
+        std::error_code error;
+        const std::filesystem::file_status status = std::filesystem::status(spec, error);
+        if (std::filesystem::exists(status))
+        {
+            if (std::filesystem::is_directory(status))
+                throw UsageError("--world: '" + spec + "' is a directory, not a world file");
+            return ompl_dirt::loadWorld(spec, footprint);
+        }
+        for (const std::string &name : ompl_dirt::defaultWorldNames())
+            if (equalsIgnoringCase(name, spec))
+                return ompl_dirt::defaultWorld(name);
+        std::string names;
+        for (const std::string &name : ompl_dirt::defaultWorldNames())
+            names += (names.empty() ? "" : ", ") + name;
+        throw UsageError("--world: no world file '" + spec + "' (nor an embedded world of that name: " + names + ")");
+    }
+
+    // ---- Planning and report -------------------------------------------------------------------------------
+
+    const char *statusName(ob::PlannerStatus::StatusType status)
+    {
+        switch (status)
+        {
+            case ob::PlannerStatus::UNKNOWN:
+                return "UNKNOWN";
+            case ob::PlannerStatus::INVALID_START:
+                return "INVALID_START";
+            case ob::PlannerStatus::INVALID_GOAL:
+                return "INVALID_GOAL";
+            case ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE:
+                return "UNRECOGNIZED_GOAL_TYPE";
+            case ob::PlannerStatus::TIMEOUT:
+                return "TIMEOUT";
+            case ob::PlannerStatus::APPROXIMATE_SOLUTION:
+                return "APPROXIMATE_SOLUTION";
+            case ob::PlannerStatus::EXACT_SOLUTION:
+                return "EXACT_SOLUTION";
+            case ob::PlannerStatus::CRASH:
+                return "CRASH";
+            case ob::PlannerStatus::ABORT:
+                return "ABORT";
+            default:
+                return "UNKNOWN";
+        }
+    }
+
+    std::string budgetText(const CommandLine &line)
+    {
+        std::ostringstream text;
+        if (line.iterations)
+            text << *line.iterations << " iterations";
+        else
+            text << line.seconds.value_or(kDefaultSeconds) << " s";
+        return text.str();
+    }
+
+    int plan(const CommandLine &line)
+    {
+        ompl::msg::setLogLevel(line.quiet ? ompl::msg::LOG_WARN : ompl::msg::LOG_INFO);
+        // Before anything that owns an RNG (goal region, planner, samplers) is built.
+        if (line.seed)
+            ompl_dirt::reseedOmpl(*line.seed);
+
+        const ompl_dirt::Footprint footprint{line.problem.vehicle.bodyLength, line.problem.vehicle.bodyWidth};
+        const ompl_dirt::World world = loadWorldByPathOrName(line.world, footprint);
+        ompl_dirt::TreadedVehicleProblem problem(world, line.problem);
+        oc::SimpleSetup &setup = problem.setup();
+        setup.setPlanner(makePlanner(line.planner, problem));
+        setup.setup();
+
+        const ob::PlannerStatus status =
+            line.iterations ? setup.solve(iterationTerminationCondition(*line.iterations))
+                            : setup.solve(ob::timedPlannerTerminationCondition(line.seconds.value_or(kDefaultSeconds)));
+
+        oc::PlannerData tree(problem.spaceInformation());
+        setup.getPlannerData(tree);
+        oc::PathControl *path = setup.haveSolutionPath() ? &setup.getSolutionPath() : nullptr;
+        const bool pathValid = path != nullptr && path->check();
+        const ob::PlannerStatus::StatusType statusType = status;
+
+        std::ostringstream duration;
+        duration << std::fixed << std::setprecision(2);
+        if (path != nullptr)
+            duration << path->length() << " s";
+        else
+            duration << "none";
+
+        std::cout << std::fixed << std::setprecision(2);
+        std::cout << "world:          " << world.name << " (" << line.world << ")\n"
+                  << "planner:        " << setup.getPlanner()->getName() << "\n"
+                  << "seed:           " << (line.seed ? std::to_string(*line.seed) : std::string("none")) << "\n"
+                  << "budget:         " << budgetText(line) << "\n"
+                  << "status:         " << statusName(statusType) << "\n"
+                  << "duration:       " << duration.str() << "\n";
+        if (statusType == ob::PlannerStatus::APPROXIMATE_SOLUTION)
+            std::cout << "goal distance:  " << std::setprecision(3)
+                      << setup.getProblemDefinition()->getSolutionDifference() << std::setprecision(2) << " m\n";
+        std::cout << "planning time:  " << setup.getLastPlanComputationTime() << " s\n"
+                  << "tree size:      " << tree.numVertices() << " vertices\n"
+                  << "path check:     " << (path == nullptr ? "n/a" : pathValid ? "passed" : "FAILED") << "\n";
+        if (const auto *dirt = dynamic_cast<const ompl_dirt::DIRT *>(setup.getPlanner().get()))
+            std::cout << dirt->statistics().summary();
+
+        if (!line.svg.empty())
+        {
+            ompl_dirt::SvgWriter svg(problem);
+            std::ostringstream title;
+            title << std::fixed << std::setprecision(1) << world.name << ": " << setup.getPlanner()->getName()
+                  << ", seed " << (line.seed ? std::to_string(*line.seed) : std::string("none")) << ", "
+                  << budgetText(line) << " -> " << statusName(statusType) << ", duration " << duration.str()
+                  << ", tree " << tree.numVertices() << " vertices";
+            svg.setTitle(title.str());
+            svg.addTree(tree);
+            if (path != nullptr)
+                svg.addPath(*path);
+            svg.save(line.svg);
+            std::cout << "svg:            " << line.svg << "\n";
+        }
+        std::cout.flush();
+        return statusType == ob::PlannerStatus::EXACT_SOLUTION ? kExitExact : kExitNoExactSolution;
+    }
+
+    /// Messages of the libraries are one line already; this keeps the "one line on stderr" promise anyway.
+    int fail(const std::string &message)
+    {
+        std::string line = message;
+        std::replace(line.begin(), line.end(), '\n', ' ');
+        std::replace(line.begin(), line.end(), '\r', ' ');
+        std::cout.flush();
+        std::cerr << kProgram << ": error: " << line << std::endl;
+        return kExitUsage;
+    }
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    try
+    {
+        const CommandLine line = parseCommandLine(argc, argv);
+        if (line.help)
+        {
+            printHelp(std::cout);
+            return kExitExact;
+        }
+        if (argc <= 1)
+            std::cout << "No arguments: planning the embedded " << kDefaultWorld << " world with " << kDefaultPlanner
+                      << " for " << kDefaultSeconds << " s; the picture goes to " << kNoArgumentSvg << "\n";
+        return plan(line);
+    }
+    catch (const ompl_dirt::WorldFileError &e)
+    {
+        return fail(e.what());
+    }
+    catch (const ompl::Exception &e)
+    {
+        return fail(e.what());
+    }
+    catch (const std::exception &e)
+    {
+        return fail(e.what());
+    }
+    catch (...)
+    {
+        return fail("unexpected error");
+    }
+}
