@@ -1,7 +1,9 @@
 // Kernels of the planning loop on the treaded vehicle: one propagation step, one 27-step maneuver,
 // one validity check (FCL alone and with the distance-grid pre-check).
 // Run: build/benchmarks/ompl_dirt_microbenchmarks [--benchmark_min_time=0.2]
+#include "ompl_dirt/problem/PlannerFactory.h"
 #include "ompl_dirt/problem/TreadedVehicleProblem.h"
+#include "ompl_dirt/samplers/CuratedManeuverSampler.h"
 #include "ompl_dirt/world/RandomWorldGenerator.h"
 
 #include <benchmark/benchmark.h>
@@ -123,6 +125,54 @@ namespace
     }
     BENCHMARK_TEMPLATE(BM_ValidityCheck, false)->Name("BM_ValidityCheck_FclOnly")->DenseRange(0, 2);
     BENCHMARK_TEMPLATE(BM_ValidityCheck, true)->Name("BM_ValidityCheck_GridThenFcl")->DenseRange(0, 2);
+    /// One curated set (M = 1000, N = 4) from random valid states of a world; range(0) picks the world,
+    /// range(1) = 1 for exact step-by-step rollouts. Reports the per-phase breakdown as counters (us per set).
+    void BM_CuratedSet(benchmark::State &bm)
+    {
+        const World world = worldByIndex(static_cast<int>(bm.range(0)));
+        TreadedVehicleProblem problem(world);
+        const auto &si = problem.spaceInformation();
+        CuratedSamplerOptions options;
+        options.exactRollouts = bm.range(1) != 0;
+        CuratedManeuverSampler sampler(si.get(), [&problem](const ompl::base::State *s) { return problem.heuristic(s); },
+                                       treadedPosition, options);
+        sampler.setLocalSeed(3);
+        std::vector<ompl::base::State *> states;
+        std::mt19937 rng(5);
+        std::uniform_real_distribution<double> ux(world.xMin, world.xMax), uy(world.yMin, world.yMax),
+            ut(-M_PI, M_PI), uv(-0.7, 0.7);
+        while (states.size() < 64)
+        {
+            ompl::base::State *s = si->allocState();
+            TreadedStateSpace::write({ux(rng), uy(rng), ut(rng), uv(rng), uv(rng)}, s);
+            if (si->isValid(s))
+                states.push_back(s);
+            else
+                si->freeState(s);
+        }
+        std::vector<ompl::control::Control *> controls(5);
+        std::vector<Maneuver> slots(5);
+        for (std::size_t k = 0; k < 5; ++k)
+            slots[k] = {controls[k] = si->allocControl(), 0};
+        std::size_t i = 0, total = 0;
+        sampler.setTimingEnabled(true);
+        for (auto _ : bm)
+            total += sampler.sampleManeuverSet(states[i++ % states.size()], slots);
+        const CurationTimings &t = sampler.timings();
+        const double perSet = 1e6 / static_cast<double>(t.sets);
+        bm.counters["set_size"] = static_cast<double>(total) / static_cast<double>(t.sets);
+        bm.counters["sampling_us"] = t.sampling * perSet;
+        bm.counters["propagation_us"] = t.propagation * perSet;
+        bm.counters["validity_us"] = t.validity * perSet;
+        bm.counters["dispersion_us"] = t.dispersion * perSet;
+        bm.counters["validity_checks"] = static_cast<double>(t.validityChecks) / static_cast<double>(t.sets);
+        bm.SetLabel(std::string(worldLabel(static_cast<int>(bm.range(0)))) + (options.exactRollouts ? " exact" : ""));
+        for (auto *c : controls)
+            si->freeControl(c);
+        for (auto *s : states)
+            si->freeState(s);
+    }
+    BENCHMARK(BM_CuratedSet)->ArgsProduct({{0, 1, 2}, {0, 1}})->Unit(benchmark::kMicrosecond);
 }  // namespace
 
 int main(int argc, char **argv)

@@ -174,6 +174,7 @@ namespace
         bool help = false;
         std::string world = kDefaultWorld;             ///< a world file, or the name of an embedded world
         std::string planner = kDefaultPlanner;         ///< a PlannerChoice name
+        std::string sampler = "random";                ///< maneuver sampler of DIRT, or RRT's directed sampler
         std::optional<std::uint32_t> seed;             ///< unseeded when empty
         std::optional<double> seconds;                 ///< planning time budget (s); kDefaultSeconds when empty
         std::optional<unsigned long long> iterations;  ///< planner loop iteration budget; excludes seconds
@@ -266,6 +267,9 @@ namespace
             ("svg", po::value<std::string>()->value_name("OUT.svg"),
              "draw the world, the search tree and the solution into OUT.svg")
             ("quiet", po::bool_switch(), "show only OMPL warnings and errors (OMPL log level warn)")
+            ("sampler", po::value<std::string>()->value_name("NAME"),
+             "maneuver sampler: random (default) or curated; for dirt its maneuver sets, for rrt its directed "
+             "control sampler (the best of the curator's candidates towards the sample)")
             ("integrator", po::value<std::string>()->value_name("rk4|euler"),
              "pose integration over one propagation step (default rk4)")
             ("min-steps", po::value<std::string>()->value_name("N"),
@@ -356,6 +360,14 @@ namespace
             line.svg = *svg;
         }
         line.quiet = vm["quiet"].as<bool>();
+        if (const auto sampler = text("sampler"))
+        {
+            if (*sampler != "random" && *sampler != "curated")
+                throw UsageError("--sampler: unknown sampler '" + *sampler + "' (expected random or curated)");
+            if (line.planner == "sst")
+                throw UsageError("--sampler: sst samples plain controls; use dirt or rrt");
+            line.sampler = *sampler;
+        }
         if (const auto integrator = text("integrator"))
         {
             if (*integrator == "rk4")
@@ -465,7 +477,18 @@ namespace
         const ompl_dirt::World world = loadWorldByPathOrName(line.world, footprint);
         ompl_dirt::TreadedVehicleProblem problem(world, line.problem);
         oc::SimpleSetup &setup = problem.setup();
-        setup.setPlanner(makePlanner(line.planner, problem));
+        if (line.planner == "rrt" && line.sampler == "curated")
+            problem.spaceInformation()->setDirectedControlSamplerAllocator(
+                [allocator = ompl_dirt::curatedSamplerAllocator(problem)](const oc::SpaceInformation *si)
+                    -> oc::DirectedControlSamplerPtr { return allocator(si); });
+        const ob::PlannerPtr planner = makePlanner(line.planner, problem);
+        if (auto *dirt = dynamic_cast<ompl_dirt::DIRT *>(planner.get()))
+        {
+            dirt->setManeuverSamplerName(line.sampler);
+            dirt->setName("DIRT-" + std::string(1, static_cast<char>(std::toupper(line.sampler[0]))) +
+                          line.sampler.substr(1));
+        }
+        setup.setPlanner(planner);
         setup.setup();
 
         const ob::PlannerStatus status =

@@ -278,7 +278,7 @@ namespace ompl_dirt
     }
 
     DIRT::DIRT(const oc::SpaceInformationPtr &si)
-      : ob::Planner(si, "DIRT"), siC_(si.get()), closestGoalDistance_(kInfinity), bestCost_(kInfinity)
+      : ob::Planner(si, "DIRT"), siC_(si.get()), bestCost_(kInfinity)
     {
         specs_.approximateSolutions = true;
         specs_.optimizingPaths = true;
@@ -290,6 +290,11 @@ namespace ompl_dirt
         declareParam<bool>("goal_pruning_exemption", this, &DIRT::setGoalPruningExemption,
                            &DIRT::getGoalPruningExemption, "0,1");
         declareParam<double>("goal_bias", this, &DIRT::setGoalBias, &DIRT::getGoalBias, "0.:.05:1.");
+        declareParam<std::string>("maneuver_sampler", this, &DIRT::setManeuverSamplerName,
+                                  &DIRT::getManeuverSamplerName);
+        registeredSamplers_["random"] = [](const oc::SpaceInformation *si) -> ManeuverSamplerPtr {
+            return std::make_shared<RandomManeuverSampler>(si);
+        };
         declareParam<unsigned int>("max_iterations", this, &DIRT::setMaxIterations, &DIRT::getMaxIterations,
                                    "0:1000:1000000");
 
@@ -341,8 +346,30 @@ namespace ompl_dirt
     void DIRT::setManeuverSamplerAllocator(ManeuverSamplerAllocator allocator)
     {
         samplerAllocator_ = std::move(allocator);
+        samplerName_ = "custom";
         maneuverSampler_.reset();
         setup_ = false;
+    }
+
+    void DIRT::registerManeuverSampler(const std::string &name, ManeuverSamplerAllocator allocator)
+    {
+        if (name.empty() || !allocator)
+            throw ompl::Exception(getName(), "a registered maneuver sampler needs a name and an allocator");
+        registeredSamplers_[name] = std::move(allocator);
+    }
+
+    void DIRT::setManeuverSamplerName(const std::string &name)
+    {
+        const auto it = registeredSamplers_.find(name);
+        if (it == registeredSamplers_.end())
+        {
+            std::string known;
+            for (const auto &entry : registeredSamplers_)
+                known += (known.empty() ? "" : ", ") + entry.first;
+            throw ompl::Exception(getName(), "unknown maneuver sampler '" + name + "' (registered: " + known + ")");
+        }
+        setManeuverSamplerAllocator(it->second);
+        samplerName_ = name;
     }
 
     void DIRT::setup()
@@ -374,8 +401,7 @@ namespace ompl_dirt
                                                                    });
         stateSampler_.reset();
         maneuverSampler_.reset();
-        root_ = greedyNext_ = bestGoalNode_ = closestNode_ = nullptr;
-        closestGoalDistance_ = kInfinity;
+        root_ = greedyNext_ = bestGoalNode_ = nullptr;
         bestCost_ = kInfinity;
         maxRadius_ = 0.0;
         stats_ = DirtStatistics();
@@ -593,8 +619,6 @@ namespace ompl_dirt
             siblings.erase(std::find(siblings.begin(), siblings.end(), node));
             if (greedyNext_ == node)
                 greedyNext_ = nullptr;
-            if (closestNode_ == node)
-                closestNode_ = nullptr;
             storage_->release(node);
             ++stats_.freedNodes;
             node = parent;
@@ -613,8 +637,6 @@ namespace ompl_dirt
                 index_->remove(n);
             if (greedyNext_ == n)
                 greedyNext_ = nullptr;
-            if (closestNode_ == n)
-                closestNode_ = nullptr;
             storage_->release(n);
             ++stats_.freedNodes;
         }
@@ -623,17 +645,7 @@ namespace ompl_dirt
     void DIRT::onGoalReached(Node *node)
     {
         double distance = kInfinity;
-        const bool satisfied = pdef_->getGoal()->isSatisfied(node->state, &distance);
-        if (!satisfied)
-        {
-            if (distance < closestGoalDistance_)
-            {
-                closestGoalDistance_ = distance;
-                closestNode_ = node;
-            }
-            return;
-        }
-        if (!(node->g < bestCost_))
+        if (!pdef_->getGoal()->isSatisfied(node->state, &distance) || !(node->g < bestCost_))
             return;
 
         Node *previous = bestGoalNode_;
@@ -643,8 +655,6 @@ namespace ompl_dirt
             n->onBestPath = true;
         bestGoalNode_ = node;
         bestCost_ = node->g;
-        closestGoalDistance_ = 0;
-        closestNode_ = node;
         if (previous != nullptr)
             freeUpwards(previous);
 
@@ -745,12 +755,27 @@ namespace ompl_dirt
 
         if (bestGoalNode_ != nullptr)
             return ob::PlannerStatus::EXACT_SOLUTION;
-        if (closestNode_ != nullptr && closestNode_ != root_)
+        // No exact solution: the node of the tree nearest to the goal, found once here rather than tracked
+        // through every pruning step.
+        Node *closest = nullptr;
+        double closestDistance = kInfinity;
+        for (Node &n : storage_->nodes)
         {
-            publishPath(closestNode_, true, closestGoalDistance_);
-            return ob::PlannerStatus::APPROXIMATE_SOLUTION;
+            double d = kInfinity;
+            if (n.alive && &n != root_)
+            {
+                pdef_->getGoal()->isSatisfied(n.state, &d);
+                if (d < closestDistance)
+                {
+                    closestDistance = d;
+                    closest = &n;
+                }
+            }
         }
-        return ob::PlannerStatus::TIMEOUT;
+        if (closest == nullptr)
+            return ob::PlannerStatus::TIMEOUT;
+        publishPath(closest, true, closestDistance);
+        return ob::PlannerStatus::APPROXIMATE_SOLUTION;
     }
 
     std::size_t DIRT::treeSize() const

@@ -6,10 +6,21 @@ namespace ompl_dirt
     {
         auto dirt = std::make_shared<DIRT>(problem.spaceInformation());
         dirt->setHeuristic([&problem](const ompl::base::State *s) { return problem.heuristic(s); });
-        dirt->setPlanarRegionMetric([](const ompl::base::State *s) {
-            const TreadedState t = TreadedStateSpace::read(s);
-            return std::array<double, 2>{t.x, t.y};
-        });
+        dirt->setPlanarRegionMetric(treadedPosition);
+        dirt->registerManeuverSampler("curated", curatedSamplerAllocator(problem));
         return dirt;
+    }
+
+    std::array<double, 2> treadedPosition(const ompl::base::State *state)
+    {
+        const TreadedState t = TreadedStateSpace::read(state);
+        return {t.x, t.y};
+    }
+
+    ManeuverSamplerAllocator curatedSamplerAllocator(const TreadedVehicleProblem &problem,
+                                                     const CuratedSamplerOptions &options)
+    {
+        return curatedSamplerAllocator([&problem](const ompl::base::State *s) { return problem.heuristic(s); },
+                                       treadedPosition, options);
     }
 }  // namespace ompl_dirt

@@ -1,5 +1,6 @@
 #include "ompl_dirt/samplers/ManeuverSampler.h"
 
+#include <ompl/control/spaces/RealVectorControlSpace.h>
 #include <ompl/util/Exception.h>
 
 #include <limits>
@@ -12,6 +13,23 @@ namespace ompl_dirt
     ManeuverSampler::ManeuverSampler(const oc::SpaceInformation *si)
       : oc::DirectedControlSampler(si), siC_(si), controlSampler_(si->allocControlSampler())
     {
+        if (const auto *space = dynamic_cast<const oc::RealVectorControlSpace *>(si->getControlSpace().get()))
+        {
+            controlLow_ = space->getBounds().low;
+            controlHigh_ = space->getBounds().high;
+        }
+    }
+
+    void ManeuverSampler::sampleControl(oc::Control *control)
+    {
+        if (controlLow_.empty())
+        {
+            controlSampler_->sample(control);
+            return;
+        }
+        double *values = control->as<oc::RealVectorControlSpace::ControlType>()->values;
+        for (std::size_t i = 0; i < controlLow_.size(); ++i)
+            values[i] = rng_.uniformReal(controlLow_[i], controlHigh_[i]);
     }
 
     ManeuverSampler::~ManeuverSampler()
@@ -37,7 +55,7 @@ namespace ompl_dirt
 
     void ManeuverSampler::sampleRandom(Maneuver &maneuver)
     {
-        controlSampler_->sample(maneuver.control);
+        sampleControl(maneuver.control);
         maneuver.steps = static_cast<unsigned int>(
             rng_.uniformInt(static_cast<int>(siC_->getMinControlDuration()), static_cast<int>(siC_->getMaxControlDuration())));
     }

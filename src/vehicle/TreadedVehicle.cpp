@@ -85,11 +85,41 @@ namespace ompl_dirt
             double dx, dy, dtheta;
         };
 
-        PoseRate poseRate(const TreadedVehicleParameters &params, double theta, double vLeft, double vRight)
+        /// A heading given by its cosine and sine.
+        struct Heading
         {
-            const BodyVelocity body = bodyVelocity(params, vLeft, vRight);
-            const double c = std::cos(theta), s = std::sin(theta);
-            return {body.forward * c - body.lateral * s, body.forward * s + body.lateral * c, body.yawRate};
+            double c, s;
+        };
+
+        /// The heading rotated by a small angle delta. For |delta| <= 0.5 the Taylor series of degree 13/14
+        /// is exact to double rounding (remainder < 0.5^15/15! < 3e-17), and costs far less than sin and cos.
+        Heading rotated(const Heading &h, double delta)
+        {
+            double sd, cd;
+            if (std::abs(delta) <= 0.5)
+            {
+                const double d2 = delta * delta;
+                sd = delta * (1 + d2 * (-1.0 / 6 + d2 * (1.0 / 120 + d2 * (-1.0 / 5040 + d2 * (1.0 / 362880 +
+                         d2 * (-1.0 / 39916800 + d2 * (1.0 / 6227020800.0)))))));
+                cd = 1 + d2 * (-0.5 + d2 * (1.0 / 24 + d2 * (-1.0 / 720 + d2 * (1.0 / 40320 +
+                         d2 * (-1.0 / 3628800 + d2 * (1.0 / 479001600.0 + d2 * (-1.0 / 87178291200.0)))))));
+            }
+            else
+            {
+                sd = std::sin(delta);
+                cd = std::cos(delta);
+            }
+            return {h.c * cd - h.s * sd, h.s * cd + h.c * sd};
+        }
+
+        /// bodyVelocity() with the division by the track done once per step (divisions dominate otherwise).
+        PoseRate poseRate(const TreadedVehicleParameters &params, double inverseTrack, const Heading &heading,
+                          double vLeft, double vRight)
+        {
+            const double omega = (vRight - vLeft) * inverseTrack;
+            const double forward = (vRight * params.icrLeft - vLeft * params.icrRight) * inverseTrack;
+            const double lateral = -omega * params.icrLongitudinal;
+            return {forward * heading.c - lateral * heading.s, forward * heading.s + lateral * heading.c, omega};
         }
 
         double wrapAngle(double angle)
@@ -106,6 +136,9 @@ namespace ompl_dirt
         /// Time in (0, h) at which a tread speed v + a t reaches the saturation bound, or h if it does not.
         double saturationTime(double v, double a, double vmax, double h)
         {
+            const double end = v + a * h;
+            if (end <= vmax && end >= -vmax)
+                return h;  // the common case, without a division
             if (a > 0 && v < vmax)
                 return std::min(h, (vmax - v) / a);
             if (a < 0 && v > -vmax)
@@ -116,6 +149,7 @@ namespace ompl_dirt
         /// One integrator step of length h over which the tread speeds are affine (no saturation inside).
         void smoothStep(const TreadedVehicleParameters &params, TreadedState &s, double aLeft, double aRight, double h)
         {
+            const double inverseTrack = 1.0 / (params.icrLeft - params.icrRight);
             const double vmax = params.maxTreadSpeed;
             // Speeds are exact: clamping only removes rounding beyond the bound.
             const auto speedsAt = [&](double tau, double &vl, double &vr) {
@@ -124,7 +158,8 @@ namespace ompl_dirt
             };
             double vl0, vr0;
             speedsAt(0.0, vl0, vr0);
-            const PoseRate k1 = poseRate(params, s.theta, vl0, vr0);
+            const Heading heading{std::cos(s.theta), std::sin(s.theta)};
+            const PoseRate k1 = poseRate(params, inverseTrack, heading, vl0, vr0);
             if (params.integrator == Integrator::Euler)
             {
                 s.x += h * k1.dx;
@@ -136,9 +171,10 @@ namespace ompl_dirt
                 double vlm, vrm, vl1, vr1;
                 speedsAt(0.5 * h, vlm, vrm);
                 speedsAt(h, vl1, vr1);
-                const PoseRate k2 = poseRate(params, s.theta + 0.5 * h * k1.dtheta, vlm, vrm);
-                const PoseRate k3 = poseRate(params, s.theta + 0.5 * h * k2.dtheta, vlm, vrm);
-                const PoseRate k4 = poseRate(params, s.theta + h * k3.dtheta, vl1, vr1);
+                // The stage headings differ from theta by small angles: rotate instead of three more sin/cos.
+                const PoseRate k2 = poseRate(params, inverseTrack, rotated(heading, 0.5 * h * k1.dtheta), vlm, vrm);
+                const PoseRate k3 = poseRate(params, inverseTrack, rotated(heading, 0.5 * h * k2.dtheta), vlm, vrm);
+                const PoseRate k4 = poseRate(params, inverseTrack, rotated(heading, h * k3.dtheta), vl1, vr1);
                 s.x += h / 6.0 * (k1.dx + 2.0 * k2.dx + 2.0 * k3.dx + k4.dx);
                 s.y += h / 6.0 * (k1.dy + 2.0 * k2.dy + 2.0 * k3.dy + k4.dy);
                 s.theta += h / 6.0 * (k1.dtheta + 2.0 * k2.dtheta + 2.0 * k3.dtheta + k4.dtheta);

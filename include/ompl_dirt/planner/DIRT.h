@@ -10,6 +10,8 @@
 
 #include <array>
 #include <functional>
+#include <map>
+#include <string>
 #include <memory>
 #include <vector>
 
@@ -102,6 +104,15 @@ namespace ompl_dirt
         void setPlanarRegionMetric(PlanarProjectionFn projection, double cellSize = 2.0);
         /// Where maneuver sets come from. Default: RandomManeuverSampler.
         void setManeuverSamplerAllocator(ManeuverSamplerAllocator allocator);
+        /// Makes a sampler selectable by name through the "maneuver_sampler" parameter (e.g. from a benchmark's
+        /// parameter sweep). "random" is always registered.
+        void registerManeuverSampler(const std::string &name, ManeuverSamplerAllocator allocator);
+        /// Selects a registered sampler; throws ompl::Exception for an unknown name.
+        void setManeuverSamplerName(const std::string &name);
+        std::string getManeuverSamplerName() const
+        {
+            return samplerName_;
+        }
         /// Observe every maneuver set given to a node (e.g. to record training data).
         void setManeuverSetObserver(ManeuverSetObserver observer)
         {
@@ -159,6 +170,8 @@ namespace ompl_dirt
         PlanarProjectionFn projection_;
         double cellSize_ = 2.0;
         ManeuverSamplerAllocator samplerAllocator_;
+        std::map<std::string, ManeuverSamplerAllocator> registeredSamplers_;
+        std::string samplerName_ = "random";
         ManeuverSamplerPtr maneuverSampler_;
         ManeuverSetObserver observer_;
 
@@ -170,8 +183,6 @@ namespace ompl_dirt
         Node *root_ = nullptr;
         Node *greedyNext_ = nullptr;
         Node *bestGoalNode_ = nullptr;
-        Node *closestNode_ = nullptr;  ///< nearest to the goal, for approximate solutions
-        double closestGoalDistance_;
         double bestCost_;
         double maxRadius_ = 0.0;
         ompl::time::point solveStart_;

@@ -66,6 +66,10 @@ namespace ompl_dirt
         }
 
     protected:
+        /// A control uniform in the bounds. For real-vector control spaces it draws from this sampler's own RNG
+        /// (so setLocalSeed() fixes every draw); otherwise it uses the space's control sampler.
+        void sampleControl(ompl::control::Control *control);
+
         /// Implementations fill the slots; `maneuvers` is non-empty.
         virtual std::size_t doSampleManeuverSet(const ompl::base::State *state, std::vector<Maneuver> &maneuvers) = 0;
 
@@ -77,6 +81,7 @@ namespace ompl_dirt
         const ompl::control::SpaceInformation *siC_;
         ompl::control::ControlSamplerPtr controlSampler_;
         ompl::RNG rng_;
+        std::vector<double> controlLow_, controlHigh_;  ///< bounds of a real-vector control space, else empty
 
     private:
         std::vector<ompl::control::Control *> sampleToControls_;
