@@ -7,6 +7,7 @@
 
 #include "ompl_dirt/io/SvgWriter.h"
 #include "ompl_dirt/problem/PlannerFactory.h"
+#include "ompl_dirt/planner/SSTWithProgress.h"
 #include "ompl_dirt/problem/Seeding.h"
 #include "ompl_dirt/problem/TreadedVehicleProblem.h"
 #include "ompl_dirt/world/World.h"
@@ -59,43 +60,6 @@ namespace
 
     // ---- Planner choice ------------------------------------------------------------------------------------
 
-    /// OMPL's control SST with one leak fixed: in 1.5.2 SST::freeMemory() deletes the witnesses without
-    /// freeing the state and control each allocated (SST::findClosestWitness), so every clear() and the
-    /// destructor leak two allocations per witness and the sanitizer build's leak check fails. This frees
-    /// them first; planning is untouched.
-    class WitnessFreeingSST : public oc::SST
-    {
-    public:
-        using oc::SST::SST;
-        ~WitnessFreeingSST() override
-        {
-            freeWitnessMemory();
-        }
-        void clear() override
-        {
-            freeWitnessMemory();
-            oc::SST::clear();
-        }
-
-    private:
-        void freeWitnessMemory()
-        {
-            if (!witnesses_)
-                return;
-            std::vector<Motion *> witnesses;
-            witnesses_->list(witnesses);
-            for (Motion *witness : witnesses)
-            {
-                if (witness->state_ != nullptr)
-                    si_->freeState(witness->state_);
-                if (witness->control_ != nullptr)
-                    siC_->freeControl(witness->control_);
-                witness->state_ = nullptr;
-                witness->control_ = nullptr;
-            }
-        }
-    };
-
     /// One entry of --planner. To add a planner (DIRT: ompl_dirt::makeDirt(problem)), add a line to
     /// plannerChoices(); --help, the --planner check and the error messages follow from the list.
     struct PlannerChoice
@@ -116,7 +80,7 @@ namespace
              }},
             {"sst", "OMPL control SST, keeps improving until the budget is spent",
              [](const ompl_dirt::TreadedVehicleProblem &problem) {
-                 return std::make_shared<WitnessFreeingSST>(problem.spaceInformation());
+                 return std::make_shared<ompl_dirt::SSTWithProgress>(problem.spaceInformation());
              }},
         };
         return choices;

@@ -298,8 +298,9 @@ namespace ompl_dirt
         declareParam<unsigned int>("max_iterations", this, &DIRT::setMaxIterations, &DIRT::getMaxIterations,
                                    "0:1000:1000000");
 
-        addPlannerProgressProperty("best cost REAL", [this] { return std::to_string(bestCost_); });
-        addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(stats_.iterations); });
+        addPlannerProgressProperty("best cost REAL", [this] { return std::to_string(progressBestCost_.load()); });
+        addPlannerProgressProperty("iterations INTEGER",
+                                   [this] { return std::to_string(progressIterations_.load()); });
     }
 
     DIRT::~DIRT() = default;
@@ -403,6 +404,8 @@ namespace ompl_dirt
         maneuverSampler_.reset();
         root_ = greedyNext_ = bestGoalNode_ = nullptr;
         bestCost_ = kInfinity;
+        progressBestCost_.store(kInfinity);
+        progressIterations_.store(0);
         maxRadius_ = 0.0;
         stats_ = DirtStatistics();
     }
@@ -655,6 +658,7 @@ namespace ompl_dirt
             n->onBestPath = true;
         bestGoalNode_ = node;
         bestCost_ = node->g;
+        progressBestCost_.store(bestCost_, std::memory_order_relaxed);
         if (previous != nullptr)
             freeUpwards(previous);
 
@@ -749,6 +753,7 @@ namespace ompl_dirt
             expand(selectNode());
             ++stats_.iterations;
             ++iterationsThisCall;
+            progressIterations_.store(stats_.iterations, std::memory_order_relaxed);
         }
         stats_.planningTime += ompl::time::seconds(ompl::time::now() - solveStart_);
         updateNodeCounts();

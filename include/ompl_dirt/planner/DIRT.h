@@ -9,7 +9,9 @@
 #include <ompl/util/Time.h>
 
 #include <array>
+#include <atomic>
 #include <functional>
+#include <limits>
 #include <map>
 #include <string>
 #include <memory>
@@ -187,6 +189,10 @@ namespace ompl_dirt
         double maxRadius_ = 0.0;
         ompl::time::point solveStart_;
         DirtStatistics stats_;
+        /// Copies of the best cost and the iteration count for progress properties, which OMPL's benchmark reads
+        /// from another thread while solve() runs.
+        std::atomic<double> progressBestCost_{std::numeric_limits<double>::infinity()};
+        std::atomic<unsigned long long> progressIterations_{0};
         std::vector<std::pair<Node *, double>> neighbours_;  ///< scratch: last neighbourhood query
         std::vector<Maneuver> setSlots_;                     ///< scratch: slots given to the sampler
     };

@@ -1,0 +1,970 @@
+// ompl_dirt_benchmark: DIRT against OMPL's control SST and RRT on treaded-vehicle worlds, run by
+// ompl::tools::Benchmark, written as logs that ompl_benchmark_statistics loads. Run with --help for the flags.
+//
+// The path of one benchmark through this file: main() -> parseCommandLine() -> loadWorlds() -> runWorld() per
+// world: a TreadedVehicleProblem -> runDirtExperiment() (DIRT to an iteration budget; its mean planning time
+// per run) -> runTimedExperiment() (SST and RRT, each with that wall time per run) -> printSummary().
+//
+// Why SST and RRT get DIRT's wall time: DIRT runs to an iteration budget, as in the paper ("50k iterations").
+// An iteration of SST or RRT is a different amount of work (one random propagation, against DIRT's selection,
+// maneuver set and pruning), so equal iterations would not be a fair comparison; equal wall time on the same
+// machine is. Each SST or RRT run gets --time-factor x the MEAN planning time of the DIRT runs on the same world,
+// measured just before (the mean, so that a single slow DIRT run does not inflate it; DirtStatistics::planningTime,
+// so that the Benchmark's bookkeeping around solve() is not counted).
+
+#include "ompl_dirt/planner/DIRT.h"
+#include "ompl_dirt/planner/SSTWithProgress.h"
+#include "ompl_dirt/problem/PlannerFactory.h"
+#include "ompl_dirt/problem/Seeding.h"
+#include "ompl_dirt/problem/TreadedVehicleProblem.h"
+#include "ompl_dirt/world/World.h"
+
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/config.h>
+#include <ompl/control/PathControl.h>
+#include <ompl/control/planners/rrt/RRT.h>
+#include <ompl/tools/benchmark/Benchmark.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/Exception.h>
+
+#include <boost/program_options.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#ifndef OMPL_DIRT_BUILD_TYPE
+#define OMPL_DIRT_BUILD_TYPE "unknown"
+#endif
+
+namespace ob = ompl::base;
+namespace oc = ompl::control;
+namespace ot = ompl::tools;
+namespace po = boost::program_options;
+
+namespace
+{
+    constexpr const char *kProgram = "ompl_dirt_benchmark";
+    constexpr int kExitOk = 0, kExitFailure = 1, kExitUsage = 2;
+    constexpr double kInfinity = std::numeric_limits<double>::infinity();
+    constexpr unsigned int kMaxRuns = 1000;           // run k of seed S uses S*1000+k: k stays below 1000
+    constexpr unsigned long long kMaxSeed = 4294966;  // S*1000+999 still fits OMPL's 32-bit seed
+    constexpr unsigned int kQuickRuns = 3, kQuickIterations = 5000;
+    // ompl::tools::Benchmark stops a run when the whole process's memory grows by this much over its start; it is
+    // not a budget here, so it is set out of reach.
+    constexpr double kMemoryLimitMb = 1024.0 * 1024.0;
+
+    /// A command line that cannot be used. main() prints it as one line, exit code 2.
+    class UsageError : public std::runtime_error
+    {
+    public:
+        using std::runtime_error::runtime_error;
+    };
+
+    // ---- Planners --------------------------------------------------------------------------------------------
+
+    /// OMPL's RRT and SST evaluate the termination condition once per loop iteration, so this counts their
+    /// iterations. It also enforces the wall-time budget exactly: ompl::tools::Benchmark's own time limit is
+    /// polled by a thread only every 0.1 s, which would hand a planner up to 0.1 s more than DIRT's mean time.
+    /// The planner's name and parameters are Base's.
+    class LoopCounter
+    {
+    public:
+        virtual ~LoopCounter() = default;
+        virtual unsigned long long loopIterations() const = 0;
+    };
+
+    template <class Base>
+    class Budgeted : public Base, public LoopCounter
+    {
+    public:
+        Budgeted(const oc::SpaceInformationPtr &si, double budgetSeconds) : Base(si), budget_(budgetSeconds)
+        {
+        }
+
+        ob::PlannerStatus solve(const ob::PlannerTerminationCondition &ptc) override
+        {
+            const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(budget_);
+            const ob::PlannerTerminationCondition bounded([this, &ptc, deadline] {
+                if (ptc || std::chrono::steady_clock::now() >= deadline)
+                    return true;
+                ++iterations_;
+                return false;
+            });
+            return Base::solve(bounded);
+        }
+        using ob::Planner::solve;
+
+        void clear() override
+        {
+            Base::clear();
+            iterations_ = 0;
+        }
+
+        unsigned long long loopIterations() const override
+        {
+            return iterations_;
+        }
+
+    private:
+        double budget_;
+        unsigned long long iterations_ = 0;
+    };
+
+    /// One of the wall-time-budgeted planners of --planners.
+    struct TimedPlannerChoice
+    {
+        std::string name;           ///< the --planners value
+        bool stopsAtFirstSolution;  ///< its first solution is its final one (RRT)
+        std::function<ob::PlannerPtr(const ompl_dirt::TreadedVehicleProblem &, double budget)> make;
+    };
+
+    const std::vector<TimedPlannerChoice> &timedPlannerChoices()
+    {
+        static const std::vector<TimedPlannerChoice> choices = {
+            {"sst", false,
+             [](const ompl_dirt::TreadedVehicleProblem &problem, double budget) {
+                 return std::make_shared<Budgeted<ompl_dirt::SSTWithProgress>>(problem.spaceInformation(), budget);
+             }},
+            {"rrt", true,
+             [](const ompl_dirt::TreadedVehicleProblem &problem, double budget) {
+                 return std::make_shared<Budgeted<oc::RRT>>(problem.spaceInformation(), budget);
+             }},
+        };
+        return choices;
+    }
+
+    const TimedPlannerChoice *findTimedPlanner(const std::string &name)
+    {
+        for (const TimedPlannerChoice &choice : timedPlannerChoices())
+            if (choice.name == name)
+                return &choice;
+        return nullptr;
+    }
+
+    /// One of DIRT's maneuver samplers (--sampler). A new sampler adds a line to samplerChoices(); DIRT is
+    /// named after the sampler ("DIRT-Random", "DIRT-Curated"), so every configuration has its own log name.
+    struct SamplerChoice
+    {
+        std::string name;  ///< the --sampler value, also DIRT's "maneuver_sampler" parameter
+        std::function<ompl_dirt::ManeuverSamplerAllocator(const ompl_dirt::TreadedVehicleProblem &)> allocator;
+    };
+
+    const std::vector<SamplerChoice> &samplerChoices()
+    {
+        static const std::vector<SamplerChoice> choices = {
+            {"random",
+             [](const ompl_dirt::TreadedVehicleProblem &) -> ompl_dirt::ManeuverSamplerAllocator {
+                 return [](const oc::SpaceInformation *si) {
+                     return std::make_shared<ompl_dirt::RandomManeuverSampler>(si);
+                 };
+             }},
+            {"curated",
+             [](const ompl_dirt::TreadedVehicleProblem &problem) {
+                 return ompl_dirt::curatedSamplerAllocator(problem);
+             }},
+        };
+        return choices;
+    }
+
+    const SamplerChoice *findSampler(const std::string &name)
+    {
+        for (const SamplerChoice &choice : samplerChoices())
+            if (choice.name == name)
+                return &choice;
+        return nullptr;
+    }
+
+    std::string samplerNames()
+    {
+        std::string names;
+        for (const SamplerChoice &choice : samplerChoices())
+            names += (names.empty() ? "" : ", ") + choice.name;
+        return names;
+    }
+
+    // ---- Command line --------------------------------------------------------------------------------------
+
+    struct CommandLine
+    {
+        bool help = false;
+        std::vector<std::string> worlds;                       ///< files or embedded names; empty: all embedded
+        std::vector<std::string> planners{"dirt", "sst", "rrt"};
+        std::vector<std::string> samplers{"random"};           ///< DIRT's maneuver samplers (SamplerChoices)
+        unsigned int runs = 30;
+        unsigned int iterations = 50000;                       ///< DIRT's budget per run
+        std::uint32_t seed = 1;                                ///< S: run k uses S*1000+k
+        std::string log = "ompl_dirt_benchmark.log";           ///< base of the log file names
+        double timeFactor = 1.0;                               ///< SST/RRT budget = factor x mean DIRT time
+        double maxTime = 60.0;                                 ///< safety cap of a DIRT run (s)
+        std::optional<double> budget;                          ///< fixed SST/RRT budget instead (s)
+        double progressInterval = 0.01;                        ///< progress property sampling period (s)
+        ompl_dirt::ProblemOptions problem;                     ///< integrator and maneuver step range
+
+        bool has(const std::string &planner) const
+        {
+            return std::find(planners.begin(), planners.end(), planner) != planners.end();
+        }
+        /// The wall-time-budgeted planners, in --planners order.
+        std::vector<const TimedPlannerChoice *> timedPlanners() const
+        {
+            std::vector<const TimedPlannerChoice *> timed;
+            for (const std::string &name : planners)
+                if (const TimedPlannerChoice *choice = findTimedPlanner(name))
+                    timed.push_back(choice);
+            return timed;
+        }
+    };
+
+    std::string formatNumber(double value, int precision = 6)
+    {
+        std::ostringstream text;
+        text.precision(precision);
+        text << value;
+        return text.str();
+    }
+
+    [[noreturn]] void badValue(const std::string &flag, const std::string &value, const std::string &expected)
+    {
+        throw UsageError("--" + flag + ": '" + value + "' is not " + expected);
+    }
+
+    unsigned long long parseInteger(const std::string &flag, const std::string &value, unsigned long long min,
+                                    unsigned long long max)
+    {
+        const std::string expected = "an integer from " + std::to_string(min) + " to " + std::to_string(max);
+        if (value.empty() || !std::all_of(value.begin(), value.end(), [](unsigned char c) { return std::isdigit(c); }))
+            badValue(flag, value, expected);
+        try
+        {
+            std::size_t used = 0;
+            const unsigned long long parsed = std::stoull(value, &used);
+            if (used == value.size() && parsed >= min && parsed <= max)
+                return parsed;
+        }
+        catch (const std::exception &)
+        {
+        }
+        badValue(flag, value, expected);
+    }
+
+    double parsePositiveReal(const std::string &flag, const std::string &value, double max)
+    {
+        std::ostringstream expected;
+        expected << "a number > 0 and <= " << max;
+        double parsed = std::numeric_limits<double>::quiet_NaN();
+        try
+        {
+            std::size_t used = 0;
+            parsed = std::stod(value, &used);
+            if (used != value.size())
+                parsed = std::numeric_limits<double>::quiet_NaN();
+        }
+        catch (const std::exception &)
+        {
+        }
+        if (!(std::isfinite(parsed) && parsed > 0.0 && parsed <= max))
+            badValue(flag, value, expected.str());
+        return parsed;
+    }
+
+    std::string plannerNames()
+    {
+        std::string names = "dirt";
+        for (const TimedPlannerChoice &choice : timedPlannerChoices())
+            names += ", " + choice.name;
+        return names;
+    }
+
+    po::options_description optionsDescription()
+    {
+        const CommandLine defaults;
+        po::options_description options("Options", 110, 60);
+        // Values are taken as text and parsed here, so every bad value gets a message naming its flag.
+        options.add_options()
+            ("world", po::value<std::vector<std::string>>()->multitoken()->value_name("FILE_OR_NAME..."),
+             "worlds to benchmark, one experiment each: world files (docs/world-format.md) or the embedded "
+             "worlds Greedy and Explore (case-insensitive). Default: both embedded worlds.")
+            ("planners", po::value<std::string>()->value_name("LIST"),
+             ("comma-separated planners, from " + plannerNames() + " (default dirt,sst,rrt)").c_str())
+            ("sampler", po::value<std::string>()->value_name("LIST"),
+             ("comma-separated maneuver samplers for DIRT, from " + samplerNames() +
+              " (default random); each is its own planner in the DIRT experiment, logged as DIRT-<Sampler>. "
+              "SST and RRT get the mean wall time of the first one's runs").c_str())
+            ("runs", po::value<std::string>()->value_name("N"),
+             ("runs per planner and world, 1 to " + std::to_string(kMaxRuns) + " (default 30)").c_str())
+            ("iterations", po::value<std::string>()->value_name("N"), "DIRT's iteration budget per run (default 50000)")
+            ("seed", po::value<std::string>()->value_name("S"),
+             ("base seed, 1 to " + std::to_string(kMaxSeed) +
+              " (default 1): run k (from 0) of every planner is seeded with S*1000+k").c_str())
+            ("log", po::value<std::string>()->value_name("OUT.log"),
+             "base name of the log files (default ompl_dirt_benchmark.log): OUT.<world>.dirt.log holds DIRT's "
+             "experiment, OUT.<world>.<planners>.log (e.g. OUT.greedy.sst-rrt.log) the wall-time-budgeted one")
+            ("quick", po::bool_switch(),
+             ("a short run for CI: " + std::to_string(kQuickRuns) + " runs, " + std::to_string(kQuickIterations) +
+              " iterations, unless --runs or --iterations are given").c_str())
+            ("integrator", po::value<std::string>()->value_name("rk4|euler"),
+             "pose integration over one propagation step (default rk4)")
+            ("min-steps", po::value<std::string>()->value_name("N"),
+             ("shortest maneuver, in propagation steps of " + formatNumber(defaults.problem.propagationStep) +
+              " s (default " + std::to_string(defaults.problem.minControlSteps) + ")").c_str())
+            ("max-steps", po::value<std::string>()->value_name("N"),
+             ("longest maneuver, in propagation steps (default " + std::to_string(defaults.problem.maxControlSteps) +
+              ")").c_str())
+            ("time-factor", po::value<std::string>()->value_name("F"),
+             "wall-time budget of an SST or RRT run = F x the mean planning time of the DIRT runs on the same "
+             "world (default 1.0)")
+            ("max-time", po::value<std::string>()->value_name("S"),
+             "safety cap on one DIRT run in seconds (default 60); DIRT normally stops at its iteration budget")
+            ("budget", po::value<std::string>()->value_name("S"),
+             "fixed wall-time budget of an SST or RRT run in seconds, instead of F x the mean DIRT time; "
+             "required when --planners has no dirt")
+            ("progress-interval", po::value<std::string>()->value_name("S"),
+             "how often the Benchmark samples the planners' progress properties (best cost), in seconds "
+             "(default 0.01)")
+            ("help", "print this help and exit");
+        return options;
+    }
+
+    void printHelp(std::ostream &out)
+    {
+        out << "Usage: " << kProgram << " [options]\n"
+            << "\n"
+            << "Benchmarks DIRT against OMPL's control SST and RRT on treaded-vehicle worlds with\n"
+            << "ompl::tools::Benchmark, one experiment per world, and prints a summary per world.\n"
+            << "\n"
+            << "Budgets. DIRT runs to an iteration budget (--iterations, the paper's \"50k iterations\"); --max-time\n"
+            << "only guards against a runaway run. An SST or RRT iteration is a different amount of work, so equal\n"
+            << "iterations would not be fair; equal wall time on the same machine is. So DIRT's experiment runs\n"
+            << "first, and then each SST and RRT run gets --time-factor x the mean planning time of the DIRT runs\n"
+            << "on that world (enforced on every loop iteration, not only every 0.1 s as the Benchmark does).\n"
+            << "\n"
+            << "Seeds. Run k (from 0) of every planner starts from OMPL seed S*1000+k (--seed S), set just\n"
+            << "before the run; DIRT draws all its random streams when the run starts, so with its iteration\n"
+            << "budget run k is reproducible. SST and RRT stop on wall time, so theirs are not exactly. The seed\n"
+            << "of each run is logged as \"run seed\".\n"
+            << "\n"
+            << "Logs. Each run records the solution duration (s; \"inf\" without an exact solution) and, for DIRT,\n"
+            << "its statistics (first and best solution iterations, time and cost; tree and edge counters); SST\n"
+            << "reports its best solution's duration as the progress property \"best cost\". Analyse with\n"
+            << "  ompl_benchmark_statistics -d OUT.db OUT.*.log\n"
+            << "  ompl_dirt_report OUT.db --markdown OUT.md --plots plots\n"
+            << "\n"
+            << optionsDescription() << "\n"
+            << "Exit status: 0 benchmark run and logs written; 1 a log could not be written;\n"
+            << "             2 bad command line or unusable world file (one line on stderr).\n";
+    }
+
+    std::vector<std::string> splitList(const std::string &text)
+    {
+        std::vector<std::string> items;
+        std::string item;
+        std::istringstream in(text);
+        while (std::getline(in, item, ','))
+            items.push_back(item);
+        if (!text.empty() && text.back() == ',')
+            items.emplace_back();
+        return items;
+    }
+
+    CommandLine parseCommandLine(int argc, char **argv)
+    {
+        CommandLine line;
+        po::variables_map vm;
+        try
+        {
+            const po::positional_options_description noPositionals;
+            po::store(po::command_line_parser(argc, argv).options(optionsDescription()).positional(noPositionals).run(),
+                      vm);
+            po::notify(vm);
+        }
+        catch (const po::error &e)
+        {
+            throw UsageError(std::string(e.what()) + " (see --help)");
+        }
+        if (vm.count("help"))
+        {
+            line.help = true;
+            return line;
+        }
+        const auto text = [&vm](const char *flag) -> std::optional<std::string> {
+            if (!vm.count(flag))
+                return std::nullopt;
+            return vm[flag].as<std::string>();
+        };
+
+        if (vm.count("world"))
+        {
+            line.worlds = vm["world"].as<std::vector<std::string>>();
+            for (const std::string &world : line.worlds)
+                if (world.empty())
+                    throw UsageError("--world: empty file name");
+        }
+        if (const auto planners = text("planners"))
+        {
+            line.planners.clear();
+            for (const std::string &name : splitList(*planners))
+            {
+                if (name != "dirt" && findTimedPlanner(name) == nullptr)
+                    throw UsageError("--planners: unknown planner '" + name + "' (expected a comma-separated list of " +
+                                     plannerNames() + ")");
+                if (line.has(name))
+                    throw UsageError("--planners: '" + name + "' is listed twice");
+                line.planners.push_back(name);
+            }
+        }
+        if (const auto samplers = text("sampler"))
+        {
+            line.samplers.clear();
+            for (const std::string &name : splitList(*samplers))
+            {
+                if (findSampler(name) == nullptr)
+                    throw UsageError("--sampler: unknown sampler '" + name + "' (expected one of: " +
+                                     samplerNames() + ")");
+                if (std::find(line.samplers.begin(), line.samplers.end(), name) != line.samplers.end())
+                    throw UsageError("--sampler: '" + name + "' is listed twice");
+                line.samplers.push_back(name);
+            }
+        }
+        if (vm["quick"].as<bool>())
+        {
+            line.runs = kQuickRuns;
+            line.iterations = kQuickIterations;
+        }
+        if (const auto runs = text("runs"))
+            line.runs = static_cast<unsigned int>(parseInteger("runs", *runs, 1, kMaxRuns));
+        if (const auto iterations = text("iterations"))
+            line.iterations = static_cast<unsigned int>(
+                parseInteger("iterations", *iterations, 1, std::numeric_limits<unsigned int>::max()));
+        if (const auto seed = text("seed"))
+            line.seed = static_cast<std::uint32_t>(parseInteger("seed", *seed, 1, kMaxSeed));
+        if (const auto log = text("log"))
+        {
+            if (log->empty())
+                throw UsageError("--log: empty file name");
+            line.log = *log;
+        }
+        if (const auto integrator = text("integrator"))
+        {
+            if (*integrator == "rk4")
+                line.problem.vehicle.integrator = ompl_dirt::Integrator::RungeKutta4;
+            else if (*integrator == "euler")
+                line.problem.vehicle.integrator = ompl_dirt::Integrator::Euler;
+            else
+                throw UsageError("--integrator: unknown integrator '" + *integrator + "' (expected rk4 or euler)");
+        }
+        constexpr unsigned long long kMaxSteps = 100000;
+        if (const auto steps = text("min-steps"))
+            line.problem.minControlSteps = static_cast<unsigned int>(parseInteger("min-steps", *steps, 1, kMaxSteps));
+        if (const auto steps = text("max-steps"))
+            line.problem.maxControlSteps = static_cast<unsigned int>(parseInteger("max-steps", *steps, 1, kMaxSteps));
+        if (line.problem.minControlSteps > line.problem.maxControlSteps)
+            throw UsageError("--min-steps (" + std::to_string(line.problem.minControlSteps) +
+                             ") exceeds --max-steps (" + std::to_string(line.problem.maxControlSteps) + ")");
+        if (const auto factor = text("time-factor"))
+            line.timeFactor = parsePositiveReal("time-factor", *factor, 1e6);
+        if (const auto seconds = text("max-time"))
+            line.maxTime = parsePositiveReal("max-time", *seconds, 1e6);
+        if (const auto seconds = text("budget"))
+            line.budget = parsePositiveReal("budget", *seconds, 1e6);
+        if (const auto seconds = text("progress-interval"))
+            line.progressInterval = parsePositiveReal("progress-interval", *seconds, 10.0);
+        if (!line.has("dirt") && !line.timedPlanners().empty() && !line.budget)
+            throw UsageError("--planners without dirt needs --budget S (the wall time of one SST or RRT run)");
+
+        // Fail before benchmarking, not after an hour of it.
+        const std::filesystem::path parent = std::filesystem::path(line.log).parent_path();
+        std::error_code error;
+        if (!parent.empty() && !std::filesystem::is_directory(parent, error))
+            throw UsageError("--log: directory '" + parent.string() + "' does not exist");
+        return line;
+    }
+
+    // ---- Worlds --------------------------------------------------------------------------------------------
+
+    bool equalsIgnoringCase(const std::string &a, const std::string &b)
+    {
+        return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](unsigned char x, unsigned char y) {
+                   return std::tolower(x) == std::tolower(y);
+               });
+    }
+
+    /// A world file when one exists at `spec`, else an embedded world of that name.
+    ompl_dirt::World loadWorldByPathOrName(const std::string &spec, const ompl_dirt::Footprint &footprint)
+    {
+        std::error_code error;
+        const std::filesystem::file_status status = std::filesystem::status(spec, error);
+        if (std::filesystem::exists(status))
+        {
+            if (std::filesystem::is_directory(status))
+                throw UsageError("--world: '" + spec + "' is a directory, not a world file");
+            return ompl_dirt::loadWorld(spec, footprint);
+        }
+        for (const std::string &name : ompl_dirt::defaultWorldNames())
+            if (equalsIgnoringCase(name, spec))
+                return ompl_dirt::defaultWorld(name);
+        std::string names;
+        for (const std::string &name : ompl_dirt::defaultWorldNames())
+            names += (names.empty() ? "" : ", ") + name;
+        throw UsageError("--world: no world file '" + spec + "' (nor an embedded world of that name: " + names + ")");
+    }
+
+    struct WorldEntry
+    {
+        ompl_dirt::World world;
+        std::string source;  ///< the --world argument, or "embedded"
+        std::string slug;    ///< lower-case file name part, unique among the worlds
+    };
+
+    std::string slugOf(const std::string &name)
+    {
+        std::string slug;
+        for (unsigned char c : name)
+            slug += std::isalnum(c) ? static_cast<char>(std::tolower(c)) : '_';
+        return slug.empty() ? "world" : slug;
+    }
+
+    std::vector<WorldEntry> loadWorlds(const CommandLine &line)
+    {
+        const ompl_dirt::Footprint footprint{line.problem.vehicle.bodyLength, line.problem.vehicle.bodyWidth};
+        std::vector<WorldEntry> worlds;
+        if (line.worlds.empty())
+            for (const std::string &name : ompl_dirt::defaultWorldNames())
+                worlds.push_back({ompl_dirt::defaultWorld(name), "embedded", ""});
+        else
+            for (const std::string &spec : line.worlds)
+                worlds.push_back({loadWorldByPathOrName(spec, footprint), spec, ""});
+        std::set<std::string> used;
+        for (WorldEntry &entry : worlds)
+        {
+            const std::string base = slugOf(entry.world.name);
+            entry.slug = base;
+            for (int i = 2; used.count(entry.slug) != 0; ++i)
+                entry.slug = base + "-" + std::to_string(i);
+            used.insert(entry.slug);
+        }
+        return worlds;
+    }
+
+    // ---- Running the experiments ---------------------------------------------------------------------------
+
+    std::string logBase(const std::string &log)
+    {
+        const std::string suffix = ".log";
+        if (log.size() > suffix.size() && log.compare(log.size() - suffix.size(), suffix.size(), suffix) == 0)
+            return log.substr(0, log.size() - suffix.size());
+        return log;
+    }
+
+    /// Seeds every run and records what all planners share in the log: the seed and the solution duration.
+    /// Planner-specific statistics come from getPlannerData() (DIRT, SSTWithProgress), which the Benchmark copies
+    /// into the run itself; RRT's are added here.
+    class RunRecorder
+    {
+    public:
+        RunRecorder(ompl_dirt::TreadedVehicleProblem &problem, std::uint32_t baseSeed)
+          : problem_(problem), baseSeed_(baseSeed)
+        {
+        }
+
+        void attach(ot::Benchmark &benchmark, std::set<const ob::Planner *> stopsAtFirstSolution = {})
+        {
+            stopsAtFirstSolution_ = std::move(stopsAtFirstSolution);
+            benchmark.setPlannerSwitchEvent([this](const ob::PlannerPtr &) { runIndex_ = 0; });
+            benchmark.setPreRunEvent([this](const ob::PlannerPtr &) {
+                runSeed_ = baseSeed_ * 1000U + runIndex_++;
+                ompl_dirt::reseedOmpl(runSeed_);
+            });
+            benchmark.setPostRunEvent(
+                [this](const ob::PlannerPtr &planner, ot::Benchmark::RunProperties &run) { record(*planner, run); });
+        }
+
+        /// DirtStatistics::planningTime of every run of the DIRT planner named `name` recorded so far.
+        std::vector<double> dirtPlanningTimes(const std::string &name) const
+        {
+            const auto it = dirtTimes_.find(name);
+            return it == dirtTimes_.end() ? std::vector<double>() : it->second;
+        }
+
+    private:
+        void record(const ob::Planner &planner, ot::Benchmark::RunProperties &run)
+        {
+            const ob::ProblemDefinitionPtr &pdef = problem_.setup().getProblemDefinition();
+            double duration = kInfinity;
+            if (pdef->hasExactSolution())
+                duration = pdef->getSolutionPath()->as<oc::PathControl>()->length();
+            run["solution duration REAL"] = formatNumber(duration, 17);
+            run["run seed INTEGER"] = std::to_string(runSeed_);
+
+            if (const auto *dirt = dynamic_cast<const ompl_dirt::DIRT *>(&planner))
+                dirtTimes_[dirt->getName()].push_back(dirt->statistics().planningTime);
+            const auto *counter = dynamic_cast<const LoopCounter *>(&planner);
+            if (counter != nullptr && run.count("iterations INTEGER") == 0)
+                run["iterations INTEGER"] = std::to_string(counter->loopIterations());
+            if (counter != nullptr && stopsAtFirstSolution_.count(&planner) != 0)
+            {
+                // Its first solution ends the run, so the run's time and the loop count are the first solution's.
+                const bool solved = std::isfinite(duration);
+                const std::string iterations = solved ? std::to_string(counter->loopIterations()) : "0";
+                const std::string time = solved ? run["time REAL"] : "inf";
+                const std::string cost = formatNumber(duration, 17);
+                for (const char *which : {"first", "best"})
+                {
+                    const std::string prefix = std::string(which) + " solution ";
+                    run[prefix + "iterations INTEGER"] = iterations;
+                    run[prefix + "time REAL"] = time;
+                    run[prefix + "cost REAL"] = cost;
+                }
+            }
+        }
+
+        ompl_dirt::TreadedVehicleProblem &problem_;
+        std::uint32_t baseSeed_;
+        std::uint32_t runIndex_ = 0;
+        std::uint32_t runSeed_ = 0;
+        std::set<const ob::Planner *> stopsAtFirstSolution_;
+        std::map<std::string, std::vector<double>> dirtTimes_;
+    };
+
+    std::string omplVersion()
+    {
+        const long version = OMPL_VERSION_VALUE;
+        return std::to_string(version / 1000000) + "." + std::to_string((version / 1000) % 1000) + "." +
+               std::to_string(version % 1000);
+    }
+
+    std::string integratorName(ompl_dirt::Integrator integrator)
+    {
+        return integrator == ompl_dirt::Integrator::Euler ? "euler" : "rk4";
+    }
+
+    void addCommonParameters(ot::Benchmark &benchmark, const CommandLine &line, const WorldEntry &entry)
+    {
+        benchmark.addExperimentParameter("base seed", "INTEGER", std::to_string(line.seed));
+        benchmark.addExperimentParameter("world source", "TEXT", entry.source);
+        benchmark.addExperimentParameter("integrator", "TEXT", integratorName(line.problem.vehicle.integrator));
+        benchmark.addExperimentParameter("propagation step", "REAL", formatNumber(line.problem.propagationStep));
+        benchmark.addExperimentParameter("min steps", "INTEGER", std::to_string(line.problem.minControlSteps));
+        benchmark.addExperimentParameter("max steps", "INTEGER", std::to_string(line.problem.maxControlSteps));
+        benchmark.addExperimentParameter("build type", "TEXT", OMPL_DIRT_BUILD_TYPE);
+        // The log's own "OMPL version" line is empty with Debian's OMPL_VERSION.
+        benchmark.addExperimentParameter("ompl version", "TEXT", omplVersion());
+    }
+
+    ot::Benchmark::Request makeRequest(const CommandLine &line, double maxTime)
+    {
+        ot::Benchmark::Request request(maxTime, kMemoryLimitMb, line.runs, line.progressInterval);
+        request.displayProgress = false;
+        request.saveConsoleOutput = false;  // would write ompl_<host>_<date>.console into the working directory
+        request.simplify = false;
+        return request;
+    }
+
+    void saveLog(const ot::Benchmark &benchmark, const std::string &path)
+    {
+        std::ofstream out(path);
+        if (!out || !benchmark.saveResultsToStream(out) || !(out << std::flush))
+            throw std::runtime_error("cannot write the log '" + path + "'");
+    }
+
+    struct ExperimentResult
+    {
+        ot::Benchmark::CompleteExperiment data;
+        std::string log;
+    };
+
+    struct WorldResult
+    {
+        const WorldEntry *entry = nullptr;
+        std::vector<ExperimentResult> experiments;
+        double meanDirtTime = std::numeric_limits<double>::quiet_NaN();
+        double budget = std::numeric_limits<double>::quiet_NaN();
+    };
+
+    WorldResult runWorld(const CommandLine &line, const WorldEntry &entry)
+    {
+        WorldResult result;
+        result.entry = &entry;
+        ompl_dirt::TreadedVehicleProblem problem(entry.world, line.problem);
+        const std::string base = logBase(line.log) + "." + entry.slug;
+
+        if (line.has("dirt"))
+        {
+            ot::Benchmark benchmark(problem.setup(), entry.world.name);
+            std::vector<std::string> dirtNames;
+            for (const std::string &samplerName : line.samplers)
+            {
+                const SamplerChoice &samplerChoice = *findSampler(samplerName);
+                const ompl_dirt::ManeuverSamplerAllocator sampler = samplerChoice.allocator(problem);
+                std::shared_ptr<ompl_dirt::DIRT> dirt = ompl_dirt::makeDirt(problem);
+                // Registered by name, so the log's "maneuver_sampler" parameter names it.
+                dirt->registerManeuverSampler(samplerChoice.name, sampler);
+                dirt->setManeuverSamplerName(samplerChoice.name);
+                dirt->setName("DIRT-" + sampler(problem.spaceInformation().get())->name());
+                dirt->setMaxIterations(line.iterations);
+                if (dirtNames.empty())
+                    problem.setup().setPlanner(dirt);  // else SimpleSetup::setup() would allocate a default planner
+                benchmark.addPlanner(dirt);
+                dirtNames.push_back(dirt->getName());
+            }
+            RunRecorder recorder(problem, line.seed);
+            recorder.attach(benchmark);
+            addCommonParameters(benchmark, line, entry);
+            benchmark.addExperimentParameter("iteration budget", "INTEGER", std::to_string(line.iterations));
+            std::string joined;
+            for (const std::string &name : dirtNames)
+                joined += (joined.empty() ? "" : ", ") + name;
+            std::cout << entry.world.name << ": " << joined << ", " << line.runs << " runs of " << line.iterations
+                      << " iterations each (cap " << formatNumber(line.maxTime) << " s per run)" << std::endl;
+            benchmark.benchmark(makeRequest(line, line.maxTime));
+
+            const std::vector<double> times = recorder.dirtPlanningTimes(dirtNames.front());
+            double sum = 0;
+            for (double t : times)
+                sum += t;
+            if (!times.empty())
+                result.meanDirtTime = sum / static_cast<double>(times.size());
+            result.experiments.push_back({benchmark.getRecordedExperimentData(), base + ".dirt.log"});
+            saveLog(benchmark, result.experiments.back().log);
+        }
+
+        const std::vector<const TimedPlannerChoice *> timed = line.timedPlanners();
+        if (!timed.empty())
+        {
+            result.budget = line.budget ? *line.budget : line.timeFactor * result.meanDirtTime;
+            if (!(std::isfinite(result.budget) && result.budget > 0))
+                throw std::runtime_error("no DIRT run finished on " + entry.world.name +
+                                         ", so there is no wall-time budget for the other planners");
+            ot::Benchmark benchmark(problem.setup(), entry.world.name);
+            std::set<const ob::Planner *> stopsAtFirstSolution;
+            std::string names;
+            for (const TimedPlannerChoice *choice : timed)
+            {
+                const ob::PlannerPtr planner = choice->make(problem, result.budget);
+                if (choice->stopsAtFirstSolution)
+                    stopsAtFirstSolution.insert(planner.get());
+                benchmark.addPlanner(planner);
+                if (names.empty())
+                    problem.setup().setPlanner(planner);
+                names += (names.empty() ? "" : "-") + choice->name;
+            }
+            RunRecorder recorder(problem, line.seed);
+            recorder.attach(benchmark, stopsAtFirstSolution);
+            addCommonParameters(benchmark, line, entry);
+            benchmark.addExperimentParameter("wall time budget", "REAL", formatNumber(result.budget, 17));
+            benchmark.addExperimentParameter("time factor", "REAL", formatNumber(line.timeFactor));
+            benchmark.addExperimentParameter("mean dirt time", "REAL", formatNumber(result.meanDirtTime, 17));
+            std::cout << entry.world.name << ": " << names << ", " << line.runs << " runs of "
+                      << formatNumber(result.budget, 4) << " s each"
+                      << (line.budget ? " (--budget)" : " (" + formatNumber(line.timeFactor) + " x mean DIRT time)")
+                      << std::endl;
+            benchmark.benchmark(makeRequest(line, result.budget));
+            result.experiments.push_back({benchmark.getRecordedExperimentData(), base + "." + names + ".log"});
+            saveLog(benchmark, result.experiments.back().log);
+        }
+        return result;
+    }
+
+    // ---- Summary -------------------------------------------------------------------------------------------
+
+    double numberOf(const ot::Benchmark::RunProperties &run, const std::string &key)
+    {
+        const auto it = run.find(key);
+        if (it == run.end() || it->second.empty())
+            return std::numeric_limits<double>::quiet_NaN();
+        try
+        {
+            return std::stod(it->second);
+        }
+        catch (const std::exception &)
+        {
+            return std::numeric_limits<double>::quiet_NaN();
+        }
+    }
+
+    /// Median with unsolved runs as +inf: finite only when at least half of the runs solved.
+    double medianOf(std::vector<double> values)
+    {
+        if (values.empty())
+            return std::numeric_limits<double>::quiet_NaN();
+        std::sort(values.begin(), values.end());
+        const std::size_t n = values.size();
+        return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+    }
+
+    std::string plannerLabel(const std::string &name)
+    {
+        for (const std::string prefix : {"control_", "geometric_"})
+            if (name.rfind(prefix, 0) == 0)
+                return name.substr(prefix.size());
+        return name;
+    }
+
+    std::string cell(double value, int decimals)
+    {
+        if (std::isnan(value))
+            return "n/a";
+        if (std::isinf(value))
+            return "none";
+        std::ostringstream text;
+        text << std::fixed << std::setprecision(decimals) << value;
+        return text.str();
+    }
+
+    void printSummary(const WorldResult &result)
+    {
+        const WorldEntry &entry = *result.entry;
+        std::cout << "\n" << entry.world.name << " (" << entry.source << ")";
+        if (std::isfinite(result.meanDirtTime))
+            std::cout << ": mean DIRT planning time " << cell(result.meanDirtTime, 4) << " s per run";
+        if (std::isfinite(result.budget))
+            std::cout << ", SST/RRT budget " << cell(result.budget, 4) << " s per run";
+        std::cout << "\n";
+        std::cout << std::left << std::setw(16) << "planner" << std::setw(10) << "solved" << std::setw(30)
+                  << "median first solution (s)" << "mean final cost (s)\n";
+        for (const ExperimentResult &experiment : result.experiments)
+            for (const ot::Benchmark::PlannerExperiment &planner : experiment.data.planners)
+            {
+                std::size_t solved = 0;
+                double costSum = 0;
+                std::vector<double> firstTimes;
+                for (const ot::Benchmark::RunProperties &run : planner.runs)
+                {
+                    const bool exact = numberOf(run, "solved BOOLEAN") == 1.0;
+                    const double first = numberOf(run, "first solution time REAL");
+                    firstTimes.push_back(exact && std::isfinite(first) ? first : kInfinity);
+                    if (exact)
+                    {
+                        ++solved;
+                        costSum += numberOf(run, "solution duration REAL");
+                    }
+                }
+                const std::string solvedText = std::to_string(solved) + "/" + std::to_string(planner.runs.size());
+                std::cout << std::left << std::setw(16) << plannerLabel(planner.name) << std::setw(10) << solvedText
+                          << std::setw(30) << cell(medianOf(firstTimes), 4)
+                          << cell(solved > 0 ? costSum / static_cast<double>(solved) : kInfinity, 2) << "\n";
+            }
+        std::cout << std::right;
+    }
+
+    std::string cpuModel()
+    {
+        std::ifstream cpuinfo("/proc/cpuinfo");
+        std::string text;
+        while (std::getline(cpuinfo, text))
+            if (text.rfind("model name", 0) == 0)
+            {
+                const std::size_t colon = text.find(':');
+                if (colon != std::string::npos)
+                {
+                    std::string model = text.substr(colon + 1);
+                    model.erase(0, model.find_first_not_of(" \t"));
+                    return model;
+                }
+            }
+        return "unknown CPU";
+    }
+
+    void printMachine()
+    {
+        std::cout << "machine: " << cpuModel() << ", " << std::thread::hardware_concurrency()
+                  << " hardware threads; OMPL " << omplVersion() << " (OMPL_VERSION_VALUE " << OMPL_VERSION_VALUE
+                  << "); build " << OMPL_DIRT_BUILD_TYPE
+                  << "; planning is single-threaded\n";
+    }
+
+    int benchmarkAll(const CommandLine &line)
+    {
+        ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+        const std::vector<WorldEntry> worlds = loadWorlds(line);
+        const auto start = std::chrono::steady_clock::now();
+        std::vector<WorldResult> results;
+        for (const WorldEntry &entry : worlds)
+            results.push_back(runWorld(line, entry));
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+        for (const WorldResult &result : results)
+            printSummary(result);
+        std::cout << "\n";
+        printMachine();
+        std::cout << "total wall time: " << cell(wall, 1) << " s\n";
+        std::cout << "logs:";
+        for (const WorldResult &result : results)
+            for (const ExperimentResult &experiment : result.experiments)
+                std::cout << " " << experiment.log;
+        std::cout << "\n";
+        std::cout.flush();
+        return kExitOk;
+    }
+
+    int fail(const std::string &message, int code)
+    {
+        std::string text = message;
+        std::replace(text.begin(), text.end(), '\n', ' ');
+        std::replace(text.begin(), text.end(), '\r', ' ');
+        std::cout.flush();
+        std::cerr << kProgram << ": error: " << text << std::endl;
+        return code;
+    }
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    CommandLine line;
+    try
+    {
+        line = parseCommandLine(argc, argv);
+        if (line.help)
+        {
+            printHelp(std::cout);
+            return kExitOk;
+        }
+        // Worlds are loaded (and checked) before anything runs.
+        loadWorlds(line);
+    }
+    catch (const UsageError &e)
+    {
+        return fail(e.what(), kExitUsage);
+    }
+    catch (const ompl_dirt::WorldFileError &e)
+    {
+        return fail(e.what(), kExitUsage);
+    }
+    catch (const ompl::Exception &e)
+    {
+        return fail(e.what(), kExitUsage);
+    }
+    catch (const std::exception &e)
+    {
+        return fail(e.what(), kExitUsage);
+    }
+
+    try
+    {
+        return benchmarkAll(line);
+    }
+    catch (const std::exception &e)
+    {
+        return fail(e.what(), kExitFailure);
+    }
+    catch (...)
+    {
+        return fail("unexpected error", kExitFailure);
+    }
+}

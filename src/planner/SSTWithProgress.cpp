@@ -1,0 +1,113 @@
+#include "ompl_dirt/planner/SSTWithProgress.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace ob = ompl::base;
+namespace oc = ompl::control;
+
+namespace ompl_dirt
+{
+    SSTWithProgress::SSTWithProgress(const oc::SpaceInformationPtr &si) : oc::SST(si)
+    {
+        addPlannerProgressProperty("best cost REAL", [this] { return std::to_string(bestDuration_.load()); });
+    }
+
+    SSTWithProgress::~SSTWithProgress()
+    {
+        freeWitnessMemory();
+    }
+
+    void SSTWithProgress::freeWitnessMemory()
+    {
+        if (!witnesses_)
+            return;
+        std::vector<Motion *> witnesses;
+        witnesses_->list(witnesses);
+        for (Motion *witness : witnesses)
+        {
+            if (witness->state_ != nullptr)
+                si_->freeState(witness->state_);
+            if (witness->control_ != nullptr)
+                siC_->freeControl(witness->control_);
+            witness->state_ = nullptr;
+            witness->control_ = nullptr;
+        }
+    }
+
+    void SSTWithProgress::clear()
+    {
+        freeWitnessMemory();
+        oc::SST::clear();
+        stats_ = SstStatistics();
+        observedCost_ = std::numeric_limits<double>::infinity();
+        bestDuration_.store(std::numeric_limits<double>::infinity());
+    }
+
+    void SSTWithProgress::observeSolution()
+    {
+        // prevSolutionCost_ stays infinite until SST has an exact solution (approximate ones leave it alone) and
+        // changes exactly when SST replaces its solution.
+        const double cost = prevSolutionCost_.value();
+        if (cost == observedCost_ || !std::isfinite(cost))
+            return;
+        observedCost_ = cost;
+        const unsigned long long steps =
+            std::accumulate(prevSolutionSteps_.begin(), prevSolutionSteps_.end(), 0ULL);
+        const double duration = static_cast<double>(steps) * siC_->getPropagationStepSize();
+        const double now = stats_.planningTime + ompl::time::seconds(ompl::time::now() - solveStart_);
+        // The solution was found in the iteration counted last (iterations are counted when they start).
+        if (stats_.firstSolutionIteration == 0)
+        {
+            stats_.firstSolutionIteration = std::max(1ULL, stats_.iterations);
+            stats_.firstSolutionTime = now;
+            stats_.firstSolutionCost = duration;
+        }
+        ++stats_.solutionsFound;
+        stats_.bestSolutionIteration = std::max(1ULL, stats_.iterations);
+        stats_.bestSolutionTime = now;
+        stats_.bestSolutionCost = duration;
+        bestDuration_.store(duration);
+    }
+
+    ob::PlannerStatus SSTWithProgress::solve(const ob::PlannerTerminationCondition &ptc)
+    {
+        solveStart_ = ompl::time::now();
+        // SST evaluates this once at the head of every loop iteration: between iterations, on this thread.
+        const ob::PlannerTerminationCondition observed([this, &ptc] {
+            observeSolution();
+            if (ptc)
+                return true;
+            ++stats_.iterations;
+            return false;
+        });
+        const ob::PlannerStatus status = oc::SST::solve(observed);
+        observeSolution();  // SST leaves its loop without asking again when the objective is satisfied
+        stats_.planningTime += ompl::time::seconds(ompl::time::now() - solveStart_);
+        return status;
+    }
+
+    void SSTWithProgress::getPlannerData(ob::PlannerData &data) const
+    {
+        oc::SST::getPlannerData(data);
+        const SstStatistics &s = stats_;
+        auto put = [&data](const std::string &name, const auto &value) {
+            std::ostringstream v;
+            v.precision(17);
+            v << value;
+            data.properties[name] = v.str();
+        };
+        put("iterations INTEGER", s.iterations);
+        put("first solution iterations INTEGER", s.firstSolutionIteration);
+        put("first solution time REAL", s.firstSolutionTime);
+        put("first solution cost REAL", s.firstSolutionCost);
+        put("best solution iterations INTEGER", s.bestSolutionIteration);
+        put("best solution time REAL", s.bestSolutionTime);
+        put("best solution cost REAL", s.bestSolutionCost);
+        put("solution improvements INTEGER", s.solutionsFound);
+    }
+}  // namespace ompl_dirt
