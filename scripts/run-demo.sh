@@ -1,15 +1,34 @@
 #!/usr/bin/env bash
-# Builds ompl_dirt (Release) and runs the main job: plans the embedded Greedy and Explore worlds and writes
-# SVG pictures to results/. Usage: scripts/run-demo.sh
+# The main job: builds ompl_dirt (Release), benchmarks DIRT with each maneuver sampler against OMPL's SST and
+# RRT on the embedded Greedy and Explore worlds, prints the paper's table and writes plots and plan pictures
+# to results/. Usage: scripts/run-demo.sh [--runs N] [--iterations N]   (defaults 10 runs, 20000 iterations)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs="${JOBS:-2}"
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DOMPL_DIRT_BUILD_TESTS=OFF
-cmake --build build -j"$jobs" --target ompl_dirt_plan
-mkdir -p results
-for world in Greedy Explore; do
-    echo "== $world"
-    ./build/demos/ompl_dirt_plan --world "$world" --planner sst --seed 1 --time 30 --quiet \
-        --svg "results/${world,,}_sst.svg" || true
+runs=10
+iterations=20000
+while [ $# -gt 0 ]; do
+    case "$1" in
+        --runs) runs="$2"; shift 2 ;;
+        --iterations) iterations="$2"; shift 2 ;;
+        *) echo "run-demo.sh: unknown argument '$1'" >&2; exit 2 ;;
+    esac
 done
-echo "Pictures: results/greedy_sst.svg results/explore_sst.svg"
+samplers="${SAMPLERS:-random,curated}"
+
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DOMPL_DIRT_BUILD_TESTS=OFF
+cmake --build build -j"$jobs" --target ompl_dirt_plan ompl_dirt_benchmark ompl_dirt_report
+mkdir -p results
+rm -f results/demo.*.log results/demo.db
+
+./build/benchmarks/ompl_dirt_benchmark --runs "$runs" --iterations "$iterations" --seed 1 \
+    --sampler "$samplers" --planners dirt,sst,rrt --log results/demo.log
+ompl_benchmark_statistics -d results/demo.db results/demo.*.log > /dev/null
+./build/benchmarks/ompl_dirt_report results/demo.db --markdown results/demo.md --plots results/plots
+
+for world in Greedy Explore; do
+    ./build/demos/ompl_dirt_plan --world "$world" --planner dirt --sampler curated --seed 1 \
+        --iterations "$iterations" --quiet --svg "results/${world,,}_dirt.svg" > /dev/null || true
+done
+echo
+echo "Table: results/demo.md; plots: results/plots/; plans: results/greedy_dirt.svg results/explore_dirt.svg"
