@@ -1,9 +1,12 @@
 // Kernels of the planning loop on the treaded vehicle: one propagation step, one 27-step maneuver,
 // one validity check (FCL alone and with the distance-grid pre-check).
 // Run: build/benchmarks/ompl_dirt_microbenchmarks [--benchmark_min_time=0.2]
+#include "ompl_dirt/learning/LocalMaps.h"
+#include "ompl_dirt/learning/ManeuverNetwork.h"
 #include "ompl_dirt/problem/PlannerFactory.h"
 #include "ompl_dirt/problem/TreadedVehicleProblem.h"
 #include "ompl_dirt/samplers/CuratedManeuverSampler.h"
+#include "ompl_dirt/samplers/LearnedManeuverSampler.h"
 #include "ompl_dirt/world/RandomWorldGenerator.h"
 
 #include <benchmark/benchmark.h>
@@ -173,6 +176,98 @@ namespace
             si->freeState(s);
     }
     BENCHMARK(BM_CuratedSet)->ArgsProduct({{0, 1, 2}, {0, 1}})->Unit(benchmark::kMicrosecond);
+
+    /// One local-map extraction (o_local and h_local, N x N each, robot frame, 0.25 m cells) at random poses of
+    /// the random world; range(0) = N. The raster is built once, outside the timed loop.
+    void BM_LocalMapExtract(benchmark::State &bm)
+    {
+        const World world = worldByIndex(2);
+        LocalMapParameters parameters;
+        parameters.size = static_cast<std::uint32_t>(bm.range(0));
+        const LocalMapExtractor extractor(world, parameters, TreadedVehicleParameters{}.maxTreadSpeed);
+        const auto poses = randomPoses(world, 4096);
+        std::vector<float> occupancy(parameters.size * parameters.size), heuristic(occupancy.size());
+        std::size_t i = 0;
+        for (auto _ : bm)
+        {
+            const auto &p = poses[i++ & 4095];
+            extractor.extract({p[0], p[1], p[2], 0.3, 0.4}, occupancy.data(), heuristic.data());
+            benchmark::DoNotOptimize(occupancy.data());
+            benchmark::DoNotOptimize(heuristic.data());
+            benchmark::ClobberMemory();
+        }
+        bm.SetLabel(worldLabel(2));
+        bm.counters["time_per_cell"] = benchmark::Counter(static_cast<double>(occupancy.size()),
+                                                        benchmark::Counter::kIsIterationInvariantRate |
+                                                            benchmark::Counter::kInvert);
+    }
+    BENCHMARK(BM_LocalMapExtract)->Arg(16)->Arg(32)->Unit(benchmark::kMicrosecond);
+
+    /// Inference of a whole set of 5 maneuvers, one sample, one thread, random weights (the cost does not depend
+    /// on them): range(0) = 0 FC / 1 Conv, range(1) = N. Inputs cycle through 64 random samples.
+    void BM_NetworkForward(benchmark::State &bm)
+    {
+        ModelConfig config;
+        config.architecture = bm.range(0) == 0 ? NetworkArchitecture::FC : NetworkArchitecture::Conv;
+        config.maps.size = static_cast<std::uint32_t>(bm.range(1));
+        ManeuverNetwork network(std::make_shared<const ManeuverNetworkModel>(randomModel(config, 1)));
+        std::mt19937 rng(3);
+        std::uniform_real_distribution<float> unit(-1, 1);
+        std::vector<float> inputs(64 * (config.stateFeatures + 2 * config.mapCells())), out(15);
+        for (float &v : inputs)
+            v = unit(rng);
+        const std::size_t stride = config.stateFeatures + 2 * config.mapCells();
+        std::size_t i = 0;
+        for (auto _ : bm)
+        {
+            const float *in = inputs.data() + stride * (i++ & 63);
+            network.forward(in, in + config.stateFeatures, in + config.stateFeatures + config.mapCells(), out.data(),
+                            5);
+            benchmark::DoNotOptimize(out.data());
+            benchmark::ClobberMemory();
+        }
+        bm.SetLabel(architectureName(config.architecture) + " N=" + std::to_string(config.maps.size));
+    }
+    BENCHMARK(BM_NetworkForward)
+        ->ArgsProduct({{0, 1}, {16, 32}})
+        ->Repetitions(5)
+        ->ReportAggregatesOnly(true)
+        ->Unit(benchmark::kMicrosecond);
+
+    /// What DIRT pays for one learned set on Greedy: local maps + forward + controls. range(0) = 0 FC / 1 Conv,
+    /// range(1) = 0 Exploit / 1 All; N = 16.
+    void BM_LearnedSet(benchmark::State &bm)
+    {
+        TreadedVehicleProblem problem(defaultWorld("Greedy"));
+        ModelConfig config;
+        config.architecture = bm.range(0) == 0 ? NetworkArchitecture::FC : NetworkArchitecture::Conv;
+        LearnedManeuverSampler sampler(problem.spaceInformation().get(), problem.world(),
+                                       std::make_shared<const ManeuverNetworkModel>(randomModel(config, 1)),
+                                       bm.range(1) == 0 ? LearnedMode::Exploit : LearnedMode::All,
+                                       problem.options().vehicle.maxTreadSpeed);
+        const auto &si = problem.spaceInformation();
+        std::vector<ompl::control::Control *> controls;
+        std::vector<Maneuver> slots;
+        for (int k = 0; k < 5; ++k)
+        {
+            controls.push_back(si->allocControl());
+            slots.push_back({controls.back(), 0});
+        }
+        ompl::base::State *state = si->allocState();
+        const auto poses = randomPoses(problem.world(), 4096);
+        std::size_t i = 0;
+        for (auto _ : bm)
+        {
+            const auto &p = poses[i++ & 4095];
+            TreadedStateSpace::write({p[0], p[1], p[2], 0.3, 0.4}, state);
+            benchmark::DoNotOptimize(sampler.sampleManeuverSet(state, slots));
+        }
+        bm.SetLabel(sampler.name());
+        for (auto *c : controls)
+            si->freeControl(c);
+        si->freeState(state);
+    }
+    BENCHMARK(BM_LearnedSet)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMicrosecond);
 }  // namespace
 
 int main(int argc, char **argv)

@@ -12,6 +12,8 @@ packages=(
     libfcl-dev libccd-dev libeigen3-dev
     libgtest-dev libgmock-dev googletest libbenchmark-dev
     libsqlite3-dev sqlite3
+    # The training tool ompl_dirt_train (optional component); OpenBLAS replaces the slow reference BLAS.
+    libtorch-dev libopenblas0
 )
 
 missing=()

@@ -11,7 +11,9 @@ cmake --build build -j"$jobs"
 ctest --test-dir build --output-on-failure -j"$jobs"
 
 echo "== Sanitizer build (ASan + UBSan) and tests"
-cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOMPL_DIRT_SANITIZE=ON -DOMPL_DIRT_BUILD_BENCHMARKS=OFF
+# libtorch is left out here: its own tests run in the Release build.
+cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOMPL_DIRT_SANITIZE=ON -DOMPL_DIRT_BUILD_BENCHMARKS=OFF \
+    -DOMPL_DIRT_BUILD_TRAINING=OFF
 cmake --build build-sanitize -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     ctest --test-dir build-sanitize --output-on-failure -j"$jobs" -LE install

@@ -17,3 +17,4 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/cli/BenchmarkTests.cmake OPTIONAL)
 
 # A downstream project built against the installed package.
 include(${CMAKE_CURRENT_SOURCE_DIR}/consumer/ConsumerTest.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/cli/CollectTests.cmake OPTIONAL)

@@ -1,0 +1,73 @@
+#pragma once
+
+#include "ompl_dirt/vehicle/TreadedVehicle.h"
+#include "ompl_dirt/world/World.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace ompl_dirt
+{
+    /// Geometry of the local maps o_local and h_local (recorded in data files and model files).
+    struct LocalMapParameters
+    {
+        std::uint32_t size = 16;   ///< N: the maps are N x N cells
+        double resolution = 0.25;  ///< cell size (m); the window spans size x resolution (4 m by default)
+        bool robotFrame = true;    ///< window rotated with the heading (x forward, y left), else world-aligned
+
+        /// Throws std::invalid_argument for size 0 or > 256, or a non-positive resolution.
+        void validate() const;
+        bool operator==(const LocalMapParameters &o) const
+        {
+            return size == o.size && resolution == o.resolution && robotFrame == o.robotFrame;
+        }
+        bool operator!=(const LocalMapParameters &o) const
+        {
+            return !(*this == o);
+        }
+    };
+
+    /// Number of state features the networks see (see stateFeatures()).
+    constexpr std::size_t kStateFeatureCount = 5;
+
+    /// Extracts the local maps around a state. The world is rasterised once at construction (no FCL call per
+    /// cell); extract() only reads the raster and allocates nothing. Immutable after construction.
+    ///
+    /// Cell (i, j), i = row (0 .. N-1), j = column, sits at the window offset
+    ///   forward = (i + 0.5 - N/2) * resolution, left = (j + 0.5 - N/2) * resolution
+    /// from the robot position, along the heading (robotFrame) or along world x and y (world-aligned).
+    /// Points outside the world's bounds count as occupied.
+    class LocalMapExtractor
+    {
+    public:
+        /// @param goalCentre, goalRadius, topSpeed define the time heuristic h(p) = max(0, |p - goal| - r) / v
+        /// @param rasterResolution cell size (m) of the world raster used for occupancy lookups
+        LocalMapExtractor(const World &world, const LocalMapParameters &parameters, double topSpeed,
+                          double rasterResolution = 0.05);
+
+        const LocalMapParameters &parameters() const
+        {
+            return parameters_;
+        }
+
+        /// occupancy[N*N]: 1 where the cell centre lies in an obstacle or out of bounds, else 0.
+        /// heuristic[N*N]: h(cell centre) - h(robot position), in seconds (the local shape of the heuristic).
+        /// Row-major, cell (i, j) at index i * N + j.
+        void extract(const TreadedState &state, float *occupancy, float *heuristic) const;
+
+        /// The state features x_c, kStateFeatureCount values: v_left / v_max, v_right / v_max, cos and sin of
+        /// the goal bearing in the robot frame, and min(h(robot), 20 s) / 20 s.
+        void stateFeatures(const TreadedState &state, float *features) const;
+
+    private:
+        bool occupiedAt(double x, double y) const;
+        double heuristicAt(double x, double y) const;
+
+        World world_;
+        LocalMapParameters parameters_;
+        double topSpeed_;
+        double rasterResolution_;
+        int rasterWidth_ = 0, rasterHeight_ = 0;
+        std::vector<std::uint8_t> raster_;
+    };
+}  // namespace ompl_dirt

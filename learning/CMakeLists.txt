@@ -1,0 +1,61 @@
+# The libtorch training tool (docs/learning.md). This folder is the only place that links torch: the planning
+# library and its tests run the exported model with Eigen.
+find_package(Torch REQUIRED)
+
+add_executable(ompl_dirt_train ompl_dirt_train.cpp)
+target_link_libraries(ompl_dirt_train PRIVATE ompl_dirt ${TORCH_LIBRARIES})
+target_compile_options(ompl_dirt_train PRIVATE -Wall -Wextra)
+install(TARGETS ompl_dirt_train RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+if(OMPL_DIRT_BUILD_TESTS)
+    # The Eigen forward against the libtorch forward (random and trained networks, FC and Conv), training
+    # determinism, and the model-file round trip through torch.
+    add_test(NAME learning_train_self_test COMMAND ompl_dirt_train --self-test)
+    set_tests_properties(learning_train_self_test PROPERTIES LABELS learning TIMEOUT 300
+                                                            ENVIRONMENT OPENBLAS_NUM_THREADS=1)
+
+    # Bad command lines: exit code 2 and one stderr line "ompl_dirt_train: error: ...".
+    set(expect_usage_error ${CMAKE_CURRENT_BINARY_DIR}/ExpectUsageError.cmake)
+    file(WRITE ${expect_usage_error} [=[
+string(REPLACE "|" ";" arguments "${ARGS}")
+execute_process(COMMAND "${TOOL}" ${arguments} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT code STREQUAL "2" OR NOT err MATCHES "^ompl_dirt_train: error: [^\n]*${EXPECT}[^\n]*\n$")
+    message(FATAL_ERROR "expected exit 2 and one line matching '${EXPECT}', got ${code}:\n${err}")
+endif()
+]=])
+    function(ompl_dirt_train_usage_test name expect)
+        string(REPLACE ";" "|" joined "${ARGN}")
+        add_test(NAME learning_train_${name}
+                 COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:ompl_dirt_train> "-DARGS=${joined}"
+                         "-DEXPECT=${expect}" -P ${expect_usage_error})
+        set_tests_properties(learning_train_${name} PROPERTIES LABELS learning TIMEOUT 60)
+    endfunction()
+    ompl_dirt_train_usage_test(no_data "--data" --arch fc --out m.model)
+    ompl_dirt_train_usage_test(bad_arch "--arch" --data d.data --arch rnn --out m.model)
+    ompl_dirt_train_usage_test(no_out "--out" --data d.data --arch fc)
+    ompl_dirt_train_usage_test(bad_epochs "--epochs" --data d.data --arch fc --out m.model --epochs 0)
+    ompl_dirt_train_usage_test(bad_lr "--lr" --data d.data --arch fc --out m.model --lr abc)
+    ompl_dirt_train_usage_test(bad_validation "--validation" --data d.data --arch conv --out m.model --validation 1)
+    ompl_dirt_train_usage_test(unknown_flag "--frobnicate" --data d.data --arch fc --out m.model --frobnicate)
+    ompl_dirt_train_usage_test(missing_value "--seed" --data d.data --arch fc --out m.model --seed)
+    ompl_dirt_train_usage_test(missing_data_file "no-such-file.ods" --data no-such-file.ods --arch fc --out m.model)
+    ompl_dirt_train_usage_test(unwritable_out "--out" --data d.data --arch fc --out /no/such/dir/m.model)
+
+    # End to end: a small data set from the collector, a short training run per architecture, a loadable model.
+    if(TARGET ompl_dirt_collect)
+        set(data_dir ${CMAKE_CURRENT_BINARY_DIR}/end_to_end)
+        add_test(NAME learning_collect_small
+                 COMMAND ompl_dirt_collect --out ${data_dir} --worlds 0:2 --iterations 600
+                         --quiet)
+        set_tests_properties(learning_collect_small PROPERTIES LABELS learning TIMEOUT 120
+                                                               FIXTURES_SETUP learning_small_data)
+        foreach(arch fc conv)
+            add_test(NAME learning_train_${arch}_end_to_end
+                     COMMAND ompl_dirt_train --data ${data_dir}/shard_1_0.ods ${data_dir}/shard_1_1.ods --arch ${arch}
+                             --out ${data_dir}/${arch}.model --epochs 2 --seed 3)
+            set_tests_properties(learning_train_${arch}_end_to_end PROPERTIES
+                                 LABELS learning TIMEOUT 120 FIXTURES_REQUIRED learning_small_data
+                                 PASS_REGULAR_EXPRESSION "wrote .*${arch}.model")
+        endforeach()
+    endif()
+endif()

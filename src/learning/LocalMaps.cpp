@@ -1,0 +1,140 @@
+#include "ompl_dirt/learning/LocalMaps.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace ompl_dirt
+{
+    namespace
+    {
+        constexpr std::uint32_t kMaxMapSize = 256;
+        /// A raster beyond this many cells (256 MB) is a configuration mistake, not a world.
+        constexpr double kMaxRasterCells = 256.0 * 1024.0 * 1024.0;
+        /// The state feature's heuristic saturates here (s): beyond it the network only needs "far".
+        constexpr double kHeuristicFeatureCap = 20.0;
+    }  // namespace
+
+    void LocalMapParameters::validate() const
+    {
+        if (size == 0 || size > kMaxMapSize)
+            throw std::invalid_argument("LocalMapParameters: size must be 1 to " + std::to_string(kMaxMapSize) +
+                                        ", got " + std::to_string(size));
+        if (!(std::isfinite(resolution) && resolution > 0.0))
+            throw std::invalid_argument("LocalMapParameters: resolution must be finite and > 0, got " +
+                                        std::to_string(resolution));
+    }
+
+    LocalMapExtractor::LocalMapExtractor(const World &world, const LocalMapParameters &parameters, double topSpeed,
+                                         double rasterResolution)
+      : world_(world), parameters_(parameters), topSpeed_(topSpeed), rasterResolution_(rasterResolution)
+    {
+        parameters_.validate();
+        if (!(std::isfinite(topSpeed) && topSpeed > 0.0))
+            throw std::invalid_argument("LocalMapExtractor: topSpeed must be finite and > 0");
+        if (!(std::isfinite(rasterResolution) && rasterResolution > 0.0))
+            throw std::invalid_argument("LocalMapExtractor: rasterResolution must be finite and > 0");
+        if (!(world.width() > 0.0 && world.height() > 0.0 && std::isfinite(world.width()) &&
+              std::isfinite(world.height())))
+            throw std::invalid_argument("LocalMapExtractor: the world's bounds are empty or not finite");
+        const double cellsX = std::ceil(world.width() / rasterResolution);
+        const double cellsY = std::ceil(world.height() / rasterResolution);
+        if (cellsX * cellsY > kMaxRasterCells)
+            throw std::invalid_argument("LocalMapExtractor: a raster of " + std::to_string(rasterResolution) +
+                                        " m over the world's bounds has too many cells");
+        rasterWidth_ = std::max(1, static_cast<int>(cellsX));
+        rasterHeight_ = std::max(1, static_cast<int>(cellsY));
+        raster_.assign(static_cast<std::size_t>(rasterWidth_) * static_cast<std::size_t>(rasterHeight_), 0);
+
+        // Each box marks the raster cells of its bounding rectangle whose centre it contains.
+        const auto cellBelow = [this](double v, double origin, int count) {
+            return static_cast<int>(
+                std::clamp(std::floor((v - origin) / rasterResolution_), 0.0, static_cast<double>(count - 1)));
+        };
+        for (const OrientedBox &box : world_.obstacles)
+        {
+            double lx = box.centre.x, hx = box.centre.x, ly = box.centre.y, hy = box.centre.y;
+            for (const Point2 &c : box.corners())
+            {
+                lx = std::min(lx, c.x);
+                hx = std::max(hx, c.x);
+                ly = std::min(ly, c.y);
+                hy = std::max(hy, c.y);
+            }
+            const int i0 = cellBelow(lx, world_.xMin, rasterWidth_), i1 = cellBelow(hx, world_.xMin, rasterWidth_);
+            const int j0 = cellBelow(ly, world_.yMin, rasterHeight_), j1 = cellBelow(hy, world_.yMin, rasterHeight_);
+            for (int j = j0; j <= j1; ++j)
+                for (int i = i0; i <= i1; ++i)
+                {
+                    std::uint8_t &cell = raster_[static_cast<std::size_t>(j) * rasterWidth_ + i];
+                    if (cell == 0 && box.contains({world_.xMin + (i + 0.5) * rasterResolution_,
+                                                   world_.yMin + (j + 0.5) * rasterResolution_}))
+                        cell = 1;
+                }
+        }
+    }
+
+    bool LocalMapExtractor::occupiedAt(double x, double y) const
+    {
+        // Negated so that NaN counts as out of bounds.
+        if (!(x >= world_.xMin && x <= world_.xMax && y >= world_.yMin && y <= world_.yMax))
+            return true;
+        // The raster cell containing the point is the one whose centre is nearest; x == xMax falls one past.
+        // A product, not a quotient: 1 / resolution is hoisted out of extract()'s loop once this is inlined.
+        const double perMetre = 1.0 / rasterResolution_;
+        const int i = std::min(static_cast<int>((x - world_.xMin) * perMetre), rasterWidth_ - 1);
+        const int j = std::min(static_cast<int>((y - world_.yMin) * perMetre), rasterHeight_ - 1);
+        return raster_[static_cast<std::size_t>(j) * rasterWidth_ + i] != 0;
+    }
+
+    double LocalMapExtractor::heuristicAt(double x, double y) const
+    {
+        const double dx = x - world_.goalCentre.x, dy = y - world_.goalCentre.y;
+        return std::max(0.0, std::sqrt(dx * dx + dy * dy) - world_.goalRadius) * (1.0 / topSpeed_);
+    }
+
+    void LocalMapExtractor::extract(const TreadedState &state, float *occupancy, float *heuristic) const
+    {
+        const std::uint32_t n = parameters_.size;
+        const double resolution = parameters_.resolution;
+        const double c = parameters_.robotFrame ? std::cos(state.theta) : 1.0;
+        const double s = parameters_.robotFrame ? std::sin(state.theta) : 0.0;
+        const double h0 = heuristicAt(state.x, state.y);
+        const double half = 0.5 * static_cast<double>(n);
+        for (std::uint32_t i = 0; i < n; ++i)
+        {
+            const double forward = (static_cast<double>(i) + 0.5 - half) * resolution;
+            const double rowX = state.x + c * forward, rowY = state.y + s * forward;
+            float *occupancyRow = occupancy + static_cast<std::size_t>(i) * n;
+            float *heuristicRow = heuristic + static_cast<std::size_t>(i) * n;
+            for (std::uint32_t j = 0; j < n; ++j)
+            {
+                const double left = (static_cast<double>(j) + 0.5 - half) * resolution;
+                const double x = rowX - s * left, y = rowY + c * left;
+                occupancyRow[j] = occupiedAt(x, y) ? 1.0f : 0.0f;
+                heuristicRow[j] = static_cast<float>(heuristicAt(x, y) - h0);
+            }
+        }
+    }
+
+    void LocalMapExtractor::stateFeatures(const TreadedState &state, float *features) const
+    {
+        const double dx = world_.goalCentre.x - state.x, dy = world_.goalCentre.y - state.y;
+        const double d = std::sqrt(dx * dx + dy * dy);
+        // The bearing is undefined at the goal centre itself; "straight ahead" is as good as any direction.
+        double bearingCos = 1.0, bearingSin = 0.0;
+        if (d > 0.0)
+        {
+            const double c = std::cos(state.theta), s = std::sin(state.theta);
+            bearingCos = (c * dx + s * dy) / d;
+            bearingSin = (-s * dx + c * dy) / d;
+        }
+        features[0] = static_cast<float>(state.vLeft / topSpeed_);
+        features[1] = static_cast<float>(state.vRight / topSpeed_);
+        features[2] = static_cast<float>(bearingCos);
+        features[3] = static_cast<float>(bearingSin);
+        features[4] = static_cast<float>(std::min(heuristicAt(state.x, state.y), kHeuristicFeatureCap) /
+                                         kHeuristicFeatureCap);
+    }
+}  // namespace ompl_dirt

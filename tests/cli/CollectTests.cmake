@@ -1,0 +1,205 @@
+# Tests of ompl_dirt_collect (label: cli). This file has two roles:
+# - included by tests/CMakeLists.txt, it declares the tests;
+# - run as `cmake -DMODE=... -DTOOL=<exe> -DWORK_DIR=<dir> -P CollectTests.cmake`, it is the test itself:
+#     MODE=collect: a tiny collection writes one complete shard per world and nothing else; a rerun skips them;
+#       a shard deleted and collected again is byte-identical (seeded); --max-samples stops after whole worlds;
+#       a shard made with other map settings is refused;
+#     MODE=merge: shards merged from the directory and from a file list give the same file with every sample;
+#     MODE=usage_error: TOOL with ARGS ('|'-separated) must exit 2 with one stderr line
+#       "ompl_dirt_collect: error: <problem>" matching EXPECT_ERROR and nothing on stdout.
+#       SETUP=text_file writes a non-data file text.ods first.
+# Each test works in its own directory under the build tree, emptied first. Collections are kept tiny
+# (150 DIRT iterations, 100 candidates per set): each run takes well under a second.
+
+if(CMAKE_SCRIPT_MODE_FILE)
+    set(tiny --iterations 150 --candidates 100)
+
+    # run_tool(<name> EXIT <code> ARGS <arg>...): sets tool_output, tool_error and tool_report.
+    function(run_tool name)
+        cmake_parse_arguments(PARSE_ARGV 1 run "" "EXIT" "ARGS")
+        execute_process(COMMAND "${TOOL}" ${run_ARGS} WORKING_DIRECTORY "${WORK_DIR}"
+                        RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+        set(report "${name}: ${TOOL} ${run_ARGS}\nexit code: ${code}\n--- stdout\n${out}--- stderr\n${err}---")
+        if(NOT code STREQUAL "${run_EXIT}")
+            message(FATAL_ERROR "${name}: expected exit code ${run_EXIT}\n${report}")
+        endif()
+        set(tool_output "${out}" PARENT_SCOPE)
+        set(tool_error "${err}" PARENT_SCOPE)
+        set(tool_report "${report}" PARENT_SCOPE)
+    endfunction()
+
+    function(expect_match text regex what)
+        if(NOT text MATCHES "${regex}")
+            message(FATAL_ERROR "${what}: no match for '${regex}' in\n${text}")
+        endif()
+    endfunction()
+
+    # The directory holds exactly the files named (sorted), e.g. no *.partial left behind.
+    function(expect_files dir)
+        file(GLOB present RELATIVE "${dir}" "${dir}/*")
+        list(SORT present)
+        set(expected ${ARGN})
+        list(SORT expected)
+        if(NOT present STREQUAL expected)
+            message(FATAL_ERROR "${dir} holds '${present}', expected '${expected}'")
+        endif()
+    endfunction()
+
+    file(REMOVE_RECURSE "${WORK_DIR}")
+    file(MAKE_DIRECTORY "${WORK_DIR}")
+
+    if(MODE STREQUAL "collect")
+        # 1. Two worlds: two shards, nothing else; stderr is not a terminal, so one progress line per world.
+        run_tool(collect EXIT 0 ARGS --out data --worlds 0:2 --seed 4 ${tiny})
+        expect_files("${WORK_DIR}/data" shard_4_0.ods shard_4_1.ods)
+        expect_match("${tool_output}" "2 collected, 0 present already, 0 skipped" "summary")
+        expect_match("${tool_output}" "samples: +[1-9][0-9]* collected" "summary")
+        expect_match("${tool_error}" "^world 0 \\(shard_4_0\\.ods\\): [0-9]+ samples[^\n]*1/2 worlds[^\n]*ETA[^\n]*\n"
+                     "progress lines")
+        expect_match("${tool_error}" "\nworld 1 \\(shard_4_1\\.ods\\): [0-9]+ samples[^\n]*2/2 worlds[^\n]*\n$"
+                     "progress lines")
+        file(SHA256 "${WORK_DIR}/data/shard_4_1.ods" first_hash)
+        file(TIMESTAMP "${WORK_DIR}/data/shard_4_0.ods" first_time "%s")
+
+        # 2. The rerun skips both shards and writes nothing.
+        run_tool(rerun EXIT 0 ARGS --out data --worlds 0:2 --seed 4 ${tiny} --quiet)
+        expect_match("${tool_output}" "0 collected, 2 present already" "rerun summary")
+        if(NOT tool_error STREQUAL "")
+            message(FATAL_ERROR "--quiet printed progress\n${tool_report}")
+        endif()
+        file(TIMESTAMP "${WORK_DIR}/data/shard_4_0.ods" rerun_time "%s")
+        if(NOT rerun_time STREQUAL first_time)
+            message(FATAL_ERROR "the rerun rewrote shard_4_0.ods\n${tool_report}")
+        endif()
+
+        # 3. Resuming after a lost shard recollects exactly that world, byte for byte.
+        file(REMOVE "${WORK_DIR}/data/shard_4_1.ods")
+        run_tool(resume EXIT 0 ARGS --out data --worlds 0:2 --seed 4 ${tiny} --quiet)
+        expect_match("${tool_output}" "1 collected, 1 present already" "resume summary")
+        file(SHA256 "${WORK_DIR}/data/shard_4_1.ods" second_hash)
+        if(NOT first_hash STREQUAL second_hash)
+            message(FATAL_ERROR "world 1 collected twice with the same seed gave different shards\n${tool_report}")
+        endif()
+
+        # 4. --max-samples 1: the first world reaches it, so the run stops after it, with that world complete.
+        run_tool(max_samples EXIT 0 ARGS --out limited --worlds 0:5 --seed 4 ${tiny} --max-samples 1 --quiet)
+        expect_files("${WORK_DIR}/limited" shard_4_0.ods)
+        expect_match("${tool_output}" "stopped: +--max-samples 1 reached after world 0" "max-samples summary")
+        file(SHA256 "${WORK_DIR}/limited/shard_4_0.ods" limited_hash)
+        file(SHA256 "${WORK_DIR}/data/shard_4_0.ods" full_hash)
+        if(NOT limited_hash STREQUAL full_hash)
+            message(FATAL_ERROR "--max-samples truncated a shard\n${tool_report}")
+        endif()
+
+        # 5. The same directory with other map settings: refused, not mixed.
+        run_tool(other_settings EXIT 2 ARGS --out data --worlds 0:2 --seed 4 ${tiny} --map-size 8 --quiet)
+        expect_match("${tool_error}" "^ompl_dirt_collect: error: [^\n]*shard_4_0\\.ods: a shard made with other settings[^\n]*\n$"
+                     "other settings")
+    elseif(MODE STREQUAL "merge")
+        run_tool(collect EXIT 0 ARGS --out data --worlds 3:6 --seed 2 ${tiny} --world-frame --map-size 8 --quiet)
+        expect_files("${WORK_DIR}/data" shard_2_3.ods shard_2_4.ods shard_2_5.ods)
+        string(REGEX MATCH "samples: +([0-9]+) collected" collected "${tool_output}")
+        set(samples "${CMAKE_MATCH_1}")
+
+        # From the directory (the output inside it is not an input), then from a file list: identical files.
+        run_tool(merge_dir EXIT 0 ARGS --merge data/all.ods data)
+        expect_match("${tool_output}" "merged: +3 files, ${samples} samples into data/all\\.ods" "merge summary")
+        run_tool(merge_dir_again EXIT 0 ARGS --merge data/all.ods data)
+        expect_match("${tool_output}" "merged: +3 files, ${samples} samples" "merge with the output in the directory")
+        run_tool(merge_files EXIT 0
+                 ARGS --merge listed.ods data/shard_2_3.ods data/shard_2_4.ods data/shard_2_5.ods)
+        file(SHA256 "${WORK_DIR}/data/all.ods" dir_hash)
+        file(SHA256 "${WORK_DIR}/listed.ods" list_hash)
+        if(NOT dir_hash STREQUAL list_hash)
+            message(FATAL_ERROR "merging the directory and the listed files differ\n${tool_report}")
+        endif()
+        # One 72-byte header; the samples of all shards.
+        set(shard_bytes 0)
+        foreach(world 3 4 5)
+            file(SIZE "${WORK_DIR}/data/shard_2_${world}.ods" size)
+            math(EXPR shard_bytes "${shard_bytes} + ${size} - 72")
+        endforeach()
+        file(SIZE "${WORK_DIR}/listed.ods" merged_size)
+        math(EXPR expected_size "${shard_bytes} + 72")
+        if(NOT merged_size EQUAL expected_size)
+            message(FATAL_ERROR "merged file has ${merged_size} bytes, the shards' samples ${expected_size}")
+        endif()
+        expect_files("${WORK_DIR}" data listed.ods)
+
+        # A merged file merges again (the header counts are right), and shards of other settings do not mix.
+        run_tool(collect_other EXIT 0 ARGS --out other --worlds 0:1 --seed 2 ${tiny} --map-size 8 --quiet)
+        run_tool(merge_mixed EXIT 2 ARGS --merge mixed.ods listed.ods other/shard_2_0.ods)
+        expect_match("${tool_error}" "^ompl_dirt_collect: error: other/shard_2_0\\.ods: header disagrees[^\n]*map frame world vs robot\n$"
+                     "mixed merge")
+        if(EXISTS "${WORK_DIR}/mixed.ods" OR EXISTS "${WORK_DIR}/mixed.ods.partial")
+            message(FATAL_ERROR "a failed merge left a file\n${tool_report}")
+        endif()
+    elseif(MODE STREQUAL "usage_error")
+        if(SETUP STREQUAL "text_file")
+            file(WRITE "${WORK_DIR}/text.ods" "not a data file\n")
+        endif()
+        string(REPLACE "|" ";" arguments "${ARGS}")
+        run_tool(usage EXIT 2 ARGS ${arguments})
+        if(NOT tool_error MATCHES "^ompl_dirt_collect: error: [^\n]+\n$")
+            message(FATAL_ERROR "expected one stderr line 'ompl_dirt_collect: error: <problem>'\n${tool_report}")
+        endif()
+        expect_match("${tool_error}" "${EXPECT_ERROR}" "stderr")
+        if(NOT tool_output STREQUAL "")
+            message(FATAL_ERROR "expected nothing on stdout\n${tool_report}")
+        endif()
+    else()
+        message(FATAL_ERROR "CollectTests.cmake: unknown MODE '${MODE}'")
+    endif()
+    return()
+endif()
+
+# ---- Declaring the tests ---------------------------------------------------------------------------------------
+
+if(NOT TARGET ompl_dirt_collect)
+    return()
+endif()
+set(ompl_dirt_collect_script ${CMAKE_CURRENT_LIST_FILE})
+
+foreach(mode collect merge)
+    add_test(NAME cli_collect_${mode}
+             COMMAND ${CMAKE_COMMAND} -DMODE=${mode} -DTOOL=$<TARGET_FILE:ompl_dirt_collect>
+                     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli/collect_${mode} -P ${ompl_dirt_collect_script})
+    set_tests_properties(cli_collect_${mode} PROPERTIES LABELS cli TIMEOUT 60)
+endforeach()
+
+# ompl_dirt_collect_usage_test(<name> <stderr regex> [SETUP text_file] ARGS <arg>...)
+function(ompl_dirt_collect_usage_test name error)
+    cmake_parse_arguments(PARSE_ARGV 2 test "" "SETUP" "ARGS")
+    string(REPLACE ";" "|" joined_args "${test_ARGS}")
+    add_test(NAME cli_collect_${name}
+             COMMAND ${CMAKE_COMMAND} -DMODE=usage_error -DTOOL=$<TARGET_FILE:ompl_dirt_collect>
+                     "-DARGS=${joined_args}" "-DEXPECT_ERROR=${error}" -DSETUP=${test_SETUP}
+                     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli/collect_${name} -P ${ompl_dirt_collect_script})
+    set_tests_properties(cli_collect_${name} PROPERTIES LABELS cli TIMEOUT 30)
+endfunction()
+
+ompl_dirt_collect_usage_test(no_arguments "--out DIR is required" ARGS)
+ompl_dirt_collect_usage_test(no_worlds "--worlds A:B is required" ARGS --out data)
+ompl_dirt_collect_usage_test(empty_range "--worlds: empty range '5:5'" ARGS --out data --worlds 5:5)
+ompl_dirt_collect_usage_test(reversed_range "--worlds: empty range '7:2'" ARGS --out data --worlds 7:2)
+ompl_dirt_collect_usage_test(bad_range "--worlds: '0-4' is not a range" ARGS --out data --worlds 0-4)
+ompl_dirt_collect_usage_test(negative_world "--worlds: '-1' is not an integer" ARGS --out data --worlds -1:3)
+ompl_dirt_collect_usage_test(zero_iterations "--iterations: '0'" ARGS --out data --worlds 0:1 --iterations 0)
+ompl_dirt_collect_usage_test(bad_candidates "--candidates: 'many'" ARGS --out data --worlds 0:1 --candidates many)
+ompl_dirt_collect_usage_test(big_map "--map-size: '300' is not an integer from 1 to 256"
+                             ARGS --out data --worlds 0:1 --map-size 300)
+ompl_dirt_collect_usage_test(bad_resolution "--map-resolution: '-0.5'" ARGS --out data --worlds 0:1 --map-resolution -0.5)
+ompl_dirt_collect_usage_test(zero_max_samples "--max-samples: '0'" ARGS --out data --worlds 0:1 --max-samples 0)
+ompl_dirt_collect_usage_test(unknown_flag "no-such-flag" ARGS --out data --worlds 0:1 --no-such-flag)
+ompl_dirt_collect_usage_test(out_is_a_file "--out: 'text\\.ods' exists and is not a directory" SETUP text_file
+                             ARGS --out text.ods --worlds 0:1)
+ompl_dirt_collect_usage_test(stray_argument "unexpected argument 'extra\\.ods'" ARGS --out data --worlds 0:1 extra.ods)
+ompl_dirt_collect_usage_test(merge_no_inputs "--merge: no input files" ARGS --merge out.ods)
+ompl_dirt_collect_usage_test(merge_with_worlds "--merge takes input files, not --worlds"
+                             ARGS --merge out.ods --worlds 0:1 in.ods)
+ompl_dirt_collect_usage_test(merge_missing_input "missing\\.ods: no such data file" ARGS --merge out.ods missing.ods)
+ompl_dirt_collect_usage_test(merge_foreign_input "text\\.ods: not an ompl_dirt data file" SETUP text_file
+                             ARGS --merge out.ods text.ods)
+ompl_dirt_collect_usage_test(merge_no_output_dir "--merge: directory 'no_such_dir' does not exist" SETUP text_file
+                             ARGS --merge no_such_dir/out.ods text.ods)
+ompl_dirt_collect_usage_test(merge_empty_dir "a directory without \\.ods data files" ARGS --merge out.ods .)
