@@ -15,6 +15,7 @@
 #include "ompl_dirt/planner/DIRT.h"
 #include "ompl_dirt/planner/SSTWithProgress.h"
 #include "ompl_dirt/problem/PlannerFactory.h"
+#include "ompl_dirt/world/RandomWorldGenerator.h"
 #include "ompl_dirt/problem/Seeding.h"
 #include "ompl_dirt/problem/TreadedVehicleProblem.h"
 #include "ompl_dirt/world/World.h"
@@ -163,22 +164,53 @@ namespace
     struct SamplerChoice
     {
         std::string name;  ///< the --sampler value, also DIRT's "maneuver_sampler" parameter
-        std::function<ompl_dirt::ManeuverSamplerAllocator(const ompl_dirt::TreadedVehicleProblem &)> allocator;
+        std::function<ompl_dirt::ManeuverSamplerAllocator(const ompl_dirt::TreadedVehicleProblem &,
+                                                          const ompl_dirt::LearnedModels &)>
+            allocator;
+        bool learned = false;  ///< needs the models of --models
     };
+
+    ompl_dirt::ManeuverSamplerAllocator learned(const ompl_dirt::TreadedVehicleProblem &problem,
+                                                const std::shared_ptr<const ompl_dirt::ManeuverNetworkModel> &model,
+                                                ompl_dirt::LearnedMode mode)
+    {
+        return ompl_dirt::learnedSamplerAllocator(problem, model, mode);
+    }
 
     const std::vector<SamplerChoice> &samplerChoices()
     {
         static const std::vector<SamplerChoice> choices = {
             {"random",
-             [](const ompl_dirt::TreadedVehicleProblem &) -> ompl_dirt::ManeuverSamplerAllocator {
+             [](const ompl_dirt::TreadedVehicleProblem &, const ompl_dirt::LearnedModels &)
+                 -> ompl_dirt::ManeuverSamplerAllocator {
                  return [](const oc::SpaceInformation *si) {
                      return std::make_shared<ompl_dirt::RandomManeuverSampler>(si);
                  };
              }},
             {"curated",
-             [](const ompl_dirt::TreadedVehicleProblem &problem) {
+             [](const ompl_dirt::TreadedVehicleProblem &problem, const ompl_dirt::LearnedModels &) {
                  return ompl_dirt::curatedSamplerAllocator(problem);
              }},
+            {"fc-exploit",
+             [](const auto &problem, const auto &models) {
+                 return learned(problem, models.fc, ompl_dirt::LearnedMode::Exploit);
+             },
+             true},
+            {"fc-all",
+             [](const auto &problem, const auto &models) {
+                 return learned(problem, models.fc, ompl_dirt::LearnedMode::All);
+             },
+             true},
+            {"conv-exploit",
+             [](const auto &problem, const auto &models) {
+                 return learned(problem, models.conv, ompl_dirt::LearnedMode::Exploit);
+             },
+             true},
+            {"conv-all",
+             [](const auto &problem, const auto &models) {
+                 return learned(problem, models.conv, ompl_dirt::LearnedMode::All);
+             },
+             true},
         };
         return choices;
     }
@@ -211,6 +243,9 @@ namespace
         unsigned int iterations = 50000;                       ///< DIRT's budget per run
         std::uint32_t seed = 1;                                ///< S: run k uses S*1000+k
         std::string log = "ompl_dirt_benchmark.log";           ///< base of the log file names
+        std::string models;                                    ///< model directory; empty: the shipped models
+        std::vector<std::uint32_t> randomWorlds;               ///< --random-worlds S:A:B as S, A, B
+        ompl_dirt::LearnedModels learnedModels;                ///< loaded when a learned sampler is asked for
         double timeFactor = 1.0;                               ///< SST/RRT budget = factor x mean DIRT time
         double maxTime = 60.0;                                 ///< safety cap of a DIRT run (s)
         std::optional<double> budget;                          ///< fixed SST/RRT budget instead (s)
@@ -313,6 +348,12 @@ namespace
             ("seed", po::value<std::string>()->value_name("S"),
              ("base seed, 1 to " + std::to_string(kMaxSeed) +
               " (default 1): run k (from 0) of every planner is seeded with S*1000+k").c_str())
+            ("models", po::value<std::string>()->value_name("DIR"),
+             "directory with fc.model and conv.model for the learned samplers (default: the shipped models, "
+             "$OMPL_DIRT_MODELS if set)")
+            ("random-worlds", po::value<std::string>()->value_name("S:A:B"),
+             "also benchmark the random worlds A to B-1 of seed S (ompl_dirt::generateRandomWorld); the shipped "
+             "models were trained on seed 1, so other seeds are held out")
             ("log", po::value<std::string>()->value_name("OUT.log"),
              "base name of the log files (default ompl_dirt_benchmark.log): OUT.<world>.dirt.log holds DIRT's "
              "experiment, OUT.<world>.<planners>.log (e.g. OUT.greedy.sst-rrt.log) the wall-time-budgeted one")
@@ -454,6 +495,38 @@ namespace
                 parseInteger("iterations", *iterations, 1, std::numeric_limits<unsigned int>::max()));
         if (const auto seed = text("seed"))
             line.seed = static_cast<std::uint32_t>(parseInteger("seed", *seed, 1, kMaxSeed));
+        if (const auto models = text("models"))
+        {
+            if (models->empty())
+                throw UsageError("--models: empty directory name");
+            line.models = *models;
+        }
+        if (const auto spec = text("random-worlds"))
+        {
+            const auto first = spec->find(':'), second = spec->rfind(':');
+            if (first == std::string::npos || second == first)
+                throw UsageError("--random-worlds: '" + *spec + "' is not S:A:B");
+            const auto number = [&](const std::string &part) {
+                return static_cast<std::uint32_t>(parseInteger("random-worlds", part, 0, 4294967295ull));
+            };
+            line.randomWorlds = {number(spec->substr(0, first)), number(spec->substr(first + 1, second - first - 1)),
+                                 number(spec->substr(second + 1))};
+            if (line.randomWorlds[1] >= line.randomWorlds[2] || line.randomWorlds[2] - line.randomWorlds[1] > 1000)
+                throw UsageError("--random-worlds: need A < B and at most 1000 worlds");
+        }
+        for (const std::string &name : line.samplers)
+            if (findSampler(name)->learned && !line.learnedModels.fc)
+            {
+                try
+                {
+                    line.learnedModels =
+                        ompl_dirt::loadLearnedModels(line.models.empty() ? ompl_dirt::shippedModelDirectory() : line.models);
+                }
+                catch (const std::exception &e)
+                {
+                    throw UsageError(std::string("--models: ") + e.what());
+                }
+            }
         if (const auto log = text("log"))
         {
             if (log->empty())
@@ -544,12 +617,16 @@ namespace
     {
         const ompl_dirt::Footprint footprint{line.problem.vehicle.bodyLength, line.problem.vehicle.bodyWidth};
         std::vector<WorldEntry> worlds;
-        if (line.worlds.empty())
+        if (line.worlds.empty() && line.randomWorlds.empty())
             for (const std::string &name : ompl_dirt::defaultWorldNames())
                 worlds.push_back({ompl_dirt::defaultWorld(name), "embedded", ""});
         else
             for (const std::string &spec : line.worlds)
                 worlds.push_back({loadWorldByPathOrName(spec, footprint), spec, ""});
+        if (!line.randomWorlds.empty())
+            for (std::uint32_t k = line.randomWorlds[1]; k < line.randomWorlds[2]; ++k)
+                worlds.push_back({ompl_dirt::generateRandomWorld(line.randomWorlds[0], k),
+                                  "random " + std::to_string(line.randomWorlds[0]) + ":" + std::to_string(k), ""});
         std::set<std::string> used;
         for (WorldEntry &entry : worlds)
         {
@@ -711,7 +788,7 @@ namespace
             for (const std::string &samplerName : line.samplers)
             {
                 const SamplerChoice &samplerChoice = *findSampler(samplerName);
-                const ompl_dirt::ManeuverSamplerAllocator sampler = samplerChoice.allocator(problem);
+                const ompl_dirt::ManeuverSamplerAllocator sampler = samplerChoice.allocator(problem, line.learnedModels);
                 std::shared_ptr<ompl_dirt::DIRT> dirt = ompl_dirt::makeDirt(problem);
                 // Registered by name, so the log's "maneuver_sampler" parameter names it.
                 dirt->registerManeuverSampler(samplerChoice.name, sampler);
@@ -836,7 +913,7 @@ namespace
         if (std::isfinite(result.budget))
             std::cout << ", SST/RRT budget " << cell(result.budget, 4) << " s per run";
         std::cout << "\n";
-        std::cout << std::left << std::setw(16) << "planner" << std::setw(10) << "solved" << std::setw(30)
+        std::cout << std::left << std::setw(20) << "planner" << std::setw(10) << "solved" << std::setw(30)
                   << "median first solution (s)" << "mean final cost (s)\n";
         for (const ExperimentResult &experiment : result.experiments)
             for (const ot::Benchmark::PlannerExperiment &planner : experiment.data.planners)
@@ -856,7 +933,7 @@ namespace
                     }
                 }
                 const std::string solvedText = std::to_string(solved) + "/" + std::to_string(planner.runs.size());
-                std::cout << std::left << std::setw(16) << plannerLabel(planner.name) << std::setw(10) << solvedText
+                std::cout << std::left << std::setw(20) << plannerLabel(planner.name) << std::setw(10) << solvedText
                           << std::setw(30) << cell(medianOf(firstTimes), 4)
                           << cell(solved > 0 ? costSum / static_cast<double>(solved) : kInfinity, 2) << "\n";
             }

@@ -139,6 +139,7 @@ namespace
         std::string world = kDefaultWorld;             ///< a world file, or the name of an embedded world
         std::string planner = kDefaultPlanner;         ///< a PlannerChoice name
         std::string sampler = "random";                ///< maneuver sampler of DIRT, or RRT's directed sampler
+        std::string models;                            ///< model directory; empty: the shipped models
         std::optional<std::uint32_t> seed;             ///< unseeded when empty
         std::optional<double> seconds;                 ///< planning time budget (s); kDefaultSeconds when empty
         std::optional<unsigned long long> iterations;  ///< planner loop iteration budget; excludes seconds
@@ -232,8 +233,10 @@ namespace
              "draw the world, the search tree and the solution into OUT.svg")
             ("quiet", po::bool_switch(), "show only OMPL warnings and errors (OMPL log level warn)")
             ("sampler", po::value<std::string>()->value_name("NAME"),
-             "maneuver sampler: random (default) or curated; for dirt its maneuver sets, for rrt its directed "
-             "control sampler (the best of the curator's candidates towards the sample)")
+             "maneuver sampler: random (default), curated, fc-exploit, fc-all, conv-exploit or conv-all (the "
+             "learned ones use --models); for dirt its maneuver sets, for rrt its directed control sampler")
+            ("models", po::value<std::string>()->value_name("DIR"),
+             "directory with fc.model and conv.model (default: the shipped models, $OMPL_DIRT_MODELS if set)")
             ("integrator", po::value<std::string>()->value_name("rk4|euler"),
              "pose integration over one propagation step (default rk4)")
             ("min-steps", po::value<std::string>()->value_name("N"),
@@ -326,12 +329,17 @@ namespace
         line.quiet = vm["quiet"].as<bool>();
         if (const auto sampler = text("sampler"))
         {
-            if (*sampler != "random" && *sampler != "curated")
-                throw UsageError("--sampler: unknown sampler '" + *sampler + "' (expected random or curated)");
+            static const std::vector<std::string> known = {"random",  "curated",      "fc-exploit",
+                                                           "fc-all",  "conv-exploit", "conv-all"};
+            if (std::find(known.begin(), known.end(), *sampler) == known.end())
+                throw UsageError("--sampler: unknown sampler '" + *sampler +
+                                 "' (expected random, curated, fc-exploit, fc-all, conv-exploit or conv-all)");
             if (line.planner == "sst")
                 throw UsageError("--sampler: sst samples plain controls; use dirt or rrt");
             line.sampler = *sampler;
         }
+        if (const auto models = text("models"))
+            line.models = *models;
         if (const auto integrator = text("integrator"))
         {
             if (*integrator == "rk4")
@@ -441,16 +449,34 @@ namespace
         const ompl_dirt::World world = loadWorldByPathOrName(line.world, footprint);
         ompl_dirt::TreadedVehicleProblem problem(world, line.problem);
         oc::SimpleSetup &setup = problem.setup();
-        if (line.planner == "rrt" && line.sampler == "curated")
+        ompl_dirt::LearnedModels models;
+        if (line.sampler != "random" && line.sampler != "curated")
+        {
+            try
+            {
+                models = ompl_dirt::loadLearnedModels(line.models.empty() ? ompl_dirt::shippedModelDirectory()
+                                                                          : line.models);
+            }
+            catch (const std::exception &e)
+            {
+                throw UsageError(std::string("--models: ") + e.what());
+            }
+        }
+        // DIRT registers every sampler by name; RRT borrows the chosen one as its directed control sampler.
+        const std::shared_ptr<ompl_dirt::DIRT> registry = ompl_dirt::makeDirt(problem, models);
+        if (line.planner == "rrt" && line.sampler != "random")
+        {
+            registry->setManeuverSamplerName(line.sampler);
             problem.spaceInformation()->setDirectedControlSamplerAllocator(
-                [allocator = ompl_dirt::curatedSamplerAllocator(problem)](const oc::SpaceInformation *si)
-                    -> oc::DirectedControlSamplerPtr { return allocator(si); });
-        const ob::PlannerPtr planner = makePlanner(line.planner, problem);
+                [registry](const oc::SpaceInformation *si) -> oc::DirectedControlSamplerPtr {
+                    return registry->maneuverSamplerAllocator()(si);
+                });
+        }
+        const ob::PlannerPtr planner = line.planner == "dirt" ? registry : makePlanner(line.planner, problem);
         if (auto *dirt = dynamic_cast<ompl_dirt::DIRT *>(planner.get()))
         {
             dirt->setManeuverSamplerName(line.sampler);
-            dirt->setName("DIRT-" + std::string(1, static_cast<char>(std::toupper(line.sampler[0]))) +
-                          line.sampler.substr(1));
+            dirt->setName("DIRT-" + dirt->maneuverSamplerAllocator()(problem.spaceInformation().get())->name());
         }
         setup.setPlanner(planner);
         setup.setup();

@@ -18,3 +18,7 @@ target_include_directories(ompl_dirt PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_D
 target_link_libraries(ompl_dirt PUBLIC ompl_dirt_ompl Eigen3::Eigen PRIVATE fcl)
 target_compile_options(ompl_dirt PRIVATE -Wall -Wextra -Wpedantic)
 set_target_properties(ompl_dirt PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+
+# Shipped models: found in the source tree when built from it, else where `cmake --install` puts them.
+target_compile_definitions(ompl_dirt PRIVATE OMPL_DIRT_SOURCE_MODEL_DIR="${PROJECT_SOURCE_DIR}/models"
+                                             OMPL_DIRT_INSTALLED_MODEL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/ompl_dirt/models")

@@ -474,7 +474,7 @@ namespace ompl_dirt
             const std::vector<Maneuver> given(setSlots_.begin(), setSlots_.begin() + static_cast<long>(count));
             observer_(node->state, given);
         }
-        const bool informed = maneuverSampler_->informed();
+        const std::size_t informed = maneuverSampler_->informedMembers(count);
         for (std::size_t i = 0; i < setSlots_.size(); ++i)
         {
             if (i >= count)
@@ -486,7 +486,7 @@ namespace ompl_dirt
             c.control = setSlots_[i].control;
             c.steps = setSlots_[i].steps;
             c.end = storage_->takeState();
-            c.informed = informed;
+            c.informed = i < informed;
             propagateCandidate(node->state, c);
             node->pending.push_back(c);
         }

@@ -1,13 +1,42 @@
 #include "ompl_dirt/problem/PlannerFactory.h"
 
+#include <cstdlib>
+#include <filesystem>
+
 namespace ompl_dirt
 {
-    std::shared_ptr<DIRT> makeDirt(const TreadedVehicleProblem &problem)
+    std::string shippedModelDirectory()
+    {
+        if (const char *fromEnvironment = std::getenv("OMPL_DIRT_MODELS"))
+            return fromEnvironment;
+        std::error_code error;
+        if (std::filesystem::is_directory(OMPL_DIRT_SOURCE_MODEL_DIR, error))
+            return OMPL_DIRT_SOURCE_MODEL_DIR;
+        return OMPL_DIRT_INSTALLED_MODEL_DIR;
+    }
+
+    LearnedModels loadLearnedModels(const std::string &directory)
+    {
+        const std::filesystem::path dir(directory);
+        return {std::make_shared<const ManeuverNetworkModel>(loadModelFile((dir / "fc.model").string())),
+                std::make_shared<const ManeuverNetworkModel>(loadModelFile((dir / "conv.model").string()))};
+    }
+
+    std::shared_ptr<DIRT> makeDirt(const TreadedVehicleProblem &problem, const LearnedModels &models)
     {
         auto dirt = std::make_shared<DIRT>(problem.spaceInformation());
         dirt->setHeuristic([&problem](const ompl::base::State *s) { return problem.heuristic(s); });
         dirt->setPlanarRegionMetric(treadedPosition);
         dirt->registerManeuverSampler("curated", curatedSamplerAllocator(problem));
+        for (const auto &[prefix, model] : {std::pair<std::string, std::shared_ptr<const ManeuverNetworkModel>>{
+                                                "fc", models.fc},
+                                            {"conv", models.conv}})
+            if (model)
+            {
+                dirt->registerManeuverSampler(prefix + "-exploit",
+                                              learnedSamplerAllocator(problem, model, LearnedMode::Exploit));
+                dirt->registerManeuverSampler(prefix + "-all", learnedSamplerAllocator(problem, model, LearnedMode::All));
+            }
         return dirt;
     }
 

@@ -115,6 +115,11 @@ namespace ompl_dirt
         {
             return samplerName_;
         }
+        /// The allocator in use: the one set or selected by name; empty for the default random sampler.
+        const ManeuverSamplerAllocator &maneuverSamplerAllocator() const
+        {
+            return samplerAllocator_;
+        }
         /// Observe every maneuver set given to a node (e.g. to record training data).
         void setManeuverSetObserver(ManeuverSetObserver observer)
         {

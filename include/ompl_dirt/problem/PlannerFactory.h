@@ -3,15 +3,30 @@
 #include "ompl_dirt/planner/DIRT.h"
 #include "ompl_dirt/problem/TreadedVehicleProblem.h"
 #include "ompl_dirt/samplers/CuratedManeuverSampler.h"
+#include "ompl_dirt/samplers/LearnedManeuverSampler.h"
 
 #include <memory>
 
 namespace ompl_dirt
 {
+    /// Trained networks for the learned samplers; either may be empty.
+    struct LearnedModels
+    {
+        std::shared_ptr<const ManeuverNetworkModel> fc;
+        std::shared_ptr<const ManeuverNetworkModel> conv;
+    };
+
+    /// Where the shipped models are: $OMPL_DIRT_MODELS if set, else the source tree's models/ when it exists,
+    /// else the installed share/ompl_dirt/models.
+    std::string shippedModelDirectory();
+    /// Loads `directory`/fc.model and `directory`/conv.model. Throws ModelFileError for a missing or bad file.
+    LearnedModels loadLearnedModels(const std::string &directory = shippedModelDirectory());
+
     /// DIRT configured for a treaded-vehicle problem: the time heuristic, the planar (x, y) region metric, and
-    /// the samplers "random" (default) and "curated" selectable by the "maneuver_sampler" parameter.
+    /// the samplers selectable by the "maneuver_sampler" parameter: "random" (default), "curated", and for each
+    /// model given "fc-exploit", "fc-all", "conv-exploit", "conv-all".
     /// The problem must outlive the planner.
-    std::shared_ptr<DIRT> makeDirt(const TreadedVehicleProblem &problem);
+    std::shared_ptr<DIRT> makeDirt(const TreadedVehicleProblem &problem, const LearnedModels &models = {});
 
     /// The planar (x, y) position of a treaded-vehicle state.
     std::array<double, 2> treadedPosition(const ompl::base::State *state);

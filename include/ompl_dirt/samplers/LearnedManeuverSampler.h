@@ -5,6 +5,7 @@
 #include "ompl_dirt/samplers/ManeuverSampler.h"
 #include "ompl_dirt/world/World.h"
 
+#include <algorithm>
 #include <memory>
 #include <optional>
 #include <string>
@@ -68,6 +69,11 @@ namespace ompl_dirt
         bool informed() const override
         {
             return true;
+        }
+        /// Exploit mode: only u^0 comes from the network.
+        std::size_t informedMembers(std::size_t count) const override
+        {
+            return mode_ == LearnedMode::Exploit ? std::min<std::size_t>(count, 1) : count;
         }
         /// "FC-Exploit", "FC-All", "Conv-Exploit" or "Conv-All".
         std::string name() const override;

@@ -48,6 +48,13 @@ namespace ompl_dirt
         /// True if sampleManeuverSet() returns informed maneuvers (statistics tell them from random ones).
         virtual bool informed() const = 0;
 
+        /// How many of the first `count` members of the last set are informed; the rest are uniform random.
+        /// Default: all of them if informed(), none otherwise.
+        virtual std::size_t informedMembers(std::size_t count) const
+        {
+            return informed() ? count : 0;
+        }
+
         /// A short name for logs and planner names ("Random", "Curated", ...).
         virtual std::string name() const = 0;
 
