@@ -4,6 +4,7 @@
 #include "ompl_dirt/learning/LocalMaps.h"
 #include "ompl_dirt/learning/ManeuverNetwork.h"
 #include "ompl_dirt/problem/PlannerFactory.h"
+#include "ompl_dirt/problem/Seeding.h"
 #include "ompl_dirt/problem/TreadedVehicleProblem.h"
 #include "ompl_dirt/samplers/CuratedManeuverSampler.h"
 #include "ompl_dirt/samplers/LearnedManeuverSampler.h"
@@ -268,6 +269,33 @@ namespace
         si->freeState(state);
     }
     BENCHMARK(BM_LearnedSet)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMicrosecond);
+    /// 20,000 DIRT-Random iterations on a world, with the planar grid index (range(1) = 0) or OMPL's GNAT under
+    /// the same planar metric (range(1) = 1): what node removal on pruning costs in each.
+    void BM_DirtIterations(benchmark::State &bm)
+    {
+        const World world = worldByIndex(static_cast<int>(bm.range(0)));
+        const bool gnat = bm.range(1) != 0;
+        unsigned long long iterations = 0, freed = 0;
+        double planning = 0;
+        for (auto _ : bm)
+        {
+            reseedOmpl(1);
+            TreadedVehicleProblem problem(world);
+            auto dirt = makeDirt(problem);
+            if (gnat)
+                dirt->setRegionMetric(TreadedVehicleProblem::planarDistance);
+            dirt->setMaxIterations(20000);
+            problem.setup().setPlanner(dirt);
+            problem.setup().solve(ompl::base::plannerNonTerminatingCondition());
+            iterations += dirt->statistics().iterations;
+            freed += dirt->statistics().freedNodes + dirt->statistics().inactiveNodes;
+            planning += dirt->statistics().planningTime;
+        }
+        bm.counters["iterations_per_s"] = static_cast<double>(iterations) / planning;
+        bm.counters["removed_nodes_per_run"] = static_cast<double>(freed) / static_cast<double>(bm.iterations());
+        bm.SetLabel(std::string(worldLabel(static_cast<int>(bm.range(0)))) + (gnat ? " GNAT" : " planar grid"));
+    }
+    BENCHMARK(BM_DirtIterations)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMillisecond)->Iterations(3);
 }  // namespace
 
 int main(int argc, char **argv)

@@ -14,7 +14,7 @@ while [ $# -gt 0 ]; do
         *) echo "run-demo.sh: unknown argument '$1'" >&2; exit 2 ;;
     esac
 done
-samplers="${SAMPLERS:-random,curated}"
+samplers="${SAMPLERS:-random,curated,fc-exploit,fc-all,conv-exploit,conv-all}"
 
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DOMPL_DIRT_BUILD_TESTS=OFF
 cmake --build build -j"$jobs" --target ompl_dirt_plan ompl_dirt_benchmark ompl_dirt_report
@@ -27,7 +27,7 @@ ompl_benchmark_statistics -d results/demo.db results/demo.*.log > /dev/null
 ./build/benchmarks/ompl_dirt_report results/demo.db --markdown results/demo.md --plots results/plots
 
 for world in Greedy Explore; do
-    ./build/demos/ompl_dirt_plan --world "$world" --planner dirt --sampler curated --seed 1 \
+    ./build/demos/ompl_dirt_plan --world "$world" --planner dirt --sampler fc-all --seed 1 \
         --iterations "$iterations" --quiet --svg "results/${world,,}_dirt.svg" > /dev/null || true
 done
 echo
