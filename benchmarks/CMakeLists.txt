@@ -6,14 +6,14 @@ target_compile_options(ompl_dirt_microbenchmarks PRIVATE -Wall -Wextra)
 
 # DIRT against OMPL's SST and RRT with ompl::tools::Benchmark; its logs load into ompl_benchmark_statistics.
 add_executable(ompl_dirt_benchmark ompl_dirt_benchmark.cpp)
-target_link_libraries(ompl_dirt_benchmark PRIVATE ompl_dirt Boost::program_options)
+target_link_libraries(ompl_dirt_benchmark PRIVATE ompl_dirt_cli ompl_dirt Boost::program_options)
 target_compile_definitions(ompl_dirt_benchmark PRIVATE OMPL_DIRT_BUILD_TYPE="$<CONFIG>")
 target_compile_options(ompl_dirt_benchmark PRIVATE -Wall -Wextra -Wpedantic)
 
 # The paper's table and SVG plots from the database ompl_benchmark_statistics makes.
 find_package(SQLite3 REQUIRED)
 add_executable(ompl_dirt_report ompl_dirt_report.cpp)
-target_link_libraries(ompl_dirt_report PRIVATE SQLite::SQLite3)
+target_link_libraries(ompl_dirt_report PRIVATE ompl_dirt_cli SQLite::SQLite3)
 target_compile_options(ompl_dirt_report PRIVATE -Wall -Wextra -Wpedantic)
 
 install(TARGETS ompl_dirt_benchmark ompl_dirt_report RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

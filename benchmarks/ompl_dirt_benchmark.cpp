@@ -12,6 +12,8 @@
 // measured just before (the mean, so that a single slow DIRT run does not inflate it; DirtStatistics::planningTime,
 // so that the Benchmark's bookkeeping around solve() is not counted).
 
+#include "common/CommandLineSupport.h"
+#include "common/ProblemArguments.h"
 #include "ompl_dirt/planner/DIRT.h"
 #include "ompl_dirt/planner/SSTWithProgress.h"
 #include "ompl_dirt/problem/PlannerFactory.h"
@@ -26,16 +28,13 @@
 #include <ompl/control/planners/rrt/RRT.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/util/Console.h>
-#include <ompl/util/Exception.h>
 
 #include <boost/program_options.hpp>
 
 #include <algorithm>
-#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <iomanip>
@@ -58,11 +57,13 @@ namespace ob = ompl::base;
 namespace oc = ompl::control;
 namespace ot = ompl::tools;
 namespace po = boost::program_options;
+namespace cli = ompl_dirt::cli;
 
 namespace
 {
+    using cli::formatNumber, cli::kExitFailure, cli::kExitOk, cli::kExitUsage, cli::UsageError;
+
     constexpr const char *kProgram = "ompl_dirt_benchmark";
-    constexpr int kExitOk = 0, kExitFailure = 1, kExitUsage = 2;
     constexpr double kInfinity = std::numeric_limits<double>::infinity();
     constexpr unsigned int kMaxRuns = 1000;           // run k of seed S uses S*1000+k: k stays below 1000
     constexpr unsigned long long kMaxSeed = 4294966;  // S*1000+999 still fits OMPL's 32-bit seed
@@ -70,13 +71,6 @@ namespace
     // ompl::tools::Benchmark stops a run when the whole process's memory grows by this much over its start; it is
     // not a budget here, so it is set out of reach.
     constexpr double kMemoryLimitMb = 1024.0 * 1024.0;
-
-    /// A command line that cannot be used. main() prints it as one line, exit code 2.
-    class UsageError : public std::runtime_error
-    {
-    public:
-        using std::runtime_error::runtime_error;
-    };
 
     // ---- Planners --------------------------------------------------------------------------------------------
 
@@ -267,58 +261,6 @@ namespace
         }
     };
 
-    std::string formatNumber(double value, int precision = 6)
-    {
-        std::ostringstream text;
-        text.precision(precision);
-        text << value;
-        return text.str();
-    }
-
-    [[noreturn]] void badValue(const std::string &flag, const std::string &value, const std::string &expected)
-    {
-        throw UsageError("--" + flag + ": '" + value + "' is not " + expected);
-    }
-
-    unsigned long long parseInteger(const std::string &flag, const std::string &value, unsigned long long min,
-                                    unsigned long long max)
-    {
-        const std::string expected = "an integer from " + std::to_string(min) + " to " + std::to_string(max);
-        if (value.empty() || !std::all_of(value.begin(), value.end(), [](unsigned char c) { return std::isdigit(c); }))
-            badValue(flag, value, expected);
-        try
-        {
-            std::size_t used = 0;
-            const unsigned long long parsed = std::stoull(value, &used);
-            if (used == value.size() && parsed >= min && parsed <= max)
-                return parsed;
-        }
-        catch (const std::exception &)
-        {
-        }
-        badValue(flag, value, expected);
-    }
-
-    double parsePositiveReal(const std::string &flag, const std::string &value, double max)
-    {
-        std::ostringstream expected;
-        expected << "a number > 0 and <= " << max;
-        double parsed = std::numeric_limits<double>::quiet_NaN();
-        try
-        {
-            std::size_t used = 0;
-            parsed = std::stod(value, &used);
-            if (used != value.size())
-                parsed = std::numeric_limits<double>::quiet_NaN();
-        }
-        catch (const std::exception &)
-        {
-        }
-        if (!(std::isfinite(parsed) && parsed > 0.0 && parsed <= max))
-            badValue(flag, value, expected.str());
-        return parsed;
-    }
-
     std::string plannerNames()
     {
         std::string names = "dirt";
@@ -329,7 +271,6 @@ namespace
 
     po::options_description optionsDescription()
     {
-        const CommandLine defaults;
         po::options_description options("Options", 110, 60);
         // Values are taken as text and parsed here, so every bad value gets a message naming its flag.
         options.add_options()
@@ -359,15 +300,9 @@ namespace
              "experiment, OUT.<world>.<planners>.log (e.g. OUT.greedy.sst-rrt.log) the wall-time-budgeted one")
             ("quick", po::bool_switch(),
              ("a short run for CI: " + std::to_string(kQuickRuns) + " runs, " + std::to_string(kQuickIterations) +
-              " iterations, unless --runs or --iterations are given").c_str())
-            ("integrator", po::value<std::string>()->value_name("rk4|euler"),
-             "pose integration over one propagation step (default rk4)")
-            ("min-steps", po::value<std::string>()->value_name("N"),
-             ("shortest maneuver, in propagation steps of " + formatNumber(defaults.problem.propagationStep) +
-              " s (default " + std::to_string(defaults.problem.minControlSteps) + ")").c_str())
-            ("max-steps", po::value<std::string>()->value_name("N"),
-             ("longest maneuver, in propagation steps (default " + std::to_string(defaults.problem.maxControlSteps) +
-              ")").c_str())
+              " iterations, unless --runs or --iterations are given").c_str());
+        cli::addProblemFlags(options);
+        options.add_options()
             ("time-factor", po::value<std::string>()->value_name("F"),
              "wall-time budget of an SST or RRT run = F x the mean planning time of the DIRT runs on the same "
              "world (default 1.0)")
@@ -427,35 +362,19 @@ namespace
     CommandLine parseCommandLine(int argc, char **argv)
     {
         CommandLine line;
-        po::variables_map vm;
-        try
-        {
-            const po::positional_options_description noPositionals;
-            po::store(po::command_line_parser(argc, argv).options(optionsDescription()).positional(noPositionals).run(),
-                      vm);
-            po::notify(vm);
-        }
-        catch (const po::error &e)
-        {
-            throw UsageError(std::string(e.what()) + " (see --help)");
-        }
+        const po::variables_map vm = cli::parseFlags(argc, argv, optionsDescription());
         if (vm.count("help"))
         {
             line.help = true;
             return line;
         }
-        const auto text = [&vm](const char *flag) -> std::optional<std::string> {
-            if (!vm.count(flag))
-                return std::nullopt;
-            return vm[flag].as<std::string>();
-        };
+        const auto text = [&vm](const char *flag) { return cli::flagText(vm, flag); };
 
         if (vm.count("world"))
         {
             line.worlds = vm["world"].as<std::vector<std::string>>();
             for (const std::string &world : line.worlds)
-                if (world.empty())
-                    throw UsageError("--world: empty file name");
+                cli::requireNonEmpty("world", world, "file name");
         }
         if (const auto planners = text("planners"))
         {
@@ -489,25 +408,21 @@ namespace
             line.iterations = kQuickIterations;
         }
         if (const auto runs = text("runs"))
-            line.runs = static_cast<unsigned int>(parseInteger("runs", *runs, 1, kMaxRuns));
+            line.runs = static_cast<unsigned int>(cli::parseInteger("runs", *runs, 1, kMaxRuns));
         if (const auto iterations = text("iterations"))
             line.iterations = static_cast<unsigned int>(
-                parseInteger("iterations", *iterations, 1, std::numeric_limits<unsigned int>::max()));
+                cli::parseInteger("iterations", *iterations, 1, std::numeric_limits<unsigned int>::max()));
         if (const auto seed = text("seed"))
-            line.seed = static_cast<std::uint32_t>(parseInteger("seed", *seed, 1, kMaxSeed));
+            line.seed = static_cast<std::uint32_t>(cli::parseInteger("seed", *seed, 1, kMaxSeed));
         if (const auto models = text("models"))
-        {
-            if (models->empty())
-                throw UsageError("--models: empty directory name");
-            line.models = *models;
-        }
+            line.models = cli::requireNonEmpty("models", *models, "directory name");
         if (const auto spec = text("random-worlds"))
         {
             const auto first = spec->find(':'), second = spec->rfind(':');
             if (first == std::string::npos || second == first)
                 throw UsageError("--random-worlds: '" + *spec + "' is not S:A:B");
             const auto number = [&](const std::string &part) {
-                return static_cast<std::uint32_t>(parseInteger("random-worlds", part, 0, 4294967295ull));
+                return static_cast<std::uint32_t>(cli::parseInteger("random-worlds", part, 0, 4294967295ull));
             };
             line.randomWorlds = {number(spec->substr(0, first)), number(spec->substr(first + 1, second - first - 1)),
                                  number(spec->substr(second + 1))};
@@ -516,87 +431,26 @@ namespace
         }
         for (const std::string &name : line.samplers)
             if (findSampler(name)->learned && !line.learnedModels.fc)
-            {
-                try
-                {
-                    line.learnedModels =
-                        ompl_dirt::loadLearnedModels(line.models.empty() ? ompl_dirt::shippedModelDirectory() : line.models);
-                }
-                catch (const std::exception &e)
-                {
-                    throw UsageError(std::string("--models: ") + e.what());
-                }
-            }
+                line.learnedModels = cli::loadModelsFlag(line.models);
         if (const auto log = text("log"))
-        {
-            if (log->empty())
-                throw UsageError("--log: empty file name");
-            line.log = *log;
-        }
-        if (const auto integrator = text("integrator"))
-        {
-            if (*integrator == "rk4")
-                line.problem.vehicle.integrator = ompl_dirt::Integrator::RungeKutta4;
-            else if (*integrator == "euler")
-                line.problem.vehicle.integrator = ompl_dirt::Integrator::Euler;
-            else
-                throw UsageError("--integrator: unknown integrator '" + *integrator + "' (expected rk4 or euler)");
-        }
-        constexpr unsigned long long kMaxSteps = 100000;
-        if (const auto steps = text("min-steps"))
-            line.problem.minControlSteps = static_cast<unsigned int>(parseInteger("min-steps", *steps, 1, kMaxSteps));
-        if (const auto steps = text("max-steps"))
-            line.problem.maxControlSteps = static_cast<unsigned int>(parseInteger("max-steps", *steps, 1, kMaxSteps));
-        if (line.problem.minControlSteps > line.problem.maxControlSteps)
-            throw UsageError("--min-steps (" + std::to_string(line.problem.minControlSteps) +
-                             ") exceeds --max-steps (" + std::to_string(line.problem.maxControlSteps) + ")");
+            line.log = cli::requireNonEmpty("log", *log, "file name");
+        cli::readProblemFlags(vm, line.problem);
         if (const auto factor = text("time-factor"))
-            line.timeFactor = parsePositiveReal("time-factor", *factor, 1e6);
+            line.timeFactor = cli::parsePositiveNumber("time-factor", *factor, 1e6);
         if (const auto seconds = text("max-time"))
-            line.maxTime = parsePositiveReal("max-time", *seconds, 1e6);
+            line.maxTime = cli::parsePositiveNumber("max-time", *seconds, 1e6);
         if (const auto seconds = text("budget"))
-            line.budget = parsePositiveReal("budget", *seconds, 1e6);
+            line.budget = cli::parsePositiveNumber("budget", *seconds, 1e6);
         if (const auto seconds = text("progress-interval"))
-            line.progressInterval = parsePositiveReal("progress-interval", *seconds, 10.0);
+            line.progressInterval = cli::parsePositiveNumber("progress-interval", *seconds, 10.0);
         if (!line.has("dirt") && !line.timedPlanners().empty() && !line.budget)
             throw UsageError("--planners without dirt needs --budget S (the wall time of one SST or RRT run)");
 
-        // Fail before benchmarking, not after an hour of it.
-        const std::filesystem::path parent = std::filesystem::path(line.log).parent_path();
-        std::error_code error;
-        if (!parent.empty() && !std::filesystem::is_directory(parent, error))
-            throw UsageError("--log: directory '" + parent.string() + "' does not exist");
+        cli::requireParentDirectory("log", line.log);  // before benchmarking, not after an hour of it
         return line;
     }
 
     // ---- Worlds --------------------------------------------------------------------------------------------
-
-    bool equalsIgnoringCase(const std::string &a, const std::string &b)
-    {
-        return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](unsigned char x, unsigned char y) {
-                   return std::tolower(x) == std::tolower(y);
-               });
-    }
-
-    /// A world file when one exists at `spec`, else an embedded world of that name.
-    ompl_dirt::World loadWorldByPathOrName(const std::string &spec, const ompl_dirt::Footprint &footprint)
-    {
-        std::error_code error;
-        const std::filesystem::file_status status = std::filesystem::status(spec, error);
-        if (std::filesystem::exists(status))
-        {
-            if (std::filesystem::is_directory(status))
-                throw UsageError("--world: '" + spec + "' is a directory, not a world file");
-            return ompl_dirt::loadWorld(spec, footprint);
-        }
-        for (const std::string &name : ompl_dirt::defaultWorldNames())
-            if (equalsIgnoringCase(name, spec))
-                return ompl_dirt::defaultWorld(name);
-        std::string names;
-        for (const std::string &name : ompl_dirt::defaultWorldNames())
-            names += (names.empty() ? "" : ", ") + name;
-        throw UsageError("--world: no world file '" + spec + "' (nor an embedded world of that name: " + names + ")");
-    }
 
     struct WorldEntry
     {
@@ -604,14 +458,6 @@ namespace
         std::string source;  ///< the --world argument, or "embedded"
         std::string slug;    ///< lower-case file name part, unique among the worlds
     };
-
-    std::string slugOf(const std::string &name)
-    {
-        std::string slug;
-        for (unsigned char c : name)
-            slug += std::isalnum(c) ? static_cast<char>(std::tolower(c)) : '_';
-        return slug.empty() ? "world" : slug;
-    }
 
     std::vector<WorldEntry> loadWorlds(const CommandLine &line)
     {
@@ -622,7 +468,7 @@ namespace
                 worlds.push_back({ompl_dirt::defaultWorld(name), "embedded", ""});
         else
             for (const std::string &spec : line.worlds)
-                worlds.push_back({loadWorldByPathOrName(spec, footprint), spec, ""});
+                worlds.push_back({cli::loadWorldByPathOrName(spec, footprint), spec, ""});
         if (!line.randomWorlds.empty())
             for (std::uint32_t k = line.randomWorlds[1]; k < line.randomWorlds[2]; ++k)
                 worlds.push_back({ompl_dirt::generateRandomWorld(line.randomWorlds[0], k),
@@ -630,7 +476,7 @@ namespace
         std::set<std::string> used;
         for (WorldEntry &entry : worlds)
         {
-            const std::string base = slugOf(entry.world.name);
+            const std::string base = cli::slugOf(entry.world.name, "world");
             entry.slug = base;
             for (int i = 2; used.count(entry.slug) != 0; ++i)
                 entry.slug = base + "-" + std::to_string(i);
@@ -804,11 +650,9 @@ namespace
             recorder.attach(benchmark);
             addCommonParameters(benchmark, line, entry);
             benchmark.addExperimentParameter("iteration budget", "INTEGER", std::to_string(line.iterations));
-            std::string joined;
-            for (const std::string &name : dirtNames)
-                joined += (joined.empty() ? "" : ", ") + name;
-            std::cout << entry.world.name << ": " << joined << ", " << line.runs << " runs of " << line.iterations
-                      << " iterations each (cap " << formatNumber(line.maxTime) << " s per run)" << std::endl;
+            std::cout << entry.world.name << ": " << cli::join(dirtNames) << ", " << line.runs << " runs of "
+                      << line.iterations << " iterations each (cap " << formatNumber(line.maxTime) << " s per run)"
+                      << std::endl;
             benchmark.benchmark(makeRequest(line, line.maxTime));
 
             const std::vector<double> times = recorder.dirtPlanningTimes(dirtNames.front());
@@ -875,33 +719,13 @@ namespace
         }
     }
 
-    /// Median with unsolved runs as +inf: finite only when at least half of the runs solved.
-    double medianOf(std::vector<double> values)
-    {
-        if (values.empty())
-            return std::numeric_limits<double>::quiet_NaN();
-        std::sort(values.begin(), values.end());
-        const std::size_t n = values.size();
-        return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-    }
-
-    std::string plannerLabel(const std::string &name)
-    {
-        for (const std::string prefix : {"control_", "geometric_"})
-            if (name.rfind(prefix, 0) == 0)
-                return name.substr(prefix.size());
-        return name;
-    }
-
     std::string cell(double value, int decimals)
     {
         if (std::isnan(value))
             return "n/a";
         if (std::isinf(value))
             return "none";
-        std::ostringstream text;
-        text << std::fixed << std::setprecision(decimals) << value;
-        return text.str();
+        return cli::formatFixed(value, decimals);
     }
 
     void printSummary(const WorldResult &result)
@@ -925,6 +749,7 @@ namespace
                 {
                     const bool exact = numberOf(run, "solved BOOLEAN") == 1.0;
                     const double first = numberOf(run, "first solution time REAL");
+                    // Unsolved as +inf: the median is finite only when at least half of the runs solved.
                     firstTimes.push_back(exact && std::isfinite(first) ? first : kInfinity);
                     if (exact)
                     {
@@ -933,8 +758,8 @@ namespace
                     }
                 }
                 const std::string solvedText = std::to_string(solved) + "/" + std::to_string(planner.runs.size());
-                std::cout << std::left << std::setw(20) << plannerLabel(planner.name) << std::setw(10) << solvedText
-                          << std::setw(30) << cell(medianOf(firstTimes), 4)
+                std::cout << std::left << std::setw(20) << cli::plannerLabel(planner.name) << std::setw(10)
+                          << solvedText << std::setw(30) << cell(cli::median(firstTimes), 4)
                           << cell(solved > 0 ? costSum / static_cast<double>(solved) : kInfinity, 2) << "\n";
             }
         std::cout << std::right;
@@ -989,59 +814,24 @@ namespace
         std::cout.flush();
         return kExitOk;
     }
-
-    int fail(const std::string &message, int code)
-    {
-        std::string text = message;
-        std::replace(text.begin(), text.end(), '\n', ' ');
-        std::replace(text.begin(), text.end(), '\r', ' ');
-        std::cout.flush();
-        std::cerr << kProgram << ": error: " << text << std::endl;
-        return code;
-    }
 }  // namespace
 
 int main(int argc, char **argv)
 {
     CommandLine line;
-    try
-    {
+    // What fails before benchmarking (the command line, a world file) is the user's to fix: exit 2 for any error.
+    const int checked = cli::runReportingErrors(kProgram, kExitUsage, [&] {
         line = parseCommandLine(argc, argv);
-        if (line.help)
-        {
-            printHelp(std::cout);
-            return kExitOk;
-        }
-        // Worlds are loaded (and checked) before anything runs.
-        loadWorlds(line);
-    }
-    catch (const UsageError &e)
+        if (!line.help)
+            loadWorlds(line);  // loaded (and checked) before anything runs
+        return kExitOk;
+    });
+    if (checked != kExitOk)
+        return checked;
+    if (line.help)
     {
-        return fail(e.what(), kExitUsage);
+        printHelp(std::cout);
+        return kExitOk;
     }
-    catch (const ompl_dirt::WorldFileError &e)
-    {
-        return fail(e.what(), kExitUsage);
-    }
-    catch (const ompl::Exception &e)
-    {
-        return fail(e.what(), kExitUsage);
-    }
-    catch (const std::exception &e)
-    {
-        return fail(e.what(), kExitUsage);
-    }
-
-    try
-    {
-        return benchmarkAll(line);
-    }
-    catch (const std::exception &e)
-    {
-        return fail(e.what(), kExitFailure);
-    }
-    catch (...)
-    {
-        return fail("unexpected error", kExitFailure);
-    }
+    return cli::runReportingErrors(kProgram, kExitFailure, [&] { return benchmarkAll(line); });
 }

@@ -2,8 +2,10 @@
 // `ompl_benchmark_statistics -d DB LOG...` makes of ompl_dirt_benchmark's logs. Run with --help for the usage.
 //
 // The path of one report through this file: main() -> parseCommandLine() -> readDatabase() (experiments, runs,
-// progress; grouped by experiment name, i.e. world, then planner) -> summarise() per planner -> writeMarkdown()
-// -> plotBestCost() and plotSuccess() with SvgLinePlot.
+// progress; grouped by experiment name, i.e. world, then planner) -> summarise() and totalEdgeOutcomes() per planner
+// -> markdownFor() -> plotBestCost() and plotSuccess() with SvgLinePlot.
+
+#include "common/CommandLineSupport.h"
 
 #include <sqlite3.h>
 
@@ -26,21 +28,16 @@
 #include <vector>
 
 namespace fs = std::filesystem;
+namespace cli = ompl_dirt::cli;
 
 namespace
 {
+    using cli::kExitFailure, cli::kExitOk, cli::UsageError;
+
     constexpr const char *kProgram = "ompl_dirt_report";
-    constexpr int kExitOk = 0, kExitFailure = 1, kExitUsage = 2;
     constexpr double kInfinity = std::numeric_limits<double>::infinity();
     constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
     constexpr int kGridPoints = 200;  // time grid of the plots
-
-    /// A command line or database that cannot be used: one line on stderr, exit code 2.
-    class UsageError : public std::runtime_error
-    {
-    public:
-        using std::runtime_error::runtime_error;
-    };
 
     // ---- SQLite ---------------------------------------------------------------------------------------------
 
@@ -152,6 +149,26 @@ namespace
 
     // ---- The data ----------------------------------------------------------------------------------------------
 
+    /// What became of DIRT's candidate edges of one kind (DirtStatistics::EdgeOutcomes, logged as the run columns
+    /// "<kind>_edges_accepted" etc.).
+    struct EdgeOutcomes
+    {
+        unsigned long long accepted = 0, collision = 0, pruned = 0, branchAndBound = 0;
+
+        unsigned long long tried() const
+        {
+            return accepted + collision + pruned + branchAndBound;
+        }
+        EdgeOutcomes &operator+=(const EdgeOutcomes &other)
+        {
+            accepted += other.accepted;
+            collision += other.collision;
+            pruned += other.pruned;
+            branchAndBound += other.branchAndBound;
+            return *this;
+        }
+    };
+
     /// One benchmark run. Missing values are NaN, "no solution" is +inf.
     struct Run
     {
@@ -162,7 +179,16 @@ namespace
         double firstIterations = kNaN, firstTime = kNaN, firstCost = kNaN;
         double bestIterations = kNaN, bestCost = kNaN, bestTime = kNaN;
         std::vector<std::pair<double, double>> progress;  ///< (time, best cost or inf), by time
+        std::optional<EdgeOutcomes> informedEdges, randomEdges;  ///< none for planners other than DIRT
     };
+
+    /// A kind of DIRT's candidate edges: the prefix of its run columns and where a Run keeps it.
+    struct EdgeKind
+    {
+        const char *name;
+        std::optional<EdgeOutcomes> Run::*outcomes;
+    };
+    const EdgeKind kEdgeKinds[] = {{"informed", &Run::informedEdges}, {"random", &Run::randomEdges}};
 
     struct PlannerRuns
     {
@@ -199,12 +225,16 @@ namespace
         }
     };
 
-    std::string plannerLabel(const std::string &name)
+    /// The columns accepted, collision, pruned, branch_and_bound of one edge kind, from `first` on; none when the
+    /// run lacks one (not a DIRT run).
+    std::optional<EdgeOutcomes> edgeOutcomesAt(const Database::Statement &s, int first)
     {
-        for (const std::string prefix : {"control_", "geometric_"})
-            if (name.rfind(prefix, 0) == 0)
-                return name.substr(prefix.size());
-        return name;
+        const std::optional<double> accepted = s.number(first), collision = s.number(first + 1),
+                                    pruned = s.number(first + 2), branchAndBound = s.number(first + 3);
+        if (!accepted || !collision || !pruned || !branchAndBound)
+            return std::nullopt;
+        const auto count = [](double value) { return static_cast<unsigned long long>(value); };
+        return EdgeOutcomes{count(*accepted), count(*collision), count(*pruned), count(*branchAndBound)};
     }
 
     std::vector<Experiment> readDatabase(const std::string &path)
@@ -250,16 +280,20 @@ namespace
         }
 
         // Columns a benchmark log may lack (other tools' logs) are read as NULL.
-        const std::vector<std::string> wanted = {"solved",
-                                                 "time",
-                                                 "solution_duration",
-                                                 "iterations",
-                                                 "first_solution_iterations",
-                                                 "first_solution_time",
-                                                 "first_solution_cost",
-                                                 "best_solution_iterations",
-                                                 "best_solution_time",
-                                                 "best_solution_cost"};
+        std::vector<std::string> wanted = {"solved",
+                                           "time",
+                                           "solution_duration",
+                                           "iterations",
+                                           "first_solution_iterations",
+                                           "first_solution_time",
+                                           "first_solution_cost",
+                                           "best_solution_iterations",
+                                           "best_solution_time",
+                                           "best_solution_cost"};
+        const int firstEdgeColumn = 3 + static_cast<int>(wanted.size());
+        for (const EdgeKind &kind : kEdgeKinds)
+            for (const char *outcome : {"accepted", "collision", "pruned", "branch_and_bound"})  // as edgeOutcomesAt()
+                wanted.push_back(std::string(kind.name) + "_edges_" + outcome);
         std::string select = "SELECT runs.id, runs.experimentid, plannerConfigs.name";
         for (const std::string &column : wanted)
             select += runColumns.count(column) ? ", runs." + column : ", NULL";
@@ -292,9 +326,11 @@ namespace
             run.bestIterations = value(10, kNaN);
             run.bestTime = value(11, kNaN);
             run.bestCost = value(12, kNaN);
+            for (std::size_t k = 0; k < std::size(kEdgeKinds); ++k)
+                run.*kEdgeKinds[k].outcomes = edgeOutcomesAt(s, firstEdgeColumn + 4 * static_cast<int>(k));
             rowOfId[static_cast<long long>(*runId)] = rows.size();
             rows.push_back({static_cast<long long>(*runId), experimentOfId[static_cast<long long>(*experimentId)],
-                            plannerLabel(s.text(2)), run});
+                            cli::plannerLabel(s.text(2)), run});
         }
         if (rows.empty())
             throw UsageError("'" + path + "' holds no benchmark runs");
@@ -369,22 +405,13 @@ namespace
     }
 
     /// Median over all runs, a run without a solution counting +inf; NaN if some solved run lacks the value.
-    double median(std::vector<double> values)
-    {
-        if (values.empty() || std::any_of(values.begin(), values.end(), [](double v) { return std::isnan(v); }))
-            return kNaN;
-        std::sort(values.begin(), values.end());
-        const std::size_t n = values.size();
-        return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-    }
-
     template <class Value>
     double medianOverRuns(const PlannerRuns &planner, Value value)
     {
         std::vector<double> values;
         for (const Run &run : planner.runs)
             values.push_back(run.solved ? value(run) : kInfinity);
-        return median(values);
+        return cli::median(values);
     }
 
     struct Summary
@@ -423,6 +450,22 @@ namespace
         return s;
     }
 
+    /// The outcomes of one edge kind summed over the runs that report them; none when no run does.
+    std::optional<EdgeOutcomes> totalEdgeOutcomes(const PlannerRuns &planner, const EdgeKind &kind)
+    {
+        std::optional<EdgeOutcomes> total;
+        for (const Run &run : planner.runs)
+        {
+            const std::optional<EdgeOutcomes> &outcomes = run.*kind.outcomes;
+            if (!outcomes)
+                continue;
+            if (!total)
+                total.emplace();
+            *total += *outcomes;
+        }
+        return total;
+    }
+
     // ---- Markdown -----------------------------------------------------------------------------------------------
 
     std::string fixed(double value, int decimals)
@@ -431,9 +474,7 @@ namespace
             return "N/A";
         if (std::isinf(value))
             return "∞";
-        std::ostringstream text;
-        text << std::fixed << std::setprecision(decimals) << value;
-        return text.str();
+        return cli::formatFixed(value, decimals);
     }
 
     /// Three significant digits, never in exponent notation.
@@ -480,18 +521,12 @@ namespace
         std::vector<std::string> dirt, timed;
         for (const PlannerRuns &p : experiment.planners)
             (p.name.rfind("DIRT", 0) == 0 ? dirt : timed).push_back(p.name);
-        const auto join = [](const std::vector<std::string> &names) {
-            std::string text;
-            for (const std::string &n : names)
-                text += (text.empty() ? "" : ", ") + n;
-            return text;
-        };
         out << "Runs per planner: " << experiment.value("runcount") << ".";
         if (!dirt.empty() && !iterations.empty())
-            out << " " << join(dirt) << ": " << iterations << " iterations per run.";
+            out << " " << cli::join(dirt) << ": " << iterations << " iterations per run.";
         if (!timed.empty() && !budget.empty())
         {
-            out << " " << join(timed) << ": " << significant(std::stod(budget)) << " s of wall time per run";
+            out << " " << cli::join(timed) << ": " << significant(std::stod(budget)) << " s of wall time per run";
             if (!factor.empty() && !experiment.value("meandirttime").empty() &&
                 std::isfinite(std::stod(experiment.value("meandirttime"))))
                 out << " (" << factor << " × the mean DIRT planning time)";
@@ -513,12 +548,36 @@ namespace
         return markdownText(out.str());
     }
 
-    std::string slugOf(const std::string &name)
+    /// The third table: per DIRT planner and edge kind, what became of the candidate edges over all runs. Empty
+    /// when no planner of the experiment reports them.
+    std::string maneuverOutcomesTable(const Experiment &experiment)
     {
-        std::string slug;
-        for (unsigned char c : name)
-            slug += std::isalnum(c) ? static_cast<char>(std::tolower(c)) : '_';
-        return slug.empty() ? "experiment" : slug;
+        std::ostringstream rows;
+        for (const PlannerRuns &planner : experiment.planners)
+            for (const EdgeKind &kind : kEdgeKinds)
+            {
+                const std::optional<EdgeOutcomes> total = totalEdgeOutcomes(planner, kind);
+                if (!total)
+                    continue;
+                const double collisionFraction =
+                    total->tried() == 0 ? kNaN
+                                        : static_cast<double>(total->collision) / static_cast<double>(total->tried());
+                rows << "| " << markdownText(planner.name) << " | " << kind.name << " | " << total->accepted << " | "
+                     << total->collision << " | " << total->pruned << " | " << total->branchAndBound << " | "
+                     << fixed(collisionFraction, 3) << " |\n";
+            }
+        if (rows.str().empty())
+            return "";
+        return "\nManeuver outcomes (DIRT's candidate edges, summed over the runs):\n\n"
+               "| Planner | Edges | Accepted | Collision | Pruned | Branch and bound | Collision fraction |\n"
+               "|---|---|---:|---:|---:|---:|---:|\n" +
+               rows.str() +
+               "\nInformed edges are the informed members of a node's maneuver set (curated and learned samplers), "
+               "random edges uniform random maneuvers (the random sampler's sets, a set's random members, and the "
+               "random tail once a set is used up). Accepted: added to the tree; collision: a propagation step was "
+               "invalid; pruned: a dominating region swallowed the new one; branch and bound: it could not beat the "
+               "best solution any more. Collision fraction: the fraction of the tried edges (all four) that "
+               "collided; N/A when none was tried.\n";
     }
 
     struct PlotFiles
@@ -561,6 +620,7 @@ namespace
                 md << "| " << markdownText(experiment.planners[p].name) << " | "
                    << fixed(summaries[p].medianFirstIterations, 0) << " | " << fixed(summaries[p].medianFirstCost, 2)
                    << " | " << fixed(summaries[p].medianFinalCost, 2) << " |\n";
+            md << maneuverOutcomesTable(experiment);
             md << "\n" << describeExperiment(experiment) << "\n";
             if (e < plots.size())
                 md << "\n![" << markdownText(experiment.name) << ": best cost over time](" << plots[e].bestCost
@@ -876,7 +936,7 @@ namespace
                 std::vector<double> atT;
                 for (const auto &values : perRun)
                     atT.push_back(values[i]);
-                series.points.emplace_back(grid[i], median(atT));
+                series.points.emplace_back(grid[i], cli::median(atT));
             }
             plot.add(series);
         }
@@ -921,7 +981,9 @@ namespace
             << "Reads DB, made by `ompl_benchmark_statistics -d DB LOG...` from ompl_dirt_benchmark's logs, and\n"
             << "prints per experiment (world) the DIRT paper's table as Markdown: NumSolns, FirstSolnIters,\n"
             << "FirstSolnCost, FinalSolnIters, FinalSolnCost, the median time to a first solution and the\n"
-            << "iterations per second of each planner (a note under each table says which statistic each is).\n"
+            << "iterations per second of each planner, and for DIRT the maneuver outcomes: how many of its informed\n"
+            << "and random candidate edges were accepted, collided, were pruned or cut by branch and bound, summed\n"
+            << "over the runs (a note under each table says which statistic each is).\n"
             << "\n"
             << "  --markdown OUT.md  also write the Markdown to OUT.md\n"
             << "  --plots DIR        write two SVG plots per experiment into DIR (created if missing):\n"
@@ -965,12 +1027,7 @@ namespace
             throw UsageError("no database given (usage: " + std::string(kProgram) +
                              " DB [--markdown OUT.md] [--plots DIR])");
         if (!line.markdown.empty())
-        {
-            const fs::path parent = fs::path(line.markdown).parent_path();
-            std::error_code error;
-            if (!parent.empty() && !fs::is_directory(parent, error))
-                throw UsageError("--markdown: directory '" + parent.string() + "' does not exist");
-        }
+            cli::requireParentDirectory("markdown", line.markdown);
         return line;
     }
 
@@ -997,9 +1054,10 @@ namespace
             std::set<std::string> used;
             for (const Experiment &experiment : experiments)
             {
-                std::string slug = slugOf(experiment.name);
+                const std::string base = cli::slugOf(experiment.name, "experiment");
+                std::string slug = base;
                 for (int i = 2; used.count(slug) != 0; ++i)
-                    slug = slugOf(experiment.name) + "-" + std::to_string(i);
+                    slug = base + "-" + std::to_string(i);
                 used.insert(slug);
                 const fs::path bestCost = fs::path(line.plots) / (slug + "_best_cost.svg");
                 const fs::path success = fs::path(line.plots) / (slug + "_success.svg");
@@ -1021,22 +1079,11 @@ namespace
         }
         return kExitOk;
     }
-
-    int fail(const std::string &message, int code)
-    {
-        std::string text = message;
-        std::replace(text.begin(), text.end(), '\n', ' ');
-        std::replace(text.begin(), text.end(), '\r', ' ');
-        std::cout.flush();
-        std::cerr << kProgram << ": error: " << text << std::endl;
-        return code;
-    }
 }  // namespace
 
 int main(int argc, char **argv)
 {
-    try
-    {
+    return cli::runReportingErrors(kProgram, kExitFailure, [&] {
         const CommandLine line = parseCommandLine(argc, argv);
         if (line.help)
         {
@@ -1044,13 +1091,5 @@ int main(int argc, char **argv)
             return kExitOk;
         }
         return report(line);
-    }
-    catch (const UsageError &e)
-    {
-        return fail(e.what(), kExitUsage);
-    }
-    catch (const std::exception &e)
-    {
-        return fail(e.what(), kExitFailure);
-    }
+    });
 }

@@ -7,6 +7,7 @@
 // -> the maneuver-set observer -> SampleRecorder::record(): LocalMapExtractor and normalisation -> DatasetWriter,
 // committed as DIR/shard_S_k.ods when the world is done.
 
+#include "common/CommandLineSupport.h"
 #include "ompl_dirt/learning/Dataset.h"
 #include "ompl_dirt/learning/LocalMaps.h"
 #include "ompl_dirt/problem/PlannerFactory.h"
@@ -24,7 +25,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -43,20 +43,16 @@ namespace ob = ompl::base;
 namespace oc = ompl::control;
 namespace fs = std::filesystem;
 namespace po = boost::program_options;
+namespace cli = ompl_dirt::cli;
 
 namespace
 {
+    using cli::kExitFailure, cli::kExitOk, cli::UsageError;
+
     constexpr const char *kProgram = "ompl_dirt_collect";
-    constexpr int kExitOk = 0, kExitFailure = 1, kExitUsage = 2, kExitInterrupted = 130;
+    constexpr int kExitInterrupted = 130;
     constexpr unsigned int kSetSize = 5;  // the paper's sets: exploit + 4 dispersion picks
     constexpr unsigned long long kDefaultSeed = 1, kDefaultIterations = 3000, kDefaultCandidates = 1000;
-
-    /// A command line, input file or output path that cannot be used: one line on stderr, exit code 2.
-    class UsageError : public std::runtime_error
-    {
-    public:
-        using std::runtime_error::runtime_error;
-    };
 
     /// Set by SIGINT/SIGTERM: the current world is abandoned (its partial file removed), finished shards stay.
     volatile std::sig_atomic_t interrupted = 0;
@@ -82,60 +78,15 @@ namespace
         bool quiet = false;                       ///< no progress output
     };
 
-    [[noreturn]] void badValue(const std::string &flag, const std::string &value, const std::string &expected)
-    {
-        throw UsageError("--" + flag + ": '" + value + "' is not " + expected);
-    }
-
-    /// Digits only (no sign, no blanks), from `min` to `max`.
-    unsigned long long parseUnsigned(const std::string &flag, const std::string &value, unsigned long long min,
-                                     unsigned long long max)
-    {
-        const std::string expected = "an integer from " + std::to_string(min) + " to " + std::to_string(max);
-        if (value.empty() || !std::all_of(value.begin(), value.end(), [](unsigned char c) { return std::isdigit(c); }))
-            badValue(flag, value, expected);
-        try
-        {
-            std::size_t used = 0;
-            const unsigned long long parsed = std::stoull(value, &used);
-            if (used == value.size() && parsed >= min && parsed <= max)
-                return parsed;
-        }
-        catch (const std::exception &)
-        {
-        }
-        badValue(flag, value, expected);
-    }
-
-    double parsePositiveNumber(const std::string &flag, const std::string &value, double max)
-    {
-        std::ostringstream expected;
-        expected << "a number > 0 and <= " << max;
-        double parsed = std::numeric_limits<double>::quiet_NaN();
-        try
-        {
-            std::size_t used = 0;
-            parsed = std::stod(value, &used);
-            if (used != value.size())
-                parsed = std::numeric_limits<double>::quiet_NaN();
-        }
-        catch (const std::exception &)
-        {
-        }
-        if (!(std::isfinite(parsed) && parsed > 0.0 && parsed <= max))
-            badValue(flag, value, expected.str());
-        return parsed;
-    }
-
     /// "A:B" with A < B.
     void parseWorldRange(const std::string &value, CommandLine &line)
     {
         const std::size_t colon = value.find(':');
         if (colon == std::string::npos)
-            badValue("worlds", value, "a range A:B of world indices (e.g. 0:100)");
+            cli::badValue("worlds", value, "a range A:B of world indices (e.g. 0:100)");
         constexpr unsigned long long kMaxIndex = std::numeric_limits<std::uint32_t>::max();
-        line.worldsBegin = parseUnsigned("worlds", value.substr(0, colon), 0, kMaxIndex);
-        line.worldsEnd = parseUnsigned("worlds", value.substr(colon + 1), 0, kMaxIndex + 1);
+        line.worldsBegin = cli::parseInteger("worlds", value.substr(0, colon), 0, kMaxIndex);
+        line.worldsEnd = cli::parseInteger("worlds", value.substr(colon + 1), 0, kMaxIndex + 1);
         if (line.worldsBegin >= line.worldsEnd)
             throw UsageError("--worlds: empty range '" + value + "' (A:B holds the worlds A to B - 1, so A < B)");
     }
@@ -195,38 +146,24 @@ namespace
     CommandLine parseCommandLine(int argc, char **argv)
     {
         CommandLine line;
-        po::variables_map vm;
-        try
-        {
-            po::options_description all = optionsDescription();
-            all.add_options()("input", po::value<std::vector<std::string>>());
-            po::positional_options_description positionals;
-            positionals.add("input", -1);
-            po::store(po::command_line_parser(argc, argv).options(all).positional(positionals).run(), vm);
-            po::notify(vm);
-        }
-        catch (const po::error &e)
-        {
-            throw UsageError(std::string(e.what()) + " (see --help)");
-        }
+        po::options_description all = optionsDescription();
+        all.add_options()("input", po::value<std::vector<std::string>>());
+        po::positional_options_description positionals;
+        positionals.add("input", -1);
+        const po::variables_map vm = cli::parseFlags(argc, argv, all, positionals);
         if (vm.count("help"))
         {
             line.help = true;
             return line;
         }
-        const auto text = [&vm](const char *flag) -> std::optional<std::string> {
-            if (!vm.count(flag))
-                return std::nullopt;
-            return vm[flag].as<std::string>();
-        };
+        const auto text = [&vm](const char *flag) { return cli::flagText(vm, flag); };
         line.quiet = vm["quiet"].as<bool>();
         if (vm.count("input"))
             line.inputs = vm["input"].as<std::vector<std::string>>();
 
         if (const auto merge = text("merge"))
         {
-            if (merge->empty())
-                throw UsageError("--merge: empty file name");
+            line.merge = cli::requireNonEmpty("merge", *merge, "file name");
             for (const char *flag : {"out", "worlds", "seed", "iterations", "candidates", "map-size", "map-resolution",
                                      "max-samples"})
                 if (vm.count(flag))
@@ -235,7 +172,6 @@ namespace
                 throw UsageError("--merge takes input files, not --world-frame");
             if (line.inputs.empty())
                 throw UsageError("--merge: no input files given");
-            line.merge = *merge;
             return line;
         }
 
@@ -251,18 +187,18 @@ namespace
         parseWorldRange(*worlds, line);
         if (const auto seed = text("seed"))
             line.seed = static_cast<std::uint32_t>(
-                parseUnsigned("seed", *seed, 0, std::numeric_limits<std::uint32_t>::max()));
+                cli::parseInteger("seed", *seed, 0, std::numeric_limits<std::uint32_t>::max()));
         if (const auto iterations = text("iterations"))
-            line.iterations = static_cast<unsigned int>(parseUnsigned("iterations", *iterations, 1, 1000000000));
+            line.iterations = static_cast<unsigned int>(cli::parseInteger("iterations", *iterations, 1, 1000000000));
         if (const auto candidates = text("candidates"))
-            line.candidates = static_cast<unsigned int>(parseUnsigned("candidates", *candidates, 1, 1000000));
+            line.candidates = static_cast<unsigned int>(cli::parseInteger("candidates", *candidates, 1, 1000000));
         if (const auto size = text("map-size"))
-            line.maps.size = static_cast<std::uint32_t>(parseUnsigned("map-size", *size, 1, 256));
+            line.maps.size = static_cast<std::uint32_t>(cli::parseInteger("map-size", *size, 1, 256));
         if (const auto resolution = text("map-resolution"))
-            line.maps.resolution = parsePositiveNumber("map-resolution", *resolution, 100.0);
+            line.maps.resolution = cli::parsePositiveNumber("map-resolution", *resolution, 100.0);
         line.maps.robotFrame = !vm["world-frame"].as<bool>();
         if (const auto maxSamples = text("max-samples"))
-            line.maxSamples = parseUnsigned("max-samples", *maxSamples, 1, std::numeric_limits<long long>::max());
+            line.maxSamples = cli::parseInteger("max-samples", *maxSamples, 1, std::numeric_limits<long long>::max());
         return line;
     }
 
@@ -285,9 +221,7 @@ namespace
 
     std::string formatMegabytes(std::uintmax_t bytes)
     {
-        std::ostringstream out;
-        out << std::fixed << std::setprecision(1) << static_cast<double>(bytes) / 1e6 << " MB";
-        return out.str();
+        return cli::formatFixed(static_cast<double>(bytes) / 1e6, 1) + " MB";
     }
 
     /// 0 for a file that cannot be measured (the figure is for the summary only).
@@ -747,10 +681,8 @@ namespace
 
     int merge(const CommandLine &line)
     {
-        const fs::path parent = fs::path(line.merge).parent_path();
+        cli::requireParentDirectory("merge", line.merge);
         std::error_code error;
-        if (!parent.empty() && !fs::is_directory(parent, error))
-            throw UsageError("--merge: directory '" + parent.string() + "' does not exist");
         if (fs::is_directory(line.merge, error))
             throw UsageError("--merge: '" + line.merge + "' is a directory");
         const std::vector<std::string> files = expandInputs(line.inputs, line.merge);
@@ -761,23 +693,12 @@ namespace
                   << ", " << secondsSince(start) << " s)\n";
         return kExitOk;
     }
-
-    /// Messages of the libraries are one line already; this keeps the "one line on stderr" promise anyway.
-    int fail(const std::string &message, int code)
-    {
-        std::string line = message;
-        std::replace(line.begin(), line.end(), '\n', ' ');
-        std::replace(line.begin(), line.end(), '\r', ' ');
-        std::cout.flush();
-        std::cerr << kProgram << ": error: " << line << std::endl;
-        return code;
-    }
 }  // namespace
 
 int main(int argc, char **argv)
 {
-    try
-    {
+    // A data file that cannot be read is the user's to fix, like a bad flag; so is an unwritable output.
+    return cli::runReportingErrors<ompl_dirt::DatasetError>(kProgram, kExitFailure, [&] {
         const CommandLine line = parseCommandLine(argc, argv);
         if (line.help)
         {
@@ -785,22 +706,5 @@ int main(int argc, char **argv)
             return kExitOk;
         }
         return line.merge.empty() ? collect(line) : merge(line);
-    }
-    catch (const UsageError &e)
-    {
-        return fail(e.what(), kExitUsage);
-    }
-    catch (const ompl_dirt::DatasetError &e)
-    {
-        // An input that cannot be read is the user's to fix, like a bad flag; so is an unwritable output.
-        return fail(e.what(), kExitUsage);
-    }
-    catch (const std::exception &e)
-    {
-        return fail(e.what(), kExitFailure);
-    }
-    catch (...)
-    {
-        return fail("unexpected error", kExitFailure);
-    }
+    });
 }

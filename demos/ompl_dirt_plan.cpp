@@ -1,10 +1,12 @@
 // ompl_dirt_plan: plans one treaded-vehicle problem with an OMPL control planner, prints the outcome and
 // optionally draws it as SVG. Run with --help for the flags.
 //
-// The path of one plan through this file: main() -> parseCommandLine() -> loadWorldByPathOrName() ->
-// TreadedVehicleProblem (state/control spaces, propagator, validity checker, goal) -> makePlanner() ->
-// SimpleSetup::solve(terminationCondition()) -> printReport() -> SvgWriter.
+// The path of one plan through this file: main() -> parseCommandLine() -> loadWorldByPathOrName() (in
+// tools/common/ProblemArguments.cpp) -> TreadedVehicleProblem (state/control spaces, propagator, validity checker,
+// goal) -> makePlanner() -> SimpleSetup::solve(terminationCondition()) -> printReport() -> SvgWriter.
 
+#include "common/CommandLineSupport.h"
+#include "common/ProblemArguments.h"
 #include "ompl_dirt/io/SvgWriter.h"
 #include "ompl_dirt/problem/PlannerFactory.h"
 #include "ompl_dirt/planner/SSTWithProgress.h"
@@ -17,16 +19,12 @@
 #include <ompl/control/planners/rrt/RRT.h>
 #include <ompl/control/planners/sst/SST.h>
 #include <ompl/util/Console.h>
-#include <ompl/util/Exception.h>
 #include <ompl/util/RandomNumbers.h>
 
 #include <boost/program_options.hpp>
 
 #include <algorithm>
-#include <cctype>
-#include <cmath>
 #include <cstdint>
-#include <filesystem>
 #include <functional>
 #include <iomanip>
 #include <iostream>
@@ -40,23 +38,19 @@
 namespace ob = ompl::base;
 namespace oc = ompl::control;
 namespace po = boost::program_options;
+namespace cli = ompl_dirt::cli;
 
 namespace
 {
+    using cli::UsageError;
+
     constexpr const char *kProgram = "ompl_dirt_plan";
-    constexpr int kExitExact = 0, kExitNoExactSolution = 1, kExitUsage = 2;
+    constexpr int kExitExact = 0, kExitNoExactSolution = 1;
     constexpr double kDefaultSeconds = 10.0;
     constexpr double kMaxSeconds = 1e7;  // beyond this, seconds-to-chrono conversions overflow soon
     constexpr const char *kDefaultWorld = "Greedy";
     constexpr const char *kDefaultPlanner = "dirt";
     constexpr const char *kNoArgumentSvg = "greedy_plan.svg";
-
-    /// A command line or input file that cannot be used. main() prints it as one line, exit code 2.
-    class UsageError : public std::runtime_error
-    {
-    public:
-        using std::runtime_error::runtime_error;
-    };
 
     // ---- Planner choice ------------------------------------------------------------------------------------
 
@@ -148,69 +142,8 @@ namespace
         ompl_dirt::ProblemOptions problem;             ///< integrator and maneuver step range
     };
 
-    [[noreturn]] void badValue(const std::string &flag, const std::string &value, const std::string &expected)
-    {
-        throw UsageError("--" + flag + ": '" + value + "' is not " + expected);
-    }
-
-    /// Digits only (no sign, no blanks), at most `max`.
-    unsigned long long parseUnsigned(const std::string &flag, const std::string &value, unsigned long long max,
-                                     const std::string &expected)
-    {
-        if (value.empty() || !std::all_of(value.begin(), value.end(), [](unsigned char c) { return std::isdigit(c); }))
-            badValue(flag, value, expected);
-        try
-        {
-            std::size_t used = 0;
-            const unsigned long long parsed = std::stoull(value, &used);
-            if (used == value.size() && parsed <= max)
-                return parsed;
-        }
-        catch (const std::exception &)
-        {
-        }
-        badValue(flag, value, expected);
-    }
-
-    unsigned long long parsePositive(const std::string &flag, const std::string &value, unsigned long long max)
-    {
-        const std::string expected = "an integer from 1 to " + std::to_string(max);
-        const unsigned long long parsed = parseUnsigned(flag, value, max, expected);
-        if (parsed == 0)
-            badValue(flag, value, expected);
-        return parsed;
-    }
-
-    double parseSeconds(const std::string &flag, const std::string &value)
-    {
-        std::ostringstream expected;
-        expected << "a number of seconds > 0 and <= " << kMaxSeconds;
-        double parsed = std::numeric_limits<double>::quiet_NaN();
-        try
-        {
-            std::size_t used = 0;
-            parsed = std::stod(value, &used);
-            if (used != value.size())
-                parsed = std::numeric_limits<double>::quiet_NaN();
-        }
-        catch (const std::exception &)
-        {
-        }
-        if (!(std::isfinite(parsed) && parsed > 0.0 && parsed <= kMaxSeconds))
-            badValue(flag, value, expected.str());
-        return parsed;
-    }
-
-    std::string formatNumber(double value)
-    {
-        std::ostringstream text;
-        text << value;
-        return text.str();
-    }
-
     po::options_description optionsDescription()
     {
-        const ompl_dirt::ProblemOptions defaults;
         po::options_description options("Options", 110, 60);
         // Values are taken as text and parsed here, so every bad value gets a message naming its flag
         // (program_options would accept "-5" for an unsigned, wrapping it around).
@@ -236,16 +169,9 @@ namespace
              "maneuver sampler: random (default), curated, fc-exploit, fc-all, conv-exploit or conv-all (the "
              "learned ones use --models); for dirt its maneuver sets, for rrt its directed control sampler")
             ("models", po::value<std::string>()->value_name("DIR"),
-             "directory with fc.model and conv.model (default: the shipped models, $OMPL_DIRT_MODELS if set)")
-            ("integrator", po::value<std::string>()->value_name("rk4|euler"),
-             "pose integration over one propagation step (default rk4)")
-            ("min-steps", po::value<std::string>()->value_name("N"),
-             ("shortest maneuver, in propagation steps of " + formatNumber(defaults.propagationStep) +
-              " s (default " + std::to_string(defaults.minControlSteps) + ")").c_str())
-            ("max-steps", po::value<std::string>()->value_name("N"),
-             ("longest maneuver, in propagation steps (default " + std::to_string(defaults.maxControlSteps) + ")")
-                 .c_str())
-            ("help", "print this help and exit");
+             "directory with fc.model and conv.model (default: the shipped models, $OMPL_DIRT_MODELS if set)");
+        cli::addProblemFlags(options);
+        options.add_options()("help", "print this help and exit");
         return options;
     }
 
@@ -274,37 +200,16 @@ namespace
             return line;
         }
 
-        po::variables_map vm;
-        try
-        {
-            // No positional arguments: an empty description makes program_options reject them.
-            const po::positional_options_description noPositionals;
-            po::store(po::command_line_parser(argc, argv).options(optionsDescription()).positional(noPositionals).run(),
-                      vm);
-            po::notify(vm);
-        }
-        catch (const po::error &e)
-        {
-            throw UsageError(std::string(e.what()) + " (see --help)");
-        }
-
+        const po::variables_map vm = cli::parseFlags(argc, argv, optionsDescription());
         if (vm.count("help"))
         {
             line.help = true;
             return line;
         }
-        const auto text = [&vm](const char *flag) -> std::optional<std::string> {
-            if (!vm.count(flag))
-                return std::nullopt;
-            return vm[flag].as<std::string>();
-        };
+        const auto text = [&vm](const char *flag) { return cli::flagText(vm, flag); };
 
         if (const auto world = text("world"))
-        {
-            if (world->empty())
-                throw UsageError("--world: empty file name");
-            line.world = *world;
-        }
+            line.world = cli::requireNonEmpty("world", *world, "file name");
         if (const auto planner = text("planner"))
         {
             if (findPlanner(*planner) == nullptr)
@@ -313,19 +218,15 @@ namespace
             line.planner = *planner;
         }
         if (const auto seed = text("seed"))
-            line.seed = static_cast<std::uint32_t>(parsePositive("seed", *seed, 4294967295ULL));
+            line.seed = static_cast<std::uint32_t>(cli::parseInteger("seed", *seed, 1, 4294967295ULL));
         if (vm.count("time") && vm.count("iterations"))
             throw UsageError("--time and --iterations exclude each other: give one budget");
         if (const auto seconds = text("time"))
-            line.seconds = parseSeconds("time", *seconds);
+            line.seconds = cli::parsePositiveNumber("time", *seconds, kMaxSeconds, "a number of seconds");
         if (const auto iterations = text("iterations"))
-            line.iterations = parsePositive("iterations", *iterations, std::numeric_limits<long long>::max());
+            line.iterations = cli::parseInteger("iterations", *iterations, 1, std::numeric_limits<long long>::max());
         if (const auto svg = text("svg"))
-        {
-            if (svg->empty())
-                throw UsageError("--svg: empty file name");
-            line.svg = *svg;
-        }
+            line.svg = cli::requireNonEmpty("svg", *svg, "file name");
         line.quiet = vm["quiet"].as<bool>();
         if (const auto sampler = text("sampler"))
         {
@@ -340,63 +241,11 @@ namespace
         }
         if (const auto models = text("models"))
             line.models = *models;
-        if (const auto integrator = text("integrator"))
-        {
-            if (*integrator == "rk4")
-                line.problem.vehicle.integrator = ompl_dirt::Integrator::RungeKutta4;
-            else if (*integrator == "euler")
-                line.problem.vehicle.integrator = ompl_dirt::Integrator::Euler;
-            else
-                throw UsageError("--integrator: unknown integrator '" + *integrator + "' (expected rk4 or euler)");
-        }
-        constexpr unsigned long long kMaxSteps = 100000;
-        if (const auto steps = text("min-steps"))
-            line.problem.minControlSteps = static_cast<unsigned int>(parsePositive("min-steps", *steps, kMaxSteps));
-        if (const auto steps = text("max-steps"))
-            line.problem.maxControlSteps = static_cast<unsigned int>(parsePositive("max-steps", *steps, kMaxSteps));
-        if (line.problem.minControlSteps > line.problem.maxControlSteps)
-            throw UsageError("--min-steps (" + std::to_string(line.problem.minControlSteps) +
-                             ") exceeds --max-steps (" + std::to_string(line.problem.maxControlSteps) + ")");
+        cli::readProblemFlags(vm, line.problem);
 
         if (!line.svg.empty())
-        {
-            // Fail before planning, not after a minute of it.
-            const std::filesystem::path parent = std::filesystem::path(line.svg).parent_path();
-            std::error_code error;
-            if (!parent.empty() && !std::filesystem::is_directory(parent, error))
-                throw UsageError("--svg: directory '" + parent.string() + "' does not exist");
-        }
+            cli::requireParentDirectory("svg", line.svg);  // before planning, not after a minute of it
         return line;
-    }
-
-    // ---- World ---------------------------------------------------------------------------------------------
-
-    bool equalsIgnoringCase(const std::string &a, const std::string &b)
-    {
-        return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](unsigned char x, unsigned char y) {
-                   return std::tolower(x) == std::tolower(y);
-               });
-    }
-
-    /// A world file when one exists at `spec`, else an embedded world of that name. Throws WorldFileError
-    /// for a file that does not parse and UsageError when `spec` is neither.
-    ompl_dirt::World loadWorldByPathOrName(const std::string &spec, const ompl_dirt::Footprint &footprint)
-    {
-        std::error_code error;
-        const std::filesystem::file_status status = std::filesystem::status(spec, error);
-        if (std::filesystem::exists(status))
-        {
-            if (std::filesystem::is_directory(status))
-                throw UsageError("--world: '" + spec + "' is a directory, not a world file");
-            return ompl_dirt::loadWorld(spec, footprint);
-        }
-        for (const std::string &name : ompl_dirt::defaultWorldNames())
-            if (equalsIgnoringCase(name, spec))
-                return ompl_dirt::defaultWorld(name);
-        std::string names;
-        for (const std::string &name : ompl_dirt::defaultWorldNames())
-            names += (names.empty() ? "" : ", ") + name;
-        throw UsageError("--world: no world file '" + spec + "' (nor an embedded world of that name: " + names + ")");
     }
 
     // ---- Planning and report -------------------------------------------------------------------------------
@@ -446,22 +295,12 @@ namespace
             ompl_dirt::reseedOmpl(*line.seed);
 
         const ompl_dirt::Footprint footprint{line.problem.vehicle.bodyLength, line.problem.vehicle.bodyWidth};
-        const ompl_dirt::World world = loadWorldByPathOrName(line.world, footprint);
+        const ompl_dirt::World world = cli::loadWorldByPathOrName(line.world, footprint);
         ompl_dirt::TreadedVehicleProblem problem(world, line.problem);
         oc::SimpleSetup &setup = problem.setup();
         ompl_dirt::LearnedModels models;
         if (line.sampler != "random" && line.sampler != "curated")
-        {
-            try
-            {
-                models = ompl_dirt::loadLearnedModels(line.models.empty() ? ompl_dirt::shippedModelDirectory()
-                                                                          : line.models);
-            }
-            catch (const std::exception &e)
-            {
-                throw UsageError(std::string("--models: ") + e.what());
-            }
-        }
+            models = cli::loadModelsFlag(line.models);
         // DIRT registers every sampler by name; RRT borrows the chosen one as its directed control sampler.
         const std::shared_ptr<ompl_dirt::DIRT> registry = ompl_dirt::makeDirt(problem, models);
         if (line.planner == "rrt" && line.sampler != "random")
@@ -532,23 +371,12 @@ namespace
         std::cout.flush();
         return statusType == ob::PlannerStatus::EXACT_SOLUTION ? kExitExact : kExitNoExactSolution;
     }
-
-    /// Messages of the libraries are one line already; this keeps the "one line on stderr" promise anyway.
-    int fail(const std::string &message)
-    {
-        std::string line = message;
-        std::replace(line.begin(), line.end(), '\n', ' ');
-        std::replace(line.begin(), line.end(), '\r', ' ');
-        std::cout.flush();
-        std::cerr << kProgram << ": error: " << line << std::endl;
-        return kExitUsage;
-    }
 }  // namespace
 
 int main(int argc, char **argv)
 {
-    try
-    {
+    // Exit code 1 means "no exact solution", so every error, a bad world file included, exits with 2.
+    return cli::runReportingErrors(kProgram, cli::kExitUsage, [&] {
         const CommandLine line = parseCommandLine(argc, argv);
         if (line.help)
         {
@@ -559,21 +387,5 @@ int main(int argc, char **argv)
             std::cout << "No arguments: planning the embedded " << kDefaultWorld << " world with " << kDefaultPlanner
                       << " for " << kDefaultSeconds << " s; the picture goes to " << kNoArgumentSvg << "\n";
         return plan(line);
-    }
-    catch (const ompl_dirt::WorldFileError &e)
-    {
-        return fail(e.what());
-    }
-    catch (const ompl::Exception &e)
-    {
-        return fail(e.what());
-    }
-    catch (const std::exception &e)
-    {
-        return fail(e.what());
-    }
-    catch (...)
-    {
-        return fail("unexpected error");
-    }
+    });
 }

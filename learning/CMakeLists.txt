@@ -3,7 +3,7 @@
 find_package(Torch REQUIRED)
 
 add_executable(ompl_dirt_train ompl_dirt_train.cpp)
-target_link_libraries(ompl_dirt_train PRIVATE ompl_dirt ${TORCH_LIBRARIES})
+target_link_libraries(ompl_dirt_train PRIVATE ompl_dirt_cli ompl_dirt ${TORCH_LIBRARIES})
 target_compile_options(ompl_dirt_train PRIVATE -Wall -Wextra)
 install(TARGETS ompl_dirt_train RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

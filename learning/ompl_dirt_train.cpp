@@ -7,6 +7,7 @@
 //
 // The file reads top-down: the torch modules (the paper's architecture), their export to and import from
 // ManeuverNetworkModel, training, the self-test, and main().
+#include "common/CommandLineSupport.h"
 #include "ompl_dirt/learning/Dataset.h"
 #include "ompl_dirt/learning/ManeuverNetwork.h"
 #include "ompl_dirt/learning/ModelFile.h"
@@ -636,10 +637,9 @@ namespace
 
     // ---- Command line ----------------------------------------------------------------------------------------------
 
-    struct UsageError : std::runtime_error
-    {
-        using std::runtime_error::runtime_error;
-    };
+    using cli::UsageError;
+
+    constexpr const char *kProgram = "ompl_dirt_train";
 
     const char *kUsage =
         "usage: ompl_dirt_train --data FILE... --arch fc|conv --out MODEL [--epochs 30] [--batch 256] [--lr 1e-3]\n"
@@ -760,30 +760,10 @@ namespace
         }
         return text;
     }
-}  // namespace
 
-int main(int argc, char **argv)
-{
-    CommandLine cl;
-    try
+    /// Trains on the data files of `cl` and writes the model file; `commandLine` goes into its provenance comment.
+    void trainAndSave(const CommandLine &cl, const std::string &commandLine)
     {
-        cl = parseCommandLine(argc, argv);
-    }
-    catch (const UsageError &e)
-    {
-        std::fprintf(stderr, "ompl_dirt_train: error: %s\n", e.what());
-        return 2;
-    }
-    if (cl.help)
-    {
-        std::fputs(kUsage, stdout);
-        return 0;
-    }
-    try
-    {
-        if (cl.selfTest)
-            return selfTest();
-
         // Input problems are usage errors (exit 2), found before any training time is spent.
         Dataset data;
         try
@@ -818,7 +798,7 @@ int main(int argc, char **argv)
                          static_cast<long long>(idx.size(0)), diff);
         }
 
-        result.model.comments.push_back("trained by: " + commandText(argc, argv));
+        result.model.comments.push_back("trained by: " + commandLine);
         std::ostringstream summary;
         summary << "samples " << result.trainSamples << " train + " << result.validationSamples
                 << " validation; exported epoch " << result.exportedEpoch << " of " << cl.train.epochs
@@ -839,16 +819,21 @@ int main(int argc, char **argv)
         std::printf("wrote %s: %s, %zu parameters, epoch %d, %.1f s\n", cl.out.c_str(),
                     architectureName(result.model.config.architecture).c_str(),
                     result.model.config.parameterCount(), result.exportedEpoch, result.seconds);
-        return 0;
     }
-    catch (const UsageError &e)
-    {
-        std::fprintf(stderr, "ompl_dirt_train: error: %s\n", e.what());
-        return 2;
-    }
-    catch (const std::exception &e)
-    {
-        std::fprintf(stderr, "ompl_dirt_train: error: %s\n", e.what());
-        return 1;
-    }
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    return cli::runReportingErrors(kProgram, cli::kExitFailure, [&] {
+        const CommandLine cl = parseCommandLine(argc, argv);
+        if (cl.help)
+        {
+            std::fputs(kUsage, stdout);
+            return cli::kExitOk;
+        }
+        if (cl.selfTest)
+            return selfTest();
+        trainAndSave(cl, commandText(argc, argv));
+        return cli::kExitOk;
+    });
 }

@@ -3,7 +3,8 @@
 # - run as `cmake -DMODE=... -P BenchmarkTests.cmake`, it is the test itself:
 #     MODE=pipeline: a quick benchmark on Greedy -> ompl_benchmark_statistics -> ompl_dirt_report, checking each
 #       step's exit code and output, that the database holds the runs and seeds, that DIRT's runs are
-#       reproducible from their seeds, and that the Markdown table and the SVG plots are written;
+#       reproducible from their seeds, that the Markdown tables (the maneuver outcomes for DIRT only, summed over
+#       its runs) and the SVG plots are written;
 #     MODE=usage_error: TOOL with ARGS ('|'-separated) must exit 2 with one stderr line
 #       "<tool>: error: <problem>" matching EXPECT_ERROR. SETUP=empty_file|text_file writes input.db first.
 # Each test works in its own directory under the build tree, emptied first.
@@ -105,6 +106,44 @@ if(CMAKE_SCRIPT_MODE_FILE)
             expect_match("${picture}" "^<\\?xml[^\n]*\n<svg .*<polyline .*DIRT-Random.*</svg>\n$" "${svg}")
             expect_match("${markdown}" "\\(plots/${svg}\\)" "plot link")
         endforeach()
+
+        # 5. The maneuver outcomes: a row per edge kind for DIRT, none for SST and RRT, which log no edge columns.
+        string(CONCAT outcomes_header "| Planner | Edges | Accepted | Collision | Pruned | Branch and bound |"
+                                      " Collision fraction |")
+        string(FIND "${markdown}" "${outcomes_header}" at)
+        if(at LESS 0)
+            message(FATAL_ERROR "no maneuver outcomes table in the Markdown\n${markdown}")
+        endif()
+        string(SUBSTRING "${markdown}" ${at} -1 outcomes)
+        string(FIND "${outcomes}" "\n\n" end)
+        string(SUBSTRING "${outcomes}" 0 ${end} outcomes)
+        set(count " [0-9]+ \\|")
+        set(counts "${count}${count}${count}${count}")
+        expect_match("${outcomes}" "\n\\| DIRT-Random \\| informed \\|${counts} ([01]\\.[0-9]+|N/A) \\|"
+                     "maneuver outcomes")
+        expect_match("${outcomes}" "\n\\| DIRT-Random \\| random \\|${counts} [01]\\.[0-9]+ \\|" "maneuver outcomes")
+        if(outcomes MATCHES "SST|RRT")
+            message(FATAL_ERROR "maneuver outcomes of planners that report none:\n${outcomes}")
+        endif()
+        if(SQLITE3)
+            string(CONCAT random_edges
+                   "SELECT sum(random_edges_accepted) || ' | ' || sum(random_edges_collision) || ' | ' || "
+                   "sum(random_edges_pruned) || ' | ' || sum(random_edges_branch_and_bound) FROM runs JOIN "
+                   "plannerConfigs ON plannerid = plannerConfigs.id WHERE plannerConfigs.name = 'control_DIRT-Random'")
+            run_step(random_edges COMMAND "${SQLITE3}" quick.db "${random_edges}")
+            string(STRIP "${step_output}" sums)
+            string(FIND "${outcomes}" "| DIRT-Random | random | ${sums} |" at)
+            if(at LESS 0)
+                message(FATAL_ERROR "the random edges are not the sums over DIRT's runs (${sums}):\n${outcomes}")
+            endif()
+        endif()
+        # Without any DIRT run, the table is left out.
+        run_step(statistics_timed COMMAND "${STATISTICS}" -d timed.db quick.greedy.sst-rrt.log)
+        run_step(report_timed COMMAND "${REPORT}" timed.db)
+        expect_match("${step_output}" "\n\\| SST \\| [0-2]/2 \\|" "report without DIRT")
+        if(step_output MATCHES "Maneuver outcomes")
+            message(FATAL_ERROR "a maneuver outcomes table without DIRT runs\n${step_report}")
+        endif()
     elseif(MODE STREQUAL "usage_error")
         if(SETUP STREQUAL "empty_file")
             file(WRITE "${WORK_DIR}/input.db" "")  # an empty SQLite database: no tables

@@ -1,0 +1,160 @@
+#include "common/CommandLineSupport.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <sstream>
+
+namespace po = boost::program_options;
+
+namespace ompl_dirt::cli
+{
+    void printError(const std::string &program, const std::string &message)
+    {
+        // The libraries' messages are one line already; this keeps the promise for those that are not.
+        std::string line = message;
+        std::replace(line.begin(), line.end(), '\n', ' ');
+        std::replace(line.begin(), line.end(), '\r', ' ');
+        std::cout.flush();
+        std::cerr << program << ": error: " << line << std::endl;
+    }
+
+    // ---- Flag values -----------------------------------------------------------------------------------------
+
+    void badValue(const std::string &flag, const std::string &value, const std::string &expected)
+    {
+        throw UsageError("--" + flag + ": '" + value + "' is not " + expected);
+    }
+
+    unsigned long long parseInteger(const std::string &flag, const std::string &value, unsigned long long min,
+                                    unsigned long long max)
+    {
+        const std::string expected = "an integer from " + std::to_string(min) + " to " + std::to_string(max);
+        // std::stoull alone would take "-5" and wrap it around, and would skip leading blanks.
+        if (value.empty() || !std::all_of(value.begin(), value.end(), [](unsigned char c) { return std::isdigit(c); }))
+            badValue(flag, value, expected);
+        try
+        {
+            std::size_t used = 0;
+            const unsigned long long parsed = std::stoull(value, &used);
+            if (used == value.size() && parsed >= min && parsed <= max)
+                return parsed;
+        }
+        catch (const std::exception &)
+        {
+        }
+        badValue(flag, value, expected);
+    }
+
+    double parsePositiveNumber(const std::string &flag, const std::string &value, double max, const std::string &what)
+    {
+        double parsed = std::numeric_limits<double>::quiet_NaN();
+        try
+        {
+            std::size_t used = 0;
+            parsed = std::stod(value, &used);
+            if (used != value.size())
+                parsed = std::numeric_limits<double>::quiet_NaN();
+        }
+        catch (const std::exception &)
+        {
+        }
+        if (!(std::isfinite(parsed) && parsed > 0.0 && parsed <= max))
+            badValue(flag, value, what + " > 0 and <= " + formatNumber(max));
+        return parsed;
+    }
+
+    const std::string &requireNonEmpty(const std::string &flag, const std::string &value, const std::string &what)
+    {
+        if (value.empty())
+            throw UsageError("--" + flag + ": empty " + what);
+        return value;
+    }
+
+    void requireParentDirectory(const std::string &flag, const std::string &path)
+    {
+        const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+        std::error_code error;
+        if (!parent.empty() && !std::filesystem::is_directory(parent, error))
+            throw UsageError("--" + flag + ": directory '" + parent.string() + "' does not exist");
+    }
+
+    // ---- boost::program_options ------------------------------------------------------------------------------
+
+    po::variables_map parseFlags(int argc, char **argv, const po::options_description &options,
+                                 const po::positional_options_description &positionals)
+    {
+        po::variables_map flags;
+        try
+        {
+            po::store(po::command_line_parser(argc, argv).options(options).positional(positionals).run(), flags);
+            po::notify(flags);
+        }
+        catch (const po::error &e)
+        {
+            throw UsageError(std::string(e.what()) + " (see --help)");
+        }
+        return flags;
+    }
+
+    std::optional<std::string> flagText(const po::variables_map &flags, const char *flag)
+    {
+        if (!flags.count(flag))
+            return std::nullopt;
+        return flags[flag].as<std::string>();
+    }
+
+    // ---- Formatting ----------------------------------------------------------------------------------------
+
+    std::string formatNumber(double value, int precision)
+    {
+        std::ostringstream text;
+        text.precision(precision);
+        text << value;
+        return text.str();
+    }
+
+    std::string formatFixed(double value, int decimals)
+    {
+        std::ostringstream text;
+        text << std::fixed << std::setprecision(decimals) << value;
+        return text.str();
+    }
+
+    std::string join(const std::vector<std::string> &items, const std::string &separator)
+    {
+        std::string text;
+        for (std::size_t i = 0; i < items.size(); ++i)
+            text += (i == 0 ? "" : separator) + items[i];
+        return text;
+    }
+
+    std::string plannerLabel(const std::string &name)
+    {
+        for (const std::string prefix : {"control_", "geometric_"})
+            if (name.rfind(prefix, 0) == 0)
+                return name.substr(prefix.size());
+        return name;
+    }
+
+    std::string slugOf(const std::string &name, const std::string &fallback)
+    {
+        std::string slug;
+        for (unsigned char c : name)
+            slug += std::isalnum(c) ? static_cast<char>(std::tolower(c)) : '_';
+        return slug.empty() ? fallback : slug;
+    }
+
+    double median(std::vector<double> values)
+    {
+        if (values.empty() || std::any_of(values.begin(), values.end(), [](double v) { return std::isnan(v); }))
+            return std::numeric_limits<double>::quiet_NaN();
+        std::sort(values.begin(), values.end());
+        const std::size_t n = values.size();
+        return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+    }
+}  // namespace ompl_dirt::cli

@@ -1,0 +1,112 @@
+#pragma once
+
+// What every command-line tool of ompl_dirt does the same way: a bad command line is one line on stderr and exit
+// code 2, flag values are parsed by the tool (not by program_options) so that each bad value gets a message naming
+// its flag, and the tables the tools print format numbers alike. The flags of a planning problem are in
+// ProblemArguments.h.
+
+#include <boost/program_options.hpp>
+
+#include <exception>
+#include <functional>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace ompl_dirt::cli
+{
+    /// Exit codes of all tools; a tool may add its own (ompl_dirt_collect: 130 when interrupted).
+    constexpr int kExitOk = 0, kExitFailure = 1, kExitUsage = 2;
+
+    /// A command line or input file the user has to fix: runReportingErrors() exits with kExitUsage.
+    class UsageError : public std::runtime_error
+    {
+    public:
+        using std::runtime_error::runtime_error;
+    };
+
+    // ---- Errors and main() ---------------------------------------------------------------------------------
+
+    /// Prints "<program>: error: <message>" on stderr, line breaks in `message` replaced by blanks: the tools
+    /// promise one line. What the tool has written to stdout goes out first.
+    void printError(const std::string &program, const std::string &message);
+
+    /// The body of main(): runs `work` and returns its exit code. An exception ends the tool with printError() and
+    /// kExitUsage for a UsageError or an exception of one of the types `UserErrors` (e.g. an unreadable data
+    /// file), and with `otherErrorExitCode` for any other.
+    template <class... UserErrors>
+    int runReportingErrors(const std::string &program, int otherErrorExitCode, const std::function<int()> &work)
+    {
+        try
+        {
+            return work();
+        }
+        catch (const UsageError &e)
+        {
+            printError(program, e.what());
+            return kExitUsage;
+        }
+        catch (const std::exception &e)
+        {
+            printError(program, e.what());
+            const bool userError = (false || ... || (dynamic_cast<const UserErrors *>(&e) != nullptr));
+            return userError ? kExitUsage : otherErrorExitCode;
+        }
+        catch (...)
+        {
+            printError(program, "unexpected error");
+            return otherErrorExitCode;
+        }
+    }
+
+    // ---- Flag values -----------------------------------------------------------------------------------------
+
+    /// Throws UsageError "--<flag>: '<value>' is not <expected>".
+    [[noreturn]] void badValue(const std::string &flag, const std::string &value, const std::string &expected);
+
+    /// Digits only (no sign, no blanks), from `min` to `max`; else badValue(): "an integer from <min> to <max>".
+    unsigned long long parseInteger(const std::string &flag, const std::string &value, unsigned long long min,
+                                    unsigned long long max);
+
+    /// A number > 0 and <= `max` that is all of `value`; else badValue(): "<what> > 0 and <= <max>".
+    double parsePositiveNumber(const std::string &flag, const std::string &value, double max,
+                               const std::string &what = "a number");
+
+    /// `value` unless it is empty; then throws UsageError "--<flag>: empty <what>" (what: "file name", ...).
+    const std::string &requireNonEmpty(const std::string &flag, const std::string &value, const std::string &what);
+
+    /// Throws UsageError "--<flag>: directory '<parent>' does not exist" unless the directory the file `path` is to
+    /// be written into exists: an output path fails before the work, not after it.
+    void requireParentDirectory(const std::string &flag, const std::string &path);
+
+    // ---- boost::program_options ------------------------------------------------------------------------------
+
+    /// The flags of the command line. Arguments without a flag go to `positionals`, by default nowhere, so they
+    /// are rejected. A syntax error (unknown flag, missing value, ...) is a UsageError ending in " (see --help)".
+    boost::program_options::variables_map parseFlags(
+        int argc, char **argv, const boost::program_options::options_description &options,
+        const boost::program_options::positional_options_description &positionals = {});
+
+    /// The text of a flag declared as po::value<std::string>(); nullopt when the command line lacks it.
+    std::optional<std::string> flagText(const boost::program_options::variables_map &flags, const char *flag);
+
+    // ---- Formatting ----------------------------------------------------------------------------------------
+
+    /// `value` as an ostream writes it with `precision` significant digits (6 is the stream's default).
+    std::string formatNumber(double value, int precision = 6);
+
+    /// `value` with `decimals` digits after the point. NaN and infinities are the caller's to spell.
+    std::string formatFixed(double value, int decimals);
+
+    std::string join(const std::vector<std::string> &items, const std::string &separator = ", ");
+
+    /// A planner's name without OMPL's "control_" or "geometric_" prefix, which benchmark logs add.
+    std::string plannerLabel(const std::string &name);
+
+    /// `name` as part of a file name: letters and digits in lower case, anything else as '_'; `fallback` for "".
+    std::string slugOf(const std::string &name, const std::string &fallback);
+
+    /// The median; NaN when `values` is empty or holds a NaN.
+    double median(std::vector<double> values);
+}  // namespace ompl_dirt::cli

@@ -1,0 +1,88 @@
+#include "common/ProblemArguments.h"
+
+#include "common/CommandLineSupport.h"
+
+#include <algorithm>
+#include <cctype>
+#include <exception>
+#include <filesystem>
+
+namespace po = boost::program_options;
+
+namespace ompl_dirt::cli
+{
+    namespace
+    {
+        constexpr unsigned long long kMaxSteps = 100000;
+
+        bool equalsIgnoringCase(const std::string &a, const std::string &b)
+        {
+            return a.size() == b.size() &&
+                   std::equal(a.begin(), a.end(), b.begin(),
+                              [](unsigned char x, unsigned char y) { return std::tolower(x) == std::tolower(y); });
+        }
+    }  // namespace
+
+    World loadWorldByPathOrName(const std::string &spec, const Footprint &footprint)
+    {
+        std::error_code error;
+        const std::filesystem::file_status status = std::filesystem::status(spec, error);
+        if (std::filesystem::exists(status))
+        {
+            if (std::filesystem::is_directory(status))
+                throw UsageError("--world: '" + spec + "' is a directory, not a world file");
+            return loadWorld(spec, footprint);
+        }
+        for (const std::string &name : defaultWorldNames())
+            if (equalsIgnoringCase(name, spec))
+                return defaultWorld(name);
+        throw UsageError("--world: no world file '" + spec +
+                         "' (nor an embedded world of that name: " + join(defaultWorldNames()) + ")");
+    }
+
+    LearnedModels loadModelsFlag(const std::string &directory)
+    {
+        try
+        {
+            return loadLearnedModels(directory.empty() ? shippedModelDirectory() : directory);
+        }
+        catch (const std::exception &e)
+        {
+            throw UsageError(std::string("--models: ") + e.what());
+        }
+    }
+
+    void addProblemFlags(po::options_description &options)
+    {
+        const ProblemOptions defaults;
+        options.add_options()
+            ("integrator", po::value<std::string>()->value_name("rk4|euler"),
+             "pose integration over one propagation step (default rk4)")
+            ("min-steps", po::value<std::string>()->value_name("N"),
+             ("shortest maneuver, in propagation steps of " + formatNumber(defaults.propagationStep) +
+              " s (default " + std::to_string(defaults.minControlSteps) + ")").c_str())
+            ("max-steps", po::value<std::string>()->value_name("N"),
+             ("longest maneuver, in propagation steps (default " + std::to_string(defaults.maxControlSteps) + ")")
+                 .c_str());
+    }
+
+    void readProblemFlags(const po::variables_map &flags, ProblemOptions &problem)
+    {
+        if (const auto integrator = flagText(flags, "integrator"))
+        {
+            if (*integrator == "rk4")
+                problem.vehicle.integrator = Integrator::RungeKutta4;
+            else if (*integrator == "euler")
+                problem.vehicle.integrator = Integrator::Euler;
+            else
+                throw UsageError("--integrator: unknown integrator '" + *integrator + "' (expected rk4 or euler)");
+        }
+        if (const auto steps = flagText(flags, "min-steps"))
+            problem.minControlSteps = static_cast<unsigned int>(parseInteger("min-steps", *steps, 1, kMaxSteps));
+        if (const auto steps = flagText(flags, "max-steps"))
+            problem.maxControlSteps = static_cast<unsigned int>(parseInteger("max-steps", *steps, 1, kMaxSteps));
+        if (problem.minControlSteps > problem.maxControlSteps)
+            throw UsageError("--min-steps (" + std::to_string(problem.minControlSteps) + ") exceeds --max-steps (" +
+                             std::to_string(problem.maxControlSteps) + ")");
+    }
+}  // namespace ompl_dirt::cli
