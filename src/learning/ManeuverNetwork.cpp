@@ -14,7 +14,11 @@ namespace ompl_dirt
 
         float clampManeuver(float value, int component)
         {
-            return std::min(std::max(value, component == 2 ? 0.0f : -1.0f), 1.0f);
+            const float low = component == 2 ? 0.0f : -1.0f;
+            // NaN (from a non-finite input) must not reach the controls or the step count: it becomes the low bound.
+            if (!(value == value))
+                return low;
+            return std::min(std::max(value, low), 1.0f);
         }
     }  // namespace
 

@@ -224,7 +224,9 @@ namespace ompl_dirt
         }
         void remove(Node *n) override
         {
-            nn_.remove(n);
+            // GNAT finds the element to remove by a nearest query; a tie at distance 0 can make it miss.
+            if (!nn_.remove(n))
+                throw ompl::Exception("DIRT", "the GNAT index failed to remove a node (nodes at distance 0?)");
         }
         Node *nearest(const ob::State *s) override
         {
@@ -322,13 +324,14 @@ namespace ompl_dirt
     void DIRT::setHeuristic(HeuristicFn heuristic)
     {
         heuristic_ = std::move(heuristic);
+        clear();
     }
 
     void DIRT::setRegionMetric(RegionMetricFn metric)
     {
         regionMetric_ = std::move(metric);
         projection_ = nullptr;
-        setup_ = false;
+        clear();
     }
 
     void DIRT::setPlanarRegionMetric(PlanarProjectionFn projection, double cellSize)
@@ -341,15 +344,14 @@ namespace ompl_dirt
             const auto pa = p(a), pb = p(b);
             return std::hypot(pa[0] - pb[0], pa[1] - pb[1]);
         };
-        setup_ = false;
+        clear();
     }
 
     void DIRT::setManeuverSamplerAllocator(ManeuverSamplerAllocator allocator)
     {
         samplerAllocator_ = std::move(allocator);
         samplerName_ = "custom";
-        maneuverSampler_.reset();
-        setup_ = false;
+        clear();
     }
 
     void DIRT::registerManeuverSampler(const std::string &name, ManeuverSamplerAllocator allocator)
@@ -378,7 +380,7 @@ namespace ompl_dirt
         ob::Planner::setup();
         if (!heuristic_)
         {
-            OMPL_INFORM("%s: no heuristic set; using 0 (admissible, uninformed)", getName().c_str());
+            OMPL_WARN("%s: no heuristic set; using 0 (admissible, uninformed)", getName().c_str());
             heuristic_ = [](const ob::State *) { return 0.0; };
         }
         if (!regionMetric_)
@@ -400,6 +402,7 @@ namespace ompl_dirt
                                                                                     const ob::State *b) {
                                                                        return si->distance(a, b);
                                                                    });
+        scratch_ = storage_->takeState();
         stateSampler_.reset();
         maneuverSampler_.reset();
         root_ = greedyNext_ = bestGoalNode_ = nullptr;
@@ -507,9 +510,7 @@ namespace ompl_dirt
                 node->pending.pop_back();
                 if (tryCandidate(node, c))
                     return true;
-                storage_->give(c);
-                if (!node->alive || node->inactive)
-                    return false;
+                storage_->give(c);  // a rejected candidate leaves the tree unchanged: try the next one
             }
             return false;
         }
@@ -556,8 +557,8 @@ namespace ompl_dirt
                     return false;
                 }
         // d. validity of every propagation step
-        const unsigned int validSteps = siC_->propagateWhileValid(node->state, candidate.control,
-                                                                  static_cast<int>(candidate.steps), candidate.end);
+        const unsigned int validSteps = propagateWhileValid(*siC_, node->state, candidate.control, candidate.steps,
+                                                            candidate.end, scratch_);
         if (validSteps != candidate.steps)
         {
             ++outcome.collision;

@@ -57,7 +57,9 @@ namespace ompl_dirt
 
     void GoalDisc::sampleGoal(ob::State *state) const
     {
-        si_->getStateSpace()->allocDefaultStateSampler()->sampleUniform(state);
+        if (!stateSampler_)
+            stateSampler_ = si_->getStateSpace()->allocDefaultStateSampler();
+        stateSampler_->sampleUniform(state);
         TreadedState s = TreadedStateSpace::read(state);
         const double r = radius_ * std::sqrt(rng_.uniform01()), a = rng_.uniformReal(-M_PI, M_PI);
         s.x = centre_.x + r * std::cos(a);
@@ -96,7 +98,7 @@ namespace ompl_dirt
     }
 
     TreadedVehicleProblem::TreadedVehicleProblem(const World &world, const ProblemOptions &options)
-      : world_(world), options_(options)
+      : world_(world), options_(options), topSpeed_(maxPlanarSpeed(options.vehicle))
     {
         options_.validate();
         const Footprint footprint{options.vehicle.bodyLength, options.vehicle.bodyWidth};
@@ -139,12 +141,12 @@ namespace ompl_dirt
         goal_ = std::make_shared<GoalDisc>(si, world.goalCentre, world.goalRadius);
         setup_->setGoal(goal_);
         setup_->setOptimizationObjective(
-            std::make_shared<MinimumDurationObjective>(si, options.vehicle.maxTreadSpeed));
+            std::make_shared<MinimumDurationObjective>(si, maxPlanarSpeed(options.vehicle)));
     }
 
     double TreadedVehicleProblem::heuristic(const ob::State *state) const
     {
-        return goal_->distanceGoal(state) / options_.vehicle.maxTreadSpeed;
+        return goal_->distanceGoal(state) / topSpeed_;
     }
 
     double TreadedVehicleProblem::planarDistance(const ob::State *a, const ob::State *b)

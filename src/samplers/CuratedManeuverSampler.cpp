@@ -103,6 +103,7 @@ namespace ompl_dirt
         chosen_.reserve(options_.exploratory + 1);
         work_ = si->allocState();
         next_ = si->allocState();
+        scratch_ = si->allocState();
     }
 
     CuratedManeuverSampler::~CuratedManeuverSampler()
@@ -111,6 +112,7 @@ namespace ompl_dirt
             siC_->freeControl(c);
         siC_->freeState(work_);
         siC_->freeState(next_);
+        siC_->freeState(scratch_);
     }
 
     void CuratedManeuverSampler::rollOutCandidates(const ob::State *state, const ob::State *target)
@@ -204,10 +206,8 @@ namespace ompl_dirt
         if (validity_[i] < 0)
         {
             ++timings_.validityChecks;
-            validity_[i] = siC_->propagateWhileValid(state, controls_[i], static_cast<int>(steps_[i]), next_) ==
-                                   steps_[i] ?
-                               1 :
-                               0;
+            const unsigned int valid = propagateWhileValid(*siC_, state, controls_[i], steps_[i], next_, scratch_);
+            validity_[i] = valid == steps_[i] ? 1 : 0;
         }
         return validity_[i] == 1;
     }

@@ -10,6 +10,25 @@ namespace oc = ompl::control;
 
 namespace ompl_dirt
 {
+    unsigned int propagateWhileValid(const oc::SpaceInformation &si, const ob::State *from, const oc::Control *control,
+                                     unsigned int steps, ob::State *result, ob::State *scratch)
+    {
+        const oc::StatePropagatorPtr &propagator = si.getStatePropagator();
+        const double dt = si.getPropagationStepSize();
+        unsigned int valid = 0;
+        if (steps > 0)
+            propagator->propagate(from, control, dt, scratch);
+        while (valid < steps && si.isValid(scratch))
+        {
+            si.copyState(result, scratch);
+            if (++valid < steps)
+                propagator->propagate(result, control, dt, scratch);
+        }
+        if (valid == 0)
+            si.copyState(result, from);
+        return valid;
+    }
+
     ManeuverSampler::ManeuverSampler(const oc::SpaceInformation *si)
       : oc::DirectedControlSampler(si), siC_(si), controlSampler_(si->allocControlSampler())
     {
@@ -38,6 +57,8 @@ namespace ompl_dirt
             siC_->freeControl(c);
         if (sampleToState_ != nullptr)
             siC_->freeState(sampleToState_);
+        if (sampleToScratch_ != nullptr)
+            siC_->freeState(sampleToScratch_);
     }
 
     std::size_t ManeuverSampler::sampleManeuverSet(const ob::State *state, std::vector<Maneuver> &maneuvers)
@@ -82,6 +103,7 @@ namespace ompl_dirt
                 sampleToSlots_.push_back({sampleToControls_.back(), 0});
             }
             sampleToState_ = siC_->allocState();
+            sampleToScratch_ = siC_->allocState();
         }
         for (std::size_t i = 0; i < kSetSize; ++i)
             sampleToSlots_[i].control = sampleToControls_[i];
@@ -90,9 +112,8 @@ namespace ompl_dirt
         unsigned int bestSteps = 0;
         for (std::size_t i = 0; i < count; ++i)
         {
-            const unsigned int steps =
-                siC_->propagateWhileValid(source, sampleToSlots_[i].control, static_cast<int>(sampleToSlots_[i].steps),
-                                          sampleToState_);
+            const unsigned int steps = propagateWhileValid(*siC_, source, sampleToSlots_[i].control,
+                                                           sampleToSlots_[i].steps, sampleToState_, sampleToScratch_);
             const double d = siC_->distance(sampleToState_, dest);
             if (steps > 0 && d < best)
             {

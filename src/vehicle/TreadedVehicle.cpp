@@ -78,6 +78,23 @@ namespace ompl_dirt
         return {forward, -omega * params.icrLongitudinal, omega};
     }
 
+    double maxPlanarSpeed(const TreadedVehicleParameters &params)
+    {
+        // Planar speed is the norm of a linear map of (v_l, v_r), so its maximum over the square of tread speeds
+        // is at a corner. With x_v = 0 it is exactly the top tread speed (forward speed is a convex combination
+        // of v_l and v_r because y_l > 0 > y_r); returned as such to avoid a rounding difference.
+        if (params.icrLongitudinal == 0.0)
+            return params.maxTreadSpeed;
+        double best = 0.0;
+        for (const double vl : {-params.maxTreadSpeed, params.maxTreadSpeed})
+            for (const double vr : {-params.maxTreadSpeed, params.maxTreadSpeed})
+            {
+                const BodyVelocity v = bodyVelocity(params, vl, vr);
+                best = std::max(best, std::hypot(v.forward, v.lateral));
+            }
+        return best;
+    }
+
     namespace
     {
         struct PoseRate

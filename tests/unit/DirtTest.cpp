@@ -14,6 +14,7 @@
 #include <ompl/util/Console.h>
 
 #include <cmath>
+#include <random>
 
 namespace ob = ompl::base;
 namespace oc = ompl::control;
@@ -309,4 +310,68 @@ TEST_F(DirtTest, MaxIterationsBoundsEachSolveCall)
     run.dirt->setMaxIterations(223);
     run.solve();
     EXPECT_EQ(run.dirt->statistics().iterations, 1000u);
+}
+
+TEST_F(DirtTest, ChangingTheSamplerBetweenSolvesStartsANewTree)
+{
+    DirtRun run(defaultWorld("Greedy"), 12, 200);
+    run.solve();
+    ASSERT_EQ(run.dirt->statistics().iterations, 200u);
+    run.dirt->setManeuverSamplerName("curated");
+    EXPECT_EQ(run.dirt->statistics().iterations, 0u) << "a new sampler clears the tree";
+    EXPECT_NO_THROW(run.solve());
+    EXPECT_EQ(run.dirt->maneuverSampler()->name(), "Curated");
+    EXPECT_EQ(run.dirt->statistics().iterations, 200u);
+    run.dirt->setPlanarRegionMetric(treadedPosition, 1.0);
+    EXPECT_EQ(run.dirt->treeSize(), 0u);
+    EXPECT_NO_THROW(run.solve());
+    EXPECT_GT(run.dirt->treeSize(), 1u);
+}
+
+TEST_F(DirtTest, HeuristicStaysAdmissibleWithSideSlip)
+{
+    ProblemOptions options;
+    options.vehicle.icrLongitudinal = 0.5;
+    const double top = maxPlanarSpeed(options.vehicle);
+    EXPECT_GT(top, options.vehicle.maxTreadSpeed) << "spinning with side slip is faster than driving straight";
+    const BodyVelocity spin = bodyVelocity(options.vehicle, -0.7, 0.7);
+    EXPECT_NEAR(top, std::hypot(spin.forward, spin.lateral), 1e-12);
+    EXPECT_EQ(maxPlanarSpeed(TreadedVehicleParameters{}), 0.7);
+    TreadedVehicleProblem problem(defaultWorld("Greedy"), options);
+    ob::ScopedState<> s(problem.spaceInformation());
+    TreadedStateSpace::write({0, 0, 0, 0, 0}, s.get());
+    EXPECT_NEAR(problem.heuristic(s.get()), (std::hypot(20.0, 20.0) - 0.5) / top, 1e-12);
+}
+
+TEST_F(DirtTest, StepwisePropagateWhileValidMatchesOmpl)
+{
+    TreadedVehicleProblem problem(defaultWorld("Explore"));
+    const auto &si = problem.spaceInformation();
+    ob::State *from = si->allocState(), *a = si->allocState(), *b = si->allocState(), *scratch = si->allocState();
+    oc::Control *u = si->allocControl();
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> ux(-8, 8), ut(-M_PI, M_PI), uv(-0.7, 0.7), ua(-0.2, 0.2);
+    int partial = 0;
+    for (int i = 0; i < 2000; ++i)
+    {
+        do
+            TreadedStateSpace::write({ux(rng), ux(rng), ut(rng), uv(rng), uv(rng)}, from);
+        while (!si->isValid(from));
+        double *values = u->as<oc::RealVectorControlSpace::ControlType>()->values;
+        values[0] = ua(rng);
+        values[1] = ua(rng);
+        const unsigned int steps = 1 + i % 50;
+        const unsigned int ours = propagateWhileValid(*si, from, u, steps, a, scratch);
+        const unsigned int theirs = si->propagateWhileValid(from, u, static_cast<int>(steps), b);
+        ASSERT_EQ(ours, theirs);
+        partial += ours > 0 && ours < steps;
+        if (ours > 0)
+            ASSERT_TRUE(si->equalStates(a, b));
+        else
+            ASSERT_TRUE(si->equalStates(a, from));
+    }
+    EXPECT_GT(partial, 10) << "the cases include trajectories cut short by a wall";
+    for (ob::State *s : {from, a, b, scratch})
+        si->freeState(s);
+    si->freeControl(u);
 }

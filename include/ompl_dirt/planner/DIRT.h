@@ -97,6 +97,9 @@ namespace ompl_dirt
             return maxIterations_;
         }
 
+        /// The setters of the heuristic, the region metric and the maneuver sampler change what the tree means,
+        /// so each of them clears the planner (the next solve() starts a new tree).
+
         /// Admissible estimate of the remaining duration (s). Default: 0 everywhere (uninformed but admissible).
         void setHeuristic(HeuristicFn heuristic);
         /// Region metric on states. Default: the state space distance, indexed by OMPL's GNAT.
@@ -187,6 +190,7 @@ namespace ompl_dirt
         ompl::base::StateSamplerPtr stateSampler_;
         ompl::RNG rng_;
 
+        ompl::base::State *scratch_ = nullptr;  ///< work state of the collision check (owned by storage_)
         Node *root_ = nullptr;
         Node *greedyNext_ = nullptr;
         Node *bestGoalNode_ = nullptr;

@@ -8,7 +8,7 @@
 
 namespace ompl_dirt
 {
-    /// Points of the plane with a payload, bucketed in square cells: O(1) insert and remove, radius and
+    /// Points of the plane with a payload, bucketed in square cells: O(1) insert, removal by a scan of one cell, radius and
     /// nearest queries that touch only nearby cells. A nearest-neighbour structure for planar (Euclidean)
     /// metrics, where OMPL's GNAT would rebuild on removal. Copyable value type.
     template <typename T>
@@ -146,7 +146,10 @@ namespace ompl_dirt
     private:
         int index(double v) const
         {
-            return static_cast<int>(std::floor(v / cellSize_));
+            // Clamped in double: a huge or non-finite coordinate must not overflow the int conversion.
+            constexpr double kLimit = 1 << 30;
+            const double cell = std::floor(v / cellSize_);
+            return static_cast<int>(cell > kLimit ? kLimit : cell < -kLimit ? -kLimit : cell == cell ? cell : 0.0);
         }
         static std::uint64_t key(int i, int j)
         {

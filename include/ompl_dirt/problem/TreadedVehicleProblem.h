@@ -6,6 +6,7 @@
 
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/base/OptimizationObjective.h>
+#include <ompl/base/StateSampler.h>
 #include <ompl/control/SimpleSetup.h>
 
 #include <memory>
@@ -52,6 +53,7 @@ namespace ompl_dirt
         Point2 centre_;
         double radius_;
         mutable ompl::RNG rng_;
+        mutable ompl::base::StateSamplerPtr stateSampler_;  ///< made at the first goal sample, then reused
     };
 
     /// Cost is time (s). costToGo is the admissible time heuristic: planar distance to the goal disc over
@@ -110,7 +112,7 @@ namespace ompl_dirt
             return goal_;
         }
 
-        /// Admissible time-to-goal (s): max(0, |(x, y) - goal centre| - goal radius) / top speed.
+        /// Admissible time-to-goal (s): max(0, |(x, y) - goal centre| - goal radius) / maxPlanarSpeed(vehicle).
         double heuristic(const ompl::base::State *state) const;
         /// Planar Euclidean distance between the two states' (x, y) (m): DIRT's region metric here.
         static double planarDistance(const ompl::base::State *a, const ompl::base::State *b);
@@ -118,6 +120,7 @@ namespace ompl_dirt
     private:
         World world_;
         ProblemOptions options_;
+        double topSpeed_;  ///< maxPlanarSpeed(options_.vehicle), m/s
         ompl::control::SimpleSetupPtr setup_;
         std::shared_ptr<WorldValidityChecker> validity_;
         std::shared_ptr<GoalDisc> goal_;

@@ -121,7 +121,7 @@ namespace ompl_dirt
         std::vector<signed char> validity_;               ///< M: -1 unknown, 0 invalid, 1 valid
         std::vector<double> minDistance_;                 ///< M: to the chosen set
         std::vector<std::size_t> chosen_;
-        ompl::base::State *work_ = nullptr, *next_ = nullptr;
+        ompl::base::State *work_ = nullptr, *next_ = nullptr, *scratch_ = nullptr;
         CurationTimings timings_;
         bool timing_ = false;
     };

@@ -21,6 +21,14 @@ namespace ompl_dirt
         unsigned int steps = 0;
     };
 
+    /// SpaceInformation::propagateWhileValid without its per-call state allocation: propagates `steps` steps of
+    /// the propagation step from `from`, stopping at the first invalid state, and leaves the last valid state in
+    /// `result` (`from` itself when the first step is invalid). `scratch` is caller-owned work space. The states
+    /// are exactly those SpaceInformation::propagate computes. Returns the number of valid steps.
+    unsigned int propagateWhileValid(const ompl::control::SpaceInformation &si, const ompl::base::State *from,
+                                     const ompl::control::Control *control, unsigned int steps,
+                                     ompl::base::State *result, ompl::base::State *scratch);
+
     /// Estimated remaining cost (s) from a state; must be admissible for DIRT's branch and bound.
     using HeuristicFn = std::function<double(const ompl::base::State *)>;
 
@@ -94,6 +102,7 @@ namespace ompl_dirt
         std::vector<ompl::control::Control *> sampleToControls_;
         std::vector<Maneuver> sampleToSlots_;
         ompl::base::State *sampleToState_ = nullptr;
+        ompl::base::State *sampleToScratch_ = nullptr;
     };
 
     using ManeuverSamplerPtr = std::shared_ptr<ManeuverSampler>;

@@ -70,6 +70,10 @@ namespace ompl_dirt
     /// The kinematic map of the ICR model; also the inverse map, for tests and tools.
     BodyVelocity bodyVelocity(const TreadedVehicleParameters &params, double vLeft, double vRight);
 
+    /// The largest planar speed (m/s) the vehicle can reach: the top tread speed when x_v = 0, more with side
+    /// slip (the lateral velocity -omega x_v adds to the forward one). The time heuristic divides by it.
+    double maxPlanarSpeed(const TreadedVehicleParameters &params);
+
     /// Advances a state by `duration` seconds under constant tread accelerations (a_l, a_r).
     /// Pure function of its inputs; allocates nothing. theta of the result is wrapped to [-pi, pi).
     TreadedState integrateTreaded(const TreadedVehicleParameters &params, const TreadedState &start, double aLeft,
