@@ -7,6 +7,8 @@
 
 #include "common/CommandLineSupport.h"
 
+#include "ompl_dirt/io/SvgWriter.h"
+
 #include <sqlite3.h>
 
 #include <algorithm>
@@ -785,26 +787,7 @@ namespace
 
         static std::string xml(const std::string &text)
         {
-            std::string out;
-            for (char c : text)
-                switch (c)
-                {
-                    case '&':
-                        out += "&amp;";
-                        break;
-                    case '<':
-                        out += "&lt;";
-                        break;
-                    case '>':
-                        out += "&gt;";
-                        break;
-                    case '"':
-                        out += "&quot;";
-                        break;
-                    default:
-                        out += c;
-                }
-            return out;
+            return ompl_dirt::escapeXml(text);
         }
 
         static std::string tickLabel(double v)

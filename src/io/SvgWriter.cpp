@@ -52,37 +52,6 @@ namespace ompl_dirt
             return std::isfinite(p.x) && std::isfinite(p.y);
         }
 
-        /// Text content or attribute value: XML-escaped, and the control characters XML 1.0 forbids replaced.
-        std::string escapeXml(const std::string &text)
-        {
-            std::string out;
-            out.reserve(text.size());
-            for (const char c : text)
-            {
-                switch (c)
-                {
-                    case '&':
-                        out += "&amp;";
-                        break;
-                    case '<':
-                        out += "&lt;";
-                        break;
-                    case '>':
-                        out += "&gt;";
-                        break;
-                    case '"':
-                        out += "&quot;";
-                        break;
-                    case '\'':
-                        out += "&apos;";
-                        break;
-                    default:
-                        out += (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) ? '?' : c;
-                }
-            }
-            return out;
-        }
-
         /// The stream the document is built in: classic locale, fixed notation, `decimals` digits.
         std::ostringstream documentStream(int decimals)
         {
@@ -159,6 +128,38 @@ namespace ompl_dirt
             }
         };
     }  // namespace
+
+    /// Text content or attribute value: XML-escaped, and the control characters XML 1.0 forbids replaced.
+    std::string escapeXml(const std::string &text)
+    {
+        std::string out;
+        out.reserve(text.size());
+        for (const char c : text)
+        {
+            switch (c)
+            {
+                case '&':
+                    out += "&amp;";
+                    break;
+                case '<':
+                    out += "&lt;";
+                    break;
+                case '>':
+                    out += "&gt;";
+                    break;
+                case '"':
+                    out += "&quot;";
+                    break;
+                case '\'':
+                    out += "&apos;";
+                    break;
+                default:
+                    out += (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) ? '?' : c;
+            }
+        }
+        return out;
+    }
+
 
     SvgWriter::SvgWriter(const TreadedVehicleProblem &problem)
       : world_(problem.world())

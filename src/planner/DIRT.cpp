@@ -835,20 +835,10 @@ namespace ompl_dirt
         }
 
         const DirtStatistics &s = stats_;
-        auto put = [&data](const std::string &name, const auto &value) {
-            std::ostringstream v;
-            v.precision(17);
-            v << value;
-            data.properties[name] = v.str();
+        s.writeProperties(data.properties);
+        const auto put = [&data](const std::string &name, const auto &value) {
+            setProperty(data.properties, name, value);
         };
-        put("iterations INTEGER", s.iterations);
-        put("first solution iterations INTEGER", s.firstSolutionIteration);
-        put("first solution time REAL", s.firstSolutionTime);
-        put("first solution cost REAL", s.firstSolutionCost);
-        put("best solution iterations INTEGER", s.bestSolutionIteration);
-        put("best solution time REAL", s.bestSolutionTime);
-        put("best solution cost REAL", s.bestSolutionCost);
-        put("solution improvements INTEGER", s.solutionsFound);
         put("active nodes INTEGER", index_->size());
         put("inactive nodes INTEGER", storage_->alive - index_->size());
         put("freed nodes INTEGER", s.freedNodes);

@@ -94,20 +94,6 @@ namespace ompl_dirt
     void SSTWithProgress::getPlannerData(ob::PlannerData &data) const
     {
         oc::SST::getPlannerData(data);
-        const SstStatistics &s = stats_;
-        auto put = [&data](const std::string &name, const auto &value) {
-            std::ostringstream v;
-            v.precision(17);
-            v << value;
-            data.properties[name] = v.str();
-        };
-        put("iterations INTEGER", s.iterations);
-        put("first solution iterations INTEGER", s.firstSolutionIteration);
-        put("first solution time REAL", s.firstSolutionTime);
-        put("first solution cost REAL", s.firstSolutionCost);
-        put("best solution iterations INTEGER", s.bestSolutionIteration);
-        put("best solution time REAL", s.bestSolutionTime);
-        put("best solution cost REAL", s.bestSolutionCost);
-        put("solution improvements INTEGER", s.solutionsFound);
+        stats_.writeProperties(data.properties);
     }
 }  // namespace ompl_dirt

@@ -15,6 +15,10 @@
 
 namespace ompl_dirt
 {
+    /// Text made safe for XML text content and attribute values: & < > " ' escaped, and the control characters
+    /// XML 1.0 forbids replaced.
+    std::string escapeXml(const std::string &text);
+
     /// @anchor SvgWriter
     /// @par Short description
     /// Draws a treaded-vehicle problem and what a control planner made of it as one SVG 1.1 picture, about

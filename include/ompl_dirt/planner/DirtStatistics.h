@@ -1,6 +1,7 @@
 #pragma once
 
-#include <limits>
+#include "ompl_dirt/planner/SolutionStatistics.h"
+
 #include <string>
 
 namespace ompl_dirt
@@ -19,21 +20,10 @@ namespace ompl_dirt
         }
     };
 
-    /// Per-run statistics of DIRT, cumulative since the last clear(). Times are seconds of solve() calls.
-    struct DirtStatistics
+    /// Per-run statistics of DIRT, cumulative since the last clear(): the solution statistics every planner of
+    /// this project reports, plus the tree and the fate of the candidate edges.
+    struct DirtStatistics : SolutionStatistics
     {
-        static constexpr double kNone = std::numeric_limits<double>::infinity();
-
-        unsigned long long iterations = 0;
-        unsigned long long firstSolutionIteration = 0;  ///< 0 while no solution
-        double firstSolutionTime = kNone;
-        double firstSolutionCost = kNone;               ///< duration (s)
-        unsigned long long bestSolutionIteration = 0;
-        double bestSolutionTime = kNone;
-        double bestSolutionCost = kNone;                ///< duration (s)
-        unsigned long long solutionsFound = 0;          ///< how many times the best solution improved
-        double planningTime = 0;                        ///< total time inside solve()
-
         unsigned long long activeNodes = 0;    ///< in the tree and selectable
         unsigned long long inactiveNodes = 0;  ///< in the tree, dominated, kept for their subtrees
         unsigned long long freedNodes = 0;     ///< removed from the tree (pruned leaves, branch and bound)
@@ -42,10 +32,6 @@ namespace ompl_dirt
         EdgeOutcomes informedEdges;  ///< candidates from informed maneuver sets
         EdgeOutcomes randomEdges;    ///< candidates from random maneuvers (random sets and the random tail)
 
-        bool solved() const
-        {
-            return firstSolutionIteration > 0;
-        }
         /// A multi-line human-readable summary.
         std::string summary() const;
     };

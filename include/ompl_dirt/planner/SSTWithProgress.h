@@ -1,5 +1,7 @@
 #pragma once
 
+#include "ompl_dirt/planner/SolutionStatistics.h"
+
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/control/planners/sst/SST.h>
@@ -12,25 +14,9 @@
 namespace ompl_dirt
 {
     /// Per-run statistics of SSTWithProgress, cumulative since the last clear(). Times are seconds inside solve();
-    /// costs are solution durations (s). The names mirror DirtStatistics, so benchmark logs line up.
-    struct SstStatistics
+    /// costs are solution durations (s). The same SolutionStatistics as DIRT, so benchmark logs line up.
+    struct SstStatistics : SolutionStatistics
     {
-        static constexpr double kNone = std::numeric_limits<double>::infinity();
-
-        unsigned long long iterations = 0;              ///< SST loop iterations
-        unsigned long long firstSolutionIteration = 0;  ///< 0 while no exact solution
-        double firstSolutionTime = kNone;
-        double firstSolutionCost = kNone;              ///< duration (s)
-        unsigned long long bestSolutionIteration = 0;  ///< when SST's current solution was found
-        double bestSolutionTime = kNone;
-        double bestSolutionCost = kNone;               ///< duration (s) of SST's current solution
-        unsigned long long solutionsFound = 0;         ///< how many times SST replaced its solution
-        double planningTime = 0;                       ///< total time inside solve()
-
-        bool solved() const
-        {
-            return firstSolutionIteration > 0;
-        }
     };
 
     /**
