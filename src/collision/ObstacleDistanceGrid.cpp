@@ -10,12 +10,6 @@ namespace ompl_dirt
     {
         // Float storage and rounding: keep verdicts strictly inside the exact decision boundary.
         constexpr double kMargin = 1e-4;
-
-        /// floor(v) clamped to [lo, hi], computed in double so that huge or infinite v cannot overflow an int.
-        int clampedFloor(double v, int lo, int hi)
-        {
-            return static_cast<int>(std::clamp(std::floor(v), static_cast<double>(lo), static_cast<double>(hi)));
-        }
     }
 
     ObstacleDistanceGrid::ObstacleDistanceGrid(const World &world, double resolution, double cap)
@@ -28,18 +22,12 @@ namespace ompl_dirt
         distances_.assign(static_cast<std::size_t>(nx_) * ny_, static_cast<float>(cap));
         for (const OrientedBox &box : world.obstacles)
         {
-            double lx = box.centre.x, hx = lx, ly = box.centre.y, hy = ly;
-            for (const Point2 &c : box.corners())
-            {
-                lx = std::min(lx, c.x);
-                hx = std::max(hx, c.x);
-                ly = std::min(ly, c.y);
-                hy = std::max(hy, c.y);
-            }
-            const int i0 = clampedFloor((lx - cap - xMin_) / resolution, 0, nx_ - 1);
-            const int i1 = clampedFloor((hx + cap - xMin_) / resolution + 1.0, 0, nx_ - 1);
-            const int j0 = clampedFloor((ly - cap - yMin_) / resolution, 0, ny_ - 1);
-            const int j1 = clampedFloor((hy + cap - yMin_) / resolution + 1.0, 0, ny_ - 1);
+            // Grid points lie on cell corners here, so the upper indices round up.
+            const AxisAlignedBounds b = box.boundingBox();
+            const int i0 = clampedCellIndex(b.xMin - cap, xMin_, resolution, nx_);
+            const int i1 = clampedCellIndex(b.xMax + cap + resolution, xMin_, resolution, nx_);
+            const int j0 = clampedCellIndex(b.yMin - cap, yMin_, resolution, ny_);
+            const int j1 = clampedCellIndex(b.yMax + cap + resolution, yMin_, resolution, ny_);
             for (int j = j0; j <= j1; ++j)
                 for (int i = i0; i <= i1; ++i)
                 {

@@ -47,32 +47,11 @@ namespace ompl_dirt
         rasterHeight_ = std::max(1, static_cast<int>(cellsY));
         raster_.assign(static_cast<std::size_t>(rasterWidth_) * static_cast<std::size_t>(rasterHeight_), 0);
 
-        // Each box marks the raster cells of its bounding rectangle whose centre it contains.
-        const auto cellBelow = [this](double v, double origin, int count) {
-            return static_cast<int>(
-                std::clamp(std::floor((v - origin) / rasterResolution_), 0.0, static_cast<double>(count - 1)));
-        };
         for (const OrientedBox &box : world_.obstacles)
-        {
-            double lx = box.centre.x, hx = box.centre.x, ly = box.centre.y, hy = box.centre.y;
-            for (const Point2 &c : box.corners())
-            {
-                lx = std::min(lx, c.x);
-                hx = std::max(hx, c.x);
-                ly = std::min(ly, c.y);
-                hy = std::max(hy, c.y);
-            }
-            const int i0 = cellBelow(lx, world_.xMin, rasterWidth_), i1 = cellBelow(hx, world_.xMin, rasterWidth_);
-            const int j0 = cellBelow(ly, world_.yMin, rasterHeight_), j1 = cellBelow(hy, world_.yMin, rasterHeight_);
-            for (int j = j0; j <= j1; ++j)
-                for (int i = i0; i <= i1; ++i)
-                {
-                    std::uint8_t &cell = raster_[static_cast<std::size_t>(j) * rasterWidth_ + i];
-                    if (cell == 0 && box.contains({world_.xMin + (i + 0.5) * rasterResolution_,
-                                                   world_.yMin + (j + 0.5) * rasterResolution_}))
-                        cell = 1;
-                }
-        }
+            forEachCellCentreInside(box, world_.xMin, world_.yMin, rasterResolution_, rasterWidth_, rasterHeight_,
+                                    [this](int i, int j) {
+                                        raster_[static_cast<std::size_t>(j) * rasterWidth_ + i] = 1;
+                                    });
     }
 
     bool LocalMapExtractor::occupiedAt(double x, double y) const

@@ -47,6 +47,19 @@ namespace ompl_dirt
         return out;
     }
 
+    AxisAlignedBounds OrientedBox::boundingBox() const
+    {
+        AxisAlignedBounds b{centre.x, centre.y, centre.x, centre.y};
+        for (const Point2 &c : corners())
+        {
+            b.xMin = std::min(b.xMin, c.x);
+            b.xMax = std::max(b.xMax, c.x);
+            b.yMin = std::min(b.yMin, c.y);
+            b.yMax = std::max(b.yMax, c.y);
+        }
+        return b;
+    }
+
     double OrientedBox::distanceTo(const Point2 &p) const
     {
         const Point2 local = toLocal(*this, p);

@@ -48,31 +48,14 @@ namespace ompl_dirt
 
             void add(const OrientedBox &box)
             {
-                double lx = box.centre.x, hx = box.centre.x, ly = box.centre.y, hy = box.centre.y;
-                for (const Point2 &c : box.corners())
-                {
-                    lx = std::min(lx, c.x);
-                    hx = std::max(hx, c.x);
-                    ly = std::min(ly, c.y);
-                    hy = std::max(hy, c.y);
-                }
-                // Clamped in double first: a huge box must not overflow the int conversion.
-                const auto cell = [this](double v, double origin, int count) {
-                    return static_cast<int>(
-                        std::clamp(std::floor((v - origin) / resolution_), 0.0, static_cast<double>(count - 1)));
-                };
-                const int i0 = cell(lx, xMin_, nx_), i1 = cell(hx, xMin_, nx_);
-                const int j0 = cell(ly, yMin_, ny_), j1 = cell(hy, yMin_, ny_);
-                for (int j = j0; j <= j1; ++j)
-                    for (int i = i0; i <= i1; ++i)
+                forEachCellCentreInside(box, xMin_, yMin_, resolution_, nx_, ny_, [this](int i, int j) {
+                    auto &cell = cells_[static_cast<std::size_t>(j) * nx_ + i];
+                    if (!cell)
                     {
-                        auto &cell = cells_[static_cast<std::size_t>(j) * nx_ + i];
-                        if (!cell && box.contains({xMin_ + (i + 0.5) * resolution_, yMin_ + (j + 0.5) * resolution_}))
-                        {
-                            cell = 1;
-                            ++covered_;
-                        }
+                        cell = 1;
+                        ++covered_;
                     }
+                });
             }
 
             double coverage() const
