@@ -17,3 +17,10 @@ target_link_libraries(ompl_dirt_report PRIVATE ompl_dirt_cli SQLite::SQLite3)
 target_compile_options(ompl_dirt_report PRIVATE -Wall -Wextra -Wpedantic)
 
 install(TARGETS ompl_dirt_benchmark ompl_dirt_report RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# DIRT as a drop-in against OMPL's RRT and KPIECE1 on the OMPL-style control problems.
+if(TARGET ompl_dirt_ompl_style)
+    add_executable(ompl_dirt_conformance ompl_dirt_conformance.cpp)
+    target_link_libraries(ompl_dirt_conformance PRIVATE ompl_dirt_cli ompl_dirt_ompl_style Boost::program_options)
+    target_compile_options(ompl_dirt_conformance PRIVATE -Wall -Wextra -Wpedantic)
+endif()

@@ -27,7 +27,7 @@ namespace ompl_dirt
     {
         std::vector<std::unique_ptr<fcl::CollisionObjectd>> obstacles;
         fcl::DynamicAABBTreeCollisionManagerd manager;
-        std::unique_ptr<fcl::CollisionObjectd> body;
+        std::shared_ptr<fcl::CollisionGeometryd> bodyShape;
     };
 
     FclWorldCollision::FclWorldCollision(const World &world, const Footprint &footprint)
@@ -42,8 +42,7 @@ namespace ompl_dirt
             impl_->manager.registerObject(impl_->obstacles.back().get());
         }
         impl_->manager.setup();
-        auto bodyShape = std::make_shared<fcl::Boxd>(footprint.length, footprint.width, kExtrusion);
-        impl_->body = std::make_unique<fcl::CollisionObjectd>(bodyShape, planarTransform(0, 0, 0));
+        impl_->bodyShape = std::make_shared<fcl::Boxd>(footprint.length, footprint.width, kExtrusion);
     }
 
     FclWorldCollision::~FclWorldCollision() = default;
@@ -54,10 +53,10 @@ namespace ompl_dirt
     {
         if (impl_->obstacles.empty())
             return false;
-        impl_->body->setTransform(planarTransform(x, y, theta));
-        impl_->body->computeAABB();
+        // A body object per call (its constructor computes the AABB), so that threads can share this object.
+        fcl::CollisionObjectd body(impl_->bodyShape, planarTransform(x, y, theta));
         fcl::DefaultCollisionData<double> data;
-        impl_->manager.collide(impl_->body.get(), &data, fcl::DefaultCollisionFunction<double>);
+        impl_->manager.collide(&body, &data, fcl::DefaultCollisionFunction<double>);
         return data.result.isCollision();
     }
 }  // namespace ompl_dirt

@@ -19,6 +19,12 @@ namespace ompl_dirt
             grid_.emplace(world, options.gridResolution, outerRadius_ + 2.0 * options.gridResolution + 0.1);
     }
 
+    ValidityCheckCounters WorldValidityChecker::counters() const
+    {
+        return {counters_.calls.value(), counters_.outOfBounds.value(), counters_.gridFree.value(),
+                counters_.gridCollision.value(), counters_.fclCalls.value()};
+    }
+
     bool WorldValidityChecker::inBounds(double x, double y) const
     {
         return x >= world_.xMin && x <= world_.xMax && y >= world_.yMin && y <= world_.yMax;
@@ -29,8 +35,8 @@ namespace ompl_dirt
         const TreadedState s = TreadedStateSpace::read(state);
         if (!std::isfinite(s.vLeft) || !std::isfinite(s.vRight) || !si_->satisfiesBounds(state))
         {
-            ++counters_.calls;
-            ++counters_.outOfBounds;
+            counters_.calls.increment();
+            counters_.outOfBounds.increment();
             return false;
         }
         return isPoseValid(s.x, s.y, s.theta);
@@ -38,11 +44,11 @@ namespace ompl_dirt
 
     bool WorldValidityChecker::isPoseValid(double x, double y, double theta) const
     {
-        ++counters_.calls;
+        counters_.calls.increment();
         // NaN fails every comparison, so inBounds() rejects it.
         if (!std::isfinite(theta) || !inBounds(x, y))
         {
-            ++counters_.outOfBounds;
+            counters_.outOfBounds.increment();
             return false;
         }
         if (grid_)
@@ -50,16 +56,16 @@ namespace ompl_dirt
             switch (grid_->classify(x, y, innerRadius_, outerRadius_))
             {
                 case ObstacleDistanceGrid::Verdict::Free:
-                    ++counters_.gridFree;
+                    counters_.gridFree.increment();
                     return true;
                 case ObstacleDistanceGrid::Verdict::Collision:
-                    ++counters_.gridCollision;
+                    counters_.gridCollision.increment();
                     return false;
                 case ObstacleDistanceGrid::Verdict::Unknown:
                     break;
             }
         }
-        ++counters_.fclCalls;
+        counters_.fclCalls.increment();
         return !fcl_.bodyCollides(x, y, theta);
     }
 

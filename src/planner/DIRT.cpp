@@ -2,6 +2,7 @@
 
 #include "ompl_dirt/planner/PlanarGrid.h"
 
+#include <ompl/base/goals/GoalRegion.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/base/OptimizationObjective.h>
 #include <ompl/control/PathControl.h>
@@ -26,6 +27,36 @@ namespace ompl_dirt
         constexpr double kInfinity = std::numeric_limits<double>::infinity();
         /// PlannerData vertex tag of nodes that are in the tree but no longer selectable.
         constexpr int kInactiveTag = 1;
+
+        /// The objective DIRT's duration-optimal solutions are reported in (PlannerSolution::setOptimized): lower
+        /// is better, costs add up. A duration belongs to the controls, not the states, so the state and motion
+        /// costs are 0 here; DIRT computes durations itself.
+        class ControlDurationObjective : public ob::OptimizationObjective
+        {
+        public:
+            explicit ControlDurationObjective(const ob::SpaceInformationPtr &si) : ob::OptimizationObjective(si)
+            {
+                description_ = "Control duration";
+            }
+            ob::Cost stateCost(const ob::State *) const override
+            {
+                return identityCost();
+            }
+            ob::Cost motionCost(const ob::State *, const ob::State *) const override
+            {
+                return identityCost();
+            }
+        };
+
+        /// True when `objective` behaves like a sum of non-negative costs that DIRT's f = g + h can carry:
+        /// combining adds, the identity is 0, lower is better.
+        bool isAdditiveMinimising(const ob::OptimizationObjective &objective)
+        {
+            const double combined = objective.combineCosts(ob::Cost(1.0), ob::Cost(2.0)).value();
+            return objective.identityCost().value() == 0.0 && combined == 3.0 &&
+                   objective.isCostBetterThan(ob::Cost(1.0), ob::Cost(2.0)) &&
+                   !objective.isCostBetterThan(ob::Cost(2.0), ob::Cost(1.0));
+        }
     }  // namespace
 
     /// A propagated maneuver waiting to be tried from its node.
@@ -34,7 +65,10 @@ namespace ompl_dirt
         oc::Control *control = nullptr;
         ob::State *end = nullptr;  ///< state after `steps` steps, collision not yet checked
         unsigned int steps = 0;
-        double h = 0;              ///< heuristic of the end state
+        double cost = 0;           ///< edge cost: duration, or the objective summed over the steps
+        double h = 0;              ///< admissible heuristic of the end state (infinite when not usable)
+        double guide = 0;          ///< ordering heuristic of the end state (infinite when not usable)
+        bool usable = false;       ///< end state finite and within the space's bounds
         bool informed = false;
     };
 
@@ -43,7 +77,7 @@ namespace ompl_dirt
         ob::State *state = nullptr;
         oc::Control *control = nullptr;  ///< edge from the parent (nullptr at the root)
         unsigned int steps = 0;
-        double g = 0, h = 0, radius = 0;
+        double g = 0, h = 0, guide = 0, radius = 0;
         double px = 0, py = 0;  ///< planar projection, when the planar index is used
         Node *parent = nullptr;
         std::vector<Node *> children;
@@ -224,9 +258,17 @@ namespace ompl_dirt
         }
         void remove(Node *n) override
         {
-            // GNAT finds the element to remove by a nearest query; a tie at distance 0 can make it miss.
-            if (!nn_.remove(n))
-                throw ompl::Exception("DIRT", "the GNAT index failed to remove a node (nodes at distance 0?)");
+            // GNAT finds the element to remove by a nearest query; a tie at distance 0 (states that differ only in
+            // components of distance weight 0) can find another node. Then rebuild without this one: rare, O(n).
+            if (nn_.remove(n))
+                return;
+            nn_.list(found_);
+            const auto it = std::find(found_.begin(), found_.end(), n);
+            if (it == found_.end())
+                return;  // not indexed: nothing to remove
+            found_.erase(it);
+            nn_.clear();
+            nn_.add(found_);
         }
         Node *nearest(const ob::State *s) override
         {
@@ -299,6 +341,9 @@ namespace ompl_dirt
         };
         declareParam<unsigned int>("max_iterations", this, &DIRT::setMaxIterations, &DIRT::getMaxIterations,
                                    "0:1000:1000000");
+        declareParam<bool>("optimize_objective", this, &DIRT::setOptimizeObjective, &DIRT::getOptimizeObjective,
+                           "0,1");
+        durationCost_ = std::make_shared<ControlDurationObjective>(si);
 
         addPlannerProgressProperty("best cost REAL", [this] { return std::to_string(progressBestCost_.load()); });
         addPlannerProgressProperty("iterations INTEGER",
@@ -319,6 +364,23 @@ namespace ompl_dirt
         if (!(bias >= 0.0 && bias <= 1.0))
             throw ompl::Exception(getName(), "goal_bias must be in [0, 1]");
         goalBias_ = bias;
+    }
+
+    void DIRT::setOptimizeObjective(bool optimize)
+    {
+        if (optimize != optimizeObjective_)
+        {
+            optimizeObjective_ = optimize;
+            clear();
+        }
+    }
+
+    void DIRT::setProblemDefinition(const ob::ProblemDefinitionPtr &pdef)
+    {
+        const bool changed = pdef != pdef_;
+        ob::Planner::setProblemDefinition(pdef);
+        if (changed && !roots_.empty())
+            clear();
     }
 
     void DIRT::setHeuristic(HeuristicFn heuristic)
@@ -378,15 +440,78 @@ namespace ompl_dirt
     void DIRT::setup()
     {
         ob::Planner::setup();
+        if (!(siC_->getPropagationStepSize() > 0.0))
+            throw ompl::Exception(getName(), "the propagation step size must be positive");
+        if (siC_->getMinControlDuration() < 1 || siC_->getMinControlDuration() > siC_->getMaxControlDuration())
+            throw ompl::Exception(getName(), "the control duration range must satisfy 1 <= min <= max steps");
+        if (!siC_->getStatePropagator())
+            throw ompl::Exception(getName(), "the space information has no state propagator");
+        if (optimizeObjective_ && pdef_ && pdef_->hasOptimizationObjective() &&
+            !isAdditiveMinimising(*pdef_->getOptimizationObjective()))
+            throw ompl::Exception(getName(), "optimize_objective: the objective '" +
+                                                 pdef_->getOptimizationObjective()->getDescription() +
+                                                 "' is not a minimised sum of costs (see docs/dirt.md)");
         if (!heuristic_)
-        {
-            OMPL_WARN("%s: no heuristic set; using 0 (admissible, uninformed)", getName().c_str());
-            heuristic_ = [](const ob::State *) { return 0.0; };
-        }
+            OMPL_INFORM("%s: no heuristic set; bounding with %s and ordering maneuvers by the goal distance",
+                        getName().c_str(), optimizeObjective_ ? "the objective's cost-to-go" : "0");
         if (!regionMetric_)
             regionMetric_ = [si = si_.get()](const ob::State *a, const ob::State *b) { return si->distance(a, b); };
+        valueLocations_ = si_->getStateSpace()->getValueLocations();
         if (!storage_ || !index_)
             clear();
+    }
+
+    void DIRT::resolveCost()
+    {
+        objective_.reset();
+        costDescription_ = "duration";
+        if (optimizeObjective_)
+        {
+            if (!pdef_->hasOptimizationObjective())
+                OMPL_WARN("%s: optimize_objective is set but the problem has no objective; optimising duration",
+                          getName().c_str());
+            else if (!isAdditiveMinimising(*pdef_->getOptimizationObjective()))
+                throw ompl::Exception(getName(), "optimize_objective: the problem's objective is not a minimised "
+                                                 "sum of costs");
+            else
+            {
+                objective_ = pdef_->getOptimizationObjective();
+                costDescription_ = objective_->getDescription();
+            }
+        }
+        const ob::GoalPtr goal = pdef_->getGoal();
+        if (heuristic_)
+        {
+            bound_ = heuristic_;
+            guide_ = heuristic_;
+            guideIsBound_ = true;
+            return;
+        }
+        if (objective_)
+            bound_ = [objective = objective_, goal](const ob::State *s) {
+                return std::max(0.0, objective->costToGo(s, goal.get()).value());
+            };
+        else
+            bound_ = [](const ob::State *) { return 0.0; };
+        if (const auto *region = dynamic_cast<const ob::GoalRegion *>(goal.get()))
+        {
+            guide_ = [region, goal](const ob::State *s) { return region->distanceGoal(s); };
+            guideIsBound_ = false;
+        }
+        else
+        {
+            guide_ = bound_;
+            guideIsBound_ = true;
+        }
+    }
+
+    bool DIRT::usable(const ob::State *state) const
+    {
+        const ob::StateSpace &space = *si_->getStateSpace();
+        for (const ob::StateSpace::ValueLocation &location : valueLocations_)
+            if (!std::isfinite(*space.getValueAddressAtLocation(state, location)))
+                return false;
+        return si_->satisfiesBounds(state);
     }
 
     void DIRT::clear()
@@ -403,9 +528,11 @@ namespace ompl_dirt
                                                                        return si->distance(a, b);
                                                                    });
         scratch_ = storage_->takeState();
+        costScratch_ = storage_->takeState();
         stateSampler_.reset();
         maneuverSampler_.reset();
-        root_ = greedyNext_ = bestGoalNode_ = nullptr;
+        roots_.clear();
+        greedyNext_ = bestGoalNode_ = nullptr;
         bestCost_ = kInfinity;
         progressBestCost_.store(kInfinity);
         progressIterations_.store(0);
@@ -426,8 +553,37 @@ namespace ompl_dirt
 
     void DIRT::propagateCandidate(const ob::State *from, Candidate &candidate)
     {
-        siC_->propagate(from, candidate.control, static_cast<int>(candidate.steps), candidate.end);
-        candidate.h = heuristic_(candidate.end);
+        if (objective_)
+        {
+            // The objective summed over the steps, on exactly the states SpaceInformation::propagate computes.
+            const oc::StatePropagatorPtr &propagator = siC_->getStatePropagator();
+            const double dt = siC_->getPropagationStepSize();
+            ob::Cost cost = objective_->identityCost();
+            propagator->propagate(from, candidate.control, dt, candidate.end);
+            cost = objective_->combineCosts(cost, objective_->motionCost(from, candidate.end));
+            for (unsigned int i = 1; i < candidate.steps; ++i)
+            {
+                si_->copyState(costScratch_, candidate.end);
+                propagator->propagate(costScratch_, candidate.control, dt, candidate.end);
+                cost = objective_->combineCosts(cost, objective_->motionCost(costScratch_, candidate.end));
+            }
+            candidate.cost = cost.value();
+        }
+        else
+        {
+            siC_->propagate(from, candidate.control, static_cast<int>(candidate.steps), candidate.end);
+            candidate.cost = candidate.steps * siC_->getPropagationStepSize();
+        }
+        // Nothing else sees an end state before it is known to be finite and within bounds: a space's distance may
+        // assert on it (SO(2) does), a heuristic or goal test may not expect it.
+        candidate.usable = usable(candidate.end) && std::isfinite(candidate.cost) && candidate.cost >= 0.0;
+        if (!candidate.usable)
+        {
+            candidate.h = candidate.guide = kInfinity;
+            return;
+        }
+        candidate.h = bound_(candidate.end);
+        candidate.guide = guideIsBound_ ? candidate.h : guide_(candidate.end);
     }
 
     DIRT::Node *DIRT::selectNode()
@@ -447,6 +603,11 @@ namespace ompl_dirt
             stateSampler_->sampleUniform(target);
 
         Node *nearest = index_->nearest(target);
+        if (nearest == nullptr)
+        {
+            storage_->give(target);
+            return roots_.front();  // nothing active (cannot happen after a child was added): expand a root
+        }
         collectNeighbours(target, maxRadius_);
         auto containing = std::remove_if(neighbours_.begin(), neighbours_.end(),
                                          [](const auto &nd) { return nd.second > nd.first->radius; });
@@ -491,11 +652,18 @@ namespace ompl_dirt
             c.end = storage_->takeState();
             c.informed = i < informed;
             propagateCandidate(node->state, c);
-            node->pending.push_back(c);
+            if (c.usable)
+                node->pending.push_back(c);
+            else
+            {
+                // Outside the bounds or not finite: never acceptable, so not kept pending.
+                ++(c.informed ? stats_.informedEdges : stats_.randomEdges).collision;
+                storage_->give(c);
+            }
         }
-        // Best heuristic last, so that pop_back() takes it; ties keep the sampler's order.
+        // Best guide last, so that pop_back() takes it; ties keep the sampler's order.
         std::stable_sort(node->pending.begin(), node->pending.end(),
-                         [](const Candidate &a, const Candidate &b) { return a.h > b.h; });
+                         [](const Candidate &a, const Candidate &b) { return a.guide > b.guide; });
     }
 
     bool DIRT::expand(Node *node)
@@ -530,8 +698,12 @@ namespace ompl_dirt
     bool DIRT::tryCandidate(Node *node, Candidate &candidate)
     {
         EdgeOutcomes &outcome = candidate.informed ? stats_.informedEdges : stats_.randomEdges;
-        const double cost = candidate.steps * siC_->getPropagationStepSize();
-        const double g = node->g + cost;
+        if (!candidate.usable)
+        {
+            ++outcome.collision;  // outside the bounds or not finite: invalid, like a collision
+            return false;
+        }
+        const double g = node->g + candidate.cost;
         const double f = g + candidate.h;
         // a. branch and bound, with the child's heuristic
         if (bestGoalNode_ != nullptr && f > bestCost_)
@@ -566,7 +738,7 @@ namespace ompl_dirt
         }
         ++outcome.accepted;
         Node *child = addChild(node, candidate, radius);
-        if (child->h < node->h)
+        if (child->guide < node->guide)
             greedyNext_ = child;
         onGoalReached(child);
         return true;
@@ -580,8 +752,9 @@ namespace ompl_dirt
         candidate.end = nullptr;
         candidate.control = nullptr;
         child->steps = candidate.steps;
-        child->g = parent->g + candidate.steps * siC_->getPropagationStepSize();
+        child->g = parent->g + candidate.cost;
         child->h = candidate.h;
+        child->guide = candidate.guide;
         child->radius = radius;
         child->parent = parent;
         child->informedEdge = candidate.informed;
@@ -616,7 +789,8 @@ namespace ompl_dirt
 
     void DIRT::freeUpwards(Node *node)
     {
-        while (node != nullptr && node != root_ && node->inactive && node->children.empty() && !node->onBestPath)
+        while (node != nullptr && node->parent != nullptr && node->inactive && node->children.empty() &&
+               !node->onBestPath)
         {
             Node *parent = node->parent;
             auto &siblings = parent->children;
@@ -708,7 +882,21 @@ namespace ompl_dirt
             path->append(chain[i]->state, chain[i + 1]->control,
                          chain[i + 1]->steps * siC_->getPropagationStepSize());
         path->append(chain.back()->state);
-        pdef_->addSolutionPath(path, approximate, goalDistance, getName());
+
+        ob::PlannerSolution solution(path);
+        solution.setPlannerName(getName());
+        if (approximate)
+            solution.setApproximate(goalDistance);
+        const ob::OptimizationObjectivePtr &costIn = objective_ ? objective_ : durationCost_;
+        solution.setOptimized(costIn, ob::Cost(node->g), !approximate && costIn->isSatisfied(ob::Cost(node->g)));
+        pdef_->addSolutionPath(solution);
+
+        if (!approximate && pdef_->getIntermediateSolutionCallback())
+        {
+            std::vector<const ob::State *> states(chain.size());
+            std::transform(chain.begin(), chain.end(), states.begin(), [](const Node *n) { return n->state; });
+            pdef_->getIntermediateSolutionCallback()(this, states, ob::Cost(node->g));
+        }
     }
 
     void DIRT::updateNodeCounts()
@@ -721,35 +909,36 @@ namespace ompl_dirt
     {
         checkValidity();
         solveStart_ = ompl::time::now();
-        if (root_ == nullptr)
+        if (pdef_->getGoal() == nullptr)
         {
-            const ob::State *start = pis_.nextStart();
-            if (start == nullptr)
-            {
-                OMPL_ERROR("%s: there is no valid start state", getName().c_str());
-                return ob::PlannerStatus::INVALID_START;
-            }
+            OMPL_ERROR("%s: the problem has no goal", getName().c_str());
+            return ob::PlannerStatus::INVALID_GOAL;
+        }
+        if (roots_.empty())
+        {
             // Fresh random streams for a fresh tree: a run depends only on the global seed at its start.
+            resolveCost();
             rng_ = ompl::RNG();
             stateSampler_ = si_->allocStateSampler();
             maneuverSampler_ = samplerAllocator_ ? samplerAllocator_(siC_) :
                                                    std::make_shared<RandomManeuverSampler>(siC_);
             if (!maneuverSampler_)
                 throw ompl::Exception(getName(), "the maneuver sampler allocator returned null");
-            root_ = storage_->takeNode();
-            root_->state = storage_->takeState();
-            si_->copyState(root_->state, start);
-            root_->h = heuristic_(root_->state);
-            index_->add(root_);
-            onGoalReached(root_);
+        }
+        // Every start state (valid and within bounds: PlannerInputStates checks) is a root; later solve() calls
+        // pick up starts added since.
+        while (const ob::State *start = pis_.nextStart())
+            startTree(start);
+        if (roots_.empty())
+        {
+            OMPL_ERROR("%s: there is no valid start state", getName().c_str());
+            return ob::PlannerStatus::INVALID_START;
         }
 
-        const ob::OptimizationObjectivePtr objective =
-            pdef_->hasOptimizationObjective() ? pdef_->getOptimizationObjective() : nullptr;
         unsigned long long iterationsThisCall = 0;
         while (!ptc && (maxIterations_ == 0 || iterationsThisCall < maxIterations_))
         {
-            if (bestGoalNode_ != nullptr && objective && objective->isSatisfied(ob::Cost(bestCost_)))
+            if (bestGoalNode_ != nullptr && objective_ && objective_->isSatisfied(ob::Cost(bestCost_)))
                 break;
             expand(selectNode());
             ++stats_.iterations;
@@ -768,7 +957,7 @@ namespace ompl_dirt
         for (Node &n : storage_->nodes)
         {
             double d = kInfinity;
-            if (n.alive && &n != root_)
+            if (n.alive && n.parent != nullptr)
             {
                 pdef_->getGoal()->isSatisfied(n.state, &d);
                 if (d < closestDistance)
@@ -784,12 +973,27 @@ namespace ompl_dirt
         return ob::PlannerStatus::APPROXIMATE_SOLUTION;
     }
 
+    void DIRT::startTree(const ob::State *start)
+    {
+        if (!usable(start))
+        {
+            OMPL_WARN("%s: skipping a start state with a non-finite value", getName().c_str());
+            return;
+        }
+        Node *root = storage_->takeNode();
+        root->state = storage_->takeState();
+        si_->copyState(root->state, start);
+        root->h = bound_(root->state);
+        root->guide = guideIsBound_ ? root->h : guide_(root->state);
+        roots_.push_back(root);
+        index_->add(root);
+        onGoalReached(root);
+    }
+
     std::size_t DIRT::treeSize() const
     {
-        if (root_ == nullptr)
-            return 0;
         std::size_t count = 0;
-        std::vector<const Node *> stack{root_};
+        std::vector<const Node *> stack(roots_.begin(), roots_.end());
         while (!stack.empty())
         {
             const Node *n = stack.back();
@@ -804,9 +1008,9 @@ namespace ompl_dirt
     {
         if (bestGoalNode_ == nullptr)
             return true;
-        const Node *n = bestGoalNode_;
-        for (; n != nullptr; n = n->parent)
-            if (!n->alive || !n->onBestPath || (n->parent == nullptr && n != root_))
+        for (const Node *n = bestGoalNode_; n != nullptr; n = n->parent)
+            if (!n->alive || !n->onBestPath ||
+                (n->parent == nullptr && std::find(roots_.begin(), roots_.end(), n) == roots_.end()))
                 return false;
         return true;
     }
@@ -814,11 +1018,17 @@ namespace ompl_dirt
     void DIRT::getPlannerData(ob::PlannerData &data) const
     {
         ob::Planner::getPlannerData(data);
-        if (root_ == nullptr)
+        if (roots_.empty())
             return;
         const double dt = siC_->getPropagationStepSize();
-        std::vector<const Node *> stack{root_};
-        data.addStartVertex(ob::PlannerDataVertex(root_->state, root_->inactive ? kInactiveTag : 0));
+        std::vector<const Node *> stack(roots_.begin(), roots_.end());
+        for (const Node *root : roots_)
+        {
+            const ob::PlannerDataVertex vertex(root->state, root->inactive ? kInactiveTag : 0);
+            data.addStartVertex(vertex);
+            if (root == bestGoalNode_)
+                data.addGoalVertex(vertex);
+        }
         while (!stack.empty())
         {
             const Node *n = stack.back();

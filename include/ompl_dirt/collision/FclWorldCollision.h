@@ -7,7 +7,7 @@
 namespace ompl_dirt
 {
     /// Exact body-versus-obstacles test with FCL: the world's boxes in a dynamic AABB tree broad phase,
-    /// the vehicle body as an FCL box. Not thread-safe (the body object is reused); one per thread.
+    /// the vehicle body as an FCL box. Immutable after construction: threads may share it.
     /// Move-only.
     class FclWorldCollision
     {

@@ -5,6 +5,7 @@
 
 #include <ompl/base/StateValidityChecker.h>
 
+#include <atomic>
 #include <optional>
 
 namespace ompl_dirt
@@ -22,9 +23,29 @@ namespace ompl_dirt
         unsigned long long calls = 0, outOfBounds = 0, gridFree = 0, gridCollision = 0, fclCalls = 0;
     };
 
+    /// One counter of ValidityCheckCounters as the checker keeps it: a relaxed atomic that is read and written but
+    /// never locked, so counting costs a plain load and store. Exact when one thread checks; when several threads
+    /// share the checker, increments may be lost (never torn), and there is no data race.
+    class RelaxedCounter
+    {
+    public:
+        void increment()
+        {
+            value_.store(value_.load(std::memory_order_relaxed) + 1, std::memory_order_relaxed);
+        }
+        unsigned long long value() const
+        {
+            return value_.load(std::memory_order_relaxed);
+        }
+
+    private:
+        std::atomic<unsigned long long> value_{0};
+    };
+
     /// A state of the treaded vehicle is valid when its numbers are finite, (x, y) lies within the world's
     /// bounds and the body does not touch an obstacle. The grid pre-check only ever answers where FCL would
-    /// give the same answer (tests compare them on random states). Not thread-safe: one per planner.
+    /// give the same answer (tests compare them on random states). Thread-safe: planners in several threads may
+    /// share one checker (the counters are then approximate, see RelaxedCounter).
     class WorldValidityChecker : public ompl::base::StateValidityChecker
     {
     public:
@@ -38,10 +59,8 @@ namespace ompl_dirt
         /// The FCL answer alone (bounds included), for tests and benchmarks.
         bool isPoseValidFclOnly(double x, double y, double theta) const;
 
-        const ValidityCheckCounters &counters() const
-        {
-            return counters_;
-        }
+        /// A snapshot of the counters.
+        ValidityCheckCounters counters() const;
         const World &world() const
         {
             return world_;
@@ -55,6 +74,10 @@ namespace ompl_dirt
         double innerRadius_, outerRadius_;
         FclWorldCollision fcl_;
         std::optional<ObstacleDistanceGrid> grid_;
-        mutable ValidityCheckCounters counters_;
+        struct Counters
+        {
+            RelaxedCounter calls, outOfBounds, gridFree, gridCollision, fclCalls;
+        };
+        mutable Counters counters_;
     };
 }  // namespace ompl_dirt

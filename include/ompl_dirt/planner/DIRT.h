@@ -3,6 +3,7 @@
 #include "ompl_dirt/planner/DirtStatistics.h"
 #include "ompl_dirt/samplers/ManeuverSampler.h"
 
+#include <ompl/base/OptimizationObjective.h>
 #include <ompl/base/Planner.h>
 #include <ompl/base/StateSampler.h>
 #include <ompl/control/SpaceInformation.h>
@@ -36,7 +37,8 @@ namespace ompl_dirt
        selection picks nodes whose regions contain a random sample, with a greedy descent whenever the last
        child improved the heuristic; each node propagates an informed maneuver set best-heuristic-first
        before falling back to random maneuvers (which keep it asymptotically optimal); branch and bound and
-       region-containment pruning keep the tree small. Cost is duration.
+       region-containment pruning keep the tree small. Cost is control duration by default, or the problem's
+       objective (optimize_objective).
        The maneuver set comes from a ManeuverSampler (random, curated or learned).
        @par External documentation
        Z. Littlefield, K. E. Bekris, Efficient and Asymptotically Optimal Kinodynamic Motion Planning via
@@ -55,6 +57,8 @@ namespace ompl_dirt
         ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
         using ompl::base::Planner::solve;
         void getPlannerData(ompl::base::PlannerData &data) const override;
+        /// A different problem definition starts a new tree (the same one keeps it, so solve() resumes).
+        void setProblemDefinition(const ompl::base::ProblemDefinitionPtr &pdef) override;
 
         /// Size B of a node's first (informed) maneuver set. >= 1.
         void setBlossomNumber(unsigned int b);
@@ -96,11 +100,23 @@ namespace ompl_dirt
         {
             return maxIterations_;
         }
+        /// What DIRT minimises. false (default, the paper): control duration. true: the problem definition's
+        /// optimization objective, when one is set, summed stepwise along each edge (objective->motionCost between
+        /// consecutive propagation steps); the objective must be additive and minimising (setup() checks). Clears
+        /// the planner.
+        void setOptimizeObjective(bool optimize);
+        bool getOptimizeObjective() const
+        {
+            return optimizeObjective_;
+        }
 
         /// The setters of the heuristic, the region metric and the maneuver sampler change what the tree means,
         /// so each of them clears the planner (the next solve() starts a new tree).
 
-        /// Admissible estimate of the remaining duration (s). Default: 0 everywhere (uninformed but admissible).
+        /// Admissible estimate of the remaining cost (s of duration; objective units with optimize_objective): used
+        /// for branch and bound and dominance, and to order maneuvers and pick greedy descents. When none is given,
+        /// DIRT bounds with the objective's costToGo (optimize_objective) or 0, and orders by the goal's
+        /// distanceGoal (a GoalRegion) — a guide that never enters a bound, so the guarantees stay. See docs/dirt.md.
         void setHeuristic(HeuristicFn heuristic);
         /// Region metric on states. Default: the state space distance, indexed by OMPL's GNAT.
         void setRegionMetric(RegionMetricFn metric);
@@ -144,6 +160,12 @@ namespace ompl_dirt
         std::size_t treeSize() const;
         bool bestPathIntact() const;
 
+        /// Cost of the edges DIRT adds: "duration" or the objective's description; set when a tree starts.
+        const std::string &costDescription() const
+        {
+            return costDescription_;
+        }
+
     private:
         struct Node;
         struct Candidate;
@@ -167,6 +189,9 @@ namespace ompl_dirt
         void collectNeighbours(const ompl::base::State *state, double radius);
         double metric(const ompl::base::State *a, const ompl::base::State *b) const;
         void propagateCandidate(const ompl::base::State *from, Candidate &candidate);
+        bool usable(const ompl::base::State *state) const;
+        void startTree(const ompl::base::State *start);
+        void resolveCost();
         void updateNodeCounts();
 
         const ompl::control::SpaceInformation *siC_;
@@ -175,7 +200,15 @@ namespace ompl_dirt
         bool goalPruningExemption_ = true;
         double goalBias_ = 0.0;
         unsigned int maxIterations_ = 0;
-        HeuristicFn heuristic_;
+        bool optimizeObjective_ = false;
+        HeuristicFn heuristic_;  ///< the user's; empty: the defaults resolved when a tree starts
+        HeuristicFn bound_;      ///< admissible: f-values, branch and bound, dominance
+        HeuristicFn guide_;      ///< orders candidates and triggers the greedy descent
+        bool guideIsBound_ = true;
+        ompl::base::OptimizationObjectivePtr objective_;      ///< set when optimising the problem's objective
+        ompl::base::OptimizationObjectivePtr durationCost_;   ///< the objective solutions are reported in (duration)
+        std::string costDescription_ = "duration";
+        std::vector<ompl::base::StateSpace::ValueLocation> valueLocations_;  ///< every real of a state
         RegionMetricFn regionMetric_;
         PlanarProjectionFn projection_;
         double cellSize_ = 2.0;
@@ -191,7 +224,8 @@ namespace ompl_dirt
         ompl::RNG rng_;
 
         ompl::base::State *scratch_ = nullptr;  ///< work state of the collision check (owned by storage_)
-        Node *root_ = nullptr;
+        ompl::base::State *costScratch_ = nullptr;  ///< work state of stepwise objective costs (owned by storage_)
+        std::vector<Node *> roots_;  ///< one per start state
         Node *greedyNext_ = nullptr;
         Node *bestGoalNode_ = nullptr;
         double bestCost_;

@@ -11,7 +11,7 @@ namespace ompl_dirt
     {
         unsigned long long branchAndBound = 0;  ///< rejected: g + c + h' exceeded the best cost
         unsigned long long pruned = 0;          ///< rejected: a dominating region swallows the new one
-        unsigned long long collision = 0;       ///< rejected: a propagation step was invalid
+        unsigned long long collision = 0;       ///< rejected: a step was invalid, or the end state out of bounds
         unsigned long long accepted = 0;        ///< added to the tree
 
         unsigned long long tried() const

@@ -1,0 +1,107 @@
+// ompl_dirt_conformance: DIRT, added with nothing but ss.setPlanner(make_shared<DIRT>(si)), against OMPL's control
+// RRT and KPIECE1 on the control problems of demos/ompl_style, written like OMPL's demos. Each planner gets the
+// same iteration budget per run and stops at its first exact solution; the table gives how many runs found one, and
+// the median iterations and planning time to it. Run with --help for the flags.
+
+#include <ompl/control/planners/kpiece/KPIECE1.h>
+#include <ompl/control/planners/rrt/RRT.h>
+#include <ompl/util/Console.h>
+
+#include <boost/program_options.hpp>
+#include <iostream>
+#include <thread>
+
+#include "OmplStyleProblems.h"
+#include "common/CommandLineSupport.h"
+#include "ompl_dirt/planner/DIRT.h"
+
+namespace ob = ompl::base;
+namespace oc = ompl::control;
+namespace po = boost::program_options;
+namespace cli = ompl_dirt::cli;
+using namespace ompl_dirt::ompl_style;
+
+namespace
+{
+    constexpr const char *kProgram = "ompl_dirt_conformance";
+
+    struct PlannerEntry
+    {
+        std::string name;
+        PlannerAllocator make;
+    };
+
+    const std::vector<PlannerEntry> &planners()
+    {
+        static const std::vector<PlannerEntry> entries = {
+            {"DIRT", [](const oc::SpaceInformationPtr &si) { return std::make_shared<ompl_dirt::DIRT>(si); }},
+            {"RRT", [](const oc::SpaceInformationPtr &si) { return std::make_shared<oc::RRT>(si); }},
+            {"KPIECE1", [](const oc::SpaceInformationPtr &si) { return std::make_shared<oc::KPIECE1>(si); }},
+        };
+        return entries;
+    }
+
+    int run(int argc, char **argv)
+    {
+        po::options_description options("Options", 110, 60);
+        options.add_options()("runs", po::value<std::string>()->value_name("N"),
+                              "seeded runs per planner and problem (default 20)")(
+            "iterations", po::value<std::string>()->value_name("N"), "iteration budget per run (default 20000)")(
+            "quick", po::bool_switch(), "3 runs of 5000 iterations, for CI")("help", "print this help and exit");
+        const po::variables_map flags = cli::parseFlags(argc, argv, options);
+        if (flags.count("help"))
+        {
+            std::cout << "Usage: " << kProgram << " [options]\n\n"
+                      << "Runs DIRT (defaults only), OMPL's RRT and KPIECE1 on the OMPL-style control problems to\n"
+                      << "their first exact solution within an iteration budget; run k is seeded with k + 1.\n\n"
+                      << options;
+            return cli::kExitOk;
+        }
+        const bool quick = flags["quick"].as<bool>();
+        const auto runsText = cli::flagText(flags, "runs");
+        const auto iterationsText = cli::flagText(flags, "iterations");
+        const auto runs = static_cast<std::uint32_t>(runsText ? cli::parseInteger("runs", *runsText, 1, 1000)
+                                                     : quick  ? 3
+                                                              : 20);
+        const unsigned long long iterations = iterationsText
+                                                  ? cli::parseInteger("iterations", *iterationsText, 1, 100000000)
+                                              : quick ? 5000
+                                                      : 20000;
+
+        ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+        std::cout << "machine: " << std::thread::hardware_concurrency() << " hardware threads; one planning thread\n"
+                  << "budget: " << iterations << " iterations per run, " << runs << " runs per planner\n\n"
+                  << "| problem | planner | exact | median iterations | median time (ms) | median duration (s) |\n"
+                  << "|---|---|---:|---:|---:|---:|\n";
+        for (const auto &make : conformanceProblems())
+        {
+            const std::string problem = make().name;
+            for (const PlannerEntry &planner : planners())
+            {
+                std::vector<double> iterationsToSolution, seconds, durations;
+                unsigned int invalid = 0;
+                for (std::uint32_t k = 0; k < runs; ++k)
+                {
+                    const RunOutcome outcome = runToFirstSolution(make, planner.make, iterations, k + 1);
+                    if (!outcome.exact) continue;
+                    invalid += !outcome.pathValid;
+                    iterationsToSolution.push_back(static_cast<double>(outcome.iterations));
+                    seconds.push_back(outcome.seconds * 1e3);
+                    durations.push_back(outcome.cost);
+                }
+                const auto medianText = [](const std::vector<double> &v, int decimals)
+                { return v.empty() ? std::string("-") : cli::formatFixed(cli::median(v), decimals); };
+                std::cout << "| " << problem << " | " << planner.name << " | " << iterationsToSolution.size() << "/"
+                          << runs << (invalid > 0 ? " (" + std::to_string(invalid) + " FAILED check)" : "") << " | "
+                          << medianText(iterationsToSolution, 0) << " | " << medianText(seconds, 2) << " | "
+                          << medianText(durations, 2) << " |\n";
+            }
+        }
+        return cli::kExitOk;
+    }
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    return cli::runReportingErrors(kProgram, cli::kExitFailure, [&] { return run(argc, argv); });
+}

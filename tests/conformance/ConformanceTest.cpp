@@ -1,0 +1,382 @@
+// DIRT as a drop-in OMPL control planner on problems written like OMPL's demos (demos/ompl_style): every run is
+// seeded and bounded by iterations, and every check is about what OMPL promises a planner's user.
+
+#include <gtest/gtest.h>
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/goals/GoalLazySamples.h>
+#include <ompl/base/goals/GoalStates.h>
+#include <ompl/base/objectives/MaximizeMinClearanceObjective.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/base/terminationconditions/CostConvergenceTerminationCondition.h>
+#include <ompl/base/terminationconditions/IterationTerminationCondition.h>
+#include <ompl/control/PathControl.h>
+#include <ompl/control/PlannerData.h>
+#include <ompl/control/planners/rrt/RRT.h>
+#include <ompl/util/Console.h>
+
+#include <memory>
+
+#include "OmplStyleProblems.h"
+#include "ompl_dirt/planner/DIRT.h"
+#include "ompl_dirt/problem/Seeding.h"
+
+namespace ob = ompl::base;
+namespace oc = ompl::control;
+using namespace ompl_dirt::ompl_style;
+
+namespace
+{
+    /// Iterations per run and seeds per problem of the comparison with OMPL's planners.
+    constexpr unsigned long long kBudget = 20000;
+    constexpr std::uint32_t kSeeds = 5;
+    /// Iterations of the other tests' solve() calls (the problems are solved in a few hundred).
+    constexpr unsigned int kSolveBudget = 5000;
+
+    ob::PlannerPtr makeDirt(const oc::SpaceInformationPtr &si)
+    {
+        return std::make_shared<ompl_dirt::DIRT>(si);  // nothing else: a drop-in
+    }
+    ob::PlannerPtr makeRrt(const oc::SpaceInformationPtr &si)
+    {
+        return std::make_shared<oc::RRT>(si);
+    }
+
+    class Quiet : public ::testing::Environment
+    {
+    public:
+        void SetUp() override
+        {
+            ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+        }
+    };
+    const auto *const quiet = ::testing::AddGlobalTestEnvironment(new Quiet);
+
+    std::shared_ptr<ompl_dirt::DIRT> dirtOn(oc::SimpleSetup &ss)
+    {
+        auto dirt = std::make_shared<ompl_dirt::DIRT>(ss.getSpaceInformation());
+        ss.setPlanner(dirt);
+        ss.setup();
+        return dirt;
+    }
+
+    /// Every solution DIRT reported carries its cost, and the best is the path SimpleSetup returns.
+    void expectSolutionsCarryCosts(const oc::SimpleSetup &ss)
+    {
+        for (const ob::PlannerSolution &s : ss.getProblemDefinition()->getSolutions())
+        {
+            ASSERT_NE(s.opt_, nullptr);  // setOptimized() was called (OMPL 1.5 stores meetsObjective in optimized_)
+            if (!s.approximate_)
+            {
+                EXPECT_NEAR(s.cost_.value(), s.path_->as<oc::PathControl>()->length(), 1e-9);
+            }
+        }
+    }
+}  // namespace
+
+// ---- The six problems, each against an OMPL planner in the same budget ---------------------------------------
+
+class ConformanceProblem : public ::testing::TestWithParam<int>
+{
+protected:
+    std::function<OmplStyleProblem()> problem() const
+    {
+        return conformanceProblems().at(static_cast<std::size_t>(GetParam()));
+    }
+};
+
+TEST_P(ConformanceProblem, UninformedDirtSolvesAtLeastAsOftenAsRrt)
+{
+    unsigned int dirtExact = 0, rrtExact = 0;
+    for (std::uint32_t seed = 1; seed <= kSeeds; ++seed)
+    {
+        const RunOutcome dirt = runToFirstSolution(problem(), makeDirt, kBudget, seed);
+        const RunOutcome rrt = runToFirstSolution(problem(), makeRrt, kBudget, seed);
+        dirtExact += dirt.exact;
+        rrtExact += rrt.exact;
+        EXPECT_TRUE(!dirt.exact || dirt.pathValid) << "seed " << seed;
+        EXPECT_TRUE(!rrt.exact || rrt.pathValid) << "seed " << seed;
+    }
+    EXPECT_GE(rrtExact, 1u) << problem()().name << ": the problem is well posed, OMPL's RRT solves it";
+    EXPECT_GE(dirtExact, rrtExact) << problem()().name;
+    EXPECT_GE(dirtExact, kSeeds - 1) << problem()().name;
+}
+
+TEST_P(ConformanceProblem, SolutionsCarryTheirCostsAndImprove)
+{
+    ompl_dirt::reseedOmpl(7);
+    const OmplStyleProblem p = problem()();
+    auto dirt = dirtOn(*p.setup);
+    std::vector<double> reported;
+    p.setup->getProblemDefinition()->setIntermediateSolutionCallback(
+        [&](const ob::Planner *planner, const std::vector<const ob::State *> &states, const ob::Cost cost)
+        {
+            EXPECT_EQ(planner, dirt.get());
+            ASSERT_GE(states.size(), 1u);
+            EXPECT_TRUE(p.setup->getGoal()->isSatisfied(states.back()));
+            reported.push_back(cost.value());
+        });
+    dirt->setMaxIterations(kSolveBudget);
+    const ob::PlannerStatus status = p.setup->solve(ob::plannerNonTerminatingCondition());
+    ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_TRUE(p.setup->getSolutionPath().check());
+    ASSERT_FALSE(reported.empty());
+    for (std::size_t i = 1; i < reported.size(); ++i) EXPECT_LT(reported[i], reported[i - 1]);
+    EXPECT_NEAR(reported.back(), p.setup->getSolutionPath().length(), 1e-9);
+    EXPECT_EQ(dirt->statistics().solutionsFound, reported.size());
+    expectSolutionsCarryCosts(*p.setup);
+}
+
+INSTANTIATE_TEST_SUITE_P(OmplStyle, ConformanceProblem, ::testing::Range(0, 6),
+                         [](const auto &info)
+                         { return conformanceProblems().at(static_cast<std::size_t>(info.param))().name; });
+
+// ---- Termination conditions -----------------------------------------------------------------------------------
+
+TEST(ConformanceTermination, IterationConditionStopsAtItsCount)
+{
+    ompl_dirt::reseedOmpl(1);
+    const OmplStyleProblem p = unicycleGoalRegion();
+    auto dirt = dirtOn(*p.setup);
+    p.setup->solve(ob::IterationTerminationCondition(250));
+    EXPECT_EQ(dirt->statistics().iterations, 250u);
+}
+
+TEST(ConformanceTermination, ExactSolutionConditionStopsAtTheFirstSolution)
+{
+    ompl_dirt::reseedOmpl(1);
+    const OmplStyleProblem p = unicycleGoalRegion();
+    auto dirt = dirtOn(*p.setup);
+    const auto status = p.setup->solve(
+        ob::plannerOrTerminationCondition(ob::IterationTerminationCondition(kSolveBudget),
+                                          ob::exactSolnPlannerTerminationCondition(p.setup->getProblemDefinition())));
+    ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(dirt->statistics().solutionsFound, 1u);
+    EXPECT_EQ(dirt->statistics().iterations, dirt->statistics().firstSolutionIteration);
+}
+
+TEST(ConformanceTermination, CostConvergenceStopsDirt)
+{
+    ompl_dirt::reseedOmpl(3);
+    const OmplStyleProblem p = unicycleGoalRegion();
+    auto dirt = dirtOn(*p.setup);
+    ob::ProblemDefinitionPtr pdef = p.setup->getProblemDefinition();
+    const ob::CostConvergenceTerminationCondition converged(pdef, 3, 0.1);
+    const unsigned int cap = 200000;
+    const auto status =
+        p.setup->solve(ob::plannerOrTerminationCondition(converged, ob::IterationTerminationCondition(cap)));
+    ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_GE(dirt->statistics().solutionsFound, 3u);
+    EXPECT_LT(dirt->statistics().iterations, cap) << "stopped by the cap, not by convergence";
+}
+
+TEST(ConformanceTermination, TimedConditionEnds)
+{
+    ompl_dirt::reseedOmpl(1);
+    const OmplStyleProblem p = odeKinematicCar();
+    dirtOn(*p.setup);
+    const auto status = p.setup->solve(0.05);
+    EXPECT_TRUE(status == ob::PlannerStatus::EXACT_SOLUTION || status == ob::PlannerStatus::APPROXIMATE_SOLUTION ||
+                status == ob::PlannerStatus::TIMEOUT);
+}
+
+TEST(ConformanceTermination, ZeroBudgetIsATimeoutWithoutSolution)
+{
+    ompl_dirt::reseedOmpl(1);
+    const OmplStyleProblem p = unicycleGoalRegion();
+    auto dirt = dirtOn(*p.setup);
+    const auto status = p.setup->solve(ob::IterationTerminationCondition(0));
+    EXPECT_EQ(status, ob::PlannerStatus::TIMEOUT);
+    EXPECT_FALSE(p.setup->haveSolutionPath());
+    EXPECT_EQ(dirt->statistics().iterations, 0u);
+}
+
+// ---- Starts and goals -----------------------------------------------------------------------------------------
+
+TEST(ConformanceStartsAndGoals, StartOutsideTheBoundsIsInvalidStart)
+{
+    const OmplStyleProblem p = se2VelocityBody();
+    ob::ScopedState<ob::SE2StateSpace> start(p.setup->getStateSpace());
+    start->setXY(5.0, 0.0);  // bounds are [-1, 1]
+    start->setYaw(0.0);
+    p.setup->setStartState(start);
+    dirtOn(*p.setup);
+    EXPECT_EQ(p.setup->solve(ob::IterationTerminationCondition(100)), ob::PlannerStatus::INVALID_START);
+}
+
+TEST(ConformanceStartsAndGoals, UnreachableGoalEndsCleanly)
+{
+    ompl_dirt::reseedOmpl(2);
+    const OmplStyleProblem p = unicycleGoalRegion();
+    // A goal disc inside an obstacle.
+    p.setup->setGoal(nullptr);
+    ob::ScopedState<ob::SE2StateSpace> goal(p.setup->getStateSpace());
+    goal->setXY(2.5, 3.0);
+    goal->setYaw(0.0);
+    p.setup->setGoalState(goal, 0.1);
+    auto dirt = dirtOn(*p.setup);
+    const auto status = p.setup->solve(ob::IterationTerminationCondition(3000));
+    EXPECT_TRUE(status == ob::PlannerStatus::APPROXIMATE_SOLUTION || status == ob::PlannerStatus::TIMEOUT);
+    if (status == ob::PlannerStatus::APPROXIMATE_SOLUTION)
+    {
+        EXPECT_TRUE(p.setup->getSolutionPath().check());
+        EXPECT_GT(p.setup->getProblemDefinition()->getSolutionDifference(), 0.0);
+    }
+}
+
+TEST(ConformanceStartsAndGoals, SeveralStartsAllBecomeRoots)
+{
+    ompl_dirt::reseedOmpl(4);
+    const OmplStyleProblem p = unicycleGoalRegion();
+    ob::ScopedState<ob::SE2StateSpace> second(p.setup->getStateSpace());
+    second->setXY(8.0, 8.0);
+    second->setYaw(0.0);
+    p.setup->getProblemDefinition()->addStartState(second);
+    auto dirt = dirtOn(*p.setup);
+    ASSERT_EQ(p.setup->solve(ob::IterationTerminationCondition(kSolveBudget)), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_TRUE(p.setup->getSolutionPath().check());
+    ob::PlannerData data(p.setup->getSpaceInformation());
+    dirt->getPlannerData(data);
+    EXPECT_EQ(data.numStartVertices(), 2u);
+}
+
+TEST(ConformanceStartsAndGoals, GoalStatesAndGoalBias)
+{
+    ompl_dirt::reseedOmpl(5);
+    const OmplStyleProblem p = unicycleGoalRegion();
+    auto goals = std::make_shared<ob::GoalStates>(p.setup->getSpaceInformation());
+    ob::ScopedState<ob::SE2StateSpace> g(p.setup->getStateSpace());
+    for (const double yaw : {0.0, M_PI / 2})
+    {
+        g->setXY(9.0, 1.0);
+        g->setYaw(yaw);
+        goals->addState(g);
+    }
+    goals->setThreshold(0.6);
+    p.setup->setGoal(goals);
+    auto dirt = dirtOn(*p.setup);
+    dirt->setGoalBias(0.05);
+    ASSERT_EQ(p.setup->solve(ob::IterationTerminationCondition(kSolveBudget)), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_TRUE(p.setup->getSolutionPath().check());
+}
+
+TEST(ConformanceStartsAndGoals, GoalLazySamples)
+{
+    ompl_dirt::reseedOmpl(6);
+    const OmplStyleProblem p = unicycleGoalRegion();
+    const ob::SpaceInformationPtr si = p.setup->getSpaceInformation();
+    auto lazy = std::make_shared<ob::GoalLazySamples>(
+        si,
+        [](const ob::GoalLazySamples *goal, ob::State *state)
+        {
+            // The goals of GoalStatesAndGoalBias, produced one by one by the sampling thread.
+            auto *se2 = state->as<ob::SE2StateSpace::StateType>();
+            se2->setXY(9.0, 1.0);
+            se2->setYaw(goal->getStateCount() == 0 ? 0.0 : M_PI / 2);
+            return goal->getStateCount() < 2;
+        },
+        true);
+    lazy->setThreshold(0.6);
+    p.setup->setGoal(lazy);
+    dirtOn(*p.setup)->setGoalBias(0.05);
+    const auto status = p.setup->solve(ob::IterationTerminationCondition(kSolveBudget));
+    lazy->stopSampling();
+    EXPECT_EQ(lazy->getStateCount(), 2u);
+    ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_TRUE(p.setup->getSolutionPath().check());
+}
+
+// ---- Planner contract -----------------------------------------------------------------------------------------
+
+TEST(ConformanceContract, SolveClearSolve)
+{
+    ompl_dirt::reseedOmpl(8);
+    const OmplStyleProblem p = doubleIntegrator2D();
+    auto dirt = dirtOn(*p.setup);
+    ASSERT_EQ(p.setup->solve(ob::IterationTerminationCondition(kSolveBudget)), ob::PlannerStatus::EXACT_SOLUTION);
+    const double first = p.setup->getSolutionPath().length();
+    // Resuming without clear() may only improve the solution.
+    p.setup->solve(ob::IterationTerminationCondition(2000));
+    EXPECT_LE(p.setup->getSolutionPath().length(), first);
+    p.setup->clear();
+    ob::PlannerData empty(p.setup->getSpaceInformation());
+    dirt->getPlannerData(empty);
+    EXPECT_EQ(empty.numVertices(), 0u);
+    EXPECT_EQ(dirt->statistics().iterations, 0u);
+    ASSERT_EQ(p.setup->solve(ob::IterationTerminationCondition(kSolveBudget)), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_TRUE(p.setup->getSolutionPath().check());
+}
+
+TEST(ConformanceContract, PlannerDataMidRunFromTheSolutionCallback)
+{
+    ompl_dirt::reseedOmpl(9);
+    const OmplStyleProblem p = unicycleGoalRegion();
+    auto dirt = dirtOn(*p.setup);
+    std::size_t verticesAtFirst = 0;
+    p.setup->getProblemDefinition()->setIntermediateSolutionCallback(
+        [&](const ob::Planner *, const std::vector<const ob::State *> &, const ob::Cost)
+        {
+            if (verticesAtFirst != 0) return;
+            oc::PlannerData data(p.setup->getSpaceInformation());
+            dirt->getPlannerData(data);
+            verticesAtFirst = data.numVertices();
+            EXPECT_EQ(data.numGoalVertices(), 1u);
+        });
+    ASSERT_EQ(p.setup->solve(ob::IterationTerminationCondition(kSolveBudget)), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_GT(verticesAtFirst, 1u);
+}
+
+TEST(ConformanceContract, MisconfigurationThrowsFromSetup)
+{
+    const OmplStyleProblem p = doubleIntegrator2D();
+    p.setup->getSpaceInformation()->setMinMaxControlDuration(5, 2);
+    auto dirt = std::make_shared<ompl_dirt::DIRT>(p.setup->getSpaceInformation());
+    p.setup->setPlanner(dirt);
+    EXPECT_THROW(p.setup->setup(), ompl::Exception);
+}
+
+// ---- Costs in the problem's terms -----------------------------------------------------------------------------
+
+TEST(ConformanceObjective, DurationByDefaultWhateverTheObjective)
+{
+    ompl_dirt::reseedOmpl(10);
+    const OmplStyleProblem p = doubleIntegrator2D();
+    p.setup->setOptimizationObjective(
+        std::make_shared<ob::PathLengthOptimizationObjective>(p.setup->getSpaceInformation()));
+    auto dirt = dirtOn(*p.setup);
+    ASSERT_EQ(p.setup->solve(ob::IterationTerminationCondition(kSolveBudget)), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(dirt->costDescription(), "duration");
+    EXPECT_NEAR(dirt->statistics().bestSolutionCost, p.setup->getSolutionPath().length(), 1e-9);
+    expectSolutionsCarryCosts(*p.setup);
+}
+
+TEST(ConformanceObjective, OptimisesTheProblemsPathLength)
+{
+    ompl_dirt::reseedOmpl(11);
+    const OmplStyleProblem p = doubleIntegrator2D();
+    auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(p.setup->getSpaceInformation());
+    p.setup->setOptimizationObjective(objective);
+    auto dirt = dirtOn(*p.setup);
+    dirt->setOptimizeObjective(true);
+    ASSERT_EQ(p.setup->solve(ob::IterationTerminationCondition(kSolveBudget)), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(dirt->costDescription(), objective->getDescription());
+    // The cost DIRT reports is the objective summed over every propagation step of the path.
+    oc::PathControl stepwise = p.setup->getSolutionPath();
+    EXPECT_TRUE(stepwise.check());
+    stepwise.interpolate();
+    const double length = stepwise.asGeometric().cost(objective).value();
+    const ob::PlannerSolution &best = p.setup->getProblemDefinition()->getSolutions().front();
+    EXPECT_EQ(best.opt_, objective);
+    EXPECT_NEAR(best.cost_.value(), length, 1e-6 * std::max(1.0, length));
+}
+
+TEST(ConformanceObjective, ObjectivesThatAreNotSumsAreRefused)
+{
+    const OmplStyleProblem p = doubleIntegrator2D();
+    p.setup->setOptimizationObjective(
+        std::make_shared<ob::MaximizeMinClearanceObjective>(p.setup->getSpaceInformation()));
+    auto dirt = std::make_shared<ompl_dirt::DIRT>(p.setup->getSpaceInformation());
+    dirt->setOptimizeObjective(true);
+    p.setup->setPlanner(dirt);
+    EXPECT_THROW(p.setup->setup(), ompl::Exception);
+}
