@@ -13,6 +13,7 @@
 // so that the Benchmark's bookkeeping around solve() is not counted).
 
 #include "common/CommandLineSupport.h"
+#include "common/PlannerParameters.h"
 #include "common/ProblemArguments.h"
 #include "ompl_dirt/planner/DIRT.h"
 #include "ompl_dirt/planner/SSTWithProgress.h"
@@ -245,6 +246,7 @@ namespace
         std::optional<double> budget;                          ///< fixed SST/RRT budget instead (s)
         double progressInterval = 0.01;                        ///< progress property sampling period (s)
         ompl_dirt::ProblemOptions problem;                     ///< integrator and maneuver step range
+        std::vector<cli::PlannerParameter> parameters;         ///< --param, each qualified with a planner kind
 
         bool has(const std::string &planner) const
         {
@@ -261,13 +263,24 @@ namespace
         }
     };
 
+    /// The --planners values, also the kinds that qualify --param names.
+    std::vector<std::string> plannerKinds()
+    {
+        std::vector<std::string> kinds = {"dirt"};
+        for (const TimedPlannerChoice &choice : timedPlannerChoices())
+            kinds.push_back(choice.name);
+        return kinds;
+    }
+
     std::string plannerNames()
     {
-        std::string names = "dirt";
-        for (const TimedPlannerChoice &choice : timedPlannerChoices())
-            names += ", " + choice.name;
-        return names;
+        return cli::join(plannerKinds());
     }
+
+    /// What --param may not set: DIRT's sampler is each configuration's own (--sampler, which names it), and its
+    /// iteration budget is --iterations, which the experiment records.
+    const std::vector<cli::ReservedParameter> kReservedParameters = {{"dirt", "maneuver_sampler", "--sampler"},
+                                                                     {"dirt", "max_iterations", "--iterations"}};
 
     po::options_description optionsDescription()
     {
@@ -298,6 +311,11 @@ namespace
             ("log", po::value<std::string>()->value_name("OUT.log"),
              "base name of the log files (default ompl_dirt_benchmark.log): OUT.<world>.dirt.log holds DIRT's "
              "experiment, OUT.<world>.<planners>.log (e.g. OUT.greedy.sst-rrt.log) the wall-time-budgeted one")
+            ("param", po::value<std::vector<std::string>>()->value_name("KIND.NAME=VALUE"),
+             "set a parameter (ompl::base::ParamSet) of every planner of KIND (dirt, sst or rrt) before the runs; "
+             "repeatable, e.g. dirt.blossom_number=7 or sst.selection_radius=0.5. An unknown NAME's error lists "
+             "the planner's; DIRT's maneuver_sampler and max_iterations are --sampler's and --iterations'. The "
+             "values are in each planner's block of the log and in the experiment property \"planner parameters\"")
             ("quick", po::bool_switch(),
              ("a short run for CI: " + std::to_string(kQuickRuns) + " runs, " + std::to_string(kQuickIterations) +
               " iterations, unless --runs or --iterations are given").c_str());
@@ -335,6 +353,10 @@ namespace
             << "before the run; DIRT draws all its random streams when the run starts, so with its iteration\n"
             << "budget run k is reproducible. SST and RRT stop on wall time, so theirs are not exactly. The seed\n"
             << "of each run is logged as \"run seed\".\n"
+            << "\n"
+            << "Parameters. --param KIND.NAME=VALUE sets a declared parameter of every planner of that kind, e.g.\n"
+            << "--param dirt.blossom_number=7 --param sst.selection_radius=0.5; bad names and values are errors\n"
+            << "before anything runs. ompl_benchmark_statistics keeps them in plannerConfigs.settings.\n"
             << "\n"
             << "Logs. Each run records the solution duration (s; \"inf\" without an exact solution) and, for DIRT,\n"
             << "its statistics (first and best solution iterations, time and cost; tree and edge counters); SST\n"
@@ -388,6 +410,12 @@ namespace
                     throw UsageError("--planners: '" + name + "' is listed twice");
                 line.planners.push_back(name);
             }
+        }
+        if (vm.count("param"))
+        {
+            line.parameters =
+                cli::parsePlannerParameters(vm["param"].as<std::vector<std::string>>(), plannerKinds(), true);
+            cli::requireRunningKinds(line.parameters, line.planners, "--planners");
         }
         if (const auto samplers = text("sampler"))
         {
@@ -601,9 +629,23 @@ namespace
 
     void saveLog(const ot::Benchmark &benchmark, const std::string &path)
     {
-        std::ofstream out(path);
-        if (!out || !benchmark.saveResultsToStream(out) || !(out << std::flush))
-            throw std::runtime_error("cannot write the log '" + path + "'");
+        cli::writeOutputFile(path, "the log", [&benchmark](std::ostream &out) {
+            return benchmark.saveResultsToStream(out);
+        });
+    }
+
+    /// Sets --param in a planner of each kind that runs, on `entry`'s problem: a bad name or value is a usage
+    /// error before anything runs, not after the first experiment.
+    void checkPlannerParameters(const CommandLine &line, const WorldEntry &entry)
+    {
+        if (line.parameters.empty())
+            return;
+        ompl_dirt::TreadedVehicleProblem problem(entry.world, line.problem);
+        if (line.has("dirt"))
+            cli::applyPlannerParameters(*ompl_dirt::makeDirt(problem), "dirt", line.parameters, kReservedParameters);
+        for (const TimedPlannerChoice *choice : line.timedPlanners())
+            cli::applyPlannerParameters(*choice->make(problem, 1.0), choice->name, line.parameters,
+                                        kReservedParameters);
     }
 
     struct ExperimentResult
@@ -631,11 +673,13 @@ namespace
         {
             ot::Benchmark benchmark(problem.setup(), entry.world.name);
             std::vector<std::string> dirtNames;
+            std::vector<cli::PlannerParameter> parameters;  // the same in every configuration
             for (const std::string &samplerName : line.samplers)
             {
                 const SamplerChoice &samplerChoice = *findSampler(samplerName);
                 const ompl_dirt::ManeuverSamplerAllocator sampler = samplerChoice.allocator(problem, line.learnedModels);
                 std::shared_ptr<ompl_dirt::DIRT> dirt = ompl_dirt::makeDirt(problem);
+                parameters = cli::applyPlannerParameters(*dirt, "dirt", line.parameters, kReservedParameters);
                 // Registered by name, so the log's "maneuver_sampler" parameter names it.
                 dirt->registerManeuverSampler(samplerChoice.name, sampler);
                 dirt->setManeuverSamplerName(samplerChoice.name);
@@ -650,6 +694,7 @@ namespace
             recorder.attach(benchmark);
             addCommonParameters(benchmark, line, entry);
             benchmark.addExperimentParameter("iteration budget", "INTEGER", std::to_string(line.iterations));
+            benchmark.addExperimentParameter("planner parameters", "TEXT", cli::describePlannerParameters(parameters));
             std::cout << entry.world.name << ": " << cli::join(dirtNames) << ", " << line.runs << " runs of "
                       << line.iterations << " iterations each (cap " << formatNumber(line.maxTime) << " s per run)"
                       << std::endl;
@@ -675,9 +720,13 @@ namespace
             ot::Benchmark benchmark(problem.setup(), entry.world.name);
             std::set<const ob::Planner *> stopsAtFirstSolution;
             std::string names;
+            std::vector<cli::PlannerParameter> parameters;
             for (const TimedPlannerChoice *choice : timed)
             {
                 const ob::PlannerPtr planner = choice->make(problem, result.budget);
+                for (cli::PlannerParameter &parameter :
+                     cli::applyPlannerParameters(*planner, choice->name, line.parameters, kReservedParameters))
+                    parameters.push_back(std::move(parameter));
                 if (choice->stopsAtFirstSolution)
                     stopsAtFirstSolution.insert(planner.get());
                 benchmark.addPlanner(planner);
@@ -691,6 +740,7 @@ namespace
             benchmark.addExperimentParameter("wall time budget", "REAL", formatNumber(result.budget, 17));
             benchmark.addExperimentParameter("time factor", "REAL", formatNumber(line.timeFactor));
             benchmark.addExperimentParameter("mean dirt time", "REAL", formatNumber(result.meanDirtTime, 17));
+            benchmark.addExperimentParameter("planner parameters", "TEXT", cli::describePlannerParameters(parameters));
             std::cout << entry.world.name << ": " << names << ", " << line.runs << " runs of "
                       << formatNumber(result.budget, 4) << " s each"
                       << (line.budget ? " (--budget)" : " (" + formatNumber(line.timeFactor) + " x mean DIRT time)")
@@ -823,7 +873,7 @@ int main(int argc, char **argv)
     const int checked = cli::runReportingErrors(kProgram, kExitUsage, [&] {
         line = parseCommandLine(argc, argv);
         if (!line.help)
-            loadWorlds(line);  // loaded (and checked) before anything runs
+            checkPlannerParameters(line, loadWorlds(line).front());  // loaded (and checked) before anything runs
         return kExitOk;
     });
     if (checked != kExitOk)

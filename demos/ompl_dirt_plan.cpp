@@ -3,9 +3,13 @@
 //
 // The path of one plan through this file: main() -> parseCommandLine() -> loadWorldByPathOrName() (in
 // tools/common/ProblemArguments.cpp) -> TreadedVehicleProblem (state/control spaces, propagator, validity checker,
-// goal) -> makePlanner() -> SimpleSetup::solve(terminationCondition()) -> printReport() -> SvgWriter.
+// goal) -> makePlanner() -> applyPlannerParameters() (--param, tools/common/PlannerParameters.cpp) ->
+// SimpleSetup::solve(terminationCondition()) -> the report -> SvgWriter, writePathMatrix() (--path,
+// tools/common/PlanOutputs.cpp) and PlannerData::printGraphML() (--tree).
 
 #include "common/CommandLineSupport.h"
+#include "common/PlanOutputs.h"
+#include "common/PlannerParameters.h"
 #include "common/ProblemArguments.h"
 #include "ompl_dirt/io/SvgWriter.h"
 #include "ompl_dirt/problem/PlannerFactory.h"
@@ -96,6 +100,17 @@ namespace
         return text;
     }
 
+    std::vector<std::string> plannerKinds()
+    {
+        std::vector<std::string> kinds;
+        for (const PlannerChoice &choice : plannerChoices())
+            kinds.push_back(choice.name);
+        return kinds;
+    }
+
+    /// DIRT's maneuver sampler is --sampler's: the planner's name and the models to load follow from it.
+    const std::vector<cli::ReservedParameter> kReservedParameters = {{"dirt", "maneuver_sampler", "--sampler"}};
+
     const PlannerChoice *findPlanner(const std::string &name)
     {
         for (const PlannerChoice &choice : plannerChoices())
@@ -138,6 +153,9 @@ namespace
         std::optional<double> seconds;                 ///< planning time budget (s); kDefaultSeconds when empty
         std::optional<unsigned long long> iterations;  ///< planner loop iteration budget; excludes seconds
         std::string svg;                               ///< output picture; none when empty
+        std::string path;                              ///< output solution path table; none when empty
+        std::string tree;                              ///< output planner data GraphML; none when empty
+        std::vector<cli::PlannerParameter> parameters; ///< --param, bare or qualified with --planner's kind
         bool quiet = false;                            ///< OMPL log level warn
         ompl_dirt::ProblemOptions problem;             ///< integrator and maneuver step range
     };
@@ -164,6 +182,17 @@ namespace
              "termination condition, which RRT and SST make once per loop iteration. Excludes --time.")
             ("svg", po::value<std::string>()->value_name("OUT.svg"),
              "draw the world, the search tree and the solution into OUT.svg")
+            ("path", po::value<std::string>()->value_name("OUT.txt"),
+             "write the solution path as a table: a header line '# x y theta v_left v_right a_left a_right "
+             "duration', then a line per state in PathControl::printAsMatrix() layout (docs/outputs.md). An "
+             "approximate solution is written too (exit status 1 tells); without any solution nothing is written")
+            ("tree", po::value<std::string>()->value_name("OUT.graphml"),
+             "write the planner data (search tree) as GraphML (PlannerData::printGraphML(), docs/outputs.md)")
+            ("param", po::value<std::vector<std::string>>()->value_name("NAME=VALUE"),
+             "set a parameter the planner declares (ompl::base::ParamSet) before its setup; repeatable. NAME may be "
+             "qualified with the planner: blossom_number=10 or dirt.blossom_number=10. E.g. dirt: blossom_number, "
+             "pruning, goal_bias (its maneuver_sampler is --sampler's); sst: selection_radius, pruning_radius; "
+             "rrt: intermediate_states; an unknown NAME's error lists them all. Bools are 0, 1, true or false")
             ("quiet", po::bool_switch(), "show only OMPL warnings and errors (OMPL log level warn)")
             ("sampler", po::value<std::string>()->value_name("NAME"),
              "maneuver sampler: random (default), curated, fc-exploit, fc-all, conv-exploit or conv-all (the "
@@ -242,9 +271,19 @@ namespace
         if (const auto models = text("models"))
             line.models = *models;
         cli::readProblemFlags(vm, line.problem);
+        if (vm.count("param"))
+        {
+            line.parameters =
+                cli::parsePlannerParameters(vm["param"].as<std::vector<std::string>>(), plannerKinds(), false);
+            cli::requireRunningKinds(line.parameters, {line.planner}, "--planner");
+        }
+        if (const auto path = text("path"))
+            line.path = cli::requireNonEmpty("path", *path, "file name");
+        if (const auto tree = text("tree"))
+            line.tree = cli::requireNonEmpty("tree", *tree, "file name");
 
-        if (!line.svg.empty())
-            cli::requireParentDirectory("svg", line.svg);  // before planning, not after a minute of it
+        // Before planning, not after a minute of it.
+        cli::requireOutputFiles({{"svg", line.svg}, {"path", line.path}, {"tree", line.tree}});
         return line;
     }
 
@@ -312,6 +351,9 @@ namespace
                 });
         }
         const ob::PlannerPtr planner = line.planner == "dirt" ? registry : makePlanner(line.planner, problem);
+        // Before the planner is renamed, so that errors name it plainly ("DIRT"), and before its setup.
+        const std::vector<cli::PlannerParameter> parameters =
+            cli::applyPlannerParameters(*planner, line.planner, line.parameters, kReservedParameters);
         if (auto *dirt = dynamic_cast<ompl_dirt::DIRT *>(planner.get()))
         {
             dirt->setManeuverSamplerName(line.sampler);
@@ -339,8 +381,15 @@ namespace
 
         std::cout << std::fixed << std::setprecision(2);
         std::cout << "world:          " << world.name << " (" << line.world << ")\n"
-                  << "planner:        " << setup.getPlanner()->getName() << "\n"
-                  << "seed:           " << (line.seed ? std::to_string(*line.seed) : std::string("none")) << "\n"
+                  << "planner:        " << setup.getPlanner()->getName() << "\n";
+        if (!parameters.empty())
+        {
+            std::vector<std::string> assignments;
+            for (const cli::PlannerParameter &parameter : parameters)
+                assignments.push_back(parameter.name + "=" + parameter.value);
+            std::cout << "parameters:     " << cli::join(assignments) << "\n";
+        }
+        std::cout << "seed:           " << (line.seed ? std::to_string(*line.seed) : std::string("none")) << "\n"
                   << "budget:         " << budgetText(line) << "\n"
                   << "status:         " << statusName(statusType) << "\n"
                   << "duration:       " << duration.str() << "\n";
@@ -367,6 +416,26 @@ namespace
                 svg.addPath(*path);
             svg.save(line.svg);
             std::cout << "svg:            " << line.svg << "\n";
+        }
+        if (!line.path.empty() && path != nullptr)
+        {
+            cli::writeOutputFile(line.path, "the path", [path](std::ostream &out) {
+                cli::writePathMatrix(*path, out);
+                return true;
+            });
+            std::cout << "path:           " << line.path << " (" << path->getStateCount() << " states"
+                      << (statusType == ob::PlannerStatus::EXACT_SOLUTION ? "" : ", approximate") << ")\n";
+        }
+        else if (!line.path.empty())
+            std::cout << "path:           none, " << line.path << " not written\n";
+        if (!line.tree.empty())
+        {
+            cli::writeOutputFile(line.tree, "the tree", [&tree](std::ostream &out) {
+                tree.printGraphML(out);
+                return true;
+            });
+            std::cout << "tree:           " << line.tree << " (" << tree.numVertices() << " vertices, "
+                      << tree.numEdges() << " edges)\n";
         }
         std::cout.flush();
         return statusType == ob::PlannerStatus::EXACT_SOLUTION ? kExitExact : kExitNoExactSolution;

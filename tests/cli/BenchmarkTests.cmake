@@ -5,6 +5,9 @@
 #       step's exit code and output, that the database holds the runs and seeds, that DIRT's runs are
 #       reproducible from their seeds, that the Markdown tables (the maneuver outcomes for DIRT only, summed over
 #       its runs) and the SVG plots are written;
+#     MODE=parameters: a quick benchmark with --param dirt.blossom_number=7 --param sst.selection_radius=0.5 writes
+#       the values into each planner's block of the logs (and, with ompl_benchmark_statistics, into the
+#       database's plannerConfigs) and into the experiment property "planner parameters"; RRT keeps its defaults;
 #     MODE=usage_error: TOOL with ARGS ('|'-separated) must exit 2 with one stderr line
 #       "<tool>: error: <problem>" matching EXPECT_ERROR. SETUP=empty_file|text_file writes input.db first.
 # Each test works in its own directory under the build tree, emptied first.
@@ -144,6 +147,32 @@ if(CMAKE_SCRIPT_MODE_FILE)
         if(step_output MATCHES "Maneuver outcomes")
             message(FATAL_ERROR "a maneuver outcomes table without DIRT runs\n${step_report}")
         endif()
+    elseif(MODE STREQUAL "parameters")
+        run_step(benchmark COMMAND "${BENCHMARK}" --quick --runs 1 --iterations 300 --world Greedy --log params.log
+                 --param dirt.blossom_number=7 --param sst.selection_radius=0.5 --param dirt.pruning=false)
+        file(READ "${WORK_DIR}/params.greedy.dirt.log" dirt_log)
+        file(READ "${WORK_DIR}/params.greedy.sst-rrt.log" timed_log)
+        # The planner's block ("control_<name>", "<N> common properties", "<name> = <value>" lines) is what
+        # ompl_benchmark_statistics stores as the planner configuration.
+        set(block "[0-9]+ common properties\n([a-z_]+ = [^\n]*\n)*")
+        expect_match("${dirt_log}" "\ncontrol_DIRT-Random\n${block}blossom_number = 7\n" "DIRT's logged parameters")
+        expect_match("${dirt_log}" "\ncontrol_DIRT-Random\n${block}pruning = 0\n" "DIRT's logged parameters")
+        expect_match("${dirt_log}" "\nplanner parameters TEXT = dirt\\.blossom_number=7, dirt\\.pruning=0\n"
+                     "DIRT experiment property")
+        expect_match("${timed_log}" "\ncontrol_SST\n${block}selection_radius = 0\\.5\n" "SST's logged parameters")
+        expect_match("${timed_log}" "\ncontrol_RRT\n${block}goal_bias = 0\\.05\n" "RRT's default parameters")
+        expect_match("${timed_log}" "\nplanner parameters TEXT = sst\\.selection_radius=0\\.5\n"
+                     "SST/RRT experiment property")
+        if(STATISTICS AND SQLITE3)
+            run_step(statistics COMMAND "${STATISTICS}" -d params.db params.greedy.dirt.log params.greedy.sst-rrt.log)
+            string(CONCAT configs "SELECT name FROM plannerConfigs WHERE settings LIKE '%blossom_number = 7%' OR "
+                                  "settings LIKE '%selection_radius = 0.5%' ORDER BY name")
+            run_step(configs COMMAND "${SQLITE3}" params.db "${configs}")
+            expect_match("${step_output}" "^control_DIRT-Random\ncontrol_SST\n$" "plannerConfigs")
+            run_step(experiments COMMAND "${SQLITE3}" params.db "SELECT plannerparameters FROM experiments ORDER BY id")
+            expect_match("${step_output}" "^dirt\\.blossom_number=7, dirt\\.pruning=0\nsst\\.selection_radius=0\\.5\n$"
+                         "experiments.plannerparameters")
+        endif()
     elseif(MODE STREQUAL "usage_error")
         if(SETUP STREQUAL "empty_file")
             file(WRITE "${WORK_DIR}/input.db" "")  # an empty SQLite database: no tables
@@ -194,6 +223,12 @@ else()
     message(STATUS "ompl_benchmark_statistics not found (Debian package ompl-demos): benchmark_quick_pipeline skipped")
 endif()
 
+add_test(NAME benchmark_parameters
+         COMMAND ${CMAKE_COMMAND} -DMODE=parameters -DBENCHMARK=$<TARGET_FILE:ompl_dirt_benchmark>
+                 -DSTATISTICS=${OMPL_DIRT_BENCHMARK_STATISTICS} -DSQLITE3=${OMPL_DIRT_SQLITE3}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/benchmark/parameters -P ${ompl_dirt_benchmark_script})
+set_tests_properties(benchmark_parameters PROPERTIES LABELS benchmark TIMEOUT 60)
+
 # ompl_dirt_benchmark_usage_test(<name> <tool target> <stderr regex> [SETUP empty_file|text_file] ARGS <arg>...)
 function(ompl_dirt_benchmark_usage_test name target error)
     cmake_parse_arguments(PARSE_ARGV 3 test "" "SETUP" "ARGS")
@@ -212,6 +247,20 @@ ompl_dirt_benchmark_usage_test(unknown_sampler ompl_dirt_benchmark "--sampler: u
 ompl_dirt_benchmark_usage_test(unknown_world ompl_dirt_benchmark "no_such\\.world" ARGS --world no_such.world)
 ompl_dirt_benchmark_usage_test(no_budget_without_dirt ompl_dirt_benchmark "--budget" ARGS --planners sst)
 ompl_dirt_benchmark_usage_test(log_directory ompl_dirt_benchmark "no_such_dir" ARGS --log no_such_dir/out.log)
+ompl_dirt_benchmark_usage_test(param_unknown_planner ompl_dirt_benchmark
+                               "--param: 'bogus\\.x=1' names no planner \\(expected dirt\\.NAME=VALUE"
+                               ARGS --param bogus.x=1)
+ompl_dirt_benchmark_usage_test(param_unqualified ompl_dirt_benchmark "'blossom_number=7' names no planner"
+                               ARGS --param blossom_number=7)
+ompl_dirt_benchmark_usage_test(param_unknown_name ompl_dirt_benchmark
+                               "parameter 'nosuch' for SST \\(valid: goal_bias, pruning_radius, selection_radius\\)"
+                               ARGS --param sst.nosuch=1)
+ompl_dirt_benchmark_usage_test(param_bad_value ompl_dirt_benchmark "DIRT's pruning: 'maybe' is not 0, 1, true or false"
+                               ARGS --param dirt.pruning=maybe)
+ompl_dirt_benchmark_usage_test(param_iterations_is_a_flag ompl_dirt_benchmark
+                               "DIRT's max_iterations is set by --iterations" ARGS --param dirt.max_iterations=10)
+ompl_dirt_benchmark_usage_test(param_planner_not_run ompl_dirt_benchmark "is for rrt, but --planners runs dirt, sst"
+                               ARGS --planners dirt,sst --param rrt.goal_bias=0.1)
 ompl_dirt_benchmark_usage_test(report_missing_db ompl_dirt_report "no database 'missing\\.db'" ARGS missing.db)
 ompl_dirt_benchmark_usage_test(report_empty_db ompl_dirt_report "not an ompl_benchmark_statistics database"
                                SETUP empty_file ARGS input.db)

@@ -1,26 +1,41 @@
-# Tests of the ompl_dirt_plan command-line tool (label: cli), included by tests/CMakeLists.txt.
-# Each test runs the built tool through RunCli.cmake in its own directory under the build tree.
+# Tests of the ompl_dirt_plan command-line tool and of the code the tools share (label: cli), included by
+# tests/CMakeLists.txt. Each tool test runs the built tool through RunCli.cmake in its own directory under the
+# build tree.
+
+# tools/common, unit by unit (gtest): --param parsing and checking, the --path table.
+add_executable(ompl_dirt_cli_unit_tests ${PROJECT_SOURCE_DIR}/tools/common/tests/PlannerParametersTest.cpp)
+target_link_libraries(ompl_dirt_cli_unit_tests PRIVATE ompl_dirt_cli GTest::gtest GTest::gtest_main)
+target_compile_options(ompl_dirt_cli_unit_tests PRIVATE -Wall -Wextra)
+gtest_discover_tests(ompl_dirt_cli_unit_tests TEST_PREFIX cli_ DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
 
 set(ompl_dirt_cli_runner ${CMAKE_CURRENT_LIST_DIR}/RunCli.cmake)
 
+# xml.etree checks the --tree files when there is a Python; the tests do without one.
+find_package(Python3 COMPONENTS Interpreter QUIET)
+
 # ompl_dirt_cli_test(<name> EXIT <code> [ARGS <arg>...] [ERROR <regex>] [OUTPUT <regex>] [MALFORMED_WORLD <file>]
-#                    [SVG <file>] [REPRODUCIBLE] [TIMEOUT <s>])
-# ERROR/OUTPUT: regexes stderr/stdout must match; SVG: a file the run must write, an SVG document;
+#                    [SVG <file>] [PATH <file>] [GRAPHML <file>] [REPRODUCIBLE] [TIMEOUT <s>])
+# ERROR/OUTPUT: regexes stderr/stdout must match; SVG: a file the run must write, an SVG document; PATH, GRAPHML:
+# files the run must write, a --path table and a --tree GraphML document (RunCli.cmake says what is checked);
 # REPRODUCIBLE: a second run must print the same (planning time aside).
 function(ompl_dirt_cli_test name)
-    cmake_parse_arguments(PARSE_ARGV 1 test "REPRODUCIBLE" "EXIT;ERROR;OUTPUT;MALFORMED_WORLD;SVG;TIMEOUT" "ARGS")
+    cmake_parse_arguments(PARSE_ARGV 1 test "REPRODUCIBLE" "EXIT;ERROR;OUTPUT;MALFORMED_WORLD;SVG;PATH;GRAPHML;TIMEOUT"
+                          "ARGS")
     string(REPLACE ";" "|" joined_args "${test_ARGS}")
     set(definitions -DTOOL=$<TARGET_FILE:ompl_dirt_plan> -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli/${name}
                     -DEXPECT_EXIT=${test_EXIT} "-DARGS=${joined_args}")
-    foreach(option ERROR OUTPUT MALFORMED_WORLD SVG)
+    foreach(option ERROR OUTPUT MALFORMED_WORLD SVG PATH GRAPHML)
         if(DEFINED test_${option})
             set(variable ${option})
-            if(option STREQUAL "ERROR" OR option STREQUAL "OUTPUT" OR option STREQUAL "SVG")
+            if(NOT option STREQUAL "MALFORMED_WORLD")
                 set(variable EXPECT_${option})
             endif()
             list(APPEND definitions "-D${variable}=${test_${option}}")
         endif()
     endforeach()
+    if(DEFINED test_GRAPHML AND Python3_EXECUTABLE)
+        list(APPEND definitions -DPYTHON3=${Python3_EXECUTABLE})
+    endif()
     if(test_REPRODUCIBLE)
         list(APPEND definitions -DEXPECT_REPRODUCIBLE=ON)
     endif()
@@ -43,7 +58,8 @@ ompl_dirt_cli_test(malformed_world_file EXIT 2 ARGS --world broken.world MALFORM
                    ERROR "broken.world:3: 'bounds'")
 
 # Help: exit 0, documents the defaults.
-ompl_dirt_cli_test(help EXIT 0 ARGS --help OUTPUT "Usage: ompl_dirt_plan.*greedy_plan.svg.*--iterations.*Exit status")
+ompl_dirt_cli_test(help EXIT 0 ARGS --help
+                   OUTPUT "Usage: ompl_dirt_plan.*greedy_plan.svg.*--iterations.*--path.*--tree.*--param.*Exit status")
 
 # Real plans: the shipped worlds, fixed seeds and iteration budgets. Exact solution, picture written.
 ompl_dirt_cli_test(plan_greedy_sst EXIT 0 REPRODUCIBLE
@@ -66,3 +82,59 @@ ompl_dirt_cli_test(iteration_budget_sst_explore EXIT 1 REPRODUCIBLE
                    ARGS --world Explore --planner sst --seed 5 --iterations 300 --integrator euler --max-steps 30
                         --quiet
                    OUTPUT "world: +Explore.*budget: +300 iterations")
+
+# --param NAME=VALUE through the chosen planner's ParamSet, before its setup: applied and reported as the planner
+# reads them back ("pruning=false" is "pruning=0"); the bare and the qualified name are the same.
+ompl_dirt_cli_test(param_dirt EXIT 0 REPRODUCIBLE
+                   ARGS --param blossom_number=10 --param pruning=0 --iterations 2000 --seed 1 --quiet
+                   OUTPUT "planner: +DIRT-Random\nparameters: +blossom_number=10, pruning=0\n.*status: +EXACT_SOLUTION")
+ompl_dirt_cli_test(param_qualified EXIT 0
+                   ARGS --param dirt.pruning=false --param dirt.goal_bias=0.05 --iterations 2000 --seed 1 --quiet
+                   OUTPUT "parameters: +pruning=0, goal_bias=0.05\n")
+ompl_dirt_cli_test(param_rrt EXIT 1
+                   ARGS --planner rrt --param intermediate_states=true --param rrt.goal_bias=0.2 --iterations 50
+                        --seed 1 --quiet
+                   OUTPUT "planner: +RRT\nparameters: +intermediate_states=1, goal_bias=0.2\n")
+ompl_dirt_cli_test(param_sst EXIT 1
+                   ARGS --planner sst --param selection_radius=0.5 --param sst.pruning_radius=0.05 --iterations 50
+                        --seed 1 --quiet
+                   OUTPUT "planner: +SST\nparameters: +selection_radius=0.5, pruning_radius=0.05\n")
+# Bad --param values: exit 2 and one line naming the parameter; an unknown name lists the planner's names.
+# The names DIRT declares, in ParamSet order, without maneuver_sampler (--sampler's); others may come.
+set(dirt_parameters "blossom_number, goal_bias, goal_pruning_exemption, max_iterations, ([a-z_]+, )*pruning")
+ompl_dirt_cli_test(param_unknown_name EXIT 2 ARGS --param nosuch=1
+                   ERROR "--param: unknown parameter 'nosuch' for DIRT \\(valid: ${dirt_parameters}\\)\n")
+ompl_dirt_cli_test(param_unknown_name_rrt EXIT 2 ARGS --planner rrt --param selection_radius=1
+                   ERROR "unknown parameter 'selection_radius' for RRT \\(valid: goal_bias, intermediate_states\\)")
+ompl_dirt_cli_test(param_bad_bool EXIT 2 ARGS --param pruning=maybe
+                   ERROR "--param: DIRT's pruning: 'maybe' is not 0, 1, true or false")
+ompl_dirt_cli_test(param_rejected_by_setter EXIT 2 ARGS --param blossom_number=0
+                   ERROR "--param: DIRT's blossom_number: '0' is rejected \\(.*blossom_number")
+ompl_dirt_cli_test(param_negative_unsigned EXIT 2 ARGS --param blossom_number=-3
+                   ERROR "blossom_number: '-3' is not an integer from 0 to 4294967295")
+ompl_dirt_cli_test(param_not_a_number EXIT 2 ARGS --planner sst --param goal_bias=0.1x
+                   ERROR "SST's goal_bias: '0.1x' is not a finite number")
+ompl_dirt_cli_test(param_without_equals EXIT 2 ARGS --param blossom_number
+                   ERROR "--param: 'blossom_number' is not NAME=VALUE")
+ompl_dirt_cli_test(param_other_planner EXIT 2 ARGS --planner dirt --param sst.goal_bias=0.1
+                   ERROR "'sst\\.goal_bias=0\\.1' is for sst, but --planner runs dirt")
+ompl_dirt_cli_test(param_sampler_is_a_flag EXIT 2 ARGS --param maneuver_sampler=curated
+                   ERROR "DIRT's maneuver_sampler is set by --sampler")
+
+# --path and --tree: the solution as a table, the planner data as GraphML; an approximate solution is written too.
+ompl_dirt_cli_test(path_and_tree EXIT 0
+                   ARGS --world Greedy --planner dirt --seed 1 --iterations 2000 --quiet --path path.txt
+                        --tree tree.graphml
+                   OUTPUT "path: +path.txt \\([0-9]+ states\\)\ntree: +tree.graphml \\([0-9]+ vertices, [0-9]+ edges"
+                   PATH path.txt GRAPHML tree.graphml)
+ompl_dirt_cli_test(path_approximate EXIT 1
+                   ARGS --world Greedy --planner rrt --seed 7 --iterations 20 --quiet --path path.txt
+                        --tree tree.graphml
+                   OUTPUT "status: +APPROXIMATE_SOLUTION.*path: +path.txt \\([0-9]+ states, approximate\\)"
+                   PATH path.txt GRAPHML tree.graphml)
+ompl_dirt_cli_test(path_directory EXIT 2 ARGS --path no_such_dir/path.txt
+                   ERROR "--path: directory 'no_such_dir' does not exist")
+ompl_dirt_cli_test(tree_directory EXIT 2 ARGS --tree no_such_dir/tree.graphml
+                   ERROR "--tree: directory 'no_such_dir' does not exist")
+ompl_dirt_cli_test(outputs_same_file EXIT 2 ARGS --svg out.txt --path ./out.txt
+                   ERROR "--path: '\\./out\\.txt' is also the file of --svg")

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <limits>
@@ -81,6 +82,29 @@ namespace ompl_dirt::cli
         std::error_code error;
         if (!parent.empty() && !std::filesystem::is_directory(parent, error))
             throw UsageError("--" + flag + ": directory '" + parent.string() + "' does not exist");
+    }
+
+    void requireOutputFiles(const std::vector<std::pair<std::string, std::string>> &outputs)
+    {
+        for (std::size_t i = 0; i < outputs.size(); ++i)
+        {
+            const auto &[flag, path] = outputs[i];
+            if (path.empty())
+                continue;
+            for (std::size_t j = 0; j < i; ++j)
+                if (std::filesystem::path(path).lexically_normal() ==
+                    std::filesystem::path(outputs[j].second).lexically_normal())
+                    throw UsageError("--" + flag + ": '" + path + "' is also the file of --" + outputs[j].first);
+            requireParentDirectory(flag, path);
+        }
+    }
+
+    void writeOutputFile(const std::string &path, const std::string &what,
+                         const std::function<bool(std::ostream &)> &write)
+    {
+        std::ofstream out(path);
+        if (!out || !write(out) || !(out << std::flush))
+            throw std::runtime_error("cannot write " + what + " '" + path + "'");
     }
 
     // ---- boost::program_options ------------------------------------------------------------------------------

@@ -10,8 +10,10 @@
 #include <exception>
 #include <functional>
 #include <optional>
+#include <ostream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace ompl_dirt::cli
@@ -79,6 +81,16 @@ namespace ompl_dirt::cli
     /// Throws UsageError "--<flag>: directory '<parent>' does not exist" unless the directory the file `path` is to
     /// be written into exists: an output path fails before the work, not after it.
     void requireParentDirectory(const std::string &flag, const std::string &path);
+
+    /// requireParentDirectory() for each of `outputs`, a flag and the file it names (empty names left out), and a
+    /// UsageError "--<flag>: '<path>' is also the file of --<other flag>" when two name the same file, which the
+    /// later one would overwrite.
+    void requireOutputFiles(const std::vector<std::pair<std::string, std::string>> &outputs);
+
+    /// Writes the file `path` with `write`, which returns false when it could not write it all; throws
+    /// std::runtime_error "cannot write <what> '<path>'" when the file cannot be opened or written.
+    void writeOutputFile(const std::string &path, const std::string &what,
+                         const std::function<bool(std::ostream &)> &write);
 
     // ---- boost::program_options ------------------------------------------------------------------------------
 
