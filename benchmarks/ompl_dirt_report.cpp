@@ -800,7 +800,11 @@ namespace
         /// 1, 2 or 5 times a power of ten, about six ticks over [low, high].
         static std::vector<double> niceTicks(double low, double high)
         {
-            if (!(high > low))
+            if (!std::isfinite(low) || !std::isfinite(high))
+                return {};
+            // A range below the numbers' own resolution (two costs a rounding error apart) is treated as a point:
+            // a step that small would not advance t below.
+            if (!(high - low > 1e-9 * std::max({1.0, std::fabs(low), std::fabs(high)})))
             {
                 const double pad = std::max(1.0, std::fabs(low) * 0.1);
                 low -= pad;
@@ -816,8 +820,12 @@ namespace
                     break;
                 }
             std::vector<double> ticks;
-            for (double t = std::floor(low / step) * step; t <= std::ceil(high / step) * step + step * 1e-9; t += step)
+            const double first = std::floor(low / step) * step, last = std::ceil(high / step) * step;
+            for (int k = 0; k <= 20 && first + k * step <= last + step * 1e-9; ++k)
+            {
+                const double t = first + k * step;
                 ticks.push_back(std::fabs(t) < step * 1e-9 ? 0.0 : t);
+            }
             return ticks;
         }
 

@@ -170,7 +170,11 @@ namespace ompl_dirt::ompl_style
                 const auto *se2 = state->as<ob::SE2StateSpace::StateType>();
                 return raw->satisfiesBounds(state) && !obstacle.contains(se2->getX(), se2->getY());
             });
-        auto solver = std::make_shared<oc::ODEBasicSolver<>>(si, &kinematicCarOde);
+        // ODESolver keeps the SpaceInformation it serves, which keeps the propagator that keeps the solver: a
+        // shared_ptr cycle that never frees the problem. The SpaceInformation owns the solver, so a non-owning
+        // pointer to it is safe and breaks the cycle.
+        const oc::SpaceInformationPtr unowned(si.get(), [](oc::SpaceInformation *) {});
+        auto solver = std::make_shared<oc::ODEBasicSolver<>>(unowned, &kinematicCarOde);
         ss->setStatePropagator(oc::ODESolver::getStatePropagator(solver, &wrapHeading));
         si->setPropagationStepSize(0.1);
         si->setMinMaxControlDuration(1, 20);

@@ -5,6 +5,8 @@
 #include <fcl/geometry/shape/box.h>
 #include <fcl/narrowphase/collision_object.h>
 
+#include <atomic>
+#include <cstdint>
 #include <vector>
 
 namespace ompl_dirt
@@ -27,7 +29,8 @@ namespace ompl_dirt
     {
         std::vector<std::unique_ptr<fcl::CollisionObjectd>> obstacles;
         fcl::DynamicAABBTreeCollisionManagerd manager;
-        std::shared_ptr<fcl::CollisionGeometryd> bodyShape;
+        double bodyLength = 0, bodyWidth = 0;
+        std::uint64_t id = 0;  ///< unique among all instances ever made, for the threads' body objects
     };
 
     FclWorldCollision::FclWorldCollision(const World &world, const Footprint &footprint)
@@ -42,7 +45,10 @@ namespace ompl_dirt
             impl_->manager.registerObject(impl_->obstacles.back().get());
         }
         impl_->manager.setup();
-        impl_->bodyShape = std::make_shared<fcl::Boxd>(footprint.length, footprint.width, kExtrusion);
+        impl_->bodyLength = footprint.length;
+        impl_->bodyWidth = footprint.width;
+        static std::atomic<std::uint64_t> instances{0};
+        impl_->id = ++instances;
     }
 
     FclWorldCollision::~FclWorldCollision() = default;
@@ -53,10 +59,25 @@ namespace ompl_dirt
     {
         if (impl_->obstacles.empty())
             return false;
-        // A body object per call (its constructor computes the AABB), so that threads can share this object.
-        fcl::CollisionObjectd body(impl_->bodyShape, planarTransform(x, y, theta));
+        // The body object is moved to each pose, and FCL writes into its geometry too (the local bounding box), so
+        // each thread keeps its own object and shape (threads may share this checker). They are made again only
+        // when the thread turns to another checker.
+        struct ThreadBody
+        {
+            std::uint64_t owner = 0;
+            std::unique_ptr<fcl::CollisionObjectd> object;
+        };
+        thread_local ThreadBody body;
+        if (body.owner != impl_->id || !body.object)
+        {
+            body.object = std::make_unique<fcl::CollisionObjectd>(
+                std::make_shared<fcl::Boxd>(impl_->bodyLength, impl_->bodyWidth, kExtrusion));
+            body.owner = impl_->id;
+        }
+        body.object->setTransform(planarTransform(x, y, theta));
+        body.object->computeAABB();
         fcl::DefaultCollisionData<double> data;
-        impl_->manager.collide(&body, &data, fcl::DefaultCollisionFunction<double>);
+        impl_->manager.collide(body.object.get(), &data, fcl::DefaultCollisionFunction<double>);
         return data.result.isCollision();
     }
 }  // namespace ompl_dirt

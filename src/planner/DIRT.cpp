@@ -160,6 +160,13 @@ namespace ompl_dirt
                 n = freeNodes.back();
                 freeNodes.pop_back();
             }
+            // A recycled node starts clean (its vectors keep their capacity).
+            n->state = nullptr;
+            n->control = nullptr;
+            n->steps = 0;
+            n->g = n->h = n->guide = n->radius = n->px = n->py = 0;
+            n->parent = nullptr;
+            n->blossomUsed = n->inactive = n->onBestPath = n->informedEdge = false;
             n->alive = true;
             ++alive;
             return n;
@@ -372,6 +379,7 @@ namespace ompl_dirt
         {
             optimizeObjective_ = optimize;
             clear();
+            setup_ = false;  // setup() checks the objective again
         }
     }
 
@@ -440,17 +448,20 @@ namespace ompl_dirt
     void DIRT::setup()
     {
         ob::Planner::setup();
+        const auto refuse = [this](const std::string &why) {
+            setup_ = false;  // a failed setup() leaves the planner not set up, so that a retry checks again
+            throw ompl::Exception(getName(), why);
+        };
         if (!(siC_->getPropagationStepSize() > 0.0))
-            throw ompl::Exception(getName(), "the propagation step size must be positive");
+            refuse("the propagation step size must be positive");
         if (siC_->getMinControlDuration() < 1 || siC_->getMinControlDuration() > siC_->getMaxControlDuration())
-            throw ompl::Exception(getName(), "the control duration range must satisfy 1 <= min <= max steps");
+            refuse("the control duration range must satisfy 1 <= min <= max steps");
         if (!siC_->getStatePropagator())
-            throw ompl::Exception(getName(), "the space information has no state propagator");
+            refuse("the space information has no state propagator");
         if (optimizeObjective_ && pdef_ && pdef_->hasOptimizationObjective() &&
             !isAdditiveMinimising(*pdef_->getOptimizationObjective()))
-            throw ompl::Exception(getName(), "optimize_objective: the objective '" +
-                                                 pdef_->getOptimizationObjective()->getDescription() +
-                                                 "' is not a minimised sum of costs (see docs/dirt.md)");
+            refuse("optimize_objective: the objective '" + pdef_->getOptimizationObjective()->getDescription() +
+                   "' is not a minimised sum of costs (see docs/dirt.md)");
         if (!heuristic_)
             OMPL_INFORM("%s: no heuristic set; bounding with %s and ordering maneuvers by the goal distance",
                         getName().c_str(), optimizeObjective_ ? "the objective's cost-to-go" : "0");
@@ -487,7 +498,9 @@ namespace ompl_dirt
             guideIsBound_ = true;
             return;
         }
-        if (objective_)
+        // OMPL's cost-to-go heuristics (goalRegionCostToGo) assume a GoalRegion without checking; for other goals
+        // the bound is 0.
+        if (objective_ && dynamic_cast<const ob::GoalRegion *>(goal.get()) != nullptr)
             bound_ = [objective = objective_, goal](const ob::State *s) {
                 return std::max(0.0, objective->costToGo(s, goal.get()).value());
             };
@@ -533,6 +546,8 @@ namespace ompl_dirt
         maneuverSampler_.reset();
         roots_.clear();
         greedyNext_ = bestGoalNode_ = nullptr;
+        bound_ = guide_ = nullptr;  // resolved again, against the problem as it is then, when the next tree starts
+        objective_.reset();
         bestCost_ = kInfinity;
         progressBestCost_.store(kInfinity);
         progressIterations_.store(0);
@@ -558,16 +573,21 @@ namespace ompl_dirt
             // The objective summed over the steps, on exactly the states SpaceInformation::propagate computes.
             const oc::StatePropagatorPtr &propagator = siC_->getStatePropagator();
             const double dt = siC_->getPropagationStepSize();
+            // Every step is checked before the objective sees it (its motionCost may use the space's distance).
             ob::Cost cost = objective_->identityCost();
             propagator->propagate(from, candidate.control, dt, candidate.end);
-            cost = objective_->combineCosts(cost, objective_->motionCost(from, candidate.end));
-            for (unsigned int i = 1; i < candidate.steps; ++i)
+            bool stepsUsable = usable(candidate.end);
+            if (stepsUsable)
+                cost = objective_->combineCosts(cost, objective_->motionCost(from, candidate.end));
+            for (unsigned int i = 1; stepsUsable && i < candidate.steps; ++i)
             {
                 si_->copyState(costScratch_, candidate.end);
                 propagator->propagate(costScratch_, candidate.control, dt, candidate.end);
-                cost = objective_->combineCosts(cost, objective_->motionCost(costScratch_, candidate.end));
+                stepsUsable = usable(candidate.end);
+                if (stepsUsable)
+                    cost = objective_->combineCosts(cost, objective_->motionCost(costScratch_, candidate.end));
             }
-            candidate.cost = cost.value();
+            candidate.cost = stepsUsable ? cost.value() : kInfinity;
         }
         else
         {
@@ -584,6 +604,12 @@ namespace ompl_dirt
         }
         candidate.h = bound_(candidate.end);
         candidate.guide = guideIsBound_ ? candidate.h : guide_(candidate.end);
+        if (std::isnan(candidate.h) || std::isnan(candidate.guide))
+        {
+            // A NaN would break the best-first order; such a state is as unusable as an out-of-bounds one.
+            candidate.usable = false;
+            candidate.h = candidate.guide = kInfinity;
+        }
     }
 
     DIRT::Node *DIRT::selectNode()
@@ -597,9 +623,13 @@ namespace ompl_dirt
         }
         ob::State *target = storage_->takeState();
         auto *goal = dynamic_cast<ob::GoalSampleableRegion *>(pdef_->getGoal().get());
+        bool sampled = false;
         if (goal != nullptr && goalBias_ > 0 && goal->canSample() && rng_.uniform01() < goalBias_)
+        {
             goal->sampleGoal(target);
-        else
+            sampled = usable(target);  // a goal may hold states outside the bounds (an unwrapped angle)
+        }
+        if (!sampled)
             stateSampler_->sampleUniform(target);
 
         Node *nearest = index_->nearest(target);
@@ -863,7 +893,19 @@ namespace ompl_dirt
         {
             Node *parent = n->parent;
             if (parent == nullptr)
-                continue;  // the root is never removed
+            {
+                // A root is never removed, but one over the bound (another root holds the best path) can lead to
+                // nothing better: its subtree goes and it stops being selectable.
+                for (Node *child : n->children)
+                    freeSubtree(child);
+                n->children.clear();
+                if (!n->inactive)
+                {
+                    n->inactive = true;
+                    index_->remove(n);
+                }
+                continue;
+            }
             auto &siblings = parent->children;
             siblings.erase(std::find(siblings.begin(), siblings.end(), n));
             freeSubtree(n);
@@ -909,11 +951,6 @@ namespace ompl_dirt
     {
         checkValidity();
         solveStart_ = ompl::time::now();
-        if (pdef_->getGoal() == nullptr)
-        {
-            OMPL_ERROR("%s: the problem has no goal", getName().c_str());
-            return ob::PlannerStatus::INVALID_GOAL;
-        }
         if (roots_.empty())
         {
             // Fresh random streams for a fresh tree: a run depends only on the global seed at its start.

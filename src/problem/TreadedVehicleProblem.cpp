@@ -57,6 +57,7 @@ namespace ompl_dirt
 
     void GoalDisc::sampleGoal(ob::State *state) const
     {
+        const std::lock_guard<std::mutex> lock(samplingMutex_);
         if (!stateSampler_)
             stateSampler_ = si_->getStateSpace()->allocDefaultStateSampler();
         stateSampler_->sampleUniform(state);

@@ -267,3 +267,11 @@ ompl_dirt_benchmark_usage_test(report_empty_db ompl_dirt_report "not an ompl_ben
 ompl_dirt_benchmark_usage_test(report_text_file ompl_dirt_report "not an ompl_benchmark_statistics database"
                                SETUP text_file ARGS input.db)
 ompl_dirt_benchmark_usage_test(report_no_db ompl_dirt_report "no database given" ARGS --plots out)
+
+# A database from a --quick run under load, whose best-cost plot has a y range of a rounding error: the tick loop
+# once never ended there. The report must finish and draw both plots.
+add_test(NAME report_near_equal_costs
+         COMMAND $<TARGET_FILE:ompl_dirt_report> ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/report_near_equal_costs.db
+                 --plots ${CMAKE_CURRENT_BINARY_DIR}/report_near_equal_costs)
+set_tests_properties(report_near_equal_costs PROPERTIES LABELS benchmark TIMEOUT 30
+                     PASS_REGULAR_EXPRESSION "greedy_best_cost\\.svg")

@@ -7,6 +7,7 @@
 #include <ompl/base/goals/GoalStates.h>
 #include <ompl/base/objectives/MaximizeMinClearanceObjective.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/base/terminationconditions/CostConvergenceTerminationCondition.h>
 #include <ompl/base/terminationconditions/IterationTerminationCondition.h>
@@ -15,7 +16,9 @@
 #include <ompl/control/planners/rrt/RRT.h>
 #include <ompl/util/Console.h>
 
+#include <chrono>
 #include <memory>
+#include <thread>
 
 #include "OmplStyleProblems.h"
 #include "ompl_dirt/planner/DIRT.h"
@@ -172,12 +175,15 @@ TEST(ConformanceTermination, CostConvergenceStopsDirt)
 
 TEST(ConformanceTermination, TimedConditionEnds)
 {
+    // DIRT keeps improving until the condition says stop, so it plans for at least the time given (an upper bound
+    // would depend on the machine's load).
     ompl_dirt::reseedOmpl(1);
     const OmplStyleProblem p = odeKinematicCar();
-    dirtOn(*p.setup);
+    auto dirt = dirtOn(*p.setup);
     const auto status = p.setup->solve(0.05);
-    EXPECT_TRUE(status == ob::PlannerStatus::EXACT_SOLUTION || status == ob::PlannerStatus::APPROXIMATE_SOLUTION ||
-                status == ob::PlannerStatus::TIMEOUT);
+    EXPECT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_GE(dirt->statistics().planningTime, 0.05);
+    EXPECT_GT(dirt->statistics().iterations, 0u);
 }
 
 TEST(ConformanceTermination, ZeroBudgetIsATimeoutWithoutSolution)
@@ -277,6 +283,12 @@ TEST(ConformanceStartsAndGoals, GoalLazySamples)
         },
         true);
     lazy->setThreshold(0.6);
+    // Both goal states before planning, so that the run does not depend on when the sampling thread adds them. The
+    // thread starts sampling once the space information is set up.
+    si->setup();
+    for (int waited = 0; lazy->isSampling() && waited < 10000; ++waited)
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    ASSERT_FALSE(lazy->isSampling());
     p.setup->setGoal(lazy);
     dirtOn(*p.setup)->setGoalBias(0.05);
     const auto status = p.setup->solve(ob::IterationTerminationCondition(kSolveBudget));
@@ -326,13 +338,39 @@ TEST(ConformanceContract, PlannerDataMidRunFromTheSolutionCallback)
     EXPECT_GT(verticesAtFirst, 1u);
 }
 
-TEST(ConformanceContract, MisconfigurationThrowsFromSetup)
+TEST(ConformanceContract, MisconfigurationThrowsFromSetupEveryTime)
 {
+    // An objective DIRT cannot optimise: the error comes from setup(), again on a retry, and from solve().
     const OmplStyleProblem p = doubleIntegrator2D();
-    p.setup->getSpaceInformation()->setMinMaxControlDuration(5, 2);
+    p.setup->setOptimizationObjective(
+        std::make_shared<ob::MaximizeMinClearanceObjective>(p.setup->getSpaceInformation()));
+    p.setup->getSpaceInformation()->setup();
     auto dirt = std::make_shared<ompl_dirt::DIRT>(p.setup->getSpaceInformation());
-    p.setup->setPlanner(dirt);
-    EXPECT_THROW(p.setup->setup(), ompl::Exception);
+    dirt->setOptimizeObjective(true);
+    dirt->setProblemDefinition(p.setup->getProblemDefinition());
+    EXPECT_THROW(dirt->setup(), ompl::Exception);
+    EXPECT_FALSE(dirt->isSetup());
+    EXPECT_THROW(dirt->setup(), ompl::Exception);
+    EXPECT_THROW(dirt->solve(ob::IterationTerminationCondition(10)), ompl::Exception);
+}
+
+TEST(ConformanceContract, StartAddedBetweenSolvesStartsClean)
+{
+    ompl_dirt::reseedOmpl(12);
+    const OmplStyleProblem p = unicycleGoalRegion();
+    auto dirt = dirtOn(*p.setup);
+    p.setup->solve(ob::IterationTerminationCondition(kSolveBudget));
+    ASSERT_GT(dirt->statistics().freedNodes, 0u);  // the pool has recycled nodes to hand out
+    ob::ScopedState<ob::SE2StateSpace> start(p.setup->getStateSpace());
+    start->setXY(8.5, 1.0);  // next to the goal disc
+    start->setYaw(0.0);
+    p.setup->getProblemDefinition()->addStartState(start);
+    ASSERT_EQ(p.setup->solve(ob::IterationTerminationCondition(kSolveBudget)), ob::PlannerStatus::EXACT_SOLUTION);
+    // The new root begins at cost 0, so the best solution now comes from it and is short.
+    const oc::PathControl &best = p.setup->getSolutionPath();
+    EXPECT_TRUE(best.check());
+    EXPECT_LT(best.length(), 3.0);
+    EXPECT_NEAR(dirt->statistics().bestSolutionCost, best.length(), 1e-9);
 }
 
 // ---- Costs in the problem's terms -----------------------------------------------------------------------------
@@ -368,6 +406,52 @@ TEST(ConformanceObjective, OptimisesTheProblemsPathLength)
     const ob::PlannerSolution &best = p.setup->getProblemDefinition()->getSolutions().front();
     EXPECT_EQ(best.opt_, objective);
     EXPECT_NEAR(best.cost_.value(), length, 1e-6 * std::max(1.0, length));
+}
+
+TEST(ConformanceObjective, ObjectiveNeverSeesAnUnwrappedHeading)
+{
+    // The SE(2) body's propagator leaves headings outside [-pi, pi]; PathLength's motionCost uses the SE(2)
+    // distance, which asserts on them. Every step is checked before the objective sees it.
+    ompl_dirt::reseedOmpl(13);
+    const OmplStyleProblem p = se2VelocityBody();
+    ob::ScopedState<ob::SE2StateSpace> start(p.setup->getStateSpace());
+    start->setXY(-0.5, 0.0);
+    start->setYaw(3.1);  // half of all turns leave [-pi, pi] at once
+    p.setup->getProblemDefinition()->clearStartStates();
+    p.setup->addStartState(start);
+    p.setup->setOptimizationObjective(
+        std::make_shared<ob::PathLengthOptimizationObjective>(p.setup->getSpaceInformation()));
+    auto dirt = dirtOn(*p.setup);
+    dirt->setOptimizeObjective(true);
+    p.setup->setup();
+    const auto status = p.setup->solve(ob::IterationTerminationCondition(3000));
+    EXPECT_NE(status, ob::PlannerStatus::CRASH);
+    EXPECT_GT(dirt->statistics().randomEdges.collision, 0u);
+}
+
+TEST(ConformanceObjective, PlainGoalGetsAZeroBound)
+{
+    // A goal that is not a GoalRegion: OMPL's path-length cost-to-go would cast it to one; DIRT bounds with 0.
+    class CornerGoal : public ob::Goal
+    {
+    public:
+        using ob::Goal::Goal;
+        bool isSatisfied(const ob::State *st) const override
+        {
+            const double *q = st->as<ob::RealVectorStateSpace::StateType>()->values;
+            return q[0] > 8.5 && q[1] < 2.0;
+        }
+    };
+    ompl_dirt::reseedOmpl(14);
+    const OmplStyleProblem p = doubleIntegrator2D();
+    p.setup->setGoal(std::make_shared<CornerGoal>(p.setup->getSpaceInformation()));
+    p.setup->setOptimizationObjective(
+        std::make_shared<ob::PathLengthOptimizationObjective>(p.setup->getSpaceInformation()));
+    auto dirt = dirtOn(*p.setup);
+    dirt->setOptimizeObjective(true);
+    p.setup->setup();
+    ASSERT_EQ(p.setup->solve(ob::IterationTerminationCondition(kSolveBudget)), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_TRUE(p.setup->getSolutionPath().check());
 }
 
 TEST(ConformanceObjective, ObjectivesThatAreNotSumsAreRefused)

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <mutex>
+
 #include "ompl_dirt/collision/WorldValidityChecker.h"
 #include "ompl_dirt/vehicle/TreadedVehicle.h"
 #include "ompl_dirt/world/World.h"
@@ -52,6 +54,7 @@ namespace ompl_dirt
     private:
         Point2 centre_;
         double radius_;
+        mutable std::mutex samplingMutex_;  ///< planners in several threads may sample one goal
         mutable ompl::RNG rng_;
         mutable ompl::base::StateSamplerPtr stateSampler_;  ///< made at the first goal sample, then reused
     };
