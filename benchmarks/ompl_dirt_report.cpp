@@ -577,7 +577,7 @@ namespace
                "\nInformed edges are the informed members of a node's maneuver set (curated and learned samplers), "
                "random edges uniform random maneuvers (the random sampler's sets, a set's random members, and the "
                "random tail once a set is used up). Accepted: added to the tree; collision: a propagation step was "
-               "invalid; pruned: a dominating region swallowed the new one; branch and bound: it could not beat the "
+               "invalid or the end state left the state space's bounds; pruned: a dominating region swallowed the new one; branch and bound: it could not beat the "
                "best solution any more. Collision fraction: the fraction of the tried edges (all four) that "
                "collided; N/A when none was tried.\n";
     }
