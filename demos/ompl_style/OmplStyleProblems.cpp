@@ -150,7 +150,7 @@ namespace ompl_dirt::ompl_style
         void wrapHeading(const ob::State * /*start*/, const oc::Control * /*control*/, const double /*duration*/,
                          ob::State *result)
         {
-            ob::SO2StateSpace so2;
+            ob::SO2StateSpace so2;  // as OMPL's demo writes it: a space made on every call, which allocates
             so2.enforceBounds(result->as<ob::SE2StateSpace::StateType>()->as<ob::SO2StateSpace::StateType>(1));
         }
     }  // namespace
@@ -391,9 +391,7 @@ namespace ompl_dirt::ompl_style
                 auto *out = result->as<ob::SE2StateSpace::StateType>();
                 const double yaw = in->getYaw() + 0.5 * u[1] * duration;  // midpoint heading
                 out->setXY(in->getX() + u[0] * duration * std::cos(yaw), in->getY() + u[0] * duration * std::sin(yaw));
-                ob::SO2StateSpace so2;
-                out->setYaw(in->getYaw() + u[1] * duration);
-                so2.enforceBounds(out->as<ob::SO2StateSpace::StateType>(1));
+                out->setYaw(std::remainder(in->getYaw() + u[1] * duration, 2.0 * M_PI));
             });
         si->setPropagationStepSize(0.1);
         si->setMinMaxControlDuration(1, 30);

@@ -57,6 +57,15 @@ namespace ompl_dirt
                    objective.isCostBetterThan(ob::Cost(1.0), ob::Cost(2.0)) &&
                    !objective.isCostBetterThan(ob::Cost(2.0), ob::Cost(1.0));
         }
+
+        /// Why optimize_objective cannot use `objective`; empty when it can.
+        std::string objectiveRefusal(const ob::OptimizationObjective &objective)
+        {
+            if (isAdditiveMinimising(objective))
+                return "";
+            return "optimize_objective: the objective '" + objective.getDescription() +
+                   "' is not a minimised sum of costs (see docs/dirt.md)";
+        }
     }  // namespace
 
     /// A propagated maneuver waiting to be tried from its node.
@@ -458,10 +467,9 @@ namespace ompl_dirt
             refuse("the control duration range must satisfy 1 <= min <= max steps");
         if (!siC_->getStatePropagator())
             refuse("the space information has no state propagator");
-        if (optimizeObjective_ && pdef_ && pdef_->hasOptimizationObjective() &&
-            !isAdditiveMinimising(*pdef_->getOptimizationObjective()))
-            refuse("optimize_objective: the objective '" + pdef_->getOptimizationObjective()->getDescription() +
-                   "' is not a minimised sum of costs (see docs/dirt.md)");
+        if (optimizeObjective_ && pdef_ && pdef_->hasOptimizationObjective())
+            if (const std::string why = objectiveRefusal(*pdef_->getOptimizationObjective()); !why.empty())
+                refuse(why);
         if (!heuristic_)
             OMPL_INFORM("%s: no heuristic set; bounding with %s and ordering maneuvers by the goal distance",
                         getName().c_str(), optimizeObjective_ ? "the objective's cost-to-go" : "0");
@@ -481,41 +489,32 @@ namespace ompl_dirt
             if (!pdef_->hasOptimizationObjective())
                 OMPL_WARN("%s: optimize_objective is set but the problem has no objective; optimising duration",
                           getName().c_str());
-            else if (!isAdditiveMinimising(*pdef_->getOptimizationObjective()))
-                throw ompl::Exception(getName(), "optimize_objective: the problem's objective is not a minimised "
-                                                 "sum of costs");
+            else if (const std::string why = objectiveRefusal(*pdef_->getOptimizationObjective()); !why.empty())
+                throw ompl::Exception(getName(), why);  // the objective was set after setup()
             else
             {
                 objective_ = pdef_->getOptimizationObjective();
                 costDescription_ = objective_->getDescription();
             }
         }
-        const ob::GoalPtr goal = pdef_->getGoal();
+        guide_ = nullptr;  // the bound guides too
         if (heuristic_)
         {
             bound_ = heuristic_;
-            guide_ = heuristic_;
-            guideIsBound_ = true;
             return;
         }
+        const ob::GoalPtr goal = pdef_->getGoal();
+        const auto *region = dynamic_cast<const ob::GoalRegion *>(goal.get());
         // OMPL's cost-to-go heuristics (goalRegionCostToGo) assume a GoalRegion without checking; for other goals
         // the bound is 0.
-        if (objective_ && dynamic_cast<const ob::GoalRegion *>(goal.get()) != nullptr)
+        if (objective_ && region != nullptr)
             bound_ = [objective = objective_, goal](const ob::State *s) {
                 return std::max(0.0, objective->costToGo(s, goal.get()).value());
             };
         else
             bound_ = [](const ob::State *) { return 0.0; };
-        if (const auto *region = dynamic_cast<const ob::GoalRegion *>(goal.get()))
-        {
+        if (region != nullptr)
             guide_ = [region, goal](const ob::State *s) { return region->distanceGoal(s); };
-            guideIsBound_ = false;
-        }
-        else
-        {
-            guide_ = bound_;
-            guideIsBound_ = true;
-        }
     }
 
     bool DIRT::usable(const ob::State *state) const
@@ -576,34 +575,35 @@ namespace ompl_dirt
             // Every step is checked before the objective sees it (its motionCost may use the space's distance).
             ob::Cost cost = objective_->identityCost();
             propagator->propagate(from, candidate.control, dt, candidate.end);
-            bool stepsUsable = usable(candidate.end);
-            if (stepsUsable)
+            candidate.usable = usable(candidate.end);
+            if (candidate.usable)
                 cost = objective_->combineCosts(cost, objective_->motionCost(from, candidate.end));
-            for (unsigned int i = 1; stepsUsable && i < candidate.steps; ++i)
+            for (unsigned int i = 1; candidate.usable && i < candidate.steps; ++i)
             {
                 si_->copyState(costScratch_, candidate.end);
                 propagator->propagate(costScratch_, candidate.control, dt, candidate.end);
-                stepsUsable = usable(candidate.end);
-                if (stepsUsable)
+                candidate.usable = usable(candidate.end);
+                if (candidate.usable)
                     cost = objective_->combineCosts(cost, objective_->motionCost(costScratch_, candidate.end));
             }
-            candidate.cost = stepsUsable ? cost.value() : kInfinity;
+            candidate.cost = cost.value();
         }
         else
         {
             siC_->propagate(from, candidate.control, static_cast<int>(candidate.steps), candidate.end);
+            // Nothing else sees an end state before it is known to be finite and within bounds: a space's distance
+            // may assert on it (SO(2) does), a heuristic or goal test may not expect it.
+            candidate.usable = usable(candidate.end);
             candidate.cost = candidate.steps * siC_->getPropagationStepSize();
         }
-        // Nothing else sees an end state before it is known to be finite and within bounds: a space's distance may
-        // assert on it (SO(2) does), a heuristic or goal test may not expect it.
-        candidate.usable = usable(candidate.end) && std::isfinite(candidate.cost) && candidate.cost >= 0.0;
+        candidate.usable = candidate.usable && std::isfinite(candidate.cost) && candidate.cost >= 0.0;
         if (!candidate.usable)
         {
             candidate.h = candidate.guide = kInfinity;
             return;
         }
         candidate.h = bound_(candidate.end);
-        candidate.guide = guideIsBound_ ? candidate.h : guide_(candidate.end);
+        candidate.guide = guide_ ? guide_(candidate.end) : candidate.h;
         if (std::isnan(candidate.h) || std::isnan(candidate.guide))
         {
             // A NaN would break the best-first order; such a state is as unusable as an out-of-bounds one.
@@ -1021,7 +1021,7 @@ namespace ompl_dirt
         root->state = storage_->takeState();
         si_->copyState(root->state, start);
         root->h = bound_(root->state);
-        root->guide = guideIsBound_ ? root->h : guide_(root->state);
+        root->guide = guide_ ? guide_(root->state) : root->h;
         roots_.push_back(root);
         index_->add(root);
         onGoalReached(root);

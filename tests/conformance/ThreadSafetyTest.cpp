@@ -44,12 +44,15 @@ namespace
         return p;
     }
 
+    /// Plans with both at once, each in a thread of its own, and checks that each ran its whole budget.
     void planBothInThreads(PlannerOnSharedSpace &a, PlannerOnSharedSpace &b)
     {
         std::thread first([&a] { a.status = a.planner->solve(ob::plannerNonTerminatingCondition()); });
         std::thread second([&b] { b.status = b.planner->solve(ob::plannerNonTerminatingCondition()); });
         first.join();
         second.join();
+        EXPECT_EQ(a.planner->statistics().iterations, kIterations);
+        EXPECT_EQ(b.planner->statistics().iterations, kIterations);
     }
 }  // namespace
 
@@ -63,8 +66,6 @@ TEST(ThreadSafety, TwoDirtsOnOneSpaceInformationInTwoThreads)
     auto a = plannerFor(*problem.setup, std::make_shared<ompl_dirt::DIRT>(si));
     auto b = plannerFor(*problem.setup, std::make_shared<ompl_dirt::DIRT>(si));
     planBothInThreads(a, b);
-    EXPECT_EQ(a.planner->statistics().iterations, kIterations);
-    EXPECT_EQ(b.planner->statistics().iterations, kIterations);
     for (const auto *p : {&a, &b})
         EXPECT_TRUE(p->status != ob::PlannerStatus::EXACT_SOLUTION ||
                     p->pdef->getSolutionPath()->as<oc::PathControl>()->check());
@@ -80,8 +81,6 @@ TEST(ThreadSafety, TwoTreadedVehicleDirtsShareTheWorldChecker)
     auto b = plannerFor(problem.setup(), ompl_dirt::makeDirt(problem));
     b.planner->setManeuverSamplerName("curated");
     planBothInThreads(a, b);
-    EXPECT_EQ(a.planner->statistics().iterations, kIterations);
-    EXPECT_EQ(b.planner->statistics().iterations, kIterations);
 }
 
 TEST(ThreadSafety, ParallelPlanWithTwoDirts)

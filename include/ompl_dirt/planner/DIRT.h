@@ -203,8 +203,7 @@ namespace ompl_dirt
         bool optimizeObjective_ = false;
         HeuristicFn heuristic_;  ///< the user's; empty: the defaults resolved when a tree starts
         HeuristicFn bound_;      ///< admissible: f-values, branch and bound, dominance
-        HeuristicFn guide_;      ///< orders candidates and triggers the greedy descent
-        bool guideIsBound_ = true;
+        HeuristicFn guide_;      ///< orders candidates and triggers the greedy descent; empty: bound_ does
         ompl::base::OptimizationObjectivePtr objective_;      ///< set when optimising the problem's objective
         ompl::base::OptimizationObjectivePtr durationCost_;   ///< the objective solutions are reported in (duration)
         std::string costDescription_ = "duration";

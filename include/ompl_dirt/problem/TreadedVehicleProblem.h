@@ -1,7 +1,5 @@
 #pragma once
 
-#include <mutex>
-
 #include "ompl_dirt/collision/WorldValidityChecker.h"
 #include "ompl_dirt/vehicle/TreadedVehicle.h"
 #include "ompl_dirt/world/World.h"
@@ -12,6 +10,7 @@
 #include <ompl/control/SimpleSetup.h>
 
 #include <memory>
+#include <mutex>
 
 namespace ompl_dirt
 {
