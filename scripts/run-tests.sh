@@ -7,22 +7,24 @@ cd "$(dirname "$0")/.."
 jobs="${JOBS:-2}"
 
 echo "== Release build and tests"
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+# Tests ON explicitly: scripts/run-demo.sh configures the same build/ with them off, and the cache keeps that.
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DOMPL_DIRT_BUILD_TESTS=ON
 cmake --build build -j"$jobs"
-ctest --test-dir build --output-on-failure -j"$jobs"
+# --no-tests=error: a stage that finds no test fails instead of passing silently.
+ctest --test-dir build --output-on-failure --no-tests=error -j"$jobs"
 
 echo "== Sanitizer build (ASan + UBSan) and tests"
 # libtorch is left out here: its own tests run in the Release build.
-cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOMPL_DIRT_SANITIZE=ON -DOMPL_DIRT_BUILD_BENCHMARKS=OFF \
-    -DOMPL_DIRT_BUILD_TRAINING=OFF
+cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOMPL_DIRT_SANITIZE=ON -DOMPL_DIRT_BUILD_TESTS=ON \
+    -DOMPL_DIRT_BUILD_BENCHMARKS=OFF -DOMPL_DIRT_BUILD_TRAINING=OFF
 cmake --build build-sanitize -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    ctest --test-dir build-sanitize --output-on-failure -j"$jobs" -LE install
+    ctest --test-dir build-sanitize --output-on-failure --no-tests=error -j"$jobs" -LE install
 
 echo "== ThreadSanitizer build and the multi-threaded tests"
-cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOMPL_DIRT_TSAN=ON -DOMPL_DIRT_BUILD_BENCHMARKS=OFF \
-    -DOMPL_DIRT_BUILD_TRAINING=OFF
+cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOMPL_DIRT_TSAN=ON -DOMPL_DIRT_BUILD_TESTS=ON \
+    -DOMPL_DIRT_BUILD_BENCHMARKS=OFF -DOMPL_DIRT_BUILD_TRAINING=OFF
 cmake --build build-tsan -j"$jobs" --target ompl_dirt_conformance_tests
 # Only the conformance binary is built here, so ctest runs the tests of label threads (the others are not built).
 TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
-    ctest --test-dir build-tsan --output-on-failure -j"$jobs" -L threads
+    ctest --test-dir build-tsan --output-on-failure --no-tests=error -j"$jobs" -L threads
