@@ -16,7 +16,9 @@
 #include "common/PlannerParameters.h"
 #include "common/ProblemArguments.h"
 #include "ompl_dirt/planner/DIRT.h"
+#include "ompl_dirt/planner/DurationSST.h"
 #include "ompl_dirt/planner/SSTWithProgress.h"
+#include "ompl_dirt/problem/CountingStatePropagator.h"
 #include "ompl_dirt/problem/PlannerFactory.h"
 #include "ompl_dirt/world/RandomWorldGenerator.h"
 #include "ompl_dirt/problem/Seeding.h"
@@ -134,9 +136,21 @@ namespace
     const std::vector<TimedPlannerChoice> &timedPlannerChoices()
     {
         static const std::vector<TimedPlannerChoice> choices = {
+            // SST as its authors run it: exact control durations, radii on the planar distance (DurationSST).
             {"sst", false,
              [](const ompl_dirt::TreadedVehicleProblem &problem, double budget) {
-                 return std::make_shared<Budgeted<ompl_dirt::SSTWithProgress>>(problem.spaceInformation(), budget);
+                 auto sst = std::make_shared<Budgeted<ompl_dirt::DurationSST>>(problem.spaceInformation(), budget);
+                 ompl_dirt::configureDurationSst(*sst);
+                 sst->setName("SST");
+                 return sst;
+             }},
+            // OMPL 1.5.2's SST with its defaults: it ranks by the objective's motionCost, a lower bound of the
+            // duration here, and so optimises that bound rather than the duration it reports.
+            {"sst-ompl", false,
+             [](const ompl_dirt::TreadedVehicleProblem &problem, double budget) {
+                 auto sst = std::make_shared<Budgeted<ompl_dirt::SSTWithProgress>>(problem.spaceInformation(), budget);
+                 sst->setName("SST-OMPL");
+                 return sst;
              }},
             {"rrt", true,
              [](const ompl_dirt::TreadedVehicleProblem &problem, double budget) {
@@ -144,6 +158,54 @@ namespace
              }},
         };
         return choices;
+    }
+
+    /// A named configuration of DIRT (--config): parameters set before --param, and the heuristic. Each is its
+    /// own planner in the experiment, named with what it changes, e.g. DIRT-Random[goal_pruning_exemption=0].
+    struct DirtConfiguration
+    {
+        std::string name;  ///< the --config value
+        std::vector<cli::PlannerParameter> parameters;
+        ompl_dirt::DirtProblemOptions options;
+        std::string description;
+    };
+
+    const std::vector<DirtConfiguration> &dirtConfigurations()
+    {
+        static const std::vector<DirtConfiguration> configurations = {
+            {"default", {}, {}, "this project's defaults"},
+            // What the research implementation does where the paper allows: no pruning exemption for edges that
+            // improve the solution, and the plain planar distance (at 1 m/s) as the heuristic instead of the distance
+            // to the goal disc over the top speed (0.7 m/s), which is stronger.
+            {"parity", {{"dirt", "goal_pruning_exemption", "0"}}, {1.0},
+             "the research implementation: goal_pruning_exemption=0, heuristic speed 1 m/s"},
+        };
+        return configurations;
+    }
+
+    const DirtConfiguration *findConfiguration(const std::string &name)
+    {
+        for (const DirtConfiguration &configuration : dirtConfigurations())
+            if (configuration.name == name)
+                return &configuration;
+        return nullptr;
+    }
+
+    /// "" for no change from the defaults, else "[name=value,...]": appended to a planner's name in the log.
+    std::string configurationLabel(const std::vector<cli::PlannerParameter> &parameters,
+                                   const ompl_dirt::DirtProblemOptions &options = {})
+    {
+        std::vector<std::string> changes;
+        for (const cli::PlannerParameter &parameter : parameters)
+            changes.push_back(parameter.name + "=" + parameter.value);
+        if (options.heuristicSpeed != 0.0)
+            changes.push_back("heuristic_speed=" + formatNumber(options.heuristicSpeed));
+        if (changes.empty())
+            return "";
+        std::string label;
+        for (const std::string &change : changes)
+            label += (label.empty() ? "[" : ",") + change;
+        return label + "]";
     }
 
     const TimedPlannerChoice *findTimedPlanner(const std::string &name)
@@ -234,8 +296,10 @@ namespace
         std::vector<std::string> worlds;                       ///< files or embedded names; empty: all embedded
         std::vector<std::string> planners{"dirt", "sst", "rrt"};
         std::vector<std::string> samplers{"random"};           ///< DIRT's maneuver samplers (SamplerChoices)
+        std::vector<std::string> configurations{"default"};    ///< DIRT's configurations (DirtConfiguration)
+        std::optional<double> timeBudget;                      ///< every planner gets this many s per run
         unsigned int runs = 30;
-        unsigned int iterations = 50000;                       ///< DIRT's budget per run
+        unsigned int iterations = 50000;                       ///< DIRT's budget per run, without --time-budget
         std::uint32_t seed = 1;                                ///< S: run k uses S*1000+k
         std::string log = "ompl_dirt_benchmark.log";           ///< base of the log file names
         std::string models;                                    ///< model directory; empty: the shipped models
@@ -291,14 +355,25 @@ namespace
              "worlds to benchmark, one experiment each: world files (docs/world-format.md) or the embedded "
              "worlds Greedy and Explore (case-insensitive). Default: both embedded worlds.")
             ("planners", po::value<std::string>()->value_name("LIST"),
-             ("comma-separated planners, from " + plannerNames() + " (default dirt,sst,rrt)").c_str())
+             ("comma-separated planners, from " + plannerNames() +
+              " (default dirt,sst,rrt). sst is SST with exact durations and the research implementation's radii "
+              "on the planar distance; sst-ompl is OMPL 1.5.2's SST with its defaults, which optimises a lower bound "
+              "of the duration").c_str())
             ("sampler", po::value<std::string>()->value_name("LIST"),
              ("comma-separated maneuver samplers for DIRT, from " + samplerNames() +
               " (default random); each is its own planner in the DIRT experiment, logged as DIRT-<Sampler>. "
               "SST and RRT get the mean wall time of the first one's runs").c_str())
             ("runs", po::value<std::string>()->value_name("N"),
              ("runs per planner and world, 1 to " + std::to_string(kMaxRuns) + " (default 30)").c_str())
-            ("iterations", po::value<std::string>()->value_name("N"), "DIRT's iteration budget per run (default 50000)")
+            ("iterations", po::value<std::string>()->value_name("N"),
+             "DIRT's iteration budget per run (default 50000); the other planners get DIRT's mean wall time")
+            ("time-budget", po::value<std::string>()->value_name("S"),
+             "instead of --iterations: every planner, DIRT included, gets S seconds per run, in one experiment per "
+             "world")
+            ("config", po::value<std::string>()->value_name("LIST"),
+             "comma-separated DIRT configurations, each its own planner (default: default): default, or parity "
+             "(the research implementation: goal_pruning_exemption=0, heuristic speed 1 m/s); a planner that "
+             "differs from the defaults carries the difference in its name, e.g. DIRT-Random[goal_pruning_exemption=0]")
             ("seed", po::value<std::string>()->value_name("S"),
              ("base seed, 1 to " + std::to_string(kMaxSeed) +
               " (default 1): run k (from 0) of every planner is seeded with S*1000+k").c_str())
@@ -430,10 +505,32 @@ namespace
                 line.samplers.push_back(name);
             }
         }
+        if (const auto configurations = text("config"))
+        {
+            line.configurations.clear();
+            for (const std::string &name : splitList(*configurations))
+            {
+                if (findConfiguration(name) == nullptr)
+                    throw UsageError("--config: unknown configuration '" + name + "' (expected a comma-separated "
+                                     "list of default, parity)");
+                if (std::find(line.configurations.begin(), line.configurations.end(), name) !=
+                    line.configurations.end())
+                    throw UsageError("--config: '" + name + "' is listed twice");
+                line.configurations.push_back(name);
+            }
+        }
         if (vm["quick"].as<bool>())
         {
             line.runs = kQuickRuns;
             line.iterations = kQuickIterations;
+        }
+        if (const auto seconds = text("time-budget"))
+        {
+            for (const char *flag : {"iterations", "time-factor", "budget"})
+                if (vm.count(flag))
+                    throw UsageError(std::string("--time-budget gives every planner the same wall time: it cannot "
+                                                 "be combined with --") + flag);
+            line.timeBudget = cli::parsePositiveNumber("time-budget", *seconds, 1e6);
         }
         if (const auto runs = text("runs"))
             line.runs = static_cast<unsigned int>(cli::parseInteger("runs", *runs, 1, kMaxRuns));
@@ -471,8 +568,9 @@ namespace
             line.budget = cli::parsePositiveNumber("budget", *seconds, 1e6);
         if (const auto seconds = text("progress-interval"))
             line.progressInterval = cli::parsePositiveNumber("progress-interval", *seconds, 10.0);
-        if (!line.has("dirt") && !line.timedPlanners().empty() && !line.budget)
-            throw UsageError("--planners without dirt needs --budget S (the wall time of one SST or RRT run)");
+        if (!line.has("dirt") && !line.timedPlanners().empty() && !line.budget && !line.timeBudget)
+            throw UsageError("--planners without dirt needs --budget S or --time-budget S (the wall time of one "
+                             "SST or RRT run)");
 
         cli::requireParentDirectory("log", line.log);  // before benchmarking, not after an hour of it
         return line;
@@ -529,8 +627,9 @@ namespace
     class RunRecorder
     {
     public:
-        RunRecorder(ompl_dirt::TreadedVehicleProblem &problem, std::uint32_t baseSeed)
-          : problem_(problem), baseSeed_(baseSeed)
+        RunRecorder(ompl_dirt::TreadedVehicleProblem &problem, std::uint32_t baseSeed,
+                    ompl_dirt::CountingStatePropagator &propagations)
+          : problem_(problem), baseSeed_(baseSeed), propagations_(propagations)
         {
         }
 
@@ -541,6 +640,7 @@ namespace
             benchmark.setPreRunEvent([this](const ob::PlannerPtr &) {
                 runSeed_ = baseSeed_ * 1000U + runIndex_++;
                 ompl_dirt::reseedOmpl(runSeed_);
+                propagations_.reset();
             });
             benchmark.setPostRunEvent(
                 [this](const ob::PlannerPtr &planner, ot::Benchmark::RunProperties &run) { record(*planner, run); });
@@ -562,6 +662,7 @@ namespace
                 duration = pdef->getSolutionPath()->as<oc::PathControl>()->length();
             run["solution duration REAL"] = formatNumber(duration, 17);
             run["run seed INTEGER"] = std::to_string(runSeed_);
+            run["propagations INTEGER"] = std::to_string(propagations_.count());
 
             if (const auto *dirt = dynamic_cast<const ompl_dirt::DIRT *>(&planner))
                 dirtTimes_[dirt->getName()].push_back(dirt->statistics().planningTime);
@@ -587,6 +688,7 @@ namespace
 
         ompl_dirt::TreadedVehicleProblem &problem_;
         std::uint32_t baseSeed_;
+        ompl_dirt::CountingStatePropagator &propagations_;
         std::uint32_t runIndex_ = 0;
         std::uint32_t runSeed_ = 0;
         std::set<const ob::Planner *> stopsAtFirstSolution_;
@@ -634,20 +736,6 @@ namespace
         });
     }
 
-    /// Sets --param in a planner of each kind that runs, on `entry`'s problem: a bad name or value is a usage
-    /// error before anything runs, not after the first experiment.
-    void checkPlannerParameters(const CommandLine &line, const WorldEntry &entry)
-    {
-        if (line.parameters.empty())
-            return;
-        ompl_dirt::TreadedVehicleProblem problem(entry.world, line.problem);
-        if (line.has("dirt"))
-            cli::applyPlannerParameters(*ompl_dirt::makeDirt(problem), "dirt", line.parameters, kReservedParameters);
-        for (const TimedPlannerChoice *choice : line.timedPlanners())
-            cli::applyPlannerParameters(*choice->make(problem, 1.0), choice->name, line.parameters,
-                                        kReservedParameters);
-    }
-
     struct ExperimentResult
     {
         ot::Benchmark::CompleteExperiment data;
@@ -662,92 +750,184 @@ namespace
         double budget = std::numeric_limits<double>::quiet_NaN();
     };
 
+    /// The planners of one experiment and the read-back values of --param they were given.
+    struct PlannerSet
+    {
+        std::vector<ob::PlannerPtr> planners;
+        std::vector<std::string> names;
+        std::vector<cli::PlannerParameter> parameters;
+        std::set<const ob::Planner *> stopsAtFirstSolution;
+    };
+
+    /// The parameters in `applied` with one entry per name, the last one set.
+    std::vector<cli::PlannerParameter> lastPerName(const std::vector<cli::PlannerParameter> &applied)
+    {
+        std::vector<cli::PlannerParameter> result;
+        for (const cli::PlannerParameter &parameter : applied)
+        {
+            const auto same = std::find_if(result.begin(), result.end(),
+                                           [&](const cli::PlannerParameter &p) { return p.name == parameter.name; });
+            if (same != result.end())
+                result.erase(same);
+            result.push_back(parameter);
+        }
+        return result;
+    }
+
+    /// Adds a DIRT per --config and --sampler, each stopping at `budget` seconds of wall time, and at --iterations
+    /// unless --time-budget is given.
+    void addDirtPlanners(const CommandLine &line, const ompl_dirt::TreadedVehicleProblem &problem, double budget,
+                         PlannerSet &set)
+    {
+        for (const std::string &configurationName : line.configurations)
+        {
+            const DirtConfiguration &configuration = *findConfiguration(configurationName);
+            for (const std::string &samplerName : line.samplers)
+            {
+                const SamplerChoice &samplerChoice = *findSampler(samplerName);
+                const ompl_dirt::ManeuverSamplerAllocator sampler = samplerChoice.allocator(problem, line.learnedModels);
+                auto dirt = std::make_shared<Budgeted<ompl_dirt::DIRT>>(problem.spaceInformation(), budget);
+                ompl_dirt::configureDirt(*dirt, problem, {}, configuration.options);
+                std::vector<cli::PlannerParameter> applied =
+                    cli::applyPlannerParameters(*dirt, "dirt", configuration.parameters, kReservedParameters);
+                set.parameters = cli::applyPlannerParameters(*dirt, "dirt", line.parameters, kReservedParameters);
+                applied.insert(applied.end(), set.parameters.begin(), set.parameters.end());
+                // Registered by name, so the log's "maneuver_sampler" parameter names it.
+                dirt->registerManeuverSampler(samplerChoice.name, sampler);
+                dirt->setManeuverSamplerName(samplerChoice.name);
+                dirt->setName("DIRT-" + sampler(problem.spaceInformation().get())->name() +
+                              configurationLabel(lastPerName(applied), configuration.options));
+                dirt->setMaxIterations(line.timeBudget ? 0 : line.iterations);
+                set.planners.push_back(dirt);
+                set.names.push_back(dirt->getName());
+            }
+        }
+    }
+
+    /// Adds the wall-time-budgeted planners of --planners (SST, SST-OMPL, RRT), each with `budget` seconds per run.
+    void addTimedPlanners(const CommandLine &line, const ompl_dirt::TreadedVehicleProblem &problem, double budget,
+                          PlannerSet &set)
+    {
+        for (const TimedPlannerChoice *choice : line.timedPlanners())
+        {
+            const ob::PlannerPtr planner = choice->make(problem, budget);
+            const std::vector<cli::PlannerParameter> applied =
+                cli::applyPlannerParameters(*planner, choice->name, line.parameters, kReservedParameters);
+            set.parameters.insert(set.parameters.end(), applied.begin(), applied.end());
+            planner->setName(planner->getName() + configurationLabel(applied));
+            if (choice->stopsAtFirstSolution)
+                set.stopsAtFirstSolution.insert(planner.get());
+            set.planners.push_back(planner);
+            set.names.push_back(planner->getName());
+        }
+    }
+
+    /// Sets --param in a planner of each kind that runs, on `entry`'s problem: a bad name or value is a usage
+    /// error before anything runs, not after the first experiment.
+    void checkPlannerParameters(const CommandLine &line, const WorldEntry &entry)
+    {
+        if (line.parameters.empty())
+            return;
+        ompl_dirt::TreadedVehicleProblem problem(entry.world, line.problem);
+        PlannerSet set;
+        if (line.has("dirt"))
+            addDirtPlanners(line, problem, 1.0, set);
+        addTimedPlanners(line, problem, 1.0, set);
+    }
+
+    /// Runs the planners of `set` on `problem` as one experiment and saves its log.
+    ExperimentResult runExperiment(const CommandLine &line, const WorldEntry &entry,
+                                   ompl_dirt::TreadedVehicleProblem &problem, const PlannerSet &set,
+                                   const std::vector<std::pair<std::string, std::string>> &properties,
+                                   double maxTime, const std::string &log, RunRecorder &recorder)
+    {
+        ot::Benchmark benchmark(problem.setup(), entry.world.name);
+        for (const ob::PlannerPtr &planner : set.planners)
+            benchmark.addPlanner(planner);
+        problem.setup().setPlanner(set.planners.front());  // else SimpleSetup::setup() would allocate a default one
+        recorder.attach(benchmark, set.stopsAtFirstSolution);
+        addCommonParameters(benchmark, line, entry);
+        for (const auto &[name, value] : properties)
+        {
+            const std::size_t space = name.rfind(' ');
+            benchmark.addExperimentParameter(name.substr(0, space), name.substr(space + 1), value);
+        }
+        benchmark.addExperimentParameter("planner parameters", "TEXT", cli::describePlannerParameters(set.parameters));
+        benchmark.benchmark(makeRequest(line, maxTime));
+        ExperimentResult result{benchmark.getRecordedExperimentData(), log};
+        saveLog(benchmark, log);
+        return result;
+    }
+
     WorldResult runWorld(const CommandLine &line, const WorldEntry &entry)
     {
         WorldResult result;
         result.entry = &entry;
         ompl_dirt::TreadedVehicleProblem problem(entry.world, line.problem);
+        // Counts the propagation steps of every planner, samplers included: the run property "propagations".
+        const auto counter = ompl_dirt::CountingStatePropagator::install(problem.spaceInformation());
+        RunRecorder recorder(problem, line.seed, *counter);
         const std::string base = logBase(line.log) + "." + entry.slug;
+
+        if (line.timeBudget)
+        {
+            // Equal time: every planner, DIRT included, in one experiment with the same wall time per run.
+            result.budget = *line.timeBudget;
+            PlannerSet set;
+            if (line.has("dirt"))
+                addDirtPlanners(line, problem, result.budget, set);
+            addTimedPlanners(line, problem, result.budget, set);
+            std::string kinds;
+            for (const std::string &name : line.planners)
+                kinds += (kinds.empty() ? "" : "-") + name;
+            std::cout << entry.world.name << ": " << cli::join(set.names) << ", " << line.runs << " runs of "
+                      << formatNumber(result.budget, 4) << " s each (--time-budget)" << std::endl;
+            result.experiments.push_back(runExperiment(line, entry, problem, set,
+                                                       {{"time budget REAL", formatNumber(result.budget)},
+                                                        {"wall time budget REAL", formatNumber(result.budget, 17)}},
+                                                       result.budget, base + "." + kinds + ".log", recorder));
+            return result;
+        }
 
         if (line.has("dirt"))
         {
-            ot::Benchmark benchmark(problem.setup(), entry.world.name);
-            std::vector<std::string> dirtNames;
-            std::vector<cli::PlannerParameter> parameters;  // the same in every configuration
-            for (const std::string &samplerName : line.samplers)
-            {
-                const SamplerChoice &samplerChoice = *findSampler(samplerName);
-                const ompl_dirt::ManeuverSamplerAllocator sampler = samplerChoice.allocator(problem, line.learnedModels);
-                std::shared_ptr<ompl_dirt::DIRT> dirt = ompl_dirt::makeDirt(problem);
-                parameters = cli::applyPlannerParameters(*dirt, "dirt", line.parameters, kReservedParameters);
-                // Registered by name, so the log's "maneuver_sampler" parameter names it.
-                dirt->registerManeuverSampler(samplerChoice.name, sampler);
-                dirt->setManeuverSamplerName(samplerChoice.name);
-                dirt->setName("DIRT-" + sampler(problem.spaceInformation().get())->name());
-                dirt->setMaxIterations(line.iterations);
-                if (dirtNames.empty())
-                    problem.setup().setPlanner(dirt);  // else SimpleSetup::setup() would allocate a default planner
-                benchmark.addPlanner(dirt);
-                dirtNames.push_back(dirt->getName());
-            }
-            RunRecorder recorder(problem, line.seed);
-            recorder.attach(benchmark);
-            addCommonParameters(benchmark, line, entry);
-            benchmark.addExperimentParameter("iteration budget", "INTEGER", std::to_string(line.iterations));
-            benchmark.addExperimentParameter("planner parameters", "TEXT", cli::describePlannerParameters(parameters));
-            std::cout << entry.world.name << ": " << cli::join(dirtNames) << ", " << line.runs << " runs of "
+            PlannerSet set;
+            addDirtPlanners(line, problem, line.maxTime, set);
+            std::cout << entry.world.name << ": " << cli::join(set.names) << ", " << line.runs << " runs of "
                       << line.iterations << " iterations each (cap " << formatNumber(line.maxTime) << " s per run)"
                       << std::endl;
-            benchmark.benchmark(makeRequest(line, line.maxTime));
-
-            const std::vector<double> times = recorder.dirtPlanningTimes(dirtNames.front());
+            result.experiments.push_back(runExperiment(line, entry, problem, set,
+                                                       {{"iteration budget INTEGER", std::to_string(line.iterations)}},
+                                                       line.maxTime, base + ".dirt.log", recorder));
+            const std::vector<double> times = recorder.dirtPlanningTimes(set.names.front());
             double sum = 0;
             for (double t : times)
                 sum += t;
             if (!times.empty())
                 result.meanDirtTime = sum / static_cast<double>(times.size());
-            result.experiments.push_back({benchmark.getRecordedExperimentData(), base + ".dirt.log"});
-            saveLog(benchmark, result.experiments.back().log);
         }
 
-        const std::vector<const TimedPlannerChoice *> timed = line.timedPlanners();
-        if (!timed.empty())
+        if (!line.timedPlanners().empty())
         {
             result.budget = line.budget ? *line.budget : line.timeFactor * result.meanDirtTime;
             if (!(std::isfinite(result.budget) && result.budget > 0))
                 throw std::runtime_error("no DIRT run finished on " + entry.world.name +
                                          ", so there is no wall-time budget for the other planners");
-            ot::Benchmark benchmark(problem.setup(), entry.world.name);
-            std::set<const ob::Planner *> stopsAtFirstSolution;
-            std::string names;
-            std::vector<cli::PlannerParameter> parameters;
-            for (const TimedPlannerChoice *choice : timed)
-            {
-                const ob::PlannerPtr planner = choice->make(problem, result.budget);
-                for (cli::PlannerParameter &parameter :
-                     cli::applyPlannerParameters(*planner, choice->name, line.parameters, kReservedParameters))
-                    parameters.push_back(std::move(parameter));
-                if (choice->stopsAtFirstSolution)
-                    stopsAtFirstSolution.insert(planner.get());
-                benchmark.addPlanner(planner);
-                if (names.empty())
-                    problem.setup().setPlanner(planner);
-                names += (names.empty() ? "" : "-") + choice->name;
-            }
-            RunRecorder recorder(problem, line.seed);
-            recorder.attach(benchmark, stopsAtFirstSolution);
-            addCommonParameters(benchmark, line, entry);
-            benchmark.addExperimentParameter("wall time budget", "REAL", formatNumber(result.budget, 17));
-            benchmark.addExperimentParameter("time factor", "REAL", formatNumber(line.timeFactor));
-            benchmark.addExperimentParameter("mean dirt time", "REAL", formatNumber(result.meanDirtTime, 17));
-            benchmark.addExperimentParameter("planner parameters", "TEXT", cli::describePlannerParameters(parameters));
-            std::cout << entry.world.name << ": " << names << ", " << line.runs << " runs of "
+            PlannerSet set;
+            addTimedPlanners(line, problem, result.budget, set);
+            std::string kinds;
+            for (const TimedPlannerChoice *choice : line.timedPlanners())
+                kinds += (kinds.empty() ? "" : "-") + choice->name;
+            std::cout << entry.world.name << ": " << cli::join(set.names) << ", " << line.runs << " runs of "
                       << formatNumber(result.budget, 4) << " s each"
                       << (line.budget ? " (--budget)" : " (" + formatNumber(line.timeFactor) + " x mean DIRT time)")
                       << std::endl;
-            benchmark.benchmark(makeRequest(line, result.budget));
-            result.experiments.push_back({benchmark.getRecordedExperimentData(), base + "." + names + ".log"});
-            saveLog(benchmark, result.experiments.back().log);
+            result.experiments.push_back(runExperiment(
+                line, entry, problem, set,
+                {{"wall time budget REAL", formatNumber(result.budget, 17)},
+                 {"time factor REAL", formatNumber(line.timeFactor)},
+                 {"mean dirt time REAL", formatNumber(result.meanDirtTime, 17)}},
+                result.budget, base + "." + kinds + ".log", recorder));
         }
         return result;
     }

@@ -3,7 +3,8 @@
 //
 // The path of one report through this file: main() -> parseCommandLine() -> readDatabase() (experiments, runs,
 // progress; grouped by experiment name, i.e. world, then planner) -> summarise() and totalEdgeOutcomes() per planner
-// -> markdownFor() -> plotBestCost() and plotSuccess() with SvgLinePlot.
+// -> markdownFor() (with costOverTimeTable() and maneuverOutcomesTable()) -> plotBestCost() and plotSuccess() with
+// SvgLinePlot. costOverTime() is the one reading of a run's best cost at time t, for the table and the plots alike.
 
 #include "common/CommandLineSupport.h"
 
@@ -178,6 +179,7 @@ namespace
         double time = kNaN;    ///< wall time of the run (s)
         double duration = kInfinity;  ///< solution duration (s)
         double iterations = kNaN;
+        double propagations = kNaN;  ///< propagation steps integrated; NaN when the planner does not log them
         double firstIterations = kNaN, firstTime = kNaN, firstCost = kNaN;
         double bestIterations = kNaN, bestCost = kNaN, bestTime = kNaN;
         std::vector<std::pair<double, double>> progress;  ///< (time, best cost or inf), by time
@@ -291,7 +293,8 @@ namespace
                                            "first_solution_cost",
                                            "best_solution_iterations",
                                            "best_solution_time",
-                                           "best_solution_cost"};
+                                           "best_solution_cost",
+                                           "propagations"};
         const int firstEdgeColumn = 3 + static_cast<int>(wanted.size());
         for (const EdgeKind &kind : kEdgeKinds)
             for (const char *outcome : {"accepted", "collision", "pruned", "branch_and_bound"})  // as edgeOutcomesAt()
@@ -328,6 +331,7 @@ namespace
             run.bestIterations = value(10, kNaN);
             run.bestTime = value(11, kNaN);
             run.bestCost = value(12, kNaN);
+            run.propagations = value(13, kNaN);
             for (std::size_t k = 0; k < std::size(kEdgeKinds); ++k)
                 run.*kEdgeKinds[k].outcomes = edgeOutcomesAt(s, firstEdgeColumn + 4 * static_cast<int>(k));
             rowOfId[static_cast<long long>(*runId)] = rows.size();
@@ -416,12 +420,26 @@ namespace
         return cli::median(values);
     }
 
+    /// A per-run count over all run time: the total of `count` over the runs that have it and a time, divided by
+    /// their total time, so that long runs weigh as much as their share of the time; NaN when no run has both.
+    double ratePerSecond(const PlannerRuns &planner, double Run::*count)
+    {
+        double total = 0, seconds = 0;
+        for (const Run &run : planner.runs)
+            if (std::isfinite(run.*count) && std::isfinite(run.time))
+            {
+                total += run.*count;
+                seconds += run.time;
+            }
+        return seconds > 0 ? total / seconds : kNaN;
+    }
+
     struct Summary
     {
         std::size_t runs = 0, solved = 0;
         double firstIterations, firstCost, finalIterations, finalCost;  ///< means over solved runs
         double medianFirstTime, medianFirstIterations, medianFirstCost, medianFinalCost;  ///< over all runs
-        double iterationsPerSecond;
+        double iterationsPerSecond, propagationsPerSecond;
     };
 
     Summary summarise(const PlannerRuns &planner)
@@ -441,14 +459,8 @@ namespace
         s.medianFirstIterations = medianOverRuns(planner, firstIterations);
         s.medianFirstCost = medianOverRuns(planner, firstSolutionCost);
         s.medianFinalCost = medianOverRuns(planner, finalCost);
-        double iterations = 0, seconds = 0;
-        for (const Run &run : planner.runs)
-            if (std::isfinite(run.iterations) && std::isfinite(run.time))
-            {
-                iterations += run.iterations;
-                seconds += run.time;
-            }
-        s.iterationsPerSecond = seconds > 0 ? iterations / seconds : kNaN;
+        s.iterationsPerSecond = ratePerSecond(planner, &Run::iterations);
+        s.propagationsPerSecond = ratePerSecond(planner, &Run::propagations);
         return s;
     }
 
@@ -466,6 +478,54 @@ namespace
             *total += *outcomes;
         }
         return total;
+    }
+
+    /// The duration of the solution a run holds at each of the (ascending) times (+inf before its first): its
+    /// progress samples and its exactly timed first and final solutions, the last one at or before t. From the
+    /// end of the run on it is the solution the run ended with (solution_duration, what FinalSolnCost averages),
+    /// so that a planner without progress samples still has its final cost, and every view of a finished run
+    /// agrees with the main table.
+    std::vector<double> costOverTime(const Run &run, const std::vector<double> &times)
+    {
+        std::vector<std::pair<double, double>> events = run.progress;
+        if (run.solved && std::isfinite(run.firstTime) && std::isfinite(run.firstCost))
+            events.emplace_back(run.firstTime, run.firstCost);
+        if (run.solved && std::isfinite(run.bestTime) && std::isfinite(run.bestCost))
+            events.emplace_back(run.bestTime, run.bestCost);
+        if (run.solved && std::isfinite(run.time) && std::isfinite(run.duration))
+            events.emplace_back(run.time, run.duration);
+        // Stable, so that of events at one time the end of the run, added last, wins.
+        std::stable_sort(events.begin(), events.end(),
+                         [](const auto &a, const auto &b) { return a.first < b.first; });
+        std::vector<double> values;
+        std::size_t next = 0;
+        double current = kInfinity;
+        for (double t : times)
+        {
+            while (next < events.size() && events[next].first <= t)
+                current = events[next++].second;
+            values.push_back(current);
+        }
+        return values;
+    }
+
+    /// The q-quantile, interpolated between neighbouring order statistics as cli::median() is (q = 0.5 is the
+    /// median); +inf sorts above every number, so a quantile that falls among unsolved runs is +inf. NaN when
+    /// `values` is empty or holds a NaN.
+    double quantile(std::vector<double> values, double q)
+    {
+        if (values.empty() || std::any_of(values.begin(), values.end(), [](double v) { return std::isnan(v); }))
+            return kNaN;
+        std::sort(values.begin(), values.end());
+        const double position = q * static_cast<double>(values.size() - 1);
+        const std::size_t below = static_cast<std::size_t>(std::floor(position));
+        const double fraction = position - static_cast<double>(below);
+        if (below + 1 >= values.size() || fraction == 0)
+            return values[below];
+        // Interpolating towards +inf would give inf (or NaN from inf - inf); either way the quantile is unsolved.
+        if (std::isinf(values[below + 1]))
+            return values[below + 1];
+        return values[below] + fraction * (values[below + 1] - values[below]);
     }
 
     // ---- Markdown -----------------------------------------------------------------------------------------------
@@ -577,9 +637,91 @@ namespace
                "\nInformed edges are the informed members of a node's maneuver set (curated and learned samplers), "
                "random edges uniform random maneuvers (the random sampler's sets, a set's random members, and the "
                "random tail once a set is used up). Accepted: added to the tree; collision: a propagation step was "
-               "invalid or the end state left the state space's bounds; pruned: a dominating region swallowed the new one; branch and bound: it could not beat the "
+               "invalid or the end state left the state space's bounds; pruned: a dominating region swallowed the new "
+               "one; branch and bound: it could not beat the "
                "best solution any more. Collision fraction: the fraction of the tried edges (all four) that "
                "collided; N/A when none was tried.\n";
+    }
+
+    /// The longest wall time of the experiment's runs (s); 0 when no run has one.
+    double longestRunTime(const Experiment &experiment)
+    {
+        double longest = 0;
+        for (const PlannerRuns &planner : experiment.planners)
+            for (const Run &run : planner.runs)
+                if (std::isfinite(run.time))
+                    longest = std::max(longest, run.time);
+        return longest;
+    }
+
+    /// The times of the best-cost table: 1-3-10 steps, those up to the experiment's longest run (a little
+    /// beyond, as a 10 s budget gives runs of 10.00x s), at least the first.
+    std::vector<double> tableTimes(const Experiment &experiment)
+    {
+        constexpr double kTimes[] = {0.01, 0.03, 0.1, 0.3, 1, 3, 10, 30, 100};
+        constexpr double kTolerance = 0.01;
+        const double longest = longestRunTime(experiment);
+        std::vector<double> times;
+        for (double t : kTimes)
+            if (times.empty() || t <= longest * (1 + kTolerance))
+                times.push_back(t);
+        return times;
+    }
+
+    /// The best cost over time: per planner and time t, the cost of the solutions the runs hold at t as "mean /
+    /// median (solved/runs)", the median as in the medians table (∞ for an unsolved run).
+    std::string costOverTimeTable(const Experiment &experiment)
+    {
+        const std::vector<double> times = tableTimes(experiment);
+        std::ostringstream md;
+        md << "\nBest cost over time: the duration (s) of the solution each run holds at time t, as mean / median "
+              "(solved/runs):\n\n"
+           << "| Planner |";
+        for (double t : times)
+            md << " " << cli::formatNumber(t) << " s |";
+        md << "\n|---|";
+        for (std::size_t i = 0; i < times.size(); ++i)
+            md << "---:|";
+        md << "\n";
+        const std::string none = "—";
+        for (const PlannerRuns &planner : experiment.planners)
+        {
+            std::vector<std::vector<double>> perRun;
+            for (const Run &run : planner.runs)
+                perRun.push_back(costOverTime(run, times));
+            md << "| " << markdownText(planner.name) << " |";
+            for (std::size_t i = 0; i < times.size(); ++i)
+            {
+                std::vector<double> atT;
+                double sum = 0;
+                std::size_t solved = 0;
+                for (const std::vector<double> &costs : perRun)
+                {
+                    atT.push_back(costs[i]);
+                    if (std::isfinite(costs[i]))
+                    {
+                        sum += costs[i];
+                        ++solved;
+                    }
+                }
+                const double median = cli::median(atT);
+                md << " " << (solved == 0 ? none : fixed(sum / static_cast<double>(solved), 2)) << " / "
+                   << (std::isfinite(median) ? fixed(median, 2) : none) << " (" << solved << "/" << atT.size()
+                   << ") |";
+            }
+            md << "\n";
+        }
+        md << "\nMean: over the runs with an exact solution by t. Median: over all runs, a run without one counting as "
+              "∞ (— unless more than half have one). Solved: the runs with a solution by t, of all runs. A run's "
+              "best cost at t is the duration of the solution it holds at t, from its progress samples (every "
+              "0.01 s unless `ompl_dirt_benchmark --progress-interval` set another period) and its exactly timed "
+              "first and final solutions; a run that stopped before t counts with the solution it ended with, the "
+              "one FinalSolnCost averages.";
+        const double longest = longestRunTime(experiment);
+        if (longest > 0)
+            md << " Times up to the longest run (" << significant(longest) << " s).";
+        md << "\n";
+        return md.str();
     }
 
     struct PlotFiles
@@ -595,25 +737,39 @@ namespace
         {
             const Experiment &experiment = experiments[e];
             md << "\n## " << markdownText(experiment.name) << "\n\n";
-            md << "| Planner | NumSolns | FirstSolnIters | FirstSolnCost | FinalSolnIters | FinalSolnCost | "
-                  "median time to first solution (s) | iterations/s |\n";
-            md << "|---|---:|---:|---:|---:|---:|---:|---:|\n";
             std::vector<Summary> summaries;
             for (const PlannerRuns &planner : experiment.planners)
+                summaries.push_back(summarise(planner));
+            // Databases from before the planners logged "propagations" (or of planners that do not) keep the
+            // table they always had.
+            const bool propagations = std::any_of(summaries.begin(), summaries.end(), [](const Summary &s) {
+                return std::isfinite(s.propagationsPerSecond);
+            });
+            md << "| Planner | NumSolns | FirstSolnIters | FirstSolnCost | FinalSolnIters | FinalSolnCost | "
+                  "median time to first solution (s) | iterations/s |"
+               << (propagations ? " propagation steps/s |" : "") << "\n";
+            md << "|---|---:|---:|---:|---:|---:|---:|---:|" << (propagations ? "---:|" : "") << "\n";
+            for (std::size_t p = 0; p < experiment.planners.size(); ++p)
             {
-                const Summary s = summarise(planner);
-                summaries.push_back(s);
-                md << "| " << markdownText(planner.name) << " | " << s.solved << "/" << s.runs << " | "
+                const Summary &s = summaries[p];
+                md << "| " << markdownText(experiment.planners[p].name) << " | " << s.solved << "/" << s.runs << " | "
                    << fixed(s.firstIterations, 0) << " | " << fixed(s.firstCost, 2) << " | "
                    << fixed(s.finalIterations, 0) << " | " << fixed(s.finalCost, 2) << " | "
-                   << significant(s.medianFirstTime) << " | " << fixed(s.iterationsPerSecond, 0) << " |\n";
+                   << significant(s.medianFirstTime) << " | " << fixed(s.iterationsPerSecond, 0) << " |";
+                if (propagations)
+                    md << " " << fixed(s.propagationsPerSecond, 0) << " |";
+                md << "\n";
             }
             md << "\nNumSolns: runs that ended with an exact solution, of all runs. FirstSolnIters, FirstSolnCost, "
                   "FinalSolnIters, FinalSolnCost: means over those runs (as in the DIRT paper); costs are solution "
                   "durations in s; \"first\" is the run's first exact solution, \"final\" the one it ended with "
                   "(FinalSolnIters: the iteration that found it). Median time to first solution: over all runs, a "
                   "run without a solution counting as never (∞ when fewer than half solved). Iterations/s: all "
-                  "iterations over all run time. RRT stops at its first solution, so its first and final solutions "
+                  "iterations over all run time.";
+            if (propagations)
+                md << " Propagation steps/s: all propagation steps integrated (the run property \"propagations\") "
+                      "over all run time, as for iterations/s.";
+            md << " RRT stops at its first solution, so its first and final solutions "
                   "are one; SST ranks solutions by a lower bound of the duration, so its final duration can exceed "
                   "its first. N/A: not reported by the planner.\n";
             md << "\nMedians over all runs (a run without a solution counts as ∞):\n\n";
@@ -622,6 +778,7 @@ namespace
                 md << "| " << markdownText(experiment.planners[p].name) << " | "
                    << fixed(summaries[p].medianFirstIterations, 0) << " | " << fixed(summaries[p].medianFirstCost, 2)
                    << " | " << fixed(summaries[p].medianFinalCost, 2) << " |\n";
+            md << costOverTimeTable(experiment);
             md << maneuverOutcomesTable(experiment);
             md << "\n" << describeExperiment(experiment) << "\n";
             if (e < plots.size())
@@ -634,7 +791,8 @@ namespace
     // ---- SVG line plots -----------------------------------------------------------------------------------------
 
     /// A minimal self-contained SVG line plot: axes with ticks, optional log-scale x, one polyline per series
-    /// (broken where a value is not finite), and a legend. Copies its data.
+    /// (broken where a value is not finite) over an optional shaded band, a legend and caption lines under it.
+    /// Copies its data.
     class SvgLinePlot
     {
     public:
@@ -642,6 +800,9 @@ namespace
         {
             std::string name;
             std::vector<std::pair<double, double>> points;  ///< (x, y); a non-finite y breaks the line
+            /// Empty, or (low, high) at each point's x: a band in the series' colour, broken where low is not
+            /// finite; a high of +inf runs off the top of the plot.
+            std::vector<std::pair<double, double>> band;
         };
 
         SvgLinePlot(std::string title, std::string xLabel, std::string yLabel, bool logX)
@@ -657,6 +818,11 @@ namespace
         {
             yRange_ = {low, high};
         }
+        /// Lines of text under the legend, e.g. what the lines and bands are.
+        void setCaption(std::vector<std::string> lines)
+        {
+            caption_ = std::move(lines);
+        }
 
         void save(const std::string &path) const
         {
@@ -669,17 +835,26 @@ namespace
         std::string render() const
         {
             double xMin = kInfinity, xMax = -kInfinity, yMin = kInfinity, yMax = -kInfinity;
-            for (const Series &s : series_)
-                for (const auto &[x, y] : s.points)
+            const auto fitY = [&](double y) {
+                if (std::isfinite(y))
                 {
+                    yMin = std::min(yMin, y);
+                    yMax = std::max(yMax, y);
+                }
+            };
+            for (const Series &s : series_)
+                for (std::size_t k = 0; k < s.points.size(); ++k)
+                {
+                    const auto [x, y] = s.points[k];
                     if (!std::isfinite(x) || (logX_ && x <= 0))
                         continue;
                     xMin = std::min(xMin, x);
                     xMax = std::max(xMax, x);
-                    if (std::isfinite(y))
+                    fitY(y);
+                    if (k < s.band.size())
                     {
-                        yMin = std::min(yMin, y);
-                        yMax = std::max(yMax, y);
+                        fitY(s.band[k].first);
+                        fitY(s.band[k].second);
                     }
                 }
             if (!(xMin < xMax))
@@ -745,10 +920,42 @@ namespace
                 << xml(xLabel_) << (logX_ ? " (log scale)" : "") << "</text>\n"
                 << "<text transform=\"translate(18," << kTop + kPlotHeight / 2
                 << ") rotate(-90)\" text-anchor=\"middle\">" << xml(yLabel_) << "</text>\n";
-            // series
+            const auto colourOf = [](std::size_t i) { return kColours[i % (sizeof(kColours) / sizeof(kColours[0]))]; };
+            const auto inX = [&](double x) { return std::isfinite(x) && !(logX_ && x <= 0) && x >= xMin && x <= xMax; };
+            // The bands first, so that no band hides another series' line.
             for (std::size_t i = 0; i < series_.size(); ++i)
             {
-                const char *colour = kColours[i % (sizeof(kColours) / sizeof(kColours[0]))];
+                const Series &s = series_[i];
+                std::vector<std::pair<double, std::pair<double, double>>> stretch;  // (x, (low, high)) on screen
+                const auto flush = [&] {
+                    if (stretch.size() >= 2)
+                    {
+                        svg << "<polygon fill=\"" << colourOf(i)
+                            << "\" fill-opacity=\"0.15\" stroke=\"none\" points=\"";
+                        for (const auto &[x, range] : stretch)
+                            svg << x << "," << range.second << " ";
+                        for (auto it = stretch.rbegin(); it != stretch.rend(); ++it)
+                            svg << it->first << "," << it->second.first << " ";
+                        svg << "\"/>\n";
+                    }
+                    stretch.clear();
+                };
+                for (std::size_t k = 0; k < s.points.size() && k < s.band.size(); ++k)
+                {
+                    const double x = s.points[k].first;
+                    const auto [low, high] = s.band[k];
+                    if (!inX(x) || !std::isfinite(low) || std::isnan(high))
+                    {
+                        flush();
+                        continue;
+                    }
+                    stretch.push_back({px(x), {py(std::clamp(low, yMin, yMax)), py(std::clamp(high, yMin, yMax))}});
+                }
+                flush();
+            }
+            for (std::size_t i = 0; i < series_.size(); ++i)
+            {
+                const char *colour = colourOf(i);
                 std::string points;
                 const auto flush = [&] {
                     if (!points.empty())
@@ -758,7 +965,7 @@ namespace
                 };
                 for (const auto &[x, y] : series_[i].points)
                 {
-                    if (!std::isfinite(x) || !std::isfinite(y) || (logX_ && x <= 0) || x < xMin || x > xMax)
+                    if (!inX(x) || !std::isfinite(y))
                     {
                         flush();
                         continue;
@@ -769,12 +976,19 @@ namespace
                 }
                 flush();
                 const double ly = kTop + 10 + 20.0 * static_cast<double>(i);
+                if (!series_[i].band.empty())
+                    svg << "<rect x=\"" << kLeft + kPlotWidth + 15 << "\" y=\"" << ly - 6 << "\" width=\"25\" "
+                        << "height=\"12\" fill=\"" << colour << "\" fill-opacity=\"0.15\"/>\n";
                 svg << "<line x1=\"" << kLeft + kPlotWidth + 15 << "\" y1=\"" << ly << "\" x2=\""
                     << kLeft + kPlotWidth + 40 << "\" y2=\"" << ly << "\" stroke=\"" << colour
                     << "\" stroke-width=\"2\"/>\n"
                     << "<text x=\"" << kLeft + kPlotWidth + 46 << "\" y=\"" << ly + 4 << "\">" << xml(series_[i].name)
                     << "</text>\n";
             }
+            for (std::size_t k = 0; k < caption_.size(); ++k)
+                svg << "<text x=\"" << kLeft + kPlotWidth + 15 << "\" y=\""
+                    << kTop + 34 + 20.0 * static_cast<double>(series_.size()) + 15.0 * static_cast<double>(k)
+                    << "\" font-size=\"11\" fill=\"#555555\">" << xml(caption_[k]) << "</text>\n";
             svg << "</svg>\n";
             return svg.str();
         }
@@ -855,6 +1069,7 @@ namespace
         std::string title_, xLabel_, yLabel_;
         bool logX_;
         std::optional<std::pair<double, double>> yRange_;
+        std::vector<std::string> caption_;
         std::vector<Series> series_;
     };
 
@@ -889,45 +1104,27 @@ namespace
         return grid;
     }
 
-    /// The duration of the solution a run holds at each grid time (+inf before its first): its progress samples
-    /// and its exactly timed first and final solutions, the last one at or before t.
-    std::vector<double> costOverTime(const Run &run, const std::vector<double> &grid)
-    {
-        std::vector<std::pair<double, double>> events = run.progress;
-        if (run.solved && std::isfinite(run.firstTime) && std::isfinite(run.firstCost))
-            events.emplace_back(run.firstTime, run.firstCost);
-        if (run.solved && std::isfinite(run.bestTime) && std::isfinite(run.bestCost))
-            events.emplace_back(run.bestTime, run.bestCost);
-        std::stable_sort(events.begin(), events.end(),
-                         [](const auto &a, const auto &b) { return a.first < b.first; });
-        std::vector<double> values;
-        std::size_t next = 0;
-        double current = kInfinity;
-        for (double t : grid)
-        {
-            while (next < events.size() && events[next].first <= t)
-                current = events[next++].second;
-            values.push_back(current);
-        }
-        return values;
-    }
-
     void plotBestCost(const Experiment &experiment, const std::vector<double> &grid, const std::string &path)
     {
         SvgLinePlot plot(experiment.name + ": best solution duration over time (median over runs)", "time (s)",
                          "solution duration (s)", true);
+        // Quartiles over all runs, like the median, rather than over the solved ones: a band of the few early
+        // solvers would look as settled as one of all runs.
+        plot.setCaption({"line: median of the runs", "band: 25-75 % of the runs", "(a run without a solution",
+                         "yet counts as infinite)"});
         for (const PlannerRuns &planner : experiment.planners)
         {
             std::vector<std::vector<double>> perRun;
             for (const Run &run : planner.runs)
                 perRun.push_back(costOverTime(run, grid));
-            SvgLinePlot::Series series{planner.name, {}};
+            SvgLinePlot::Series series{planner.name, {}, {}};
             for (std::size_t i = 0; i < grid.size(); ++i)
             {
                 std::vector<double> atT;
                 for (const auto &values : perRun)
                     atT.push_back(values[i]);
                 series.points.emplace_back(grid[i], cli::median(atT));
+                series.band.emplace_back(quantile(atT, 0.25), quantile(atT, 0.75));
             }
             plot.add(series);
         }
@@ -940,7 +1137,7 @@ namespace
         plot.setYRange(0, 1);
         for (const PlannerRuns &planner : experiment.planners)
         {
-            SvgLinePlot::Series series{planner.name, {}};
+            SvgLinePlot::Series series{planner.name, {}, {}};
             for (double t : grid)
             {
                 std::size_t solved = 0;
@@ -972,15 +1169,19 @@ namespace
             << "Reads DB, made by `ompl_benchmark_statistics -d DB LOG...` from ompl_dirt_benchmark's logs, and\n"
             << "prints per experiment (world) the DIRT paper's table as Markdown: NumSolns, FirstSolnIters,\n"
             << "FirstSolnCost, FinalSolnIters, FinalSolnCost, the median time to a first solution and the\n"
-            << "iterations per second of each planner, and for DIRT the maneuver outcomes: how many of its informed\n"
-            << "and random candidate edges were accepted, collided, were pruned or cut by branch and bound, summed\n"
-            << "over the runs (a note under each table says which statistic each is).\n"
+            << "iterations per second of each planner (and propagation steps per second, when the runs log\n"
+            << "\"propagations\"); the best cost over time: per planner and time t of 0.01, 0.03, 0.1, ... s up to\n"
+            << "the longest run, the mean / median (solved/runs) of the solution durations the runs hold at t; and\n"
+            << "for DIRT the maneuver outcomes: how many of its informed and random candidate edges were accepted,\n"
+            << "collided, were pruned or cut by branch and bound, summed over the runs (a note under each table says\n"
+            << "which statistic each is).\n"
             << "\n"
             << "  --markdown OUT.md  also write the Markdown to OUT.md\n"
             << "  --plots DIR        write two SVG plots per experiment into DIR (created if missing):\n"
             << "                     <world>_best_cost.svg, the median over runs of the best solution's duration\n"
-            << "                     over time, and <world>_success.svg, the fraction of runs with a solution by\n"
-            << "                     time t; the Markdown links them\n"
+            << "                     over time, with a band from the runs' 25 % to 75 % quantile (a run without a\n"
+            << "                     solution counting as infinite), and <world>_success.svg, the fraction of\n"
+            << "                     runs with a solution by time t; the Markdown links them\n"
             << "  --help             print this help and exit\n"
             << "\n"
             << "Exit status: 0 report written; 1 an output file could not be written;\n"

@@ -13,6 +13,7 @@
 #include "common/ProblemArguments.h"
 #include "ompl_dirt/io/SvgWriter.h"
 #include "ompl_dirt/problem/PlannerFactory.h"
+#include "ompl_dirt/planner/DurationSST.h"
 #include "ompl_dirt/planner/SSTWithProgress.h"
 #include "ompl_dirt/problem/Seeding.h"
 #include "ompl_dirt/problem/TreadedVehicleProblem.h"
@@ -76,9 +77,20 @@ namespace
              [](const ompl_dirt::TreadedVehicleProblem &problem) {
                  return std::make_shared<oc::RRT>(problem.spaceInformation());
              }},
-            {"sst", "OMPL control SST, keeps improving until the budget is spent",
+            {"sst", "SST minimising the duration (radii on the planar distance), keeps improving until the budget is "
+                    "spent",
              [](const ompl_dirt::TreadedVehicleProblem &problem) {
-                 return std::make_shared<ompl_dirt::SSTWithProgress>(problem.spaceInformation());
+                 auto sst = std::make_shared<ompl_dirt::DurationSST>(problem.spaceInformation());
+                 ompl_dirt::configureDurationSst(*sst);
+                 sst->setName("SST");
+                 return sst;
+             }},
+            {"sst-ompl", "OMPL's control SST (optimises a lower bound of the duration), keeps improving until the "
+                         "budget is spent",
+             [](const ompl_dirt::TreadedVehicleProblem &problem) {
+                 auto sst = std::make_shared<ompl_dirt::SSTWithProgress>(problem.spaceInformation());
+                 sst->setName("SST-OMPL");
+                 return sst;
              }},
         };
         return choices;

@@ -1,13 +1,13 @@
 #include "ompl_dirt/planner/DIRT.h"
 
-#include "ompl_dirt/planner/PlanarGrid.h"
+#include "ompl_dirt/planner/ControlDurationObjective.h"
+#include "ompl_dirt/planner/TreePath.h"
 
 #include <ompl/base/goals/GoalRegion.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/base/OptimizationObjective.h>
 #include <ompl/control/PathControl.h>
 #include <ompl/control/PlannerData.h>
-#include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
 #include <ompl/tools/config/SelfConfig.h>
 #include <ompl/util/Exception.h>
 #include <ompl/util/Time.h>
@@ -27,26 +27,6 @@ namespace ompl_dirt
         constexpr double kInfinity = std::numeric_limits<double>::infinity();
         /// PlannerData vertex tag of nodes that are in the tree but no longer selectable.
         constexpr int kInactiveTag = 1;
-
-        /// The objective DIRT's duration-optimal solutions are reported in (PlannerSolution::setOptimized): lower
-        /// is better, costs add up. A duration belongs to the controls, not the states, so the state and motion
-        /// costs are 0 here; DIRT computes durations itself.
-        class ControlDurationObjective : public ob::OptimizationObjective
-        {
-        public:
-            explicit ControlDurationObjective(const ob::SpaceInformationPtr &si) : ob::OptimizationObjective(si)
-            {
-                description_ = "Control duration";
-            }
-            ob::Cost stateCost(const ob::State *) const override
-            {
-                return identityCost();
-            }
-            ob::Cost motionCost(const ob::State *, const ob::State *) const override
-            {
-                return identityCost();
-            }
-        };
 
         /// True when `objective` behaves like a sum of non-negative costs that DIRT's f = g + h can carry:
         /// combining adds, the identity is 0, lower is better.
@@ -203,119 +183,6 @@ namespace ompl_dirt
         std::deque<Node> nodes;  // stable addresses
         std::vector<Node *> freeNodes;
         std::size_t alive = 0;
-    };
-
-    /// Nearest-neighbour index over the active nodes, in the region metric.
-    class DIRT::NodeIndex
-    {
-    public:
-        virtual ~NodeIndex() = default;
-        virtual void add(Node *n) = 0;
-        virtual void remove(Node *n) = 0;
-        virtual Node *nearest(const ob::State *s) = 0;
-        /// Appends (node, distance) for every node within `radius` of s.
-        virtual void within(const ob::State *s, double radius, std::vector<std::pair<Node *, double>> &out) = 0;
-        virtual std::size_t size() const = 0;
-        virtual void clear() = 0;
-    };
-
-    class DIRT::PlanarIndex : public DIRT::NodeIndex
-    {
-    public:
-        PlanarIndex(PlanarProjectionFn projection, double cellSize) : projection_(std::move(projection)), grid_(cellSize)
-        {
-        }
-        void add(Node *n) override
-        {
-            const auto p = projection_(n->state);
-            n->px = p[0];
-            n->py = p[1];
-            grid_.add(n->px, n->py, n);
-        }
-        void remove(Node *n) override
-        {
-            grid_.remove(n->px, n->py, n);
-        }
-        Node *nearest(const ob::State *s) override
-        {
-            const auto p = projection_(s);
-            const auto *e = grid_.nearest(p[0], p[1]);
-            return e == nullptr ? nullptr : e->item;
-        }
-        void within(const ob::State *s, double radius, std::vector<std::pair<Node *, double>> &out) override
-        {
-            const auto p = projection_(s);
-            grid_.forEachWithin(p[0], p[1], radius, [&out](const auto &e, double d) { out.emplace_back(e.item, d); });
-        }
-        std::size_t size() const override
-        {
-            return grid_.size();
-        }
-        void clear() override
-        {
-            grid_.clear();
-        }
-
-    private:
-        PlanarProjectionFn projection_;
-        PlanarGrid<Node *> grid_;
-    };
-
-    class DIRT::MetricIndex : public DIRT::NodeIndex
-    {
-    public:
-        explicit MetricIndex(RegionMetricFn metric) : metric_(std::move(metric))
-        {
-            nn_.setDistanceFunction([this](const Node *a, const Node *b) { return metric_(a->state, b->state); });
-        }
-        void add(Node *n) override
-        {
-            nn_.add(n);
-        }
-        void remove(Node *n) override
-        {
-            // GNAT finds the element to remove by a nearest query; a tie at distance 0 (states that differ only in
-            // components of distance weight 0) can find another node. Then rebuild without this one: rare, O(n).
-            if (nn_.remove(n))
-                return;
-            nn_.list(found_);
-            const auto it = std::find(found_.begin(), found_.end(), n);
-            if (it == found_.end())
-                return;  // not indexed: nothing to remove
-            found_.erase(it);
-            nn_.clear();
-            nn_.add(found_);
-        }
-        Node *nearest(const ob::State *s) override
-        {
-            if (nn_.size() == 0)
-                return nullptr;
-            query_.state = const_cast<ob::State *>(s);
-            return nn_.nearest(&query_);
-        }
-        void within(const ob::State *s, double radius, std::vector<std::pair<Node *, double>> &out) override
-        {
-            if (nn_.size() == 0)
-                return;
-            query_.state = const_cast<ob::State *>(s);
-            nn_.nearestR(&query_, radius, found_);
-            for (Node *n : found_)
-                out.emplace_back(n, metric_(s, n->state));
-        }
-        std::size_t size() const override
-        {
-            return nn_.size();
-        }
-        void clear() override
-        {
-            nn_.clear();
-        }
-
-    private:
-        RegionMetricFn metric_;
-        ompl::NearestNeighborsGNATNoThreadSafety<Node *> nn_;
-        Node query_;
-        std::vector<Node *> found_;
     };
 
     std::string DirtStatistics::summary() const
@@ -531,14 +398,12 @@ namespace ompl_dirt
         ob::Planner::clear();
         index_.reset();
         storage_ = std::make_unique<Storage>(siC_);
-        if (projection_)
-            index_ = std::make_unique<PlanarIndex>(projection_, cellSize_);
-        else
-            index_ = std::make_unique<MetricIndex>(regionMetric_ ? regionMetric_ :
-                                                                   [si = si_.get()](const ob::State *a,
-                                                                                    const ob::State *b) {
-                                                                       return si->distance(a, b);
-                                                                   });
+        index_ = makeStateIndex<Node>(projection_,
+                                      regionMetric_ ? regionMetric_ : [si = si_.get()](const ob::State *a,
+                                                                                       const ob::State *b) {
+                                          return si->distance(a, b);
+                                      },
+                                      cellSize_, si_->getStateSpace());
         scratch_ = storage_->takeState();
         costScratch_ = storage_->takeState();
         stateSampler_.reset();
@@ -868,16 +733,7 @@ namespace ompl_dirt
             freeUpwards(previous);
 
         const double now = stats_.planningTime + ompl::time::seconds(ompl::time::now() - solveStart_);
-        ++stats_.solutionsFound;
-        if (stats_.firstSolutionIteration == 0)
-        {
-            stats_.firstSolutionIteration = stats_.iterations + 1;
-            stats_.firstSolutionTime = now;
-            stats_.firstSolutionCost = bestCost_;
-        }
-        stats_.bestSolutionIteration = stats_.iterations + 1;
-        stats_.bestSolutionTime = now;
-        stats_.bestSolutionCost = bestCost_;
+        stats_.recordSolution(stats_.iterations + 1, now, bestCost_);
         publishPath(node, false, 0.0);
         branchAndBound();
     }
@@ -915,30 +771,8 @@ namespace ompl_dirt
 
     void DIRT::publishPath(Node *node, bool approximate, double goalDistance)
     {
-        std::vector<Node *> chain;
-        for (Node *n = node; n != nullptr; n = n->parent)
-            chain.push_back(n);
-        std::reverse(chain.begin(), chain.end());
-        auto path = std::make_shared<oc::PathControl>(si_);
-        for (std::size_t i = 0; i + 1 < chain.size(); ++i)
-            path->append(chain[i]->state, chain[i + 1]->control,
-                         chain[i + 1]->steps * siC_->getPropagationStepSize());
-        path->append(chain.back()->state);
-
-        ob::PlannerSolution solution(path);
-        solution.setPlannerName(getName());
-        if (approximate)
-            solution.setApproximate(goalDistance);
-        const ob::OptimizationObjectivePtr &costIn = objective_ ? objective_ : durationCost_;
-        solution.setOptimized(costIn, ob::Cost(node->g), !approximate && costIn->isSatisfied(ob::Cost(node->g)));
-        pdef_->addSolutionPath(solution);
-
-        if (!approximate && pdef_->getIntermediateSolutionCallback())
-        {
-            std::vector<const ob::State *> states(chain.size());
-            std::transform(chain.begin(), chain.end(), states.begin(), [](const Node *n) { return n->state; });
-            pdef_->getIntermediateSolutionCallback()(this, states, ob::Cost(node->g));
-        }
+        publishTreePath(*this, *siC_, node, node->g, objective_ ? objective_ : durationCost_, approximate,
+                        goalDistance);
     }
 
     void DIRT::updateNodeCounts()

@@ -61,16 +61,7 @@ namespace ompl_dirt
         const double duration = static_cast<double>(steps) * siC_->getPropagationStepSize();
         const double now = stats_.planningTime + ompl::time::seconds(ompl::time::now() - solveStart_);
         // The solution was found in the iteration counted last (iterations are counted when they start).
-        if (stats_.firstSolutionIteration == 0)
-        {
-            stats_.firstSolutionIteration = std::max(1ULL, stats_.iterations);
-            stats_.firstSolutionTime = now;
-            stats_.firstSolutionCost = duration;
-        }
-        ++stats_.solutionsFound;
-        stats_.bestSolutionIteration = std::max(1ULL, stats_.iterations);
-        stats_.bestSolutionTime = now;
-        stats_.bestSolutionCost = duration;
+        stats_.recordSolution(std::max(1ULL, stats_.iterations), now, duration);
         bestDuration_.store(duration);
     }
 

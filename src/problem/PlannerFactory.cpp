@@ -1,6 +1,10 @@
 #include "ompl_dirt/problem/PlannerFactory.h"
 
+#include <ompl/util/Exception.h>
+
+#include <cmath>
 #include <cstdlib>
+#include <string>
 #include <filesystem>
 
 namespace ompl_dirt
@@ -22,22 +26,47 @@ namespace ompl_dirt
                 std::make_shared<const ManeuverNetworkModel>(loadModelFile((dir / "conv.model").string()))};
     }
 
-    std::shared_ptr<DIRT> makeDirt(const TreadedVehicleProblem &problem, const LearnedModels &models)
+    void configureDirt(DIRT &dirt, const TreadedVehicleProblem &problem, const LearnedModels &models,
+                       const DirtProblemOptions &options)
     {
-        auto dirt = std::make_shared<DIRT>(problem.spaceInformation());
-        dirt->setHeuristic([&problem](const ompl::base::State *s) { return problem.heuristic(s); });
-        dirt->setPlanarRegionMetric(treadedPosition);
-        dirt->registerManeuverSampler("curated", curatedSamplerAllocator(problem));
+        if (options.heuristicSpeed == 0.0)
+            dirt.setHeuristic([&problem](const ompl::base::State *s) { return problem.heuristic(s); });
+        else
+        {
+            const double topSpeed = maxPlanarSpeed(problem.options().vehicle);
+            if (!(options.heuristicSpeed >= topSpeed && std::isfinite(options.heuristicSpeed)))
+                throw ompl::Exception("heuristic speed " + std::to_string(options.heuristicSpeed) +
+                                      " m/s is below the vehicle's top planar speed " + std::to_string(topSpeed) +
+                                      " m/s: the heuristic would not be admissible");
+            const std::shared_ptr<GoalDisc> goal = problem.goal();
+            dirt.setHeuristic([goal, speed = options.heuristicSpeed](const ompl::base::State *s) {
+                return goal->distanceGoal(s) / speed;
+            });
+        }
+        dirt.setPlanarRegionMetric(treadedPosition);
+        dirt.registerManeuverSampler("curated", curatedSamplerAllocator(problem));
         for (const auto &[prefix, model] : {std::pair<std::string, std::shared_ptr<const ManeuverNetworkModel>>{
                                                 "fc", models.fc},
                                             {"conv", models.conv}})
             if (model)
             {
-                dirt->registerManeuverSampler(prefix + "-exploit",
-                                              learnedSamplerAllocator(problem, model, LearnedMode::Exploit));
-                dirt->registerManeuverSampler(prefix + "-all", learnedSamplerAllocator(problem, model, LearnedMode::All));
+                dirt.registerManeuverSampler(prefix + "-exploit",
+                                             learnedSamplerAllocator(problem, model, LearnedMode::Exploit));
+                dirt.registerManeuverSampler(prefix + "-all", learnedSamplerAllocator(problem, model, LearnedMode::All));
             }
+    }
+
+    std::shared_ptr<DIRT> makeDirt(const TreadedVehicleProblem &problem, const LearnedModels &models,
+                                   const DirtProblemOptions &options)
+    {
+        auto dirt = std::make_shared<DIRT>(problem.spaceInformation());
+        configureDirt(*dirt, problem, models, options);
         return dirt;
+    }
+
+    void configureDurationSst(DurationSST &sst)
+    {
+        sst.setPlanarProjection(treadedPosition);
     }
 
     std::array<double, 2> treadedPosition(const ompl::base::State *state)

@@ -4,10 +4,19 @@
 #     MODE=pipeline: a quick benchmark on Greedy -> ompl_benchmark_statistics -> ompl_dirt_report, checking each
 #       step's exit code and output, that the database holds the runs and seeds, that DIRT's runs are
 #       reproducible from their seeds, that the Markdown tables (the maneuver outcomes for DIRT only, summed over
-#       its runs) and the SVG plots are written;
+#       its runs), the best cost over time (a cell "mean / median (solved/runs)" per planner and time, the
+#       solved counts never falling) and the SVG plots, the best-cost plot with its bands, are written; the
+#       column "propagation steps/s" is there exactly when the database's DIRT runs have "propagations";
 #     MODE=parameters: a quick benchmark with --param dirt.blossom_number=7 --param sst.selection_radius=0.5 writes
 #       the values into each planner's block of the logs (and, with ompl_benchmark_statistics, into the
 #       database's plannerConfigs) and into the experiment property "planner parameters"; RRT keeps its defaults;
+#     MODE=time_budget: --time-budget gives every planner (DIRT in two --config configurations, the two SSTs, RRT)
+#       the same wall time in one experiment and log: each planner's name carries its configuration, the log the
+#       budget, every run its propagation steps, and DIRT no iteration budget;
+#     MODE=report_data: ompl_dirt_report on a shipped database DB (tests/cli/data), CASE=old (no column
+#       runs.propagations: the main table as before, the best cost over time) or CASE=propagations (the column,
+#       N/A for a planner without values, left out when no run has one; the exact best cost over time, also
+#       for runs without first and best solution columns, whose final solution holds from the end of the run);
 #     MODE=usage_error: TOOL with ARGS ('|'-separated) must exit 2 with one stderr line
 #       "<tool>: error: <problem>" matching EXPECT_ERROR. SETUP=empty_file|text_file writes input.db first.
 # Each test works in its own directory under the build tree, emptied first.
@@ -30,6 +39,59 @@ if(CMAKE_SCRIPT_MODE_FILE)
             message(FATAL_ERROR "${what}: no match for '${regex}' in\n${text}")
         endif()
     endfunction()
+
+    # The text of `markdown` from its line starting with `title` to the next blank line after the table.
+    function(markdown_section markdown title out)
+        string(FIND "${markdown}" "\n${title}" at)
+        if(at LESS 0)
+            message(FATAL_ERROR "no '${title}' in the Markdown\n${markdown}")
+        endif()
+        string(SUBSTRING "${markdown}" ${at} -1 section)
+        string(FIND "${section}" "|\n\n" end)
+        string(SUBSTRING "${section}" 0 ${end} section)
+        set(${out} "${section}|\n" PARENT_SCOPE)
+    endfunction()
+
+    # Checks the best cost over time in `markdown`: a header with a column per time from 0.01 s on, and per
+    # planner a row with a cell "mean / median (solved/runs)" per time; the solved counts never fall over time,
+    # and a mean is given exactly when some run is solved.
+    function(expect_cost_over_time markdown runs)
+        markdown_section("${markdown}" "Best cost over time: " table)
+        if(NOT table MATCHES "\n\\| Planner \\| 0\\.01 s \\|( [0-9.]+ s \\|)*\n\\|---\\|(---:\\|)+\n")
+            message(FATAL_ERROR "no header of the best cost over time:\n${table}")
+        endif()
+        string(REGEX MATCH "\n\\| Planner \\|[^\n]*" header "${table}")
+        string(REGEX MATCHALL " s \\|" columns "${header}")
+        list(LENGTH columns column_count)
+        set(cost "(—|[0-9]+\\.[0-9][0-9])")
+        set(row "")
+        foreach(i RANGE 1 ${column_count})
+            string(APPEND row " ${cost} / ${cost} \\([0-9]+/${runs}\\) \\|")
+        endforeach()
+        foreach(planner ${ARGN})
+            if(NOT table MATCHES "\n\\| ${planner} \\|${row}\n")
+                message(FATAL_ERROR "no row of ${column_count} cells for ${planner} in\n${table}")
+            endif()
+            string(REGEX MATCH "\n\\| ${planner} \\|[^\n]*" cells "${table}")
+            string(REGEX MATCHALL "\\| [^|]+ \\([0-9]+/" cells "${cells}")
+            set(before 0)
+            foreach(cell ${cells})
+                string(REGEX REPLACE "^\\| ([^ ]+) .*\\(([0-9]+)/$" "\\1;\\2" parts "${cell}")
+                list(GET parts 0 mean)
+                list(GET parts 1 solved)
+                if(solved LESS before OR (solved EQUAL 0 AND NOT mean STREQUAL "—")
+                   OR (solved GREATER 0 AND mean STREQUAL "—"))
+                    message(FATAL_ERROR "implausible cell '${cell}' for ${planner} in\n${table}")
+                endif()
+                set(before ${solved})
+            endforeach()
+        endforeach()
+    endfunction()
+
+    string(CONCAT main_header "| Planner | NumSolns | FirstSolnIters | FirstSolnCost | FinalSolnIters | FinalSolnCost |"
+                              " median time to first solution (s) | iterations/s |")
+    # A band of the best-cost plot: a polygon in a series' colour, drawn faintly.
+    set(band "<polygon fill=\"#[0-9a-f]+\" fill-opacity=\"0\\.15\" stroke=\"none\" points=\"([0-9.]+,[0-9.]+ )+\"/>")
 
     file(REMOVE_RECURSE "${WORK_DIR}")
     file(MAKE_DIRECTORY "${WORK_DIR}")
@@ -89,9 +151,7 @@ if(CMAKE_SCRIPT_MODE_FILE)
         if(NOT markdown STREQUAL step_output)
             message(FATAL_ERROR "the Markdown file differs from what the report printed\n${step_report}")
         endif()
-        string(CONCAT header "| Planner | NumSolns | FirstSolnIters | FirstSolnCost | FinalSolnIters | FinalSolnCost |"
-                             " median time to first solution (s) | iterations/s |")
-        string(FIND "${markdown}" "${header}" at)
+        string(FIND "${markdown}" "${main_header}" at)
         if(at LESS 0)
             message(FATAL_ERROR "no table header in the Markdown\n${markdown}")
         endif()
@@ -109,6 +169,35 @@ if(CMAKE_SCRIPT_MODE_FILE)
             expect_match("${picture}" "^<\\?xml[^\n]*\n<svg .*<polyline .*DIRT-Random.*</svg>\n$" "${svg}")
             expect_match("${markdown}" "\\(plots/${svg}\\)" "plot link")
         endforeach()
+        # The quartiles interpolate between runs, so with 2 runs a band needs both solved.
+        file(READ "${WORK_DIR}/plots/greedy_best_cost.svg" picture)
+        expect_match("${picture}" "<polyline .*band: 25-75 % of the runs" "greedy_best_cost.svg caption")
+        if(markdown MATCHES "\n\\| DIRT-Random \\| 2/2 \\|")
+            expect_match("${picture}" "\n${band}\n.*<polyline " "greedy_best_cost.svg band")
+        endif()
+
+        # 4b. The best cost over time, and the propagation steps per second where DIRT's runs log them.
+        expect_cost_over_time("${markdown}" 2 DIRT-Random SST RRT)
+        if(SQLITE3)
+            run_step(has_propagations COMMAND "${SQLITE3}" quick.db
+                     "SELECT count(*) FROM pragma_table_info('runs') WHERE name = 'propagations'")
+            set(dirt_propagations 0)
+            if(step_output STREQUAL "1\n")
+                string(CONCAT count_propagations
+                       "SELECT count(propagations) FROM runs JOIN plannerConfigs ON plannerid = plannerConfigs.id "
+                       "WHERE plannerConfigs.name = 'control_DIRT-Random'")
+                run_step(dirt_propagations COMMAND "${SQLITE3}" quick.db "${count_propagations}")
+                string(STRIP "${step_output}" dirt_propagations)
+            endif()
+            if(dirt_propagations GREATER 0)
+                expect_match("${markdown}" "\\| iterations/s \\| propagation steps/s \\|\n"
+                             "propagation steps/s column")
+                expect_match("${markdown}" "\n\\| DIRT-Random \\| [0-2]/2 \\|[^\n]*\\| [0-9]+ \\| [0-9]+ \\|\n"
+                             "DIRT's propagation steps/s")
+            elseif(markdown MATCHES "propagation steps/s")
+                message(FATAL_ERROR "a propagation steps/s column without DIRT propagations\n${markdown}")
+            endif()
+        endif()
 
         # 5. The maneuver outcomes: a row per edge kind for DIRT, none for SST and RRT, which log no edge columns.
         string(CONCAT outcomes_header "| Planner | Edges | Accepted | Collision | Pruned | Branch and bound |"
@@ -147,6 +236,77 @@ if(CMAKE_SCRIPT_MODE_FILE)
         if(step_output MATCHES "Maneuver outcomes")
             message(FATAL_ERROR "a maneuver outcomes table without DIRT runs\n${step_report}")
         endif()
+    elseif(MODE STREQUAL "report_data")
+        file(COPY "${DB}" DESTINATION "${WORK_DIR}")
+        get_filename_component(db "${DB}" NAME)
+        run_step(report COMMAND "${REPORT}" ${db} --markdown report.md --plots plots)
+        file(READ "${WORK_DIR}/report.md" markdown)
+        if(NOT markdown STREQUAL step_output)
+            message(FATAL_ERROR "the Markdown file differs from what the report printed\n${step_report}")
+        endif()
+        file(READ "${WORK_DIR}/plots/greedy_best_cost.svg" picture)
+        expect_match("${picture}" "\n${band}\n" "greedy_best_cost.svg band")
+        if(CASE STREQUAL "old")
+            # A database from before "propagations": the main table as it always was, the new table all the same.
+            string(FIND "${markdown}" "${main_header}\n|---|---:|---:|---:|---:|---:|---:|---:|\n" at)
+            if(at LESS 0 OR markdown MATCHES "propagation steps/s|Propagation steps/s")
+                message(FATAL_ERROR "not the main table of a database without propagations\n${markdown}")
+            endif()
+            expect_cost_over_time("${markdown}" 2 DIRT-Random SST RRT)
+            # Its runs end before 0.03 s: one column.
+            markdown_section("${markdown}" "Best cost over time: " table)
+            string(CONCAT expected "\n| Planner | 0.01 s |\n|---|---:|\n| DIRT-Random | 61.10 / — (1/2) |\n"
+                                   "| SST | — / — (0/2) |\n| RRT | — / — (0/2) |\n")
+            string(FIND "${table}" "${expected}" at)
+            if(at LESS 0)
+                message(FATAL_ERROR "expected the best cost over time${expected}in\n${table}")
+            endif()
+        elseif(CASE STREQUAL "propagations")
+            # DIRT's runs all log propagations, one of SST's runs does, RRT's none. The rates are the totals over
+            # the runs that have them by their total time: 189245 / 0.3427443 s and 9000 / 0.115101 s.
+            expect_match("${markdown}" "${main_header} propagation steps/s \\|\n\\|---\\|(---:\\|)+\n" "header")
+            expect_match("${markdown}" "\n\\| DIRT-Random \\| 3/3 \\|[^\n]* \\| 43764 \\| 552146 \\|\n" "DIRT")
+            expect_match("${markdown}" "\n\\| SST \\| 3/3 \\|[^\n]* \\| 21703 \\| 78192 \\|\n" "SST")
+            expect_match("${markdown}" "\n\\| RRT \\| 3/3 \\|[^\n]* \\| 59461 \\| N/A \\|\n" "RRT")
+            expect_match("${markdown}" "Propagation steps/s: all propagation steps" "the column's note")
+            # The runs end between 0.005 and 0.13 s, so at 0.1 s RRT's (all ended) and SST's (all at their final
+            # solution) cells are their FinalSolnCost. RRT logs no progress: its values are its solution times.
+            string(CONCAT expected_costs
+                   "\n| Planner | 0.01 s | 0.03 s | 0.1 s |\n|---|---:|---:|---:|\n"
+                   "| DIRT-Random | 61.10 / — (1/3) | 88.00 / 115.10 (2/3) | 70.20 / 67.20 (3/3) |\n"
+                   "| SST | — / — (0/3) | — / — (0/3) | 168.07 / 166.00 (3/3) |\n"
+                   "| RRT | 129.90 / — (1/3) | 189.20 / 248.50 (2/3) | 187.03 / 182.70 (3/3) |\n")
+            markdown_section("${markdown}" "Best cost over time: " table)
+            string(FIND "${table}" "${expected_costs}" at)
+            if(at LESS 0)
+                message(FATAL_ERROR "expected the best cost over time${expected_costs}in\n${table}")
+            endif()
+            set(three_cells " \\|[^|\n]+ \\|[^|\n]+ \\|[^|\n]+")
+            expect_match("${markdown}" "\n\\| SST \\| 3/3${three_cells} \\| 168\\.07 \\|" "SST's FinalSolnCost")
+            expect_match("${markdown}" "\n\\| RRT \\| 3/3${three_cells} \\| 187\\.03 \\|" "RRT's FinalSolnCost")
+            if(SQLITE3)
+                # Without first and best solution columns RRT's runs (which stop at their first solution) hold
+                # their final solution from their end on: the same row. Without any value of "propagations" the
+                # column is left out.
+                configure_file("${WORK_DIR}/${db}" "${WORK_DIR}/stripped.db" COPYONLY)
+                string(CONCAT strip
+                       "UPDATE runs SET propagations = NULL; UPDATE runs SET first_solution_time = NULL, "
+                       "first_solution_cost = NULL, best_solution_time = NULL, best_solution_cost = NULL WHERE "
+                       "plannerid = (SELECT id FROM plannerConfigs WHERE name = 'control_RRT')")
+                run_step(strip COMMAND "${SQLITE3}" stripped.db "${strip}")
+                run_step(report_stripped COMMAND "${REPORT}" stripped.db)
+                if(step_output MATCHES "propagation steps/s|Propagation steps/s")
+                    message(FATAL_ERROR "a propagation steps/s column without values\n${step_report}")
+                endif()
+                set(rrt "\n| RRT | 129.90 / — (1/3) | 189.20 / 248.50 (2/3) | 187.03 / 182.70 (3/3) |\n")
+                string(FIND "${step_output}" "${rrt}" at)
+                if(at LESS 0)
+                    message(FATAL_ERROR "RRT's runs without first and best solutions: no row${rrt}\n${step_report}")
+                endif()
+            endif()
+        else()
+            message(FATAL_ERROR "BenchmarkTests.cmake: unknown CASE '${CASE}'")
+        endif()
     elseif(MODE STREQUAL "parameters")
         run_step(benchmark COMMAND "${BENCHMARK}" --quick --runs 1 --iterations 300 --world Greedy --log params.log
                  --param dirt.blossom_number=7 --param sst.selection_radius=0.5 --param dirt.pruning=false)
@@ -155,11 +315,14 @@ if(CMAKE_SCRIPT_MODE_FILE)
         # The planner's block ("control_<name>", "<N> common properties", "<name> = <value>" lines) is what
         # ompl_benchmark_statistics stores as the planner configuration.
         set(block "[0-9]+ common properties\n([a-z_]+ = [^\n]*\n)*")
-        expect_match("${dirt_log}" "\ncontrol_DIRT-Random\n${block}blossom_number = 7\n" "DIRT's logged parameters")
-        expect_match("${dirt_log}" "\ncontrol_DIRT-Random\n${block}pruning = 0\n" "DIRT's logged parameters")
+        # A planner that differs from its defaults carries the difference in its name.
+        set(dirt_name "control_DIRT-Random\\[blossom_number=7,pruning=0\\]")
+        expect_match("${dirt_log}" "\n${dirt_name}\n${block}blossom_number = 7\n" "DIRT's logged parameters")
+        expect_match("${dirt_log}" "\n${dirt_name}\n${block}pruning = 0\n" "DIRT's logged parameters")
         expect_match("${dirt_log}" "\nplanner parameters TEXT = dirt\\.blossom_number=7, dirt\\.pruning=0\n"
                      "DIRT experiment property")
-        expect_match("${timed_log}" "\ncontrol_SST\n${block}selection_radius = 0\\.5\n" "SST's logged parameters")
+        expect_match("${timed_log}" "\ncontrol_SST\\[selection_radius=0\\.5\\]\n${block}selection_radius = 0\\.5\n"
+                     "SST's logged parameters")
         expect_match("${timed_log}" "\ncontrol_RRT\n${block}goal_bias = 0\\.05\n" "RRT's default parameters")
         expect_match("${timed_log}" "\nplanner parameters TEXT = sst\\.selection_radius=0\\.5\n"
                      "SST/RRT experiment property")
@@ -168,11 +331,29 @@ if(CMAKE_SCRIPT_MODE_FILE)
             string(CONCAT configs "SELECT name FROM plannerConfigs WHERE settings LIKE '%blossom_number = 7%' OR "
                                   "settings LIKE '%selection_radius = 0.5%' ORDER BY name")
             run_step(configs COMMAND "${SQLITE3}" params.db "${configs}")
-            expect_match("${step_output}" "^control_DIRT-Random\ncontrol_SST\n$" "plannerConfigs")
+            expect_match("${step_output}"
+                         "^control_DIRT-Random\\[blossom_number=7,pruning=0\\]\ncontrol_SST\\[selection_radius=0\\.5\\]\n$"
+                         "plannerConfigs")
             run_step(experiments COMMAND "${SQLITE3}" params.db "SELECT plannerparameters FROM experiments ORDER BY id")
             expect_match("${step_output}" "^dirt\\.blossom_number=7, dirt\\.pruning=0\nsst\\.selection_radius=0\\.5\n$"
                          "experiments.plannerparameters")
         endif()
+    elseif(MODE STREQUAL "time_budget")
+        run_step(benchmark COMMAND "${BENCHMARK}" --runs 2 --time-budget 0.05 --world Greedy --config default,parity
+                 --planners dirt,sst,sst-ompl,rrt --log tb.log)
+        set(log_file "${WORK_DIR}/tb.greedy.dirt-sst-sst-ompl-rrt.log")
+        if(NOT EXISTS "${log_file}")
+            message(FATAL_ERROR "no single log ${log_file}\n${step_report}")
+        endif()
+        file(READ "${log_file}" log)
+        foreach(name "DIRT-Random" "DIRT-Random\\[goal_pruning_exemption=0,heuristic_speed=1\\]" "SST" "SST-OMPL" "RRT")
+            expect_match("${log}" "\ncontrol_${name}\n[0-9]+ common properties\n" "planner ${name}")
+        endforeach()
+        expect_match("${log}" "\ntime budget REAL = 0\\.05\n" "the budget")
+        expect_match("${log}" "\ngoal_pruning_exemption = 0\n" "the parity configuration")
+        expect_match("${log}" "\nmax_iterations = 0\n" "DIRT without an iteration budget")
+        expect_match("${log}" "\npropagations INTEGER\n" "the propagation steps")
+        expect_match("${step_output}" "SST-OMPL +2/2|SST-OMPL +[01]/2" "the summary")
     elseif(MODE STREQUAL "usage_error")
         if(SETUP STREQUAL "empty_file")
             file(WRITE "${WORK_DIR}/input.db" "")  # an empty SQLite database: no tables
@@ -229,6 +410,11 @@ add_test(NAME benchmark_parameters
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/benchmark/parameters -P ${ompl_dirt_benchmark_script})
 set_tests_properties(benchmark_parameters PROPERTIES LABELS benchmark TIMEOUT 60)
 
+add_test(NAME benchmark_time_budget
+         COMMAND ${CMAKE_COMMAND} -DMODE=time_budget -DBENCHMARK=$<TARGET_FILE:ompl_dirt_benchmark>
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/benchmark/time_budget -P ${ompl_dirt_benchmark_script})
+set_tests_properties(benchmark_time_budget PROPERTIES LABELS benchmark TIMEOUT 60)
+
 # ompl_dirt_benchmark_usage_test(<name> <tool target> <stderr regex> [SETUP empty_file|text_file] ARGS <arg>...)
 function(ompl_dirt_benchmark_usage_test name target error)
     cmake_parse_arguments(PARSE_ARGV 3 test "" "SETUP" "ARGS")
@@ -246,6 +432,12 @@ ompl_dirt_benchmark_usage_test(unknown_sampler ompl_dirt_benchmark "--sampler: u
                                ARGS --sampler foo)
 ompl_dirt_benchmark_usage_test(unknown_world ompl_dirt_benchmark "no_such\\.world" ARGS --world no_such.world)
 ompl_dirt_benchmark_usage_test(no_budget_without_dirt ompl_dirt_benchmark "--budget" ARGS --planners sst)
+ompl_dirt_benchmark_usage_test(time_budget_and_iterations ompl_dirt_benchmark
+                               "--time-budget .* cannot be combined with --iterations"
+                               ARGS --time-budget 1 --iterations 100)
+ompl_dirt_benchmark_usage_test(time_budget_not_positive ompl_dirt_benchmark "--time-budget: '0'" ARGS --time-budget 0)
+ompl_dirt_benchmark_usage_test(unknown_config ompl_dirt_benchmark "--config: unknown configuration 'fast'"
+                               ARGS --config default,fast)
 ompl_dirt_benchmark_usage_test(log_directory ompl_dirt_benchmark "no_such_dir" ARGS --log no_such_dir/out.log)
 ompl_dirt_benchmark_usage_test(param_unknown_planner ompl_dirt_benchmark
                                "--param: 'bogus\\.x=1' names no planner \\(expected dirt\\.NAME=VALUE"
@@ -275,3 +467,20 @@ add_test(NAME report_near_equal_costs
                  --plots ${CMAKE_CURRENT_BINARY_DIR}/report_near_equal_costs)
 set_tests_properties(report_near_equal_costs PROPERTIES LABELS benchmark TIMEOUT 30
                      PASS_REGULAR_EXPRESSION "greedy_best_cost\\.svg")
+
+# The report on shipped databases: one from before the run property "propagations" (the one above), and one
+# with it for some runs (tests/cli/data/report_propagations.db: a --quick run of 3 runs per planner on Greedy, the
+# column added with sqlite3, the long experiment texts cut).
+foreach(case old propagations)
+    if(case STREQUAL "old")
+        set(database ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/report_near_equal_costs.db)
+    else()
+        set(database ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/report_propagations.db)
+    endif()
+    add_test(NAME report_data_${case}
+             COMMAND ${CMAKE_COMMAND} -DMODE=report_data -DCASE=${case} -DDB=${database}
+                     -DREPORT=$<TARGET_FILE:ompl_dirt_report> -DSQLITE3=${OMPL_DIRT_SQLITE3}
+                     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/benchmark/report_data_${case}
+                     -P ${ompl_dirt_benchmark_script})
+    set_tests_properties(report_data_${case} PROPERTIES LABELS benchmark TIMEOUT 30)
+endforeach()

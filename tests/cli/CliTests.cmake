@@ -66,6 +66,9 @@ ompl_dirt_cli_test(plan_greedy_sst EXIT 0 REPRODUCIBLE
                    ARGS --world ${PROJECT_SOURCE_DIR}/worlds/greedy.world --planner sst --seed 3 --iterations 20000
                         --svg out.svg --quiet
                    OUTPUT "status: +EXACT_SOLUTION.*path check: +passed" SVG out.svg)
+ompl_dirt_cli_test(plan_greedy_sst_ompl EXIT 0 REPRODUCIBLE
+                   ARGS --world Greedy --planner sst-ompl --seed 3 --iterations 20000 --quiet
+                   OUTPUT "planner: +SST-OMPL.*status: +EXACT_SOLUTION.*path check: +passed")
 ompl_dirt_cli_test(plan_explore_dirt EXIT 0 REPRODUCIBLE
                    ARGS --world ${PROJECT_SOURCE_DIR}/worlds/explore.world --planner dirt --seed 2 --iterations 20000
                         --svg out.svg --quiet

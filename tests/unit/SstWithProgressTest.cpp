@@ -2,6 +2,8 @@
 #include "ompl_dirt/problem/Seeding.h"
 #include "ompl_dirt/problem/TreadedVehicleProblem.h"
 
+#include "IterationBudget.h"
+
 #include <gtest/gtest.h>
 #include <ompl/base/PlannerData.h>
 #include <ompl/control/PathControl.h>
@@ -9,16 +11,7 @@
 
 namespace ob = ompl::base;
 using namespace ompl_dirt;
-
-namespace
-{
-    /// Stops after a fixed number of termination-condition evaluations (SST evaluates it once per iteration).
-    ob::PlannerTerminationCondition iterationBudget(unsigned int n)
-    {
-        auto count = std::make_shared<unsigned int>(0);
-        return ob::PlannerTerminationCondition([count, n] { return ++*count > n; });
-    }
-}  // namespace
+using ompl_dirt::test::iterationBudget;
 
 TEST(SstWithProgressTest, ReportsTheDurationOfItsSolutionAsBestCost)
 {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "ompl_dirt/planner/DirtStatistics.h"
+#include "ompl_dirt/planner/StateIndex.h"
 #include "ompl_dirt/samplers/ManeuverSampler.h"
 
 #include <ompl/base/OptimizationObjective.h>
@@ -20,11 +21,6 @@
 
 namespace ompl_dirt
 {
-    /// Region metric d(a, b) of DIRT's dominance regions.
-    using RegionMetricFn = std::function<double(const ompl::base::State *, const ompl::base::State *)>;
-    /// Planar projection of a state, for the planar (grid-indexed) region metric.
-    using PlanarProjectionFn = std::function<std::array<double, 2>(const ompl::base::State *)>;
-
     /// Called for every node DIRT gives a maneuver set: its state, and the set (controls and steps).
     /// The pointers are valid during the call only.
     using ManeuverSetObserver = std::function<void(const ompl::base::State *, const std::vector<Maneuver> &)>;
@@ -169,9 +165,6 @@ namespace ompl_dirt
     private:
         struct Node;
         struct Candidate;
-        class NodeIndex;
-        class PlanarIndex;
-        class MetricIndex;
         struct Storage;
 
         Node *selectNode();
@@ -218,7 +211,7 @@ namespace ompl_dirt
         ManeuverSetObserver observer_;
 
         std::unique_ptr<Storage> storage_;
-        std::unique_ptr<NodeIndex> index_;
+        std::unique_ptr<StateIndex<Node>> index_;
         ompl::base::StateSamplerPtr stateSampler_;
         ompl::RNG rng_;
 

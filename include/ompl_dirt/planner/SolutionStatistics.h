@@ -39,6 +39,21 @@ namespace ompl_dirt
             return firstSolutionIteration > 0;
         }
 
+        /// A new best solution of duration `cost`, found in iteration `iteration` (from 1) at `time` s.
+        void recordSolution(unsigned long long iteration, double time, double cost)
+        {
+            if (!solved())
+            {
+                firstSolutionIteration = iteration;
+                firstSolutionTime = time;
+                firstSolutionCost = cost;
+            }
+            ++solutionsFound;
+            bestSolutionIteration = iteration;
+            bestSolutionTime = time;
+            bestSolutionCost = cost;
+        }
+
         /// Writes the fields as PlannerData properties: "iterations INTEGER", "first solution iterations
         /// INTEGER", "first solution time REAL", ... "solution improvements INTEGER".
         void writeProperties(std::map<std::string, std::string> &properties) const

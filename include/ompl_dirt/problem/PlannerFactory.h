@@ -1,6 +1,7 @@
 #pragma once
 
 #include "ompl_dirt/planner/DIRT.h"
+#include "ompl_dirt/planner/DurationSST.h"
 #include "ompl_dirt/problem/TreadedVehicleProblem.h"
 #include "ompl_dirt/samplers/CuratedManeuverSampler.h"
 #include "ompl_dirt/samplers/LearnedManeuverSampler.h"
@@ -22,11 +23,27 @@ namespace ompl_dirt
     /// Loads `directory`/fc.model and `directory`/conv.model. Throws ModelFileError for a missing or bad file.
     LearnedModels loadLearnedModels(const std::string &directory = shippedModelDirectory());
 
-    /// DIRT configured for a treaded-vehicle problem: the time heuristic, the planar (x, y) region metric, and
+    /// How DIRT is set up for a treaded-vehicle problem beyond its declared parameters.
+    struct DirtProblemOptions
+    {
+        /// Speed (m/s) of the time heuristic: planar distance to the goal disc over this speed. 0 (default): the
+        /// vehicle's top planar speed, the strongest admissible choice; a larger speed gives a weaker heuristic.
+        double heuristicSpeed = 0.0;
+    };
+
+    /// Sets up `dirt` for a treaded-vehicle problem: the time heuristic, the planar (x, y) region metric, and
     /// the samplers selectable by the "maneuver_sampler" parameter: "random" (default), "curated", and for each
-    /// model given "fc-exploit", "fc-all", "conv-exploit", "conv-all".
-    /// The problem must outlive the planner.
-    std::shared_ptr<DIRT> makeDirt(const TreadedVehicleProblem &problem, const LearnedModels &models = {});
+    /// model given "fc-exploit", "fc-all", "conv-exploit", "conv-all". The problem must outlive the planner.
+    /// Throws ompl::Exception for a heuristic speed below the vehicle's top speed (inadmissible).
+    void configureDirt(DIRT &dirt, const TreadedVehicleProblem &problem, const LearnedModels &models = {},
+                       const DirtProblemOptions &options = {});
+    /// A new DIRT, configured by configureDirt().
+    std::shared_ptr<DIRT> makeDirt(const TreadedVehicleProblem &problem, const LearnedModels &models = {},
+                                   const DirtProblemOptions &options = {});
+
+    /// Sets up a DurationSST for a treaded-vehicle problem: both radii on the planar (x, y) distance, as in the
+    /// research implementation.
+    void configureDurationSst(DurationSST &sst);
 
     /// The planar (x, y) position of a treaded-vehicle state.
     std::array<double, 2> treadedPosition(const ompl::base::State *state);

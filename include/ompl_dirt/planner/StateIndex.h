@@ -1,0 +1,235 @@
+#pragma once
+
+#include <ompl/base/StateSpace.h>
+// GNAT uses std::cout without including <iostream> in OMPL 1.5.2.
+#include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
+
+#include <algorithm>
+#include <array>
+#include <deque>
+#include <functional>
+#include <iostream>
+#include <memory>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "ompl_dirt/planner/PlanarGrid.h"
+
+namespace ompl_dirt
+{
+    /// A metric d(a, b) on states, e.g. DIRT's region metric or SST's selection and pruning distance.
+    using RegionMetricFn = std::function<double(const ompl::base::State *, const ompl::base::State *)>;
+    /// Planar projection of a state, for a planar (grid-indexed) Euclidean metric.
+    using PlanarProjectionFn = std::function<std::array<double, 2>(const ompl::base::State *)>;
+
+    /**
+       Nearest-neighbour index over a planner's items (tree nodes, witnesses) in one metric. An Item is a struct
+       with a member `state` (an ompl::base::State pointer) and two doubles `px`, `py` that the planar index fills
+       with the item's projection when it is added. The index stores pointers: an item must stay where it is, with
+       the same state, while it is indexed. Not copyable.
+    */
+    template <class Item>
+    class StateIndex
+    {
+    public:
+        virtual ~StateIndex() = default;
+        virtual void add(Item *item) = 0;
+        /// Removes `item` if it is indexed.
+        virtual void remove(Item *item) = 0;
+        /// The nearest item to s; nullptr when empty.
+        virtual Item *nearest(const ompl::base::State *s) = 0;
+        /// Appends (item, distance) for every item within `radius` of s (inclusive).
+        virtual void within(const ompl::base::State *s, double radius, std::vector<std::pair<Item *, double>> &out) = 0;
+        virtual std::size_t size() const = 0;
+        virtual void clear() = 0;
+    };
+
+    /// Euclidean distance of a planar projection, on a grid of square cells (PlanarGrid): O(1) add and remove.
+    template <class Item>
+    class PlanarStateIndex : public StateIndex<Item>
+    {
+    public:
+        PlanarStateIndex(PlanarProjectionFn projection, double cellSize)
+            : projection_(std::move(projection)), grid_(cellSize)
+        {
+        }
+        void add(Item *item) override
+        {
+            const auto p = projection_(item->state);
+            item->px = p[0];
+            item->py = p[1];
+            grid_.add(item->px, item->py, item);
+        }
+        void remove(Item *item) override
+        {
+            grid_.remove(item->px, item->py, item);
+        }
+        Item *nearest(const ompl::base::State *s) override
+        {
+            const auto p = projection_(s);
+            const auto *entry = grid_.nearest(p[0], p[1]);
+            return entry == nullptr ? nullptr : entry->item;
+        }
+        void within(const ompl::base::State *s, double radius, std::vector<std::pair<Item *, double>> &out) override
+        {
+            const auto p = projection_(s);
+            grid_.forEachWithin(p[0], p[1], radius,
+                                [&out](const auto &entry, double d) { out.emplace_back(entry.item, d); });
+        }
+        std::size_t size() const override
+        {
+            return grid_.size();
+        }
+        void clear() override
+        {
+            grid_.clear();
+        }
+
+    private:
+        PlanarProjectionFn projection_;
+        PlanarGrid<Item *> grid_;
+    };
+
+    /**
+       Any metric, in OMPL's GNAT, with lazy removal. GNAT rebuilds itself on removals (every few hundred), which
+       made a planner that replaces nodes all the time (SST, DIRT's deactivation) spend most of its time
+       rebuilding; and its removal finds an element by a nearest query, which can miss it among elements at
+       distance 0. So remove() only marks the element, queries skip marked ones, and the index is rebuilt
+       without them once they outnumber the live ones: amortised O(log n) per removal.
+
+       GNAT keeps distances between its elements, so an element's state must not change while GNAT holds it.
+       Planners recycle their nodes (and the nodes' states) as soon as they are removed, so the index keeps its
+       own copy of every state it holds.
+    */
+    template <class Item>
+    class MetricStateIndex : public StateIndex<Item>
+    {
+    public:
+        MetricStateIndex(RegionMetricFn metric, ompl::base::StateSpacePtr space)
+            : metric_(std::move(metric)), space_(std::move(space))
+        {
+            nn_.setDistanceFunction([this](const Entry *a, const Entry *b) { return metric_(a->state, b->state); });
+        }
+        ~MetricStateIndex() override
+        {
+            for (Entry &entry : entries_)
+                space_->freeState(entry.state);
+        }
+        MetricStateIndex(const MetricStateIndex &) = delete;
+        MetricStateIndex &operator=(const MetricStateIndex &) = delete;
+
+        void add(Item *item) override
+        {
+            Entry *entry;
+            if (freeEntries_.empty())
+            {
+                entries_.emplace_back();
+                entry = &entries_.back();
+                entry->state = space_->allocState();
+            }
+            else
+            {
+                entry = freeEntries_.back();
+                freeEntries_.pop_back();
+            }
+            space_->copyState(entry->state, item->state);
+            entry->item = item;
+            entry->removed = false;
+            entryOf_[item] = entry;
+            nn_.add(entry);
+        }
+        void remove(Item *item) override
+        {
+            const auto it = entryOf_.find(item);
+            if (it == entryOf_.end())
+                return;  // not indexed: nothing to remove
+            it->second->removed = true;
+            entryOf_.erase(it);
+            ++removed_;
+            if (removed_ > std::max<std::size_t>(kMinRemovedBeforeRebuild, entryOf_.size()))
+                rebuild();
+        }
+        Item *nearest(const ompl::base::State *s) override
+        {
+            if (entryOf_.empty())
+                return nullptr;
+            query_.state = const_cast<ompl::base::State *>(s);
+            // Removed elements are at most as many as live ones: a few doublings find a live one.
+            for (std::size_t k = 1;; k *= 2)
+            {
+                nn_.nearestK(&query_, k, found_);
+                for (const Entry *entry : found_)
+                    if (!entry->removed)
+                        return entry->item;
+                if (found_.size() < k)
+                    return nullptr;
+            }
+        }
+        void within(const ompl::base::State *s, double radius, std::vector<std::pair<Item *, double>> &out) override
+        {
+            if (entryOf_.empty())
+                return;
+            query_.state = const_cast<ompl::base::State *>(s);
+            nn_.nearestR(&query_, radius, found_);
+            for (const Entry *entry : found_)
+                if (!entry->removed)
+                    out.emplace_back(entry->item, metric_(s, entry->state));
+        }
+        std::size_t size() const override
+        {
+            return entryOf_.size();
+        }
+        void clear() override
+        {
+            nn_.clear();
+            entryOf_.clear();
+            freeEntries_.clear();
+            for (Entry &entry : entries_)
+                freeEntries_.push_back(&entry);
+            removed_ = 0;
+        }
+
+    private:
+        struct Entry
+        {
+            ompl::base::State *state = nullptr;  ///< the index's copy of the item's state
+            Item *item = nullptr;
+            bool removed = false;
+        };
+        static constexpr std::size_t kMinRemovedBeforeRebuild = 64;
+
+        void rebuild()
+        {
+            std::vector<Entry *> all, live;
+            nn_.list(all);
+            live.reserve(entryOf_.size());
+            for (Entry *entry : all)
+                (entry->removed ? freeEntries_ : live).push_back(entry);
+            nn_.clear();
+            nn_.add(live);
+            removed_ = 0;
+        }
+
+        RegionMetricFn metric_;
+        ompl::base::StateSpacePtr space_;
+        ompl::NearestNeighborsGNATNoThreadSafety<Entry *> nn_;
+        std::deque<Entry> entries_;  // stable addresses
+        std::vector<Entry *> freeEntries_;
+        std::unordered_map<const Item *, Entry *> entryOf_;  ///< the live entries
+        std::size_t removed_ = 0;                            ///< marked entries still in nn_
+        Entry query_;
+        std::vector<Entry *> found_;
+    };
+
+    /// The planar index (cells of `cellSize`) when a projection is given, else GNAT with `metric` on states of
+    /// `space`.
+    template <class Item>
+    std::unique_ptr<StateIndex<Item>> makeStateIndex(const PlanarProjectionFn &projection, const RegionMetricFn &metric,
+                                                     double cellSize, const ompl::base::StateSpacePtr &space)
+    {
+        if (projection)
+            return std::make_unique<PlanarStateIndex<Item>>(projection, cellSize);
+        return std::make_unique<MetricStateIndex<Item>>(metric, space);
+    }
+}  // namespace ompl_dirt
