@@ -174,11 +174,19 @@ namespace
     {
         static const std::vector<DirtConfiguration> configurations = {
             {"default", {}, {}, "this project's defaults"},
-            // What the research implementation does where the paper allows: no pruning exemption for edges that
-            // improve the solution, and the plain planar distance (at 1 m/s) as the heuristic instead of the distance
-            // to the goal disc over the top speed (0.7 m/s), which is stronger.
-            {"parity", {{"dirt", "goal_pruning_exemption", "0"}}, {1.0},
-             "the research implementation: goal_pruning_exemption=0, heuristic speed 1 m/s"},
+            // The defaults without the anytime mechanisms: uniform selection among containing regions, uniform
+            // selection targets (the published algorithm's selection).
+            {"classic", {{"dirt", "cheapest_selection", "0"}, {"dirt", "informed_sampling", "0"}}, {},
+             "the defaults with uniform selection and sampling"},
+            // What the research implementation does where the paper allows: uniform selection and sampling, no
+            // pruning exemption for edges that improve the solution, and a weaker heuristic (the distance to the goal
+            // disc at 1 m/s instead of over the top speed, 0.7 m/s).
+            {"parity",
+             {{"dirt", "cheapest_selection", "0"}, {"dirt", "informed_sampling", "0"},
+              {"dirt", "goal_pruning_exemption", "0"}},
+             {1.0},
+             "the research implementation: uniform selection and sampling, goal_pruning_exemption=0, heuristic speed "
+             "1 m/s"},
         };
         return configurations;
     }
@@ -371,8 +379,9 @@ namespace
              "instead of --iterations: every planner, DIRT included, gets S seconds per run, in one experiment per "
              "world")
             ("config", po::value<std::string>()->value_name("LIST"),
-             "comma-separated DIRT configurations, each its own planner (default: default): default, or parity "
-             "(the research implementation: goal_pruning_exemption=0, heuristic speed 1 m/s); a planner that "
+             "comma-separated DIRT configurations, each its own planner (default: default): default; classic (the "
+             "defaults with uniform selection and sampling: cheapest_selection=0, informed_sampling=0); parity (the "
+             "research implementation: classic and goal_pruning_exemption=0, heuristic speed 1 m/s); a planner that "
              "differs from the defaults carries the difference in its name, e.g. DIRT-Random[goal_pruning_exemption=0]")
             ("seed", po::value<std::string>()->value_name("S"),
              ("base seed, 1 to " + std::to_string(kMaxSeed) +
@@ -512,7 +521,7 @@ namespace
             {
                 if (findConfiguration(name) == nullptr)
                     throw UsageError("--config: unknown configuration '" + name + "' (expected a comma-separated "
-                                     "list of default, parity)");
+                                     "list of default, classic, parity)");
                 if (std::find(line.configurations.begin(), line.configurations.end(), name) !=
                     line.configurations.end())
                     throw UsageError("--config: '" + name + "' is listed twice");
@@ -785,7 +794,8 @@ namespace
             for (const std::string &samplerName : line.samplers)
             {
                 const SamplerChoice &samplerChoice = *findSampler(samplerName);
-                const ompl_dirt::ManeuverSamplerAllocator sampler = samplerChoice.allocator(problem, line.learnedModels);
+                const ompl_dirt::ManeuverSamplerAllocator sampler =
+                    samplerChoice.allocator(problem, line.learnedModels);
                 auto dirt = std::make_shared<Budgeted<ompl_dirt::DIRT>>(problem.spaceInformation(), budget);
                 ompl_dirt::configureDirt(*dirt, problem, {}, configuration.options);
                 std::vector<cli::PlannerParameter> applied =

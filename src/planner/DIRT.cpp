@@ -27,6 +27,8 @@ namespace ompl_dirt
         constexpr double kInfinity = std::numeric_limits<double>::infinity();
         /// PlannerData vertex tag of nodes that are in the tree but no longer selectable.
         constexpr int kInactiveTag = 1;
+        /// Iterations between two recomputations of max_radius over the active nodes (an O(nodes) scan).
+        constexpr unsigned long long kRadiusBoundRefreshPeriod = 1024;
 
         /// True when `objective` behaves like a sum of non-negative costs that DIRT's f = g + h can carry:
         /// combining adds, the identity is 0, lower is better.
@@ -224,6 +226,9 @@ namespace ompl_dirt
         };
         declareParam<unsigned int>("max_iterations", this, &DIRT::setMaxIterations, &DIRT::getMaxIterations,
                                    "0:1000:1000000");
+        declareParam<double>("cheapest_selection", this, &DIRT::setCheapestSelection, &DIRT::getCheapestSelection,
+                             "0.:.1:1.");
+        declareParam<bool>("informed_sampling", this, &DIRT::setInformedSampling, &DIRT::getInformedSampling, "0,1");
         declareParam<bool>("optimize_objective", this, &DIRT::setOptimizeObjective, &DIRT::getOptimizeObjective,
                            "0,1");
         durationCost_ = std::make_shared<ControlDurationObjective>(si);
@@ -487,23 +492,26 @@ namespace ompl_dirt
                 return next;
         }
         ob::State *target = storage_->takeState();
-        auto *goal = dynamic_cast<ob::GoalSampleableRegion *>(pdef_->getGoal().get());
-        bool sampled = false;
-        if (goal != nullptr && goalBias_ > 0 && goal->canSample() && rng_.uniform01() < goalBias_)
-        {
-            goal->sampleGoal(target);
-            sampled = usable(target);  // a goal may hold states outside the bounds (an unwrapped angle)
-        }
-        if (!sampled)
-            stateSampler_->sampleUniform(target);
+        sampleTarget(target);
 
-        Node *nearest = index_->nearest(target);
+        // The nearest node n* is the closest of the nodes within max_radius when there are any, so the index's
+        // nearest query (which can scan far) is needed only when none is that close.
+        collectNeighbours(target, maxRadius_);
+        Node *nearest = nullptr;
+        double nearestDistance = kInfinity;
+        for (const auto &[n, d] : neighbours_)
+            if (d < nearestDistance)
+            {
+                nearest = n;
+                nearestDistance = d;
+            }
+        if (nearest == nullptr)
+            nearest = index_->nearest(target);
         if (nearest == nullptr)
         {
             storage_->give(target);
             return roots_.front();  // nothing active (cannot happen after a child was added): expand a root
         }
-        collectNeighbours(target, maxRadius_);
         auto containing = std::remove_if(neighbours_.begin(), neighbours_.end(),
                                          [](const auto &nd) { return nd.second > nd.first->radius; });
         neighbours_.erase(containing, neighbours_.end());
@@ -517,7 +525,52 @@ namespace ompl_dirt
         storage_->give(target);
         if (neighbours_.empty())
             return nearest;
+        // Refinement: once a solution exists, sometimes take the node that reaches the target's neighbourhood
+        // soonest (as SST's selection does); the uniform pick the rest of the time keeps every node selectable.
+        if (bestGoalNode_ != nullptr && cheapestSelection_ > 0.0 && rng_.uniform01() < cheapestSelection_)
+        {
+            Node *cheapest = neighbours_.front().first;
+            for (const auto &[n, d] : neighbours_)
+                if (n->g < cheapest->g)
+                    cheapest = n;
+            return cheapest;
+        }
         return neighbours_[rng_.uniformInt(0, static_cast<int>(neighbours_.size()) - 1)].first;
+    }
+
+    void DIRT::setCheapestSelection(double probability)
+    {
+        if (!(probability >= 0.0 && probability <= 1.0))
+            throw ompl::Exception(getName(), "cheapest_selection must be in [0, 1]");
+        cheapestSelection_ = probability;
+    }
+
+    bool DIRT::inInformedSet(const ob::State *state) const
+    {
+        if (bestGoalNode_ == nullptr || !bound_)
+            return true;
+        const double come = costToCome_ ? costToCome_(state) : 0.0;
+        const double lower = come + bound_(state);
+        return !(lower > bestCost_);  // a NaN bound excludes nothing
+    }
+
+    void DIRT::sampleTarget(ob::State *target)
+    {
+        auto *goal = dynamic_cast<ob::GoalSampleableRegion *>(pdef_->getGoal().get());
+        if (goal != nullptr && goalBias_ > 0 && goal->canSample() && rng_.uniform01() < goalBias_)
+        {
+            goal->sampleGoal(target);
+            if (usable(target))  // a goal may hold states outside the bounds (an unwrapped angle)
+                return;
+        }
+        const bool informed = informedSampling_ && bestGoalNode_ != nullptr;
+        for (unsigned int attempt = 0; attempt < informedSamplingAttempts(); ++attempt)
+        {
+            stateSampler_->sampleUniform(target);
+            if (!informed || inInformedSet(target))
+                return;
+            ++stats_.informedRejections;
+        }
     }
 
     void DIRT::giveManeuverSet(Node *node)
@@ -658,6 +711,19 @@ namespace ompl_dirt
         shrinkDominated(child);
         index_->add(child);
         return child;
+    }
+
+    void DIRT::refreshMaxRadius()
+    {
+        // Every query that uses max_radius looks for regions that could contain a point, so the largest radius of
+        // the active nodes answers the same as the largest ever assigned; regions only shrink, and a new node
+        // raises the bound in addChild(), so between two refreshes it stays an upper bound. Smaller queries,
+        // same answers.
+        double largest = 0.0;
+        for (const Node &n : storage_->nodes)
+            if (n.alive && !n.inactive)
+                largest = std::max(largest, n.radius);
+        maxRadius_ = largest;
     }
 
     void DIRT::shrinkDominated(Node *child)
@@ -813,6 +879,8 @@ namespace ompl_dirt
                 break;
             expand(selectNode());
             ++stats_.iterations;
+            if (stats_.iterations % kRadiusBoundRefreshPeriod == 0)
+                refreshMaxRadius();
             ++iterationsThisCall;
             progressIterations_.store(stats_.iterations, std::memory_order_relaxed);
         }
@@ -924,6 +992,7 @@ namespace ompl_dirt
         put("inactive nodes INTEGER", storage_->alive - index_->size());
         put("freed nodes INTEGER", s.freedNodes);
         put("maneuver sets INTEGER", s.maneuverSets);
+        put("informed rejections INTEGER", s.informedRejections);
         for (const auto &[label, e] : {std::pair<std::string, EdgeOutcomes>{"informed", s.informedEdges},
                                        std::pair<std::string, EdgeOutcomes>{"random", s.randomEdges}})
         {

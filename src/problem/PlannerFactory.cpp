@@ -2,7 +2,9 @@
 
 #include <ompl/util/Exception.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstdlib>
 #include <string>
 #include <filesystem>
@@ -29,11 +31,11 @@ namespace ompl_dirt
     void configureDirt(DIRT &dirt, const TreadedVehicleProblem &problem, const LearnedModels &models,
                        const DirtProblemOptions &options)
     {
+        const double topSpeed = maxPlanarSpeed(problem.options().vehicle);
         if (options.heuristicSpeed == 0.0)
             dirt.setHeuristic([&problem](const ompl::base::State *s) { return problem.heuristic(s); });
         else
         {
-            const double topSpeed = maxPlanarSpeed(problem.options().vehicle);
             if (!(options.heuristicSpeed >= topSpeed && std::isfinite(options.heuristicSpeed)))
                 throw ompl::Exception("heuristic speed " + std::to_string(options.heuristicSpeed) +
                                       " m/s is below the vehicle's top planar speed " + std::to_string(topSpeed) +
@@ -44,6 +46,19 @@ namespace ompl_dirt
             });
         }
         dirt.setPlanarRegionMetric(treadedPosition);
+        // Admissible cost-to-come for informed sampling: no path covers the planar distance from the nearest start
+        // state faster than at the top planar speed.
+        dirt.setCostToComeHeuristic([&problem, topSpeed](const ompl::base::State *s) {
+            const ompl::base::ProblemDefinitionPtr &pdef = problem.setupPtr()->getProblemDefinition();
+            const auto p = treadedPosition(s);
+            double closest = std::numeric_limits<double>::infinity();
+            for (unsigned int i = 0; i < pdef->getStartStateCount(); ++i)
+            {
+                const auto q = treadedPosition(pdef->getStartState(i));
+                closest = std::min(closest, std::hypot(p[0] - q[0], p[1] - q[1]));
+            }
+            return std::isfinite(closest) ? closest / topSpeed : 0.0;
+        });
         dirt.registerManeuverSampler("curated", curatedSamplerAllocator(problem));
         for (const auto &[prefix, model] : {std::pair<std::string, std::shared_ptr<const ManeuverNetworkModel>>{
                                                 "fc", models.fc},

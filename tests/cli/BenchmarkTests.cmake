@@ -331,9 +331,9 @@ if(CMAKE_SCRIPT_MODE_FILE)
             string(CONCAT configs "SELECT name FROM plannerConfigs WHERE settings LIKE '%blossom_number = 7%' OR "
                                   "settings LIKE '%selection_radius = 0.5%' ORDER BY name")
             run_step(configs COMMAND "${SQLITE3}" params.db "${configs}")
-            expect_match("${step_output}"
-                         "^control_DIRT-Random\\[blossom_number=7,pruning=0\\]\ncontrol_SST\\[selection_radius=0\\.5\\]\n$"
-                         "plannerConfigs")
+            string(CONCAT names "^control_DIRT-Random\\[blossom_number=7,pruning=0\\]\n"
+                                "control_SST\\[selection_radius=0\\.5\\]\n$")
+            expect_match("${step_output}" "${names}" "plannerConfigs")
             run_step(experiments COMMAND "${SQLITE3}" params.db "SELECT plannerparameters FROM experiments ORDER BY id")
             expect_match("${step_output}" "^dirt\\.blossom_number=7, dirt\\.pruning=0\nsst\\.selection_radius=0\\.5\n$"
                          "experiments.plannerparameters")
@@ -346,7 +346,9 @@ if(CMAKE_SCRIPT_MODE_FILE)
             message(FATAL_ERROR "no single log ${log_file}\n${step_report}")
         endif()
         file(READ "${log_file}" log)
-        foreach(name "DIRT-Random" "DIRT-Random\\[goal_pruning_exemption=0,heuristic_speed=1\\]" "SST" "SST-OMPL" "RRT")
+        string(CONCAT parity "DIRT-Random\\[cheapest_selection=0,informed_sampling=0,"
+                             "goal_pruning_exemption=0,heuristic_speed=1\\]")
+        foreach(name "DIRT-Random" "${parity}" "SST" "SST-OMPL" "RRT")
             expect_match("${log}" "\ncontrol_${name}\n[0-9]+ common properties\n" "planner ${name}")
         endforeach()
         expect_match("${log}" "\ntime budget REAL = 0\\.05\n" "the budget")

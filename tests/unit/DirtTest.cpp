@@ -375,3 +375,73 @@ TEST_F(DirtTest, StepwisePropagateWhileValidMatchesOmpl)
         si->freeState(s);
     si->freeControl(u);
 }
+
+TEST_F(DirtTest, InformedSamplingStartsAtTheFirstSolutionAndKeepsTheBestPath)
+{
+    const auto runWith = [](bool informed) {
+        auto run = std::make_unique<DirtRun>(defaultWorld("Greedy"), 5, 4000);
+        run->dirt->setInformedSampling(informed);
+        return run;
+    };
+    // One run after the other: each draws its random streams from the seed set when it was made.
+    auto informed = runWith(true);
+    for (int call = 0; call < 5; ++call)
+    {
+        informed->solve();
+        ASSERT_TRUE(informed->dirt->bestPathIntact()) << "call " << call;
+    }
+    auto uniform = runWith(false);
+    for (int call = 0; call < 5; ++call)
+        uniform->solve();
+    const DirtStatistics &i = informed->dirt->statistics(), &u = uniform->dirt->statistics();
+    ASSERT_TRUE(i.solved());
+    // Before a solution exists the informed set is the whole space: the same tree, so the same first solution.
+    EXPECT_EQ(i.firstSolutionIteration, u.firstSolutionIteration);
+    EXPECT_EQ(i.firstSolutionCost, u.firstSolutionCost);
+    EXPECT_GT(i.informedRejections, 0u) << "targets outside the informed set are drawn again";
+    EXPECT_EQ(u.informedRejections, 0u);
+    expectValidSolution(*informed->problem, i.bestSolutionCost);
+
+    // Every state of the best path is in the informed set (admissible bounds), a far corner is not.
+    oc::PathControl path = informed->problem->setup().getSolutionPath();
+    for (const ob::State *s : path.getStates())
+        EXPECT_TRUE(informed->dirt->inInformedSet(s));
+    ob::ScopedState<> corner(informed->problem->spaceInformation());
+    TreadedStateSpace::write({-9.5, 29.5, 0, 0, 0}, corner.get());
+    EXPECT_FALSE(informed->dirt->inInformedSet(corner.get()));
+
+    TreadedVehicleProblem problem(defaultWorld("Greedy"));
+    auto fresh = makeDirt(problem);
+    EXPECT_TRUE(fresh->inInformedSet(corner.get())) << "without a solution every state is informed";
+    EXPECT_TRUE(fresh->params().hasParam("informed_sampling"));
+    EXPECT_TRUE(fresh->params().setParam("informed_sampling", "0"));
+    EXPECT_FALSE(fresh->getInformedSampling());
+}
+
+TEST_F(DirtTest, CheapestSelectionStartsAtTheFirstSolutionAndKeepsTheBestPath)
+{
+    const auto runWith = [](double probability) {
+        auto run = std::make_unique<DirtRun>(defaultWorld("Explore"), 7, 4000);
+        run->dirt->setCheapestSelection(probability);
+        return run;
+    };
+    auto cheapest = runWith(0.5);
+    for (int call = 0; call < 5; ++call)
+    {
+        cheapest->solve();
+        ASSERT_TRUE(cheapest->dirt->bestPathIntact()) << "call " << call;
+    }
+    auto uniform = runWith(0.0);
+    for (int call = 0; call < 5; ++call)
+        uniform->solve();
+    const DirtStatistics &c = cheapest->dirt->statistics(), &u = uniform->dirt->statistics();
+    ASSERT_TRUE(c.solved());
+    // The rule applies only once a solution exists: the same first solution, then different trees.
+    EXPECT_EQ(c.firstSolutionIteration, u.firstSolutionIteration);
+    EXPECT_EQ(c.firstSolutionCost, u.firstSolutionCost);
+    EXPECT_NE(c.randomEdges.accepted + c.informedEdges.accepted, u.randomEdges.accepted + u.informedEdges.accepted);
+    expectValidSolution(*cheapest->problem, c.bestSolutionCost);
+    EXPECT_THROW(cheapest->dirt->setCheapestSelection(1.5), ompl::Exception);
+    EXPECT_TRUE(cheapest->dirt->params().setParam("cheapest_selection", "0.25"));
+    EXPECT_DOUBLE_EQ(cheapest->dirt->getCheapestSelection(), 0.25);
+}

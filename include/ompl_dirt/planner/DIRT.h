@@ -96,6 +96,42 @@ namespace ompl_dirt
         {
             return maxIterations_;
         }
+        /// Anytime: once a solution of cost c* exists, draw the selection target x_rand from the informed set
+        /// {x : costToCome(x) + h(x) <= c*} (rejection sampling, at most informedSamplingAttempts() draws; the
+        /// last draw is used when none falls inside). Every state of every path cheaper than c* lies in that set,
+        /// and every node outside it is already removed by branch and bound, so the selection keeps its support
+        /// over all nodes that can still improve the solution (asymptotic optimality is kept). See docs/dirt.md.
+        void setInformedSampling(bool informed)
+        {
+            informedSampling_ = informed;
+        }
+        bool getInformedSampling() const
+        {
+            return informedSampling_;
+        }
+        /// Anytime: once a solution exists, the probability that a selection takes, among the nodes whose regions
+        /// contain x_rand, the one with the least cost-to-come instead of a uniformly random one (SST's "best
+        /// near" rule applied to DIRT's regions). In [0, 1]; default 0.5. Below 1, every node that a uniform
+        /// pick could select keeps a positive probability, so asymptotic optimality is kept. See docs/dirt.md.
+        void setCheapestSelection(double probability);
+        double getCheapestSelection() const
+        {
+            return cheapestSelection_;
+        }
+        static constexpr unsigned int informedSamplingAttempts()
+        {
+            return 100;
+        }
+        /// Admissible lower bound of the cost from the start states to a state, for informed sampling (the
+        /// treaded vehicle: planar distance from the start over the top speed). Default: none, i.e. 0, so the
+        /// informed set is {x : h(x) <= c*}. Does not clear the planner (it only shapes the selection target).
+        void setCostToComeHeuristic(HeuristicFn costToCome)
+        {
+            costToCome_ = std::move(costToCome);
+        }
+        /// Whether `state` is in the current informed set (always true before the first solution).
+        bool inInformedSet(const ompl::base::State *state) const;
+
         /// What DIRT minimises. false (default, the paper): control duration. true: the problem definition's
         /// optimization objective, when one is set, summed stepwise along each edge (objective->motionCost between
         /// consecutive propagation steps); the objective must be additive and minimising (setup() checks). Clears
@@ -168,11 +204,13 @@ namespace ompl_dirt
         struct Storage;
 
         Node *selectNode();
+        void sampleTarget(ompl::base::State *target);
         void giveManeuverSet(Node *node);
         bool expand(Node *node);
         bool tryCandidate(Node *node, Candidate &candidate);
         Node *addChild(Node *parent, Candidate &candidate, double radius);
         void shrinkDominated(Node *child);
+        void refreshMaxRadius();
         void deactivate(Node *node);
         void freeUpwards(Node *node);
         void freeSubtree(Node *node);
@@ -194,6 +232,9 @@ namespace ompl_dirt
         double goalBias_ = 0.0;
         unsigned int maxIterations_ = 0;
         bool optimizeObjective_ = false;
+        bool informedSampling_ = true;
+        double cheapestSelection_ = 0.5;
+        HeuristicFn costToCome_;  ///< admissible cost-to-come bound for informed sampling; empty: 0
         HeuristicFn heuristic_;  ///< the user's; empty: the defaults resolved when a tree starts
         HeuristicFn bound_;      ///< admissible: f-values, branch and bound, dominance
         HeuristicFn guide_;      ///< orders candidates and triggers the greedy descent; empty: bound_ does
@@ -221,7 +262,7 @@ namespace ompl_dirt
         Node *greedyNext_ = nullptr;
         Node *bestGoalNode_ = nullptr;
         double bestCost_;
-        double maxRadius_ = 0.0;
+        double maxRadius_ = 0.0;  ///< at least the largest region radius of the active nodes
         ompl::time::point solveStart_;
         DirtStatistics stats_;
         /// Copies of the best cost and the iteration count for progress properties, which OMPL's benchmark reads

@@ -28,6 +28,7 @@ namespace ompl_dirt
         unsigned long long inactiveNodes = 0;  ///< in the tree, dominated, kept for their subtrees
         unsigned long long freedNodes = 0;     ///< removed from the tree (pruned leaves, branch and bound)
         unsigned long long maneuverSets = 0;   ///< maneuver sets asked of the sampler
+        unsigned long long informedRejections = 0;  ///< selection targets drawn outside the informed set, redrawn
 
         EdgeOutcomes informedEdges;  ///< candidates from informed maneuver sets
         EdgeOutcomes randomEdges;    ///< candidates from random maneuvers (random sets and the random tail)

@@ -1,16 +1,24 @@
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <unordered_map>
 #include <vector>
 
 namespace ompl_dirt
 {
-    /// Points of the plane with a payload, bucketed in square cells: O(1) insert, removal by a scan of one cell, radius and
-    /// nearest queries that touch only nearby cells. A nearest-neighbour structure for planar (Euclidean)
-    /// metrics, where OMPL's GNAT would rebuild on removal. Copyable value type.
+    /**
+       Points of the plane with a payload, bucketed in square cells: O(1) insert, removal by a scan of one cell,
+       radius and nearest queries that touch only nearby cells. A nearest-neighbour structure for planar
+       (Euclidean) metrics, where OMPL's GNAT would rebuild on removal. Copyable value type.
+
+       The cells are a dense array over the rectangle of cells the points have reached so far, grown when a point
+       lands outside it: a planner queries the grid several times per iteration, and an array index costs a
+       fraction of a hash lookup, which matters most for a nearest query far from every point (it scans rings of
+       empty cells). A point that would grow the array beyond kMaxCells cells (a far outlier) goes to a short
+       overflow list that every query also scans, so no input can make the grid allocate without bound.
+    */
     template <typename T>
     class PlanarGrid
     {
@@ -21,6 +29,9 @@ namespace ompl_dirt
             T item;
         };
 
+        /// The most cells the dense array may have (1 << 20 cells of an empty std::vector: 24 MiB).
+        static constexpr std::int64_t kMaxCells = std::int64_t(1) << 20;
+
         explicit PlanarGrid(double cellSize = 2.0) : cellSize_(cellSize)
         {
         }
@@ -28,9 +39,10 @@ namespace ompl_dirt
         void clear()
         {
             cells_.clear();
+            overflow_.clear();
             size_ = 0;
-            iMin_ = jMin_ = std::numeric_limits<int>::max();
-            iMax_ = jMax_ = std::numeric_limits<int>::min();
+            i0_ = j0_ = 0;
+            ni_ = nj_ = 0;
         }
         std::size_t size() const
         {
@@ -44,21 +56,175 @@ namespace ompl_dirt
         void add(double x, double y, const T &item)
         {
             const int i = index(x), j = index(y);
-            cells_[key(i, j)].push_back({x, y, item});
             ++size_;
-            iMin_ = std::min(iMin_, i);
-            iMax_ = std::max(iMax_, i);
-            jMin_ = std::min(jMin_, j);
-            jMax_ = std::max(jMax_, j);
+            if (!inside(i, j) && !grow(i, j))
+            {
+                overflow_.push_back({x, y, item});
+                return;
+            }
+            cell(i, j).push_back({x, y, item});
         }
 
         /// Removes the item stored at (x, y); returns false if it is not there.
         bool remove(double x, double y, const T &item)
         {
-            auto it = cells_.find(key(index(x), index(y)));
-            if (it == cells_.end())
+            const int i = index(x), j = index(y);
+            if (removeFrom(inside(i, j) ? cell(i, j) : overflow_, item))
+                return true;
+            return removeFrom(overflow_, item);  // added when the array could not grow to its cell
+        }
+
+        /// Calls visit(entry, distance) for every entry within `radius` of (x, y) (inclusive).
+        template <typename Visit>
+        void forEachWithin(double x, double y, double radius, Visit &&visit) const
+        {
+            const double r2 = radius * radius;
+            const auto consider = [&](const Entry &e) {
+                const double dx = e.x - x, dy = e.y - y, d2 = dx * dx + dy * dy;
+                if (d2 <= r2)
+                    visit(e, std::sqrt(d2));
+            };
+            if (ni_ > 0)
+            {
+                const int i0 = std::max(index(x - radius), i0_), i1 = std::min(index(x + radius), i0_ + ni_ - 1);
+                const int j0 = std::max(index(y - radius), j0_), j1 = std::min(index(y + radius), j0_ + nj_ - 1);
+                for (int j = j0; j <= j1; ++j)
+                    for (int i = i0; i <= i1; ++i)
+                        for (const Entry &e : cell(i, j))
+                            consider(e);
+            }
+            for (const Entry &e : overflow_)
+                consider(e);
+        }
+
+        /// The entry nearest to (x, y); nullptr when empty.
+        const Entry *nearest(double x, double y) const
+        {
+            if (size_ == 0)
+                return nullptr;
+            const Entry *best = nullptr;
+            double best2 = std::numeric_limits<double>::infinity();
+            const auto consider = [&](const Entry &e) {
+                const double dx = e.x - x, dy = e.y - y, d2 = dx * dx + dy * dy;
+                if (d2 < best2)
+                {
+                    best2 = d2;
+                    best = &e;
+                }
+            };
+            if (ni_ > 0)
+            {
+                const int ci = index(x), cj = index(y);
+                const int iMax = i0_ + ni_ - 1, jMax = j0_ + nj_ - 1;
+                const int maxRing =
+                    std::max({std::abs(ci - i0_), std::abs(ci - iMax), std::abs(cj - j0_), std::abs(cj - jMax)});
+                // Rings nearer than the array's rectangle are empty: start at the first one that reaches it.
+                const int minRing = std::max({0, i0_ - ci, ci - iMax, j0_ - cj, cj - jMax});
+                for (int ring = minRing; ring <= maxRing; ++ring)
+                {
+                    // Cells of ring k are at least (k - 1) cells away from (x, y).
+                    const double gap = (ring - 1) * cellSize_;
+                    if (best != nullptr && gap > 0 && gap * gap > best2)
+                        break;
+                    const int iLo = std::max(ci - ring, i0_), iHi = std::min(ci + ring, iMax);
+                    for (int j = std::max(cj - ring, j0_); j <= std::min(cj + ring, jMax); ++j)
+                    {
+                        if (ring == 0 || j == cj - ring || j == cj + ring)
+                        {
+                            for (int i = iLo; i <= iHi; ++i)
+                                for (const Entry &e : cell(i, j))
+                                    consider(e);
+                            continue;
+                        }
+                        for (const int i : {ci - ring, ci + ring})  // the ring's two side columns
+                            if (i >= i0_ && i <= iMax)
+                                for (const Entry &e : cell(i, j))
+                                    consider(e);
+                    }
+                }
+            }
+            for (const Entry &e : overflow_)
+                consider(e);
+            return best;
+        }
+
+        template <typename Visit>
+        void forEach(Visit &&visit) const
+        {
+            for (const auto &entries : cells_)
+                for (const Entry &e : entries)
+                    visit(e);
+            for (const Entry &e : overflow_)
+                visit(e);
+        }
+
+    private:
+        int index(double v) const
+        {
+            // Clamped in double: a huge or non-finite coordinate must not overflow the int conversion.
+            constexpr double kLimit = 1 << 30;
+            const double cell = std::floor(v / cellSize_);
+            return static_cast<int>(cell > kLimit ? kLimit : cell < -kLimit ? -kLimit : cell == cell ? cell : 0.0);
+        }
+        bool inside(int i, int j) const
+        {
+            return i >= i0_ && i < i0_ + ni_ && j >= j0_ && j < j0_ + nj_;
+        }
+        std::vector<Entry> &cell(int i, int j)
+        {
+            return cells_[static_cast<std::size_t>(j - j0_) * ni_ + (i - i0_)];
+        }
+        const std::vector<Entry> &cell(int i, int j) const
+        {
+            return cells_[static_cast<std::size_t>(j - j0_) * ni_ + (i - i0_)];
+        }
+
+        /// Grows the array to hold cell (i, j), with a margin so that growing is rare; false when that would
+        /// exceed kMaxCells (the array stays as it is).
+        bool grow(int i, int j)
+        {
+            std::int64_t lo_i = i, hi_i = i, lo_j = j, hi_j = j;
+            if (ni_ > 0)
+            {
+                lo_i = std::min<std::int64_t>(lo_i, i0_);
+                hi_i = std::max<std::int64_t>(hi_i, i0_ + ni_ - 1);
+                lo_j = std::min<std::int64_t>(lo_j, j0_);
+                hi_j = std::max<std::int64_t>(hi_j, j0_ + nj_ - 1);
+            }
+            const auto cells = [](std::int64_t a, std::int64_t b, std::int64_t c, std::int64_t d) {
+                return (b - a + 1) * (d - c + 1);
+            };
+            if (cells(lo_i, hi_i, lo_j, hi_j) > kMaxCells)
                 return false;
-            auto &entries = it->second;
+            // A margin of half the extent on the side that grew, if it fits.
+            const std::int64_t mi = (hi_i - lo_i + 1) / 2, mj = (hi_j - lo_j + 1) / 2;
+            std::int64_t a = lo_i, b = hi_i, c = lo_j, d = hi_j;
+            if (ni_ > 0)
+            {
+                a = (i < i0_) ? lo_i - mi : lo_i;
+                b = (i >= i0_ + ni_) ? hi_i + mi : hi_i;
+                c = (j < j0_) ? lo_j - mj : lo_j;
+                d = (j >= j0_ + nj_) ? hi_j + mj : hi_j;
+                if (cells(a, b, c, d) > kMaxCells)
+                {
+                    a = lo_i, b = hi_i, c = lo_j, d = hi_j;
+                }
+            }
+            std::vector<std::vector<Entry>> grown(static_cast<std::size_t>(cells(a, b, c, d)));
+            const int ni = static_cast<int>(b - a + 1);
+            for (int jj = j0_; jj < j0_ + nj_; ++jj)
+                for (int ii = i0_; ii < i0_ + ni_; ++ii)
+                    grown[static_cast<std::size_t>(jj - c) * ni + (ii - a)] = std::move(cell(ii, jj));
+            cells_ = std::move(grown);
+            i0_ = static_cast<int>(a);
+            j0_ = static_cast<int>(c);
+            ni_ = ni;
+            nj_ = static_cast<int>(d - c + 1);
+            return true;
+        }
+
+        bool removeFrom(std::vector<Entry> &entries, const T &item)
+        {
             for (std::size_t k = 0; k < entries.size(); ++k)
                 if (entries[k].item == item)
                 {
@@ -70,96 +236,11 @@ namespace ompl_dirt
             return false;
         }
 
-        /// Calls visit(entry, distance) for every entry within `radius` of (x, y) (inclusive).
-        template <typename Visit>
-        void forEachWithin(double x, double y, double radius, Visit &&visit) const
-        {
-            const int i0 = std::max(index(x - radius), iMin_), i1 = std::min(index(x + radius), iMax_);
-            const int j0 = std::max(index(y - radius), jMin_), j1 = std::min(index(y + radius), jMax_);
-            const double r2 = radius * radius;
-            for (int j = j0; j <= j1; ++j)
-                for (int i = i0; i <= i1; ++i)
-                {
-                    auto it = cells_.find(key(i, j));
-                    if (it == cells_.end())
-                        continue;
-                    for (const Entry &e : it->second)
-                    {
-                        const double dx = e.x - x, dy = e.y - y, d2 = dx * dx + dy * dy;
-                        if (d2 <= r2)
-                            visit(e, std::sqrt(d2));
-                    }
-                }
-        }
-
-        /// The entry nearest to (x, y); nullptr when empty.
-        const Entry *nearest(double x, double y) const
-        {
-            if (size_ == 0)
-                return nullptr;
-            const int ci = index(x), cj = index(y);
-            const Entry *best = nullptr;
-            double best2 = std::numeric_limits<double>::infinity();
-            const int maxRing = std::max({std::abs(ci - iMin_), std::abs(ci - iMax_), std::abs(cj - jMin_),
-                                          std::abs(cj - jMax_)});
-            for (int ring = 0; ring <= maxRing; ++ring)
-            {
-                // Cells of ring k are at least (k - 1) cells away from (x, y).
-                if (best != nullptr && (ring - 1) * cellSize_ > 0 &&
-                    ((ring - 1) * cellSize_) * ((ring - 1) * cellSize_) > best2)
-                    break;
-                for (int j = cj - ring; j <= cj + ring; ++j)
-                {
-                    if (j < jMin_ || j > jMax_)
-                        continue;
-                    const bool edgeRow = (j == cj - ring || j == cj + ring);
-                    for (int i = ci - ring; i <= ci + ring; i += (edgeRow || ring == 0) ? 1 : 2 * ring)
-                    {
-                        if (i < iMin_ || i > iMax_)
-                            continue;
-                        auto it = cells_.find(key(i, j));
-                        if (it == cells_.end())
-                            continue;
-                        for (const Entry &e : it->second)
-                        {
-                            const double dx = e.x - x, dy = e.y - y, d2 = dx * dx + dy * dy;
-                            if (d2 < best2)
-                            {
-                                best2 = d2;
-                                best = &e;
-                            }
-                        }
-                    }
-                }
-            }
-            return best;
-        }
-
-        template <typename Visit>
-        void forEach(Visit &&visit) const
-        {
-            for (const auto &cell : cells_)
-                for (const Entry &e : cell.second)
-                    visit(e);
-        }
-
-    private:
-        int index(double v) const
-        {
-            // Clamped in double: a huge or non-finite coordinate must not overflow the int conversion.
-            constexpr double kLimit = 1 << 30;
-            const double cell = std::floor(v / cellSize_);
-            return static_cast<int>(cell > kLimit ? kLimit : cell < -kLimit ? -kLimit : cell == cell ? cell : 0.0);
-        }
-        static std::uint64_t key(int i, int j)
-        {
-            return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(i)) << 32) | static_cast<std::uint32_t>(j);
-        }
-
         double cellSize_;
-        std::unordered_map<std::uint64_t, std::vector<Entry>> cells_;
+        std::vector<std::vector<Entry>> cells_;  ///< row-major, ni_ x nj_ cells from cell (i0_, j0_)
+        std::vector<Entry> overflow_;            ///< points whose cell the array could not grow to
         std::size_t size_ = 0;
-        int iMin_ = std::numeric_limits<int>::max(), iMax_ = std::numeric_limits<int>::min();
-        int jMin_ = std::numeric_limits<int>::max(), jMax_ = std::numeric_limits<int>::min();
+        int i0_ = 0, j0_ = 0;
+        int ni_ = 0, nj_ = 0;
     };
 }  // namespace ompl_dirt

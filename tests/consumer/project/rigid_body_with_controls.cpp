@@ -68,7 +68,7 @@ int main()
 
     ss.setup();
     // The demo plans for 10 s; here the budget is iterations, so that the run is the same on a loaded machine, and
-    // it ends at the first exact solution (seed 1: iteration 65,967, 27 s on a 2-core VM).
+    // it ends at the first exact solution (seed 1: iteration 65,967, 13 s on a 2-core VM).
     ob::PlannerStatus solved = ss.solve(
         ob::plannerOrTerminationCondition(ob::IterationTerminationCondition(200000),
                                           ob::exactSolnPlannerTerminationCondition(ss.getProblemDefinition())));
