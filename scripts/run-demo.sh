@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The main job: builds ompl_dirt (Release), benchmarks DIRT with each maneuver sampler against OMPL's SST and
+# The main job: builds ompl_dirt (Release), benchmarks DIRT with each maneuver sampler against SST and OMPL's
 # RRT on the embedded Greedy and Explore worlds, prints the paper's table and writes plots and plan pictures
 # to results/. Usage: scripts/run-demo.sh [--runs N] [--iterations N]   (defaults 10 runs, 20000 iterations)
 set -euo pipefail
