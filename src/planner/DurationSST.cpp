@@ -183,6 +183,14 @@ namespace ompl_dirt
         clear();
     }
 
+    void DurationSST::setProblemDefinition(const ob::ProblemDefinitionPtr &pdef)
+    {
+        const bool changed = pdef != pdef_;
+        ob::Planner::setProblemDefinition(pdef);
+        if (changed && storage_)
+            clear();
+    }
+
     void DurationSST::setup()
     {
         ob::Planner::setup();

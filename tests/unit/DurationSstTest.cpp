@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 #include <ompl/base/PlannerData.h>
+#include <ompl/base/ProblemDefinition.h>
 #include <ompl/control/PathControl.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/Exception.h>
@@ -183,4 +184,26 @@ TEST(CountingStatePropagatorTest, CountsEveryPropagationStep)
     si->freeState(start);
     si->freeState(through);
     si->freeState(direct);
+}
+
+TEST(DurationSstTest, ANewProblemDefinitionStartsANewTree)
+{
+    reseedOmpl(19);
+    Fixture f("Greedy");
+    ASSERT_EQ(f.problem.setup().solve(iterationBudget(10000)), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_TRUE(f.sst->statistics().solved());
+    TreadedVehicleProblem other(defaultWorld("Explore"));
+    auto sst = std::make_shared<DurationSST>(other.spaceInformation());
+    configureDurationSst(*sst);
+    sst->setProblemDefinition(other.setup().getProblemDefinition());
+    EXPECT_EQ(sst->solve(iterationBudget(50)), ob::PlannerStatus::APPROXIMATE_SOLUTION);
+    // The same planner given another problem definition of its space forgets its tree and statistics.
+    auto pdef = std::make_shared<ob::ProblemDefinition>(f.problem.spaceInformation());
+    pdef->addStartState(f.problem.setup().getProblemDefinition()->getStartState(0));
+    pdef->setGoal(f.problem.setup().getProblemDefinition()->getGoal());
+    f.sst->setProblemDefinition(pdef);
+    EXPECT_FALSE(f.sst->statistics().solved());
+    ob::PlannerData data(f.problem.spaceInformation());
+    f.sst->getPlannerData(data);
+    EXPECT_EQ(data.numVertices(), 0u);
 }

@@ -75,6 +75,8 @@ namespace ompl_dirt
         using ompl::base::Planner::solve;
         /// The tree (inactive nodes tagged 1), controls and durations on the edges, and the statistics as properties.
         void getPlannerData(ompl::base::PlannerData &data) const override;
+        /// A different problem definition starts a new tree (the same one keeps it, so solve() resumes).
+        void setProblemDefinition(const ompl::base::ProblemDefinitionPtr &pdef) override;
 
         /// Radius (in the selection metric) around a sample in which the cheapest active node is selected. >= 0.
         void setSelectionRadius(double radius);
