@@ -86,6 +86,9 @@ namespace
     public:
         virtual ~LoopCounter() = default;
         virtual unsigned long long loopIterations() const = 0;
+        /// The problem's propagation count when solve() returned (CountingStatePropagator), before the Benchmark
+        /// re-propagates the solution to check it; 0 without a counting propagator.
+        virtual unsigned long long propagationsAtReturn() const = 0;
     };
 
     template <class Base>
@@ -105,7 +108,13 @@ namespace
                 ++iterations_;
                 return false;
             });
-            return Base::solve(bounded);
+            const ob::PlannerStatus status = Base::solve(bounded);
+            const auto *si = dynamic_cast<const oc::SpaceInformation *>(this->getSpaceInformation().get());
+            const auto *counter = si == nullptr ? nullptr :
+                                  dynamic_cast<const ompl_dirt::CountingStatePropagator *>(
+                                      si->getStatePropagator().get());
+            propagations_ = counter == nullptr ? 0 : counter->count();
+            return status;
         }
         using ob::Planner::solve;
 
@@ -113,16 +122,22 @@ namespace
         {
             Base::clear();
             iterations_ = 0;
+            propagations_ = 0;
         }
 
         unsigned long long loopIterations() const override
         {
             return iterations_;
         }
+        unsigned long long propagationsAtReturn() const override
+        {
+            return propagations_;
+        }
 
     private:
         double budget_;
         unsigned long long iterations_ = 0;
+        unsigned long long propagations_ = 0;
     };
 
     /// One of the wall-time-budgeted planners of --planners.
@@ -671,7 +686,9 @@ namespace
                 duration = pdef->getSolutionPath()->as<oc::PathControl>()->length();
             run["solution duration REAL"] = formatNumber(duration, 17);
             run["run seed INTEGER"] = std::to_string(runSeed_);
-            run["propagations INTEGER"] = std::to_string(propagations_.count());
+            const auto *counted = dynamic_cast<const LoopCounter *>(&planner);
+            run["propagations INTEGER"] =
+                std::to_string(counted != nullptr ? counted->propagationsAtReturn() : propagations_.count());
 
             if (const auto *dirt = dynamic_cast<const ompl_dirt::DIRT *>(&planner))
                 dirtTimes_[dirt->getName()].push_back(dirt->statistics().planningTime);
@@ -808,6 +825,9 @@ namespace
                 dirt->setName("DIRT-" + sampler(problem.spaceInformation().get())->name() +
                               configurationLabel(lastPerName(applied), configuration.options));
                 dirt->setMaxIterations(line.timeBudget ? 0 : line.iterations);
+                if (std::find(set.names.begin(), set.names.end(), dirt->getName()) != set.names.end())
+                    throw UsageError("--config and --param make two DIRT configurations the same planner, " +
+                                     dirt->getName());
                 set.planners.push_back(dirt);
                 set.names.push_back(dirt->getName());
             }

@@ -143,7 +143,7 @@ namespace ompl_dirt
         declareParam<double>("selection_radius", this, &DurationSST::setSelectionRadius,
                              &DurationSST::getSelectionRadius, "0.:.1:100.");
         declareParam<double>("pruning_radius", this, &DurationSST::setPruningRadius, &DurationSST::getPruningRadius,
-                             "0.:.1:100.");
+                             "0.01:.1:100.");
         declareParam<double>("goal_bias", this, &DurationSST::setGoalBias, &DurationSST::getGoalBias, "0.:.05:1.");
         addPlannerProgressProperty("best cost REAL", [this] { return std::to_string(progressBestCost_.load()); });
     }
@@ -159,8 +159,9 @@ namespace ompl_dirt
 
     void DurationSST::setPruningRadius(double radius)
     {
-        if (!(radius >= 0.0 && std::isfinite(radius)))
-            throw ompl::Exception("DurationSST: pruning_radius must be finite and >= 0");
+        // Witnesses are never freed, so a radius of 0 (a witness per propagated end state) would grow without bound.
+        if (!(radius > 0.0 && std::isfinite(radius)))
+            throw ompl::Exception("DurationSST: pruning_radius must be finite and > 0");
         pruningRadius_ = radius;
     }
 
@@ -234,6 +235,8 @@ namespace ompl_dirt
         root->active = true;
         active_->add(root);
         Witness *witness = closestWitness(root->state);
+        if (witness == nullptr)
+            witness = addWitness(root->state);
         if (witness->representative == nullptr)
         {
             witness->representative = root;
@@ -273,8 +276,11 @@ namespace ompl_dirt
                 closest = witness;
                 closestDistance = distance;
             }
-        if (closest != nullptr)
-            return closest;
+        return closest;
+    }
+
+    DurationSST::Witness *DurationSST::addWitness(const ob::State *state)
+    {
         Witness *created = storage_->takeWitness(state);
         witnessIndex_->add(created);
         return created;
@@ -310,7 +316,10 @@ namespace ompl_dirt
             ++stats_.collisionRejected;
             return false;
         }
+        // As in the research implementation, the witness is found (or made) before the collision check.
         Witness *witness = closestWitness(end);
+        if (witness == nullptr)
+            witness = addWitness(end);
         if (witness->representative != nullptr && witness->representative->cost <= cost)
         {
             ++stats_.dominatedRejected;
@@ -482,7 +491,9 @@ namespace ompl_dirt
             }
             else
                 stateSampler_->sampleUniform(target);
-            extend(select(target));
+            // No node when every distance to the target is NaN (a projection that returns NaN): skip it.
+            if (Node *node = select(target))
+                extend(node);
         }
         stats_.planningTime += ompl::time::seconds(ompl::time::now() - solveStart_);
         updateNodeCounts();

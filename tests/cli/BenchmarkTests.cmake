@@ -440,6 +440,9 @@ ompl_dirt_benchmark_usage_test(time_budget_and_iterations ompl_dirt_benchmark
 ompl_dirt_benchmark_usage_test(time_budget_not_positive ompl_dirt_benchmark "--time-budget: '0'" ARGS --time-budget 0)
 ompl_dirt_benchmark_usage_test(unknown_config ompl_dirt_benchmark "--config: unknown configuration 'fast'"
                                ARGS --config default,fast)
+ompl_dirt_benchmark_usage_test(config_same_planner ompl_dirt_benchmark "make two DIRT configurations the same planner"
+                               ARGS --config default,classic --param dirt.cheapest_selection=0
+                                    --param dirt.informed_sampling=0)
 ompl_dirt_benchmark_usage_test(log_directory ompl_dirt_benchmark "no_such_dir" ARGS --log no_such_dir/out.log)
 ompl_dirt_benchmark_usage_test(param_unknown_planner ompl_dirt_benchmark
                                "--param: 'bogus\\.x=1' names no planner \\(expected dirt\\.NAME=VALUE"

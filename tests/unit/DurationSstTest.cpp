@@ -7,6 +7,7 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/Exception.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -156,6 +157,7 @@ TEST(DurationSstTest, RejectsBadParameters)
     Fixture f("Greedy");
     EXPECT_THROW(f.sst->setSelectionRadius(-1.0), ompl::Exception);
     EXPECT_THROW(f.sst->setPruningRadius(std::numeric_limits<double>::quiet_NaN()), ompl::Exception);
+    EXPECT_THROW(f.sst->setPruningRadius(0.0), ompl::Exception);  // witnesses would grow without bound
     EXPECT_THROW(f.sst->setGoalBias(1.5), ompl::Exception);
     EXPECT_TRUE(f.sst->params().setParam("pruning_radius", "0.5"));
     EXPECT_EQ(f.sst->getPruningRadius(), 0.5);
@@ -206,4 +208,15 @@ TEST(DurationSstTest, ANewProblemDefinitionStartsANewTree)
     ob::PlannerData data(f.problem.spaceInformation());
     f.sst->getPlannerData(data);
     EXPECT_EQ(data.numVertices(), 0u);
+}
+
+TEST(DurationSstTest, AProjectionThatGivesNaNDoesNotCrash)
+{
+    reseedOmpl(23);
+    Fixture f("Greedy");
+    // Every distance to a NaN point is NaN: no node is ever selected, and the run ends without a solution.
+    f.sst->setPlanarProjection([](const ob::State *) { return std::array<double, 2>{NAN, NAN}; });
+    const ob::PlannerStatus status = f.problem.setup().solve(iterationBudget(200));
+    EXPECT_NE(status, ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(f.sst->statistics().iterations, 200u);
 }

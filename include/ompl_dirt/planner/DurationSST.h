@@ -84,7 +84,7 @@ namespace ompl_dirt
         {
             return selectionRadius_;
         }
-        /// Radius of a witness's neighbourhood: one representative node per neighbourhood. >= 0.
+        /// Radius of a witness's neighbourhood: one representative node per neighbourhood. > 0.
         void setPruningRadius(double radius);
         double getPruningRadius() const
         {
@@ -115,7 +115,9 @@ namespace ompl_dirt
         Node *select(const ompl::base::State *target);
         /// One random extension of a selected node; true when it added a node.
         bool extend(Node *node);
+        /// The nearest witness within the pruning radius; nullptr when none.
         Witness *closestWitness(const ompl::base::State *state);
+        Witness *addWitness(const ompl::base::State *state);
         void replace(Node *old);
         void freeUpwards(Node *node);
         void release(Node *node);

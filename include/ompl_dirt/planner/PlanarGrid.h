@@ -114,31 +114,34 @@ namespace ompl_dirt
             };
             if (ni_ > 0)
             {
-                const int ci = index(x), cj = index(y);
-                const int iMax = i0_ + ni_ - 1, jMax = j0_ + nj_ - 1;
-                const int maxRing =
-                    std::max({std::abs(ci - i0_), std::abs(ci - iMax), std::abs(cj - j0_), std::abs(cj - jMax)});
+                // 64-bit: a clamped coordinate and an array grown past the clamp can differ by more than an int.
+                using Wide = std::int64_t;
+                const Wide ci = index(x), cj = index(y);
+                const Wide i0 = i0_, j0 = j0_, iMax = i0 + ni_ - 1, jMax = j0 + nj_ - 1;
+                const Wide maxRing = std::max({std::abs(ci - i0), std::abs(ci - iMax), std::abs(cj - j0),
+                                               std::abs(cj - jMax)});
                 // Rings nearer than the array's rectangle are empty: start at the first one that reaches it.
-                const int minRing = std::max({0, i0_ - ci, ci - iMax, j0_ - cj, cj - jMax});
-                for (int ring = minRing; ring <= maxRing; ++ring)
+                const Wide minRing = std::max({Wide(0), i0 - ci, ci - iMax, j0 - cj, cj - jMax});
+                for (Wide ring = minRing; ring <= maxRing; ++ring)
                 {
                     // Cells of ring k are at least (k - 1) cells away from (x, y).
-                    const double gap = (ring - 1) * cellSize_;
+                    const double gap = static_cast<double>(ring - 1) * cellSize_;
                     if (best != nullptr && gap > 0 && gap * gap > best2)
                         break;
-                    const int iLo = std::max(ci - ring, i0_), iHi = std::min(ci + ring, iMax);
-                    for (int j = std::max(cj - ring, j0_); j <= std::min(cj + ring, jMax); ++j)
+                    const Wide iLo = std::max(ci - ring, i0), iHi = std::min(ci + ring, iMax);
+                    for (Wide j = std::max(cj - ring, j0); j <= std::min(cj + ring, jMax); ++j)
                     {
+                        const int jj = static_cast<int>(j);
                         if (ring == 0 || j == cj - ring || j == cj + ring)
                         {
-                            for (int i = iLo; i <= iHi; ++i)
-                                for (const Entry &e : cell(i, j))
+                            for (Wide i = iLo; i <= iHi; ++i)
+                                for (const Entry &e : cell(static_cast<int>(i), jj))
                                     consider(e);
                             continue;
                         }
-                        for (const int i : {ci - ring, ci + ring})  // the ring's two side columns
-                            if (i >= i0_ && i <= iMax)
-                                for (const Entry &e : cell(i, j))
+                        for (const Wide i : {ci - ring, ci + ring})  // the ring's two side columns
+                            if (i >= i0 && i <= iMax)
+                                for (const Entry &e : cell(static_cast<int>(i), jj))
                                     consider(e);
                     }
                 }
