@@ -75,6 +75,16 @@ namespace
     // not a budget here, so it is set out of reach.
     constexpr double kMemoryLimitMb = 1024.0 * 1024.0;
 
+    /// The entry of `choices` (a table of structs with a `name`) named `name`; nullptr when none is.
+    template <class Choice>
+    const Choice *findNamed(const std::vector<Choice> &choices, const std::string &name)
+    {
+        for (const Choice &choice : choices)
+            if (choice.name == name)
+                return &choice;
+        return nullptr;
+    }
+
     // ---- Planners --------------------------------------------------------------------------------------------
 
     /// OMPL's RRT and SST evaluate the termination condition once per loop iteration, so this counts their
@@ -208,10 +218,7 @@ namespace
 
     const DirtConfiguration *findConfiguration(const std::string &name)
     {
-        for (const DirtConfiguration &configuration : dirtConfigurations())
-            if (configuration.name == name)
-                return &configuration;
-        return nullptr;
+        return findNamed(dirtConfigurations(), name);
     }
 
     /// "" for no change from the defaults, else "[name=value,...]": appended to a planner's name in the log.
@@ -233,10 +240,7 @@ namespace
 
     const TimedPlannerChoice *findTimedPlanner(const std::string &name)
     {
-        for (const TimedPlannerChoice &choice : timedPlannerChoices())
-            if (choice.name == name)
-                return &choice;
-        return nullptr;
+        return findNamed(timedPlannerChoices(), name);
     }
 
     /// One of DIRT's maneuver samplers (--sampler). A new sampler adds a line to samplerChoices(); DIRT is
@@ -297,10 +301,7 @@ namespace
 
     const SamplerChoice *findSampler(const std::string &name)
     {
-        for (const SamplerChoice &choice : samplerChoices())
-            if (choice.name == name)
-                return &choice;
-        return nullptr;
+        return findNamed(samplerChoices(), name);
     }
 
     std::string samplerNames()

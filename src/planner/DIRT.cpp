@@ -1,6 +1,7 @@
 #include "ompl_dirt/planner/DIRT.h"
 
 #include "ompl_dirt/planner/ControlDurationObjective.h"
+#include "ompl_dirt/planner/StateChecks.h"
 #include "ompl_dirt/planner/TreePath.h"
 
 #include <ompl/base/goals/GoalRegion.h>
@@ -391,11 +392,7 @@ namespace ompl_dirt
 
     bool DIRT::usable(const ob::State *state) const
     {
-        const ob::StateSpace &space = *si_->getStateSpace();
-        for (const ob::StateSpace::ValueLocation &location : valueLocations_)
-            if (!std::isfinite(*space.getValueAddressAtLocation(state, location)))
-                return false;
-        return si_->satisfiesBounds(state);
+        return finiteAndInBounds(*si_, valueLocations_, state);
     }
 
     void DIRT::clear()

@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "ompl_dirt/planner/ControlDurationObjective.h"
+#include "ompl_dirt/planner/StateChecks.h"
 #include "ompl_dirt/planner/TreePath.h"
 
 namespace ob = ompl::base;
@@ -216,11 +217,7 @@ namespace ompl_dirt
 
     bool DurationSST::usable(const ob::State *state) const
     {
-        const ob::StateSpace &space = *si_->getStateSpace();
-        for (const ob::StateSpace::ValueLocation &location : valueLocations_)
-            if (!std::isfinite(*space.getValueAddressAtLocation(state, location)))
-                return false;
-        return si_->satisfiesBounds(state);
+        return finiteAndInBounds(*si_, valueLocations_, state);
     }
 
     void DurationSST::startTree(const ob::State *start)
@@ -445,11 +442,11 @@ namespace ompl_dirt
         publishTreePath(*this, *siC_, node, node->cost, durationCost_, approximate, goalDistance);
     }
 
-    void DurationSST::updateNodeCounts()
+    void DurationSST::countNodes(DurationSstStatistics &statistics) const
     {
-        stats_.activeNodes = active_ ? active_->size() : 0;
-        stats_.inactiveNodes = storage_ ? storage_->alive - stats_.activeNodes : 0;
-        stats_.witnesses = storage_ ? storage_->witnesses.size() : 0;
+        statistics.activeNodes = active_ ? active_->size() : 0;
+        statistics.inactiveNodes = storage_ ? storage_->alive - statistics.activeNodes : 0;
+        statistics.witnesses = storage_ ? storage_->witnesses.size() : 0;
     }
 
     ob::PlannerStatus DurationSST::solve(const ob::PlannerTerminationCondition &ptc)
@@ -496,7 +493,7 @@ namespace ompl_dirt
                 extend(node);
         }
         stats_.planningTime += ompl::time::seconds(ompl::time::now() - solveStart_);
-        updateNodeCounts();
+        countNodes(stats_);
 
         if (bestGoalNode_ != nullptr)
             return ob::PlannerStatus::EXACT_SOLUTION;
@@ -532,10 +529,8 @@ namespace ompl_dirt
                 stack.push_back(c);
             }
         }
-        DurationSstStatistics statistics = stats_;
-        statistics.activeNodes = active_ ? active_->size() : 0;
-        statistics.inactiveNodes = storage_ ? storage_->alive - statistics.activeNodes : 0;
-        statistics.witnesses = storage_ ? storage_->witnesses.size() : 0;
+        DurationSstStatistics statistics = stats_;  // counted now: getPlannerData may be called mid-run
+        countNodes(statistics);
         statistics.writeProperties(data.properties);
     }
 }  // namespace ompl_dirt

@@ -40,9 +40,8 @@ namespace ompl_dirt
                 throw ompl::Exception("heuristic speed " + std::to_string(options.heuristicSpeed) +
                                       " m/s is below the vehicle's top planar speed " + std::to_string(topSpeed) +
                                       " m/s: the heuristic would not be admissible");
-            const std::shared_ptr<GoalDisc> goal = problem.goal();
-            dirt.setHeuristic([goal, speed = options.heuristicSpeed](const ompl::base::State *s) {
-                return goal->distanceGoal(s) / speed;
+            dirt.setHeuristic([&problem, speed = options.heuristicSpeed](const ompl::base::State *s) {
+                return problem.heuristic(s, speed);
             });
         }
         dirt.setPlanarRegionMetric(treadedPosition);

@@ -147,7 +147,12 @@ namespace ompl_dirt
 
     double TreadedVehicleProblem::heuristic(const ob::State *state) const
     {
-        return goal_->distanceGoal(state) / topSpeed_;
+        return heuristic(state, topSpeed_);
+    }
+
+    double TreadedVehicleProblem::heuristic(const ob::State *state, double speed) const
+    {
+        return goal_->distanceGoal(state) / speed;
     }
 
     double TreadedVehicleProblem::planarDistance(const ob::State *a, const ob::State *b)

@@ -125,7 +125,8 @@ namespace ompl_dirt
         void branchAndBound();
         void publishPath(const Node *node, bool approximate, double goalDistance);
         bool usable(const ompl::base::State *state) const;
-        void updateNodeCounts();
+        /// Fills the node and witness counts of `statistics` from the tree as it is now.
+        void countNodes(DurationSstStatistics &statistics) const;
 
         const ompl::control::SpaceInformation *siC_;
         double selectionRadius_ = 1.1;

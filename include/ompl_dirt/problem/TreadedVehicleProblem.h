@@ -116,6 +116,8 @@ namespace ompl_dirt
 
         /// Admissible time-to-goal (s): max(0, |(x, y) - goal centre| - goal radius) / maxPlanarSpeed(vehicle).
         double heuristic(const ompl::base::State *state) const;
+        /// The same at another speed (m/s): a larger one gives a weaker admissible heuristic.
+        double heuristic(const ompl::base::State *state, double speed) const;
         /// Planar Euclidean distance between the two states' (x, y) (m): DIRT's region metric here.
         static double planarDistance(const ompl::base::State *a, const ompl::base::State *b);
 
