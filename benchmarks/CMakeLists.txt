@@ -4,10 +4,17 @@ add_executable(ompl_dirt_microbenchmarks MicroBenchmarks.cpp)
 target_link_libraries(ompl_dirt_microbenchmarks PRIVATE ompl_dirt benchmark::benchmark)
 target_compile_options(ompl_dirt_microbenchmarks PRIVATE -Wall -Wextra)
 
-# DIRT against OMPL's SST and RRT with ompl::tools::Benchmark; its logs load into ompl_benchmark_statistics.
+# DIRT against OMPL's SST and RRT with ompl::tools::Benchmark; its logs load into ompl_benchmark_statistics. The
+# experiments are the library ompl_dirt_benchmarking (experiment/); the tool is its command line.
+add_library(ompl_dirt_benchmarking STATIC experiment/BenchmarkPlanners.cpp experiment/BenchmarkRunner.cpp
+                                          experiment/BenchmarkSummary.cpp experiment/Machine.cpp
+                                          experiment/RunRecorder.cpp)
+target_include_directories(ompl_dirt_benchmarking PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ompl_dirt_benchmarking PUBLIC ompl_dirt_cli ompl_dirt)
+target_compile_definitions(ompl_dirt_benchmarking PRIVATE OMPL_DIRT_BUILD_TYPE="$<CONFIG>")
+target_compile_options(ompl_dirt_benchmarking PRIVATE -Wall -Wextra -Wpedantic)
 add_executable(ompl_dirt_benchmark ompl_dirt_benchmark.cpp)
-target_link_libraries(ompl_dirt_benchmark PRIVATE ompl_dirt_cli ompl_dirt Boost::program_options)
-target_compile_definitions(ompl_dirt_benchmark PRIVATE OMPL_DIRT_BUILD_TYPE="$<CONFIG>")
+target_link_libraries(ompl_dirt_benchmark PRIVATE ompl_dirt_benchmarking Boost::program_options)
 target_compile_options(ompl_dirt_benchmark PRIVATE -Wall -Wextra -Wpedantic)
 
 # The paper's table and SVG plots from the database ompl_benchmark_statistics makes.

@@ -3,7 +3,8 @@
 //
 // The path of one plan through this file: main() -> parseCommandLine() -> loadWorldByPathOrName() (in
 // tools/common/ProblemArguments.cpp) -> TreadedVehicleProblem (state/control spaces, propagator, validity checker,
-// goal) -> makePlanner() -> applyPlannerParameters() (--param, tools/common/PlannerParameters.cpp) ->
+// goal) -> TreadedPlannerKind::make() (ompl_dirt/problem/TreadedPlanners.h) -> applyPlannerParameters() (--param,
+// tools/common/PlannerParameters.cpp) ->
 // SimpleSetup::solve(terminationCondition()) -> the report -> SvgWriter, writePathMatrix() (--path,
 // tools/common/PlanOutputs.cpp) and PlannerData::printGraphML() (--tree).
 
@@ -13,16 +14,13 @@
 #include "common/ProblemArguments.h"
 #include "ompl_dirt/io/SvgWriter.h"
 #include "ompl_dirt/problem/PlannerFactory.h"
-#include "ompl_dirt/planner/DurationSST.h"
-#include "ompl_dirt/planner/SSTWithProgress.h"
 #include "ompl_dirt/problem/Seeding.h"
+#include "ompl_dirt/problem/TreadedPlanners.h"
 #include "ompl_dirt/problem/TreadedVehicleProblem.h"
 #include "ompl_dirt/world/World.h"
 
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/control/PlannerData.h>
-#include <ompl/control/planners/rrt/RRT.h>
-#include <ompl/control/planners/sst/SST.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
@@ -57,99 +55,23 @@ namespace
     constexpr const char *kDefaultPlanner = "dirt";
     constexpr const char *kNoArgumentSvg = "greedy_plan.svg";
 
-    // ---- Planner choice ------------------------------------------------------------------------------------
-
-    /// One entry of --planner. To add a planner (DIRT: ompl_dirt::makeDirt(problem)), add a line to
-    /// plannerChoices(); --help, the --planner check and the error messages follow from the list.
-    struct PlannerChoice
-    {
-        std::string name;     ///< the --planner value
-        std::string summary;  ///< one line for --help
-        std::function<ob::PlannerPtr(const ompl_dirt::TreadedVehicleProblem &)> make;
-    };
-
-    const std::vector<PlannerChoice> &plannerChoices()
-    {
-        static const std::vector<PlannerChoice> choices = {
-            {"dirt", "DIRT with random maneuvers, keeps improving until the budget is spent",
-             [](const ompl_dirt::TreadedVehicleProblem &problem) { return ompl_dirt::makeDirt(problem); }},
-            {"rrt", "OMPL control RRT, stops at its first solution",
-             [](const ompl_dirt::TreadedVehicleProblem &problem) {
-                 return std::make_shared<oc::RRT>(problem.spaceInformation());
-             }},
-            {"sst", "SST minimising the duration (radii on the planar distance), keeps improving until the budget is "
-                    "spent",
-             [](const ompl_dirt::TreadedVehicleProblem &problem) {
-                 auto sst = std::make_shared<ompl_dirt::DurationSST>(problem.spaceInformation());
-                 ompl_dirt::configureDurationSst(*sst);
-                 sst->setName("SST");
-                 return sst;
-             }},
-            {"sst-ompl", "OMPL's control SST (optimises a lower bound of the duration), keeps improving until the "
-                         "budget is spent",
-             [](const ompl_dirt::TreadedVehicleProblem &problem) {
-                 auto sst = std::make_shared<ompl_dirt::SSTWithProgress>(problem.spaceInformation());
-                 sst->setName("SST-OMPL");
-                 return sst;
-             }},
-        };
-        return choices;
-    }
-
-    std::string plannerNames()
-    {
-        std::string names;
-        for (const PlannerChoice &choice : plannerChoices())
-            names += (names.empty() ? "" : ", ") + choice.name;
-        return names;
-    }
+    /// DIRT's maneuver sampler is --sampler's: the planner's name and the models to load follow from it.
+    const std::vector<cli::ReservedParameter> kReservedParameters = {{"dirt", "maneuver_sampler", "--sampler"}};
 
     std::string plannerSummaries()
     {
         std::string text;
-        for (const PlannerChoice &choice : plannerChoices())
-            text += "; " + choice.name + ": " + choice.summary;
+        for (const ompl_dirt::TreadedPlannerKind &kind : ompl_dirt::treadedPlannerKinds())
+            text += "; " + kind.name + ": " + kind.summary;
         return text;
     }
 
     std::vector<std::string> plannerKinds()
     {
         std::vector<std::string> kinds;
-        for (const PlannerChoice &choice : plannerChoices())
-            kinds.push_back(choice.name);
+        for (const ompl_dirt::TreadedPlannerKind &kind : ompl_dirt::treadedPlannerKinds())
+            kinds.push_back(kind.name);
         return kinds;
-    }
-
-    /// DIRT's maneuver sampler is --sampler's: the planner's name and the models to load follow from it.
-    const std::vector<cli::ReservedParameter> kReservedParameters = {{"dirt", "maneuver_sampler", "--sampler"}};
-
-    const PlannerChoice *findPlanner(const std::string &name)
-    {
-        for (const PlannerChoice &choice : plannerChoices())
-            if (choice.name == name)
-                return &choice;
-        return nullptr;
-    }
-
-    /// The planner for `problem`; the problem outlives it (planners may keep references into the problem).
-    ob::PlannerPtr makePlanner(const std::string &name, const ompl_dirt::TreadedVehicleProblem &problem)
-    {
-        const PlannerChoice *choice = findPlanner(name);
-        if (choice == nullptr)
-            throw UsageError("unknown planner '" + name + "' (expected one of: " + plannerNames() + ")");
-        return choice->make(problem);
-    }
-
-    // ---- Termination -----------------------------------------------------------------------------------------
-
-    /// Stops a planner after `iterations` loop iterations. OMPL's RRT and SST keep no iteration counter one
-    /// could bound, but their loop, `while (ptc == false)`, evaluates the condition exactly once per iteration:
-    /// the condition counts its own evaluations and reports true on evaluation iterations + 1. Copies share
-    /// the counter. Only meaningful for planners that check the condition once per iteration.
-    ob::PlannerTerminationCondition iterationTerminationCondition(unsigned long long iterations)
-    {
-        auto evaluations = std::make_shared<unsigned long long>(0);
-        return ob::PlannerTerminationCondition([evaluations, iterations] { return ++*evaluations > iterations; });
     }
 
     // ---- Command line --------------------------------------------------------------------------------------
@@ -159,7 +81,7 @@ namespace
         bool help = false;
         std::string world = kDefaultWorld;             ///< a world file, or the name of an embedded world
         std::string planner = kDefaultPlanner;         ///< a PlannerChoice name
-        std::string sampler = "random";                ///< maneuver sampler of DIRT, or RRT's directed sampler
+        std::string sampler = ompl_dirt::ManeuverSamplerRegistry::randomSamplerName();  ///< DIRT's or RRT's
         std::string models;                            ///< model directory; empty: the shipped models
         std::optional<std::uint32_t> seed;             ///< unseeded when empty
         std::optional<double> seconds;                 ///< planning time budget (s); kDefaultSeconds when empty
@@ -182,7 +104,8 @@ namespace
              "world file (format: docs/world-format.md). When no file FILE exists, FILE may name an embedded "
              "world instead: Greedy or Explore (case-insensitive). Default: Greedy.")
             ("planner", po::value<std::string>()->value_name("NAME"),
-             ("control planner, one of " + plannerNames() + " (default " + kDefaultPlanner + ")" + plannerSummaries())
+             ("control planner, one of " + ompl_dirt::treadedPlannerNames() + " (default " + kDefaultPlanner + ")" +
+              plannerSummaries())
                  .c_str())
             ("seed", po::value<std::string>()->value_name("N"),
              "seed OMPL's random number generators (1 to 4294967295) before anything is built; with "
@@ -207,8 +130,9 @@ namespace
              "rrt: intermediate_states; an unknown NAME's error lists them all. Bools are 0, 1, true or false")
             ("quiet", po::bool_switch(), "show only OMPL warnings and errors (OMPL log level warn)")
             ("sampler", po::value<std::string>()->value_name("NAME"),
-             "maneuver sampler: random (default), curated, fc-exploit, fc-all, conv-exploit or conv-all (the "
-             "learned ones use --models); for dirt its maneuver sets, for rrt its directed control sampler")
+             ("maneuver sampler, one of " + ompl_dirt::samplerCatalogNames() +
+              " (default random; the learned ones use --models); for dirt its maneuver sets, for rrt its directed "
+              "control sampler").c_str())
             ("models", po::value<std::string>()->value_name("DIR"),
              "directory with fc.model and conv.model (default: the shipped models, $OMPL_DIRT_MODELS if set)");
         cli::addProblemFlags(options);
@@ -253,9 +177,9 @@ namespace
             line.world = cli::requireNonEmpty("world", *world, "file name");
         if (const auto planner = text("planner"))
         {
-            if (findPlanner(*planner) == nullptr)
+            if (ompl_dirt::findTreadedPlannerKind(*planner) == nullptr)
                 throw UsageError("--planner: unknown planner '" + *planner + "' (expected one of: " +
-                                 plannerNames() + ")");
+                                 ompl_dirt::treadedPlannerNames() + ")");
             line.planner = *planner;
         }
         if (const auto seed = text("seed"))
@@ -271,13 +195,9 @@ namespace
         line.quiet = vm["quiet"].as<bool>();
         if (const auto sampler = text("sampler"))
         {
-            static const std::vector<std::string> known = {"random",  "curated",      "fc-exploit",
-                                                           "fc-all",  "conv-exploit", "conv-all"};
-            if (std::find(known.begin(), known.end(), *sampler) == known.end())
-                throw UsageError("--sampler: unknown sampler '" + *sampler +
-                                 "' (expected random, curated, fc-exploit, fc-all, conv-exploit or conv-all)");
-            if (line.planner == "sst")
-                throw UsageError("--sampler: sst samples plain controls; use dirt or rrt");
+            cli::requireCatalogSampler(*sampler);
+            if (line.planner != "dirt" && line.planner != "rrt")
+                throw UsageError("--sampler: " + line.planner + " samples plain controls; use dirt or rrt");
             line.sampler = *sampler;
         }
         if (const auto models = text("models"))
@@ -301,33 +221,6 @@ namespace
 
     // ---- Planning and report -------------------------------------------------------------------------------
 
-    const char *statusName(ob::PlannerStatus::StatusType status)
-    {
-        switch (status)
-        {
-            case ob::PlannerStatus::UNKNOWN:
-                return "UNKNOWN";
-            case ob::PlannerStatus::INVALID_START:
-                return "INVALID_START";
-            case ob::PlannerStatus::INVALID_GOAL:
-                return "INVALID_GOAL";
-            case ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE:
-                return "UNRECOGNIZED_GOAL_TYPE";
-            case ob::PlannerStatus::TIMEOUT:
-                return "TIMEOUT";
-            case ob::PlannerStatus::APPROXIMATE_SOLUTION:
-                return "APPROXIMATE_SOLUTION";
-            case ob::PlannerStatus::EXACT_SOLUTION:
-                return "EXACT_SOLUTION";
-            case ob::PlannerStatus::CRASH:
-                return "CRASH";
-            case ob::PlannerStatus::ABORT:
-                return "ABORT";
-            default:
-                return "UNKNOWN";
-        }
-    }
-
     std::string budgetText(const CommandLine &line)
     {
         std::ostringstream text;
@@ -349,33 +242,29 @@ namespace
         const ompl_dirt::World world = cli::loadWorldByPathOrName(line.world, footprint);
         ompl_dirt::TreadedVehicleProblem problem(world, line.problem);
         oc::SimpleSetup &setup = problem.setup();
-        ompl_dirt::LearnedModels models;
-        if (line.sampler != "random" && line.sampler != "curated")
-            models = cli::loadModelsFlag(line.models);
-        // DIRT registers every sampler by name; RRT borrows the chosen one as its directed control sampler.
-        const std::shared_ptr<ompl_dirt::DIRT> registry = ompl_dirt::makeDirt(problem, models);
-        if (line.planner == "rrt" && line.sampler != "random")
-        {
-            registry->setManeuverSamplerName(line.sampler);
-            problem.spaceInformation()->setDirectedControlSamplerAllocator(
-                [registry](const oc::SpaceInformation *si) -> oc::DirectedControlSamplerPtr {
-                    return registry->maneuverSamplerAllocator()(si);
-                });
-        }
-        const ob::PlannerPtr planner = line.planner == "dirt" ? registry : makePlanner(line.planner, problem);
+        const ompl_dirt::LearnedModels models = cli::modelsFlag(line.models);
+        const ob::PlannerPtr planner = ompl_dirt::findTreadedPlannerKind(line.planner)->make(problem, models);
         // Before the planner is renamed, so that errors name it plainly ("DIRT"), and before its setup.
         const std::vector<cli::PlannerParameter> parameters =
             cli::applyPlannerParameters(*planner, line.planner, line.parameters, kReservedParameters);
         if (auto *dirt = dynamic_cast<ompl_dirt::DIRT *>(planner.get()))
         {
-            dirt->setManeuverSamplerName(line.sampler);
-            dirt->setName("DIRT-" + dirt->maneuverSamplerAllocator()(problem.spaceInformation().get())->name());
+            cli::selectSampler(*dirt, line.sampler);
+            dirt->setName("DIRT-" + dirt->maneuverSamplerRegistry().label(line.sampler));
+        }
+        else if (line.sampler != ompl_dirt::ManeuverSamplerRegistry::randomSamplerName())
+        {
+            // RRT's directed control sampler.
+            const ompl_dirt::ManeuverSamplerAllocator sampler =
+                cli::samplerAllocator(ompl_dirt::treadedSamplerRegistry(problem, models), line.sampler);
+            problem.spaceInformation()->setDirectedControlSamplerAllocator(
+                [sampler](const oc::SpaceInformation *si) -> oc::DirectedControlSamplerPtr { return sampler(si); });
         }
         setup.setPlanner(planner);
         setup.setup();
 
         const ob::PlannerStatus status =
-            line.iterations ? setup.solve(iterationTerminationCondition(*line.iterations))
+            line.iterations ? setup.solve(ompl_dirt::iterationTerminationCondition(*line.iterations))
                             : setup.solve(ob::timedPlannerTerminationCondition(line.seconds.value_or(kDefaultSeconds)));
 
         oc::PlannerData tree(problem.spaceInformation());
@@ -403,7 +292,7 @@ namespace
         }
         std::cout << "seed:           " << (line.seed ? std::to_string(*line.seed) : std::string("none")) << "\n"
                   << "budget:         " << budgetText(line) << "\n"
-                  << "status:         " << statusName(statusType) << "\n"
+                  << "status:         " << cli::statusName(statusType) << "\n"
                   << "duration:       " << duration.str() << "\n";
         if (statusType == ob::PlannerStatus::APPROXIMATE_SOLUTION)
             std::cout << "goal distance:  " << std::setprecision(3)
@@ -420,7 +309,7 @@ namespace
             std::ostringstream title;
             title << std::fixed << std::setprecision(1) << world.name << ": " << setup.getPlanner()->getName()
                   << ", seed " << (line.seed ? std::to_string(*line.seed) : std::string("none")) << ", "
-                  << budgetText(line) << " -> " << statusName(statusType) << ", duration " << duration.str()
+                  << budgetText(line) << " -> " << cli::statusName(statusType) << ", duration " << duration.str()
                   << ", tree " << tree.numVertices() << " vertices";
             svg.setTitle(title.str());
             svg.addTree(tree);

@@ -222,9 +222,6 @@ namespace ompl_dirt
         declareParam<double>("goal_bias", this, &DIRT::setGoalBias, &DIRT::getGoalBias, "0.:.05:1.");
         declareParam<std::string>("maneuver_sampler", this, &DIRT::setManeuverSamplerName,
                                   &DIRT::getManeuverSamplerName);
-        registeredSamplers_["random"] = [](const oc::SpaceInformation *si) -> ManeuverSamplerPtr {
-            return std::make_shared<RandomManeuverSampler>(si);
-        };
         declareParam<unsigned int>("max_iterations", this, &DIRT::setMaxIterations, &DIRT::getMaxIterations,
                                    "0:1000:1000000");
         declareParam<double>("cheapest_selection", this, &DIRT::setCheapestSelection, &DIRT::getCheapestSelection,
@@ -310,20 +307,29 @@ namespace ompl_dirt
     {
         if (name.empty() || !allocator)
             throw ompl::Exception(getName(), "a registered maneuver sampler needs a name and an allocator");
-        registeredSamplers_[name] = std::move(allocator);
+        if (ManeuverSamplerRegistry::nameOf(name) != name)
+            throw ompl::Exception(getName(), "maneuver sampler names are lower case: '" + name + "'");
+        samplers_.add(name, "registered by the user", [allocator = std::move(allocator)] { return allocator; });
+    }
+
+    void DIRT::setManeuverSamplerRegistry(ManeuverSamplerRegistry registry)
+    {
+        samplers_ = std::move(registry);
+        setManeuverSamplerName(ManeuverSamplerRegistry::randomSamplerName());
     }
 
     void DIRT::setManeuverSamplerName(const std::string &name)
     {
-        const auto it = registeredSamplers_.find(name);
-        if (it == registeredSamplers_.end())
+        ManeuverSamplerAllocator allocator;
+        try
         {
-            std::string known;
-            for (const auto &entry : registeredSamplers_)
-                known += (known.empty() ? "" : ", ") + entry.first;
-            throw ompl::Exception(getName(), "unknown maneuver sampler '" + name + "' (registered: " + known + ")");
+            allocator = samplers_.allocator(name);
         }
-        setManeuverSamplerAllocator(it->second);
+        catch (const ompl::Exception &e)
+        {
+            throw ompl::Exception(getName(), e.what());
+        }
+        setManeuverSamplerAllocator(std::move(allocator));
         samplerName_ = name;
     }
 

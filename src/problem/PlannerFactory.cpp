@@ -21,11 +21,42 @@ namespace ompl_dirt
         return OMPL_DIRT_INSTALLED_MODEL_DIR;
     }
 
+    namespace
+    {
+        std::shared_ptr<const ManeuverNetworkModel> loadModel(const std::string &directory,
+                                                              NetworkArchitecture architecture)
+        {
+            const char *file = architecture == NetworkArchitecture::FC ? "fc.model" : "conv.model";
+            return std::make_shared<const ManeuverNetworkModel>(
+                loadModelFile((std::filesystem::path(directory) / file).string()));
+        }
+    }  // namespace
+
+    LearnedModels LearnedModels::fromDirectory(const std::string &directory)
+    {
+        return {nullptr, nullptr, directory};
+    }
+
     LearnedModels loadLearnedModels(const std::string &directory)
     {
-        const std::filesystem::path dir(directory);
-        return {std::make_shared<const ManeuverNetworkModel>(loadModelFile((dir / "fc.model").string())),
-                std::make_shared<const ManeuverNetworkModel>(loadModelFile((dir / "conv.model").string()))};
+        return {loadModel(directory, NetworkArchitecture::FC), loadModel(directory, NetworkArchitecture::Conv), {}};
+    }
+
+    ManeuverSamplerRegistry treadedSamplerRegistry(const TreadedVehicleProblem &problem, const LearnedModels &models)
+    {
+        SamplerContext context;
+        context.si = problem.spaceInformation().get();
+        context.heuristic = [&problem](const ompl::base::State *s) { return problem.heuristic(s); };
+        context.projection = treadedPosition;
+        context.world = &problem.world();
+        context.topSpeed = problem.options().vehicle.maxTreadSpeed;
+        context.model = [models](NetworkArchitecture architecture) -> std::shared_ptr<const ManeuverNetworkModel> {
+            const auto &given = architecture == NetworkArchitecture::FC ? models.fc : models.conv;
+            if (given || models.directory.empty())
+                return given;
+            return loadModel(models.directory, architecture);
+        };
+        return makeSamplerRegistry(context);
     }
 
     void configureDirt(DIRT &dirt, const TreadedVehicleProblem &problem, const LearnedModels &models,
@@ -58,16 +89,7 @@ namespace ompl_dirt
             }
             return std::isfinite(closest) ? closest / topSpeed : 0.0;
         });
-        dirt.registerManeuverSampler("curated", curatedSamplerAllocator(problem));
-        for (const auto &[prefix, model] : {std::pair<std::string, std::shared_ptr<const ManeuverNetworkModel>>{
-                                                "fc", models.fc},
-                                            {"conv", models.conv}})
-            if (model)
-            {
-                dirt.registerManeuverSampler(prefix + "-exploit",
-                                             learnedSamplerAllocator(problem, model, LearnedMode::Exploit));
-                dirt.registerManeuverSampler(prefix + "-all", learnedSamplerAllocator(problem, model, LearnedMode::All));
-            }
+        dirt.setManeuverSamplerRegistry(treadedSamplerRegistry(problem, models));
     }
 
     std::shared_ptr<DIRT> makeDirt(const TreadedVehicleProblem &problem, const LearnedModels &models,
@@ -94,5 +116,13 @@ namespace ompl_dirt
     {
         return curatedSamplerAllocator([&problem](const ompl::base::State *s) { return problem.heuristic(s); },
                                        treadedPosition, options);
+    }
+
+    ManeuverSamplerAllocator learnedSamplerAllocator(const TreadedVehicleProblem &problem,
+                                                     std::shared_ptr<const ManeuverNetworkModel> model,
+                                                     LearnedMode mode)
+    {
+        return learnedSamplerAllocator(*problem.spaceInformation(), problem.world(),
+                                       problem.options().vehicle.maxTreadSpeed, std::move(model), mode);
     }
 }  // namespace ompl_dirt

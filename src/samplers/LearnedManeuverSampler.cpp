@@ -1,6 +1,5 @@
 #include "ompl_dirt/samplers/LearnedManeuverSampler.h"
 
-#include "ompl_dirt/problem/TreadedVehicleProblem.h"
 #include "ompl_dirt/vehicle/TreadedVehicle.h"
 
 #include <ompl/control/spaces/RealVectorControlSpace.h>
@@ -128,7 +127,7 @@ namespace ompl_dirt
 
     std::string LearnedManeuverSampler::name() const
     {
-        return architectureName(network_.config().architecture) + "-" + learnedModeName(mode_);
+        return learnedSamplerLabel(network_.config().architecture, mode_);
     }
 
     std::size_t LearnedManeuverSampler::doSampleManeuverSet(const ob::State *state, std::vector<Maneuver> &maneuvers)
@@ -154,15 +153,19 @@ namespace ompl_dirt
         return maneuvers.size();
     }
 
-    ManeuverSamplerAllocator learnedSamplerAllocator(const TreadedVehicleProblem &problem,
-                                                     std::shared_ptr<const ManeuverNetworkModel> model,
+    std::string learnedSamplerLabel(NetworkArchitecture architecture, LearnedMode mode)
+    {
+        return architectureName(architecture) + "-" + learnedModeName(mode);
+    }
+
+    ManeuverSamplerAllocator learnedSamplerAllocator(const oc::SpaceInformation &si, const World &world,
+                                                     double topSpeed, std::shared_ptr<const ManeuverNetworkModel> model,
                                                      LearnedMode mode)
     {
         if (!model)
             throw ompl::Exception("learnedSamplerAllocator: no model");
-        checkLearnedModel(*problem.spaceInformation(), *model);
-        auto maps = std::make_shared<const LocalMapExtractor>(problem.world(), model->config.maps,
-                                                              problem.options().vehicle.maxTreadSpeed);
+        checkLearnedModel(si, *model);
+        auto maps = std::make_shared<const LocalMapExtractor>(world, model->config.maps, topSpeed);
         return [maps, model, mode](const oc::SpaceInformation *si) -> ManeuverSamplerPtr {
             return std::make_shared<LearnedManeuverSampler>(si, maps, model, mode);
         };

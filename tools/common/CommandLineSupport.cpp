@@ -26,6 +26,29 @@ namespace ompl_dirt::cli
 
     // ---- Flag values -----------------------------------------------------------------------------------------
 
+    std::vector<std::string> parseNameList(const std::string &flag, const std::string &text,
+                                           const std::vector<std::string> &known, const std::string &what)
+    {
+        std::vector<std::string> items;
+        std::string item;
+        std::istringstream in(text);
+        while (std::getline(in, item, ','))
+            items.push_back(item);
+        if (!text.empty() && text.back() == ',')
+            items.emplace_back();
+        std::vector<std::string> names;
+        for (const std::string &name : items)
+        {
+            if (std::find(known.begin(), known.end(), name) == known.end())
+                throw UsageError("--" + flag + ": unknown " + what + " '" + name +
+                                 "' (expected a comma-separated list of " + join(known) + ")");
+            if (std::find(names.begin(), names.end(), name) != names.end())
+                throw UsageError("--" + flag + ": '" + name + "' is listed twice");
+            names.push_back(name);
+        }
+        return names;
+    }
+
     void badValue(const std::string &flag, const std::string &value, const std::string &expected)
     {
         throw UsageError("--" + flag + ": '" + value + "' is not " + expected);

@@ -75,6 +75,11 @@ namespace ompl_dirt::cli
     double parsePositiveNumber(const std::string &flag, const std::string &value, double max,
                                const std::string &what = "a number");
 
+    /// The comma-separated names of `text` ("a,b"), each one of `known`: UsageError "--<flag>: unknown <what>
+    /// '<name>' (expected a comma-separated list of <known>)" or "--<flag>: '<name>' is listed twice".
+    std::vector<std::string> parseNameList(const std::string &flag, const std::string &text,
+                                           const std::vector<std::string> &known, const std::string &what);
+
     /// `value` unless it is empty; then throws UsageError "--<flag>: empty <what>" (what: "file name", ...).
     const std::string &requireNonEmpty(const std::string &flag, const std::string &value, const std::string &what);
 

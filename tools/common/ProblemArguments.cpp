@@ -40,16 +40,35 @@ namespace ompl_dirt::cli
                          "' (nor an embedded world of that name: " + join(defaultWorldNames()) + ")");
     }
 
-    LearnedModels loadModelsFlag(const std::string &directory)
+    LearnedModels modelsFlag(const std::string &directory)
+    {
+        return LearnedModels::fromDirectory(directory.empty() ? shippedModelDirectory() : directory);
+    }
+
+    void requireCatalogSampler(const std::string &name)
+    {
+        for (const SamplerDescription &sampler : samplerCatalog())
+            if (sampler.name == name)
+                return;
+        throw UsageError("--sampler: unknown sampler '" + name + "' (expected one of: " + samplerCatalogNames() + ")");
+    }
+
+    ManeuverSamplerAllocator samplerAllocator(const ManeuverSamplerRegistry &registry, const std::string &name)
     {
         try
         {
-            return loadLearnedModels(directory.empty() ? shippedModelDirectory() : directory);
+            return registry.allocator(name);
         }
-        catch (const std::exception &e)
+        catch (const ModelFileError &e)
         {
             throw UsageError(std::string("--models: ") + e.what());
         }
+    }
+
+    void selectSampler(DIRT &dirt, const std::string &name)
+    {
+        samplerAllocator(dirt.maneuverSamplerRegistry(), name);  // made once, here, for its errors
+        dirt.setManeuverSamplerName(name);
     }
 
     void addProblemFlags(po::options_description &options)

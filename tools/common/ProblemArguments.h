@@ -18,9 +18,19 @@ namespace ompl_dirt::cli
     /// neither.
     World loadWorldByPathOrName(const std::string &spec, const Footprint &footprint);
 
-    /// The learned samplers' models from the --models directory, the shipped ones when `directory` is empty.
-    /// A missing or bad model file is a UsageError naming --models.
-    LearnedModels loadModelsFlag(const std::string &directory);
+    /// The learned samplers' models from the --models directory, the shipped ones when `directory` is empty; each
+    /// is read when a learned sampler first needs it (samplerAllocator(), selectSampler()).
+    LearnedModels modelsFlag(const std::string &directory);
+
+    /// UsageError "--sampler: unknown sampler ..." unless `name` is in samplerCatalog().
+    void requireCatalogSampler(const std::string &name);
+
+    /// The allocator of the sampler `name` of `registry`, made now; a model file that does not load is a UsageError
+    /// naming --models.
+    ManeuverSamplerAllocator samplerAllocator(const ManeuverSamplerRegistry &registry, const std::string &name);
+
+    /// Selects --sampler `name` in `dirt` (its "maneuver_sampler"), with samplerAllocator()'s errors.
+    void selectSampler(DIRT &dirt, const std::string &name);
 
     /// Appends --integrator, --min-steps and --max-steps, with their help, to `options`.
     void addProblemFlags(boost::program_options::options_description &options);

@@ -3,6 +3,7 @@
 #include "ompl_dirt/planner/DirtStatistics.h"
 #include "ompl_dirt/planner/StateIndex.h"
 #include "ompl_dirt/samplers/ManeuverSampler.h"
+#include "ompl_dirt/samplers/ManeuverSamplerRegistry.h"
 
 #include <ompl/base/OptimizationObjective.h>
 #include <ompl/base/Planner.h>
@@ -158,9 +159,17 @@ namespace ompl_dirt
         /// Where maneuver sets come from. Default: RandomManeuverSampler.
         void setManeuverSamplerAllocator(ManeuverSamplerAllocator allocator);
         /// Makes a sampler selectable by name through the "maneuver_sampler" parameter (e.g. from a benchmark's
-        /// parameter sweep). "random" is always registered.
+        /// parameter sweep); `name` is used as it is. "random" is always registered.
         void registerManeuverSampler(const std::string &name, ManeuverSamplerAllocator allocator);
-        /// Selects a registered sampler; throws ompl::Exception for an unknown name.
+        /// The samplers "maneuver_sampler" selects from (e.g. treadedSamplerRegistry()); every registry has
+        /// "random", to which the selection goes back.
+        void setManeuverSamplerRegistry(ManeuverSamplerRegistry registry);
+        const ManeuverSamplerRegistry &maneuverSamplerRegistry() const
+        {
+            return samplers_;
+        }
+        /// Selects a registered sampler, making its allocator if it is the first use; throws ompl::Exception for
+        /// an unknown name and what making it throws (e.g. a model file that does not load).
         void setManeuverSamplerName(const std::string &name);
         std::string getManeuverSamplerName() const
         {
@@ -246,8 +255,8 @@ namespace ompl_dirt
         PlanarProjectionFn projection_;
         double cellSize_ = 2.0;
         ManeuverSamplerAllocator samplerAllocator_;
-        std::map<std::string, ManeuverSamplerAllocator> registeredSamplers_;
-        std::string samplerName_ = "random";
+        ManeuverSamplerRegistry samplers_;
+        std::string samplerName_ = ManeuverSamplerRegistry::randomSamplerName();
         ManeuverSamplerPtr maneuverSampler_;
         ManeuverSetObserver observer_;
 

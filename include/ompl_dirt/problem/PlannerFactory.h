@@ -5,16 +5,23 @@
 #include "ompl_dirt/problem/TreadedVehicleProblem.h"
 #include "ompl_dirt/samplers/CuratedManeuverSampler.h"
 #include "ompl_dirt/samplers/LearnedManeuverSampler.h"
+#include "ompl_dirt/samplers/ManeuverSamplerRegistry.h"
 
 #include <memory>
+#include <string>
 
 namespace ompl_dirt
 {
-    /// Trained networks for the learned samplers; either may be empty.
+    /// Trained networks for the learned samplers: given, or read from `directory` when a learned sampler of that
+    /// architecture is first used. Any may be empty.
     struct LearnedModels
     {
         std::shared_ptr<const ManeuverNetworkModel> fc;
         std::shared_ptr<const ManeuverNetworkModel> conv;
+        std::string directory;  ///< holds fc.model and conv.model; read only for a model not given
+
+        /// The models of `directory`, each read when first needed (a missing file throws ModelFileError then).
+        static LearnedModels fromDirectory(const std::string &directory);
     };
 
     /// Where the shipped models are: $OMPL_DIRT_MODELS if set, else the source tree's models/ when it exists,
@@ -31,9 +38,15 @@ namespace ompl_dirt
         double heuristicSpeed = 0.0;
     };
 
+    /// The maneuver samplers of samplerCatalog() for a treaded-vehicle problem: the problem's time heuristic and
+    /// (x, y) trajectories for the curated one, its world and `models` for the learned ones (loaded on first use).
+    /// The problem must outlive the registry.
+    ManeuverSamplerRegistry treadedSamplerRegistry(const TreadedVehicleProblem &problem,
+                                                   const LearnedModels &models = {});
+
     /// Sets up `dirt` for a treaded-vehicle problem: the time heuristic, the planar (x, y) region metric, and
-    /// the samplers selectable by the "maneuver_sampler" parameter: "random" (default), "curated", and for each
-    /// model given "fc-exploit", "fc-all", "conv-exploit", "conv-all". The problem must outlive the planner.
+    /// treadedSamplerRegistry(problem, models) for the "maneuver_sampler" parameter. The problem must outlive the
+    /// planner.
     /// Throws ompl::Exception for a heuristic speed below the vehicle's top speed (inadmissible).
     void configureDirt(DIRT &dirt, const TreadedVehicleProblem &problem, const LearnedModels &models = {},
                        const DirtProblemOptions &options = {});
@@ -51,4 +64,9 @@ namespace ompl_dirt
     /// The curated sampler for a treaded-vehicle problem: the problem's time heuristic, (x, y) trajectories.
     ManeuverSamplerAllocator curatedSamplerAllocator(const TreadedVehicleProblem &problem,
                                                      const CuratedSamplerOptions &options = {});
+
+    /// A learned sampler for a treaded-vehicle problem: its world, the time heuristic at the top tread speed.
+    ManeuverSamplerAllocator learnedSamplerAllocator(const TreadedVehicleProblem &problem,
+                                                     std::shared_ptr<const ManeuverNetworkModel> model,
+                                                     LearnedMode mode);
 }  // namespace ompl_dirt

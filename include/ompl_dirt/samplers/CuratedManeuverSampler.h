@@ -50,6 +50,9 @@ namespace ompl_dirt
     class CuratedManeuverSampler : public ManeuverSampler
     {
     public:
+        /// name(), and the label of this sampler in planner names.
+        static constexpr const char *kName = "Curated";
+
         CuratedManeuverSampler(const ompl::control::SpaceInformation *si, HeuristicFn heuristic,
                                WorkspaceProjectionFn projection, const CuratedSamplerOptions &options = {});
         ~CuratedManeuverSampler() override;
@@ -60,7 +63,7 @@ namespace ompl_dirt
         }
         std::string name() const override
         {
-            return "Curated";
+            return kName;
         }
         const CuratedSamplerOptions &options() const
         {

@@ -13,8 +13,6 @@
 
 namespace ompl_dirt
 {
-    class TreadedVehicleProblem;
-
     /// How much of the maneuver set the network provides (the paper's two uses).
     enum class LearnedMode
     {
@@ -107,10 +105,13 @@ namespace ompl_dirt
     void checkLearnedModel(const ompl::control::SpaceInformation &si, const ManeuverNetworkModel &model,
                            const LearnedSamplerOptions &options = {});
 
-    /// An allocator for DIRT: the problem's world and top speed; `model` and one LocalMapExtractor, made here (so
-    /// no planner pays for rasterising the world inside solve()), are shared by every sampler it makes. Checks
-    /// the model against the problem at once (checkLearnedModel).
-    ManeuverSamplerAllocator learnedSamplerAllocator(const TreadedVehicleProblem &problem,
-                                                     std::shared_ptr<const ManeuverNetworkModel> model,
+    /// "FC-Exploit", "Conv-All", ...: the sampler's name() and its label in planner names.
+    std::string learnedSamplerLabel(NetworkArchitecture architecture, LearnedMode mode);
+
+    /// An allocator for DIRT: `model` and one LocalMapExtractor of `world` with the time heuristic at `topSpeed`,
+    /// made here (so no planner pays for rasterising the world inside solve()), are shared by every sampler it
+    /// makes. Checks the model against `si` at once (checkLearnedModel). `world` need not outlive the allocator.
+    ManeuverSamplerAllocator learnedSamplerAllocator(const ompl::control::SpaceInformation &si, const World &world,
+                                                     double topSpeed, std::shared_ptr<const ManeuverNetworkModel> model,
                                                      LearnedMode mode);
 }  // namespace ompl_dirt

@@ -112,6 +112,9 @@ namespace ompl_dirt
     class RandomManeuverSampler : public ManeuverSampler
     {
     public:
+        /// name(), and the label of this sampler in planner names.
+        static constexpr const char *kName = "Random";
+
         explicit RandomManeuverSampler(const ompl::control::SpaceInformation *si);
 
         bool informed() const override
@@ -120,7 +123,7 @@ namespace ompl_dirt
         }
         std::string name() const override
         {
-            return "Random";
+            return kName;
         }
 
     protected:

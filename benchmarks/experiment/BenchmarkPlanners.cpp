@@ -1,0 +1,188 @@
+#include "experiment/BenchmarkPlanners.h"
+
+#include "common/CommandLineSupport.h"
+#include "common/ProblemArguments.h"
+#include "ompl_dirt/planner/DurationSST.h"
+#include "ompl_dirt/planner/SSTWithProgress.h"
+
+#include <ompl/control/planners/rrt/RRT.h>
+
+#include <algorithm>
+#include <memory>
+
+namespace ompl_dirt::benchmark
+{
+    namespace
+    {
+        /// "" for no change from the defaults, else "[name=value,...]": appended to a planner's name in the log.
+        std::string configurationLabel(const std::vector<cli::PlannerParameter> &parameters,
+                                       const DirtProblemOptions &options = {})
+        {
+            std::vector<std::string> changes;
+            for (const cli::PlannerParameter &parameter : parameters)
+                changes.push_back(parameter.name + "=" + parameter.value);
+            if (options.heuristicSpeed != 0.0)
+                changes.push_back("heuristic_speed=" + cli::formatNumber(options.heuristicSpeed));
+            if (changes.empty())
+                return "";
+            std::string label;
+            for (const std::string &change : changes)
+                label += (label.empty() ? "[" : ",") + change;
+            return label + "]";
+        }
+
+        /// The parameters in `applied` with one entry per name, the last one set.
+        std::vector<cli::PlannerParameter> lastPerName(const std::vector<cli::PlannerParameter> &applied)
+        {
+            std::vector<cli::PlannerParameter> result;
+            for (const cli::PlannerParameter &parameter : applied)
+            {
+                const auto same = std::find_if(result.begin(), result.end(), [&](const cli::PlannerParameter &p) {
+                    return p.name == parameter.name;
+                });
+                if (same != result.end())
+                    result.erase(same);
+                result.push_back(parameter);
+            }
+            return result;
+        }
+
+    }  // namespace
+
+    const std::vector<TimedPlannerChoice> &timedPlannerChoices()
+    {
+        static const std::vector<TimedPlannerChoice> choices = {
+            // SST as its authors run it: exact control durations, radii on the planar distance (DurationSST).
+            {"sst", false,
+             [](const TreadedVehicleProblem &problem, double budget) {
+                 auto sst = std::make_shared<Budgeted<DurationSST>>(problem.spaceInformation(), budget);
+                 configureDurationSst(*sst);
+                 sst->setName("SST");
+                 return sst;
+             }},
+            // OMPL 1.5.2's SST with its defaults: it ranks by the objective's motionCost, a lower bound of the
+            // duration here, and so optimises that bound rather than the duration it reports.
+            {"sst-ompl", false,
+             [](const TreadedVehicleProblem &problem, double budget) {
+                 auto sst = std::make_shared<Budgeted<SSTWithProgress>>(problem.spaceInformation(), budget);
+                 sst->setName("SST-OMPL");
+                 return sst;
+             }},
+            {"rrt", true,
+             [](const TreadedVehicleProblem &problem, double budget) {
+                 return std::make_shared<Budgeted<oc::RRT>>(problem.spaceInformation(), budget);
+             }},
+        };
+        return choices;
+    }
+
+    const TimedPlannerChoice *findTimedPlanner(const std::string &name)
+    {
+        for (const TimedPlannerChoice &choice : timedPlannerChoices())
+            if (choice.name == name)
+                return &choice;
+        return nullptr;
+    }
+
+    std::vector<const TimedPlannerChoice *> timedPlanners(const BenchmarkOptions &options)
+    {
+        std::vector<const TimedPlannerChoice *> timed;
+        for (const std::string &name : options.planners)
+            if (const TimedPlannerChoice *choice = findTimedPlanner(name))
+                timed.push_back(choice);
+        return timed;
+    }
+
+    std::vector<std::string> plannerKinds()
+    {
+        std::vector<std::string> kinds = {"dirt"};
+        for (const TimedPlannerChoice &choice : timedPlannerChoices())
+            kinds.push_back(choice.name);
+        return kinds;
+    }
+
+    const std::vector<DirtConfiguration> &dirtConfigurations()
+    {
+        static const std::vector<DirtConfiguration> configurations = {
+            {"default", {}, {}, "this project's defaults"},
+            // The defaults without the anytime mechanisms: uniform selection among containing regions, uniform
+            // selection targets (the published algorithm's selection).
+            {"classic",
+             {{"dirt", "cheapest_selection", "0"}, {"dirt", "informed_sampling", "0"}},
+             {},
+             "the defaults with uniform selection and sampling"},
+            // What the research implementation does where the paper allows: uniform selection and sampling, no
+            // pruning exemption for edges that improve the solution, and a weaker heuristic (the distance to the goal
+            // disc at 1 m/s instead of over the top speed, 0.7 m/s).
+            {"parity",
+             {{"dirt", "cheapest_selection", "0"},
+              {"dirt", "informed_sampling", "0"},
+              {"dirt", "goal_pruning_exemption", "0"}},
+             {1.0},
+             "the research implementation: uniform selection and sampling, goal_pruning_exemption=0, heuristic speed "
+             "1 m/s"},
+        };
+        return configurations;
+    }
+
+    const DirtConfiguration *findConfiguration(const std::string &name)
+    {
+        for (const DirtConfiguration &configuration : dirtConfigurations())
+            if (configuration.name == name)
+                return &configuration;
+        return nullptr;
+    }
+
+    const std::vector<cli::ReservedParameter> &reservedParameters()
+    {
+        static const std::vector<cli::ReservedParameter> reserved = {{"dirt", "maneuver_sampler", "--sampler"},
+                                                                     {"dirt", "max_iterations", "--iterations"}};
+        return reserved;
+    }
+
+    void addDirtPlanners(const BenchmarkOptions &options, const TreadedVehicleProblem &problem,
+                         const ManeuverSamplerRegistry &samplers, double budget, PlannerSet &set)
+    {
+        for (const std::string &configurationName : options.configurations)
+        {
+            const DirtConfiguration &configuration = *findConfiguration(configurationName);
+            for (const std::string &samplerName : options.samplers)
+            {
+                auto dirt = std::make_shared<Budgeted<DIRT>>(problem.spaceInformation(), budget);
+                configureDirt(*dirt, problem, {}, configuration.options);
+                dirt->setManeuverSamplerRegistry(samplers);
+                std::vector<cli::PlannerParameter> applied =
+                    cli::applyPlannerParameters(*dirt, "dirt", configuration.parameters, reservedParameters());
+                set.parameters = cli::applyPlannerParameters(*dirt, "dirt", options.parameters, reservedParameters());
+                applied.insert(applied.end(), set.parameters.begin(), set.parameters.end());
+                // Selected by name, so the log's "maneuver_sampler" parameter names it.
+                cli::selectSampler(*dirt, samplerName);
+                dirt->setName("DIRT-" + samplers.label(samplerName) +
+                              configurationLabel(lastPerName(applied), configuration.options));
+                dirt->setMaxIterations(options.timeBudget ? 0 : options.iterations);
+                if (std::find(set.names.begin(), set.names.end(), dirt->getName()) != set.names.end())
+                    throw cli::UsageError("--config and --param make two DIRT configurations the same planner, " +
+                                          dirt->getName());
+                set.planners.push_back(dirt);
+                set.names.push_back(dirt->getName());
+            }
+        }
+    }
+
+    void addTimedPlanners(const BenchmarkOptions &options, const TreadedVehicleProblem &problem, double budget,
+                          PlannerSet &set)
+    {
+        for (const TimedPlannerChoice *choice : timedPlanners(options))
+        {
+            const ob::PlannerPtr planner = choice->make(problem, budget);
+            const std::vector<cli::PlannerParameter> applied =
+                cli::applyPlannerParameters(*planner, choice->name, options.parameters, reservedParameters());
+            set.parameters.insert(set.parameters.end(), applied.begin(), applied.end());
+            planner->setName(planner->getName() + configurationLabel(applied));
+            if (choice->stopsAtFirstSolution)
+                set.stopsAtFirstSolution.insert(planner.get());
+            set.planners.push_back(planner);
+            set.names.push_back(planner->getName());
+        }
+    }
+}  // namespace ompl_dirt::benchmark

@@ -1,0 +1,86 @@
+#include "experiment/BenchmarkSummary.h"
+
+#include "common/CommandLineSupport.h"
+
+#include <cmath>
+#include <iomanip>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace ompl_dirt::benchmark
+{
+    namespace ot = ompl::tools;
+
+    namespace
+    {
+        constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+        double numberOf(const ot::Benchmark::RunProperties &run, const std::string &key)
+        {
+            const auto it = run.find(key);
+            if (it == run.end() || it->second.empty())
+                return std::numeric_limits<double>::quiet_NaN();
+            try
+            {
+                return std::stod(it->second);
+            }
+            catch (const std::exception &)
+            {
+                return std::numeric_limits<double>::quiet_NaN();
+            }
+        }
+
+        std::string cell(double value, int decimals)
+        {
+            if (std::isnan(value))
+                return "n/a";
+            if (std::isinf(value))
+                return "none";
+            return cli::formatFixed(value, decimals);
+        }
+    }  // namespace
+
+    void printSummary(const WorldResult &result, std::ostream &out)
+    {
+        const WorldEntry &entry = *result.entry;
+        out << "\n" << entry.world.name << " (" << entry.source << ")";
+        if (std::isfinite(result.meanDirtTime))
+            out << ": mean DIRT planning time " << cell(result.meanDirtTime, 4) << " s per run";
+        if (std::isfinite(result.budget))
+            out << ", SST/RRT budget " << cell(result.budget, 4) << " s per run";
+        out << "\n";
+        out << std::left << std::setw(20) << "planner" << std::setw(10) << "solved" << std::setw(30)
+            << "median first solution (s)"
+            << "mean final cost (s)\n";
+        for (const ExperimentResult &experiment : result.experiments)
+            for (const ot::Benchmark::PlannerExperiment &planner : experiment.data.planners)
+            {
+                std::size_t solved = 0;
+                double costSum = 0;
+                std::vector<double> firstTimes;
+                for (const ot::Benchmark::RunProperties &run : planner.runs)
+                {
+                    const bool exact = numberOf(run, "solved BOOLEAN") == 1.0;
+                    const double first = numberOf(run, "first solution time REAL");
+                    // Unsolved as +inf: the median is finite only when at least half of the runs solved.
+                    firstTimes.push_back(exact && std::isfinite(first) ? first : kInfinity);
+                    if (exact)
+                    {
+                        ++solved;
+                        costSum += numberOf(run, "solution duration REAL");
+                    }
+                }
+                const std::string solvedText = std::to_string(solved) + "/" + std::to_string(planner.runs.size());
+                out << std::left << std::setw(20) << cli::plannerLabel(planner.name) << std::setw(10) << solvedText
+                    << std::setw(30) << cell(cli::median(firstTimes), 4)
+                    << cell(solved > 0 ? costSum / static_cast<double>(solved) : kInfinity, 2) << "\n";
+            }
+        out << std::right;
+    }
+
+    std::string secondsCell(double seconds)
+    {
+        return cell(seconds, 1);
+    }
+}  // namespace ompl_dirt::benchmark

@@ -1,0 +1,18 @@
+#pragma once
+
+// What a benchmark ran on, for its logs and its output: benchmarks print the machine they measured.
+
+#include <string>
+
+namespace ompl_dirt::benchmark
+{
+    /// "1.5.2": the OMPL the tools were built against (the log's own "OMPL version" line is empty with Debian's).
+    std::string omplVersion();
+    /// The CMake build type of the tools ("Release", ...).
+    std::string buildType();
+    /// The first "model name" of /proc/cpuinfo; "unknown CPU" without one.
+    std::string cpuModel();
+    /// "machine: <CPU>, N hardware threads; OMPL 1.5.2 (OMPL_VERSION_VALUE ...); build Release; planning is
+    /// single-threaded".
+    std::string machineDescription();
+}  // namespace ompl_dirt::benchmark

@@ -1,0 +1,77 @@
+#include "experiment/RunRecorder.h"
+
+#include "common/CommandLineSupport.h"
+#include "experiment/BenchmarkPlanners.h"
+#include "ompl_dirt/planner/DIRT.h"
+#include "ompl_dirt/problem/Seeding.h"
+
+#include <ompl/control/PathControl.h>
+
+#include <cmath>
+#include <limits>
+
+namespace ompl_dirt::benchmark
+{
+    using cli::formatNumber;
+    namespace ob = ompl::base;
+    namespace oc = ompl::control;
+    namespace ot = ompl::tools;
+
+    namespace
+    {
+        constexpr double kInfinity = std::numeric_limits<double>::infinity();
+    }
+
+    void RunRecorder::attach(ot::Benchmark &benchmark, std::set<const ob::Planner *> stopsAtFirstSolution)
+    {
+        stopsAtFirstSolution_ = std::move(stopsAtFirstSolution);
+        benchmark.setPlannerSwitchEvent([this](const ob::PlannerPtr &) { runIndex_ = 0; });
+        benchmark.setPreRunEvent([this](const ob::PlannerPtr &) {
+            runSeed_ = baseSeed_ * 1000U + runIndex_++;
+            reseedOmpl(runSeed_);
+            propagations_.reset();
+        });
+        benchmark.setPostRunEvent(
+            [this](const ob::PlannerPtr &planner, ot::Benchmark::RunProperties &run) { record(*planner, run); });
+    }
+
+    std::vector<double> RunRecorder::dirtPlanningTimes(const std::string &name) const
+    {
+        const auto it = dirtTimes_.find(name);
+        return it == dirtTimes_.end() ? std::vector<double>() : it->second;
+    }
+
+    void RunRecorder::record(const ob::Planner &planner, ot::Benchmark::RunProperties &run)
+    {
+        const ob::ProblemDefinitionPtr &pdef = problem_.setup().getProblemDefinition();
+        double duration = kInfinity;
+        if (pdef->hasExactSolution())
+            duration = pdef->getSolutionPath()->as<oc::PathControl>()->length();
+        run["solution duration REAL"] = formatNumber(duration, 17);
+        run["run seed INTEGER"] = std::to_string(runSeed_);
+        const auto *counted = dynamic_cast<const LoopCounter *>(&planner);
+        run["propagations INTEGER"] =
+            std::to_string(counted != nullptr ? counted->propagationsAtReturn() : propagations_.count());
+
+        if (const auto *dirt = dynamic_cast<const DIRT *>(&planner))
+            dirtTimes_[dirt->getName()].push_back(dirt->statistics().planningTime);
+        const auto *counter = dynamic_cast<const LoopCounter *>(&planner);
+        if (counter != nullptr && run.count("iterations INTEGER") == 0)
+            run["iterations INTEGER"] = std::to_string(counter->loopIterations());
+        if (counter != nullptr && stopsAtFirstSolution_.count(&planner) != 0)
+        {
+            // Its first solution ends the run, so the run's time and the loop count are the first solution's.
+            const bool solved = std::isfinite(duration);
+            const std::string iterations = solved ? std::to_string(counter->loopIterations()) : "0";
+            const std::string time = solved ? run["time REAL"] : "inf";
+            const std::string cost = formatNumber(duration, 17);
+            for (const char *which : {"first", "best"})
+            {
+                const std::string prefix = std::string(which) + " solution ";
+                run[prefix + "iterations INTEGER"] = iterations;
+                run[prefix + "time REAL"] = time;
+                run[prefix + "cost REAL"] = cost;
+            }
+        }
+    }
+}  // namespace ompl_dirt::benchmark

@@ -1,0 +1,70 @@
+#include "ompl_dirt/problem/TreadedPlanners.h"
+
+#include "ompl_dirt/planner/DurationSST.h"
+#include "ompl_dirt/planner/SSTWithProgress.h"
+
+#include <ompl/control/planners/rrt/RRT.h>
+
+#include <memory>
+
+namespace ob = ompl::base;
+namespace oc = ompl::control;
+
+namespace ompl_dirt
+{
+    const std::vector<TreadedPlannerKind> &treadedPlannerKinds()
+    {
+        static const std::vector<TreadedPlannerKind> kinds = {
+            {"dirt", "DIRT with random maneuvers, keeps improving until the budget is spent", true,
+             [](const TreadedVehicleProblem &problem, const LearnedModels &models) -> ob::PlannerPtr {
+                 return makeDirt(problem, models);
+             }},
+            {"rrt", "OMPL control RRT, stops at its first solution", false,
+             [](const TreadedVehicleProblem &problem, const LearnedModels &) -> ob::PlannerPtr {
+                 return std::make_shared<oc::RRT>(problem.spaceInformation());
+             }},
+            {"sst",
+             "SST minimising the duration (radii on the planar distance), keeps improving until the budget is "
+             "spent",
+             true,
+             [](const TreadedVehicleProblem &problem, const LearnedModels &) -> ob::PlannerPtr {
+                 auto sst = std::make_shared<DurationSST>(problem.spaceInformation());
+                 configureDurationSst(*sst);
+                 sst->setName("SST");
+                 return sst;
+             }},
+            {"sst-ompl",
+             "OMPL's control SST (optimises a lower bound of the duration), keeps improving until the "
+             "budget is spent",
+             true,
+             [](const TreadedVehicleProblem &problem, const LearnedModels &) -> ob::PlannerPtr {
+                 auto sst = std::make_shared<SSTWithProgress>(problem.spaceInformation());
+                 sst->setName("SST-OMPL");
+                 return sst;
+             }},
+        };
+        return kinds;
+    }
+
+    const TreadedPlannerKind *findTreadedPlannerKind(const std::string &name)
+    {
+        for (const TreadedPlannerKind &kind : treadedPlannerKinds())
+            if (kind.name == name)
+                return &kind;
+        return nullptr;
+    }
+
+    std::string treadedPlannerNames()
+    {
+        std::string names;
+        for (const TreadedPlannerKind &kind : treadedPlannerKinds())
+            names += (names.empty() ? "" : ", ") + kind.name;
+        return names;
+    }
+
+    ob::PlannerTerminationCondition iterationTerminationCondition(unsigned long long iterations)
+    {
+        auto evaluations = std::make_shared<unsigned long long>(0);
+        return ob::PlannerTerminationCondition([evaluations, iterations] { return ++*evaluations > iterations; });
+    }
+}  // namespace ompl_dirt
