@@ -7,15 +7,16 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <iomanip>
 #include <limits>
-#include <sstream>
 #include <system_error>
+
+#include "BinaryIo.h"
 
 namespace fs = std::filesystem;
 
@@ -23,6 +24,8 @@ namespace ompl_dirt
 {
     namespace
     {
+        using namespace binary_io;
+
         constexpr char kMagic[8] = {'O', 'D', 'I', 'R', 'T', 'D', 'S', '\0'};
         constexpr std::size_t kHeaderBytes = 72;
         constexpr std::size_t kVersionEnd = 12;     ///< magic and format version: enough to reject other versions
@@ -30,59 +33,6 @@ namespace ompl_dirt
         constexpr std::size_t kFileBuffer = 1 << 20;
         // Sanity limits for headers read from disk: far above any real data, far below any overflow.
         constexpr std::uint32_t kMaxStateFeatures = 4096, kMaxSetSize = 1024;
-
-        // ---- Little-endian encoding, independent of the host's byte order ----------------------------------
-
-        void putU32(unsigned char *out, std::uint32_t v)
-        {
-            for (int b = 0; b < 4; ++b)
-                out[b] = static_cast<unsigned char>(v >> (8 * b));
-        }
-        void putU64(unsigned char *out, std::uint64_t v)
-        {
-            for (int b = 0; b < 8; ++b)
-                out[b] = static_cast<unsigned char>(v >> (8 * b));
-        }
-        void putF64(unsigned char *out, double v)
-        {
-            std::uint64_t bits;
-            std::memcpy(&bits, &v, sizeof bits);
-            putU64(out, bits);
-        }
-        void putF32(unsigned char *out, float v)
-        {
-            std::uint32_t bits;
-            std::memcpy(&bits, &v, sizeof bits);
-            putU32(out, bits);
-        }
-        std::uint32_t getU32(const unsigned char *in)
-        {
-            std::uint32_t v = 0;
-            for (int b = 0; b < 4; ++b)
-                v |= static_cast<std::uint32_t>(in[b]) << (8 * b);
-            return v;
-        }
-        std::uint64_t getU64(const unsigned char *in)
-        {
-            std::uint64_t v = 0;
-            for (int b = 0; b < 8; ++b)
-                v |= static_cast<std::uint64_t>(in[b]) << (8 * b);
-            return v;
-        }
-        double getF64(const unsigned char *in)
-        {
-            const std::uint64_t bits = getU64(in);
-            double v;
-            std::memcpy(&v, &bits, sizeof v);
-            return v;
-        }
-        float getF32(const unsigned char *in)
-        {
-            const std::uint32_t bits = getU32(in);
-            float v;
-            std::memcpy(&v, &bits, sizeof v);
-            return v;
-        }
 
         // ---- Header ------------------------------------------------------------------------------------------
 
@@ -143,43 +93,6 @@ namespace ompl_dirt
                 return "propagation step is not finite and > 0";
             if (!(std::isfinite(h.maxAcceleration) && h.maxAcceleration > 0))
                 return "max acceleration is not finite and > 0";
-            return {};
-        }
-
-        /// The shortest decimal text that reads back as `v` (0.1 prints as 0.1, not 0.10000000000000001).
-        std::string shortest(double v)
-        {
-            for (int digits = 6;; ++digits)
-            {
-                std::ostringstream out;
-                out << std::setprecision(digits) << v;
-                if (digits >= 17 || std::stod(out.str()) == v)
-                    return out.str();
-            }
-        }
-
-        /// The first field (other than the count) in which two headers differ, described, or an empty string.
-        std::string headerDifference(const DatasetHeader &a, const DatasetHeader &b)
-        {
-            const auto text = [](auto x, auto y) { return shortest(x) + " vs " + shortest(y); };
-            if (a.maps.size != b.maps.size)
-                return "map size " + text(a.maps.size, b.maps.size);
-            if (a.maps.resolution != b.maps.resolution)
-                return "map resolution " + text(a.maps.resolution, b.maps.resolution);
-            if (a.maps.robotFrame != b.maps.robotFrame)
-                return std::string("map frame ") + (a.maps.robotFrame ? "robot" : "world") + " vs " +
-                       (b.maps.robotFrame ? "robot" : "world");
-            if (a.stateFeatures != b.stateFeatures)
-                return "state feature count " + text(a.stateFeatures, b.stateFeatures);
-            if (a.setSize != b.setSize)
-                return "set size " + text(a.setSize, b.setSize);
-            if (a.minSteps != b.minSteps || a.maxSteps != b.maxSteps)
-                return "step range " + std::to_string(a.minSteps) + "-" + std::to_string(a.maxSteps) + " vs " +
-                       std::to_string(b.minSteps) + "-" + std::to_string(b.maxSteps);
-            if (a.propagationStep != b.propagationStep)
-                return "propagation step " + text(a.propagationStep, b.propagationStep);
-            if (a.maxAcceleration != b.maxAcceleration)
-                return "max acceleration " + text(a.maxAcceleration, b.maxAcceleration);
             return {};
         }
 
@@ -303,13 +216,40 @@ namespace ompl_dirt
             for (const std::string &path : paths)
             {
                 headers.push_back(openDataFile(path).header);
-                const std::string difference = headerDifference(headers.front(), headers.back());
+                const std::string difference = datasetHeaderDifference(headers.front(), headers.back());
                 if (!difference.empty())
                     fail(path, "header disagrees with " + paths.front() + "'s: " + difference);
             }
             return headers;
         }
     }  // namespace
+
+    // ---- Headers -----------------------------------------------------------------------------------------------
+
+    std::string datasetHeaderDifference(const DatasetHeader &a, const DatasetHeader &b)
+    {
+        const auto text = [](auto x, auto y)
+        { return binary_io::shortestDecimal(x) + " vs " + binary_io::shortestDecimal(y); };
+        if (a.maps.size != b.maps.size)
+            return "map size " + text(a.maps.size, b.maps.size);
+        if (a.maps.resolution != b.maps.resolution)
+            return "map resolution " + text(a.maps.resolution, b.maps.resolution);
+        if (a.maps.robotFrame != b.maps.robotFrame)
+            return std::string("map frame ") + (a.maps.robotFrame ? "robot" : "world") + " vs " +
+                   (b.maps.robotFrame ? "robot" : "world");
+        if (a.stateFeatures != b.stateFeatures)
+            return "state feature count " + text(a.stateFeatures, b.stateFeatures);
+        if (a.setSize != b.setSize)
+            return "set size " + text(a.setSize, b.setSize);
+        if (a.minSteps != b.minSteps || a.maxSteps != b.maxSteps)
+            return "step range " + std::to_string(a.minSteps) + "-" + std::to_string(a.maxSteps) + " vs " +
+                   std::to_string(b.minSteps) + "-" + std::to_string(b.maxSteps);
+        if (a.propagationStep != b.propagationStep)
+            return "propagation step " + text(a.propagationStep, b.propagationStep);
+        if (a.maxAcceleration != b.maxAcceleration)
+            return "max acceleration " + text(a.maxAcceleration, b.maxAcceleration);
+        return {};
+    }
 
     // ---- Writer --------------------------------------------------------------------------------------------------
 
@@ -518,5 +458,34 @@ namespace ompl_dirt
         }
         writer.commit();
         return writer.count();
+    }
+
+    std::vector<std::string> dataFilesIn(const std::vector<std::string> &inputs, const std::string &output)
+    {
+        std::vector<std::string> files;
+        std::error_code error;
+        for (const std::string &input : inputs)
+        {
+            if (!fs::is_directory(input, error))
+            {
+                files.push_back(input);  // missing or unreadable files are reported by the reader
+                continue;
+            }
+            std::vector<std::string> found;
+            for (const fs::directory_entry &entry : fs::directory_iterator(input, error))
+            {
+                std::error_code ignored;  // equivalent() fails when `output` does not exist yet: not the same
+                if (entry.path().extension() == ".ods" && entry.is_regular_file(ignored) &&
+                    !fs::equivalent(entry.path(), output, ignored))
+                    found.push_back(entry.path().string());
+            }
+            if (error)
+                throw DatasetError(input + ": cannot list the directory: " + error.message());
+            if (found.empty())
+                throw DatasetError(input + ": a directory without .ods data files");
+            std::sort(found.begin(), found.end());
+            files.insert(files.end(), found.begin(), found.end());
+        }
+        return files;
     }
 }  // namespace ompl_dirt

@@ -10,6 +10,8 @@
 #include <random>
 #include <sstream>
 
+#include "BinaryIo.h"
+
 namespace ompl_dirt
 {
     namespace
@@ -31,26 +33,7 @@ namespace ompl_dirt
             return out + "]";
         }
 
-        /// The shortest decimal text that reads back as exactly `value` (0.1 rather than 0.10000000000000001).
-        std::string exactDouble(double value)
-        {
-            char buffer[64];
-            for (int digits = 15; digits <= 17; ++digits)
-            {
-                std::snprintf(buffer, sizeof buffer, "%.*g", digits, value);
-                if (std::strtod(buffer, nullptr) == value)
-                    break;
-            }
-            return buffer;
-        }
-
-        bool littleEndianHost()
-        {
-            const std::uint32_t one = 1;
-            unsigned char first;
-            std::memcpy(&first, &one, 1);
-            return first == 1;
-        }
+        using binary_io::shortestDecimal;
 
         bool isStandardDeviation(const std::string &tensorName)
         {
@@ -67,7 +50,7 @@ namespace ompl_dirt
         void requirePositiveFinite(const char *field, double value)
         {
             if (!(std::isfinite(value) && value > 0))
-                throw std::invalid_argument(std::string(field) + " is " + exactDouble(value) +
+                throw std::invalid_argument(std::string(field) + " is " + shortestDecimal(value) +
                                             ", must be finite and > 0");
         }
     }  // namespace
@@ -236,12 +219,12 @@ namespace ompl_dirt
         h << "state_features " << c.stateFeatures << '\n';
         h << "set_size " << c.setSize << '\n';
         h << "map_size " << c.maps.size << '\n';
-        h << "map_resolution " << exactDouble(c.maps.resolution) << '\n';
+        h << "map_resolution " << shortestDecimal(c.maps.resolution) << '\n';
         h << "map_frame " << (c.maps.robotFrame ? "robot" : "world") << '\n';
         h << "min_steps " << c.minSteps << '\n';
         h << "max_steps " << c.maxSteps << '\n';
-        h << "propagation_step " << exactDouble(c.propagationStep) << '\n';
-        h << "max_acceleration " << exactDouble(c.maxAcceleration) << '\n';
+        h << "propagation_step " << shortestDecimal(c.propagationStep) << '\n';
+        h << "max_acceleration " << shortestDecimal(c.maxAcceleration) << '\n';
         h << "state_encoder_width " << c.stateEncoderWidth << '\n';
         h << "map_encoder_width " << c.mapEncoderWidth << '\n';
         h << "head_hidden " << c.headHidden << '\n';
@@ -258,25 +241,19 @@ namespace ompl_dirt
         h << kEndHeader << '\n';
 
         std::string out = h.str();
-        const bool swap = !littleEndianHost();
         for (const std::vector<float> &t : model.tensors)
             for (float v : t)
             {
-                char bytes[4];
-                std::memcpy(bytes, &v, 4);
-                if (swap)
-                {
-                    std::swap(bytes[0], bytes[3]);
-                    std::swap(bytes[1], bytes[2]);
-                }
-                out.append(bytes, 4);
+                unsigned char bytes[4];
+                binary_io::putF32(bytes, v);
+                out.append(reinterpret_cast<const char *>(bytes), 4);
             }
         return out;
     }
 
     namespace
     {
-        /// Parses the header lines of a model; every problem is one ModelFileError line.
+        /// Reports a problem of the model file `source`: every problem is one ModelFileError line.
         class HeaderParser
         {
         public:
@@ -321,162 +298,240 @@ namespace ompl_dirt
                 words.push_back(w);
             return words;
         }
-    }  // namespace
 
-    ManeuverNetworkModel parseModel(const std::string &bytes, const std::string &source)
-    {
-        HeaderParser p(source);
-        const std::string magicLine = std::string(kMagic) + "\n";
-        if (bytes.compare(0, magicLine.size(), magicLine) != 0)
-            p.fail("not an ompl_dirt model file (bad magic: expected a first line '" + std::string(kMagic) + "')");
-        const std::string endLine = "\n" + std::string(kEndHeader) + "\n";
-        const std::size_t endPos = bytes.find(endLine);
-        if (endPos == std::string::npos || endPos > kMaxHeaderBytes)
-            p.fail("no '" + std::string(kEndHeader) + "' line: the header is truncated or the file is corrupt");
-        const std::size_t dataStart = endPos + endLine.size();
-
-        // Header lines: "key value...", '#' comments.
-        std::vector<std::string> lines;
+        /// The text header of a model file sorted into its parts, before any value is interpreted.
+        struct HeaderSections
         {
+            std::vector<std::string> comments;                       ///< '#' lines, without "# "
+            std::map<std::string, std::vector<std::string>> values;  ///< "key value..." lines
+            std::vector<TensorSpec> declared;                        ///< "tensor name shape..." lines, in order
+        };
+
+        /// Checks the magic line and finds the end of the header. Returns the header lines after the magic
+        /// line; `dataStart` receives the offset of the tensor data.
+        std::vector<std::string> headerLines(const std::string &bytes, const HeaderParser &p, std::size_t &dataStart)
+        {
+            const std::string magicLine = std::string(kMagic) + "\n";
+            if (bytes.compare(0, magicLine.size(), magicLine) != 0)
+                p.fail("not an ompl_dirt model file (bad magic: expected a first line '" + std::string(kMagic) + "')");
+            const std::string endLine = "\n" + std::string(kEndHeader) + "\n";
+            const std::size_t endPos = bytes.find(endLine);
+            if (endPos == std::string::npos || endPos > kMaxHeaderBytes)
+                p.fail("no '" + std::string(kEndHeader) + "' line: the header is truncated or the file is corrupt");
+            dataStart = endPos + endLine.size();
+            std::vector<std::string> lines;
             std::istringstream in(bytes.substr(magicLine.size(), endPos + 1 - magicLine.size()));
             std::string line;
             while (std::getline(in, line))
                 lines.push_back(line);
+            return lines;
         }
-        if (lines.empty() || lines[0].compare(0, 15, "format_version ") != 0)
-            p.fail("the second line must be 'format_version <n>'");
-        const std::uint32_t version = p.unsignedValue("format_version", lines[0].substr(15));
-        if (version != ManeuverNetworkModel::kFormatVersion)
-            p.fail("unsupported model format version " + std::to_string(version) + " (this build reads version " +
-                   std::to_string(ManeuverNetworkModel::kFormatVersion) + ")");
+
+        /// The first header line must be this build's "format_version <n>".
+        void checkFormatVersion(const std::vector<std::string> &lines, const HeaderParser &p)
+        {
+            if (lines.empty() || lines[0].compare(0, 15, "format_version ") != 0)
+                p.fail("the second line must be 'format_version <n>'");
+            const std::uint32_t version = p.unsignedValue("format_version", lines[0].substr(15));
+            if (version != ManeuverNetworkModel::kFormatVersion)
+                p.fail("unsupported model format version " + std::to_string(version) + " (this build reads version " +
+                       std::to_string(ManeuverNetworkModel::kFormatVersion) + ")");
+        }
+
+        /// Sorts the lines after the version into comments, keys (each once, all before the tensor list) and
+        /// tensor declarations. Line numbers in messages count the magic line as 1.
+        HeaderSections splitHeader(const std::vector<std::string> &lines, const HeaderParser &p)
+        {
+            HeaderSections h;
+            for (std::size_t i = 1; i < lines.size(); ++i)
+            {
+                const std::string &line = lines[i];
+                if (!line.empty() && line[0] == '#')
+                {
+                    h.comments.push_back(line.size() > 2 && line[1] == ' ' ? line.substr(2) : line.substr(1));
+                    continue;
+                }
+                std::vector<std::string> words = splitWords(line);
+                if (words.empty())
+                    continue;
+                const std::string key = words[0];
+                words.erase(words.begin());
+                if (key == "tensor")
+                {
+                    if (words.empty())
+                        p.fail("header line " + std::to_string(i + 2) + ": 'tensor' needs a name and a shape");
+                    TensorSpec spec{words[0], {}};
+                    for (std::size_t w = 1; w < words.size(); ++w)
+                        spec.shape.push_back(p.unsignedValue("tensor " + spec.name + " dimension", words[w]));
+                    h.declared.push_back(spec);
+                    continue;
+                }
+                if (!h.declared.empty())
+                    p.fail("header line " + std::to_string(i + 2) + ": key '" + key + "' after the tensor list");
+                if (h.values.count(key) != 0)
+                    p.fail("header key '" + key + "' appears twice");
+                h.values[key] = words;
+            }
+            return h;
+        }
+
+        /// Hands out the values of the header keys, each once; what is left at the end is an unknown key.
+        class KeyReader
+        {
+        public:
+            KeyReader(std::map<std::string, std::vector<std::string>> values, const HeaderParser &p)
+                : values_(std::move(values)), p_(p)
+            {
+            }
+
+            /// The `count` values of `key`, which must be present.
+            std::vector<std::string> take(const std::string &key, std::size_t count)
+            {
+                const auto it = values_.find(key);
+                if (it == values_.end())
+                    p_.fail("missing header key '" + key + "'");
+                if (it->second.size() != count)
+                    p_.fail("header key '" + key + "' needs " + std::to_string(count) + " value" +
+                            (count == 1 ? "" : "s") + ", has " + std::to_string(it->second.size()));
+                std::vector<std::string> out = it->second;
+                values_.erase(it);
+                return out;
+            }
+            std::string word(const std::string &key)
+            {
+                return take(key, 1)[0];
+            }
+            std::uint32_t unsignedValue(const std::string &key)
+            {
+                return p_.unsignedValue(key, word(key));
+            }
+            double doubleValue(const std::string &key)
+            {
+                return p_.doubleValue(key, word(key));
+            }
+            /// Fails naming the first key no one took.
+            void requireAllTaken() const
+            {
+                if (values_.empty())
+                    return;
+                const std::string &key = values_.begin()->first;
+                p_.fail("unknown header key '" + key + "'" +
+                        (key == "conv_channels" ? " (only conv models have conv channels)" : ""));
+            }
+
+        private:
+            std::map<std::string, std::vector<std::string>> values_;
+            const HeaderParser &p_;
+        };
+
+        /// The configuration keys, each checked, then the configuration as a whole (ModelConfig::validate()).
+        ModelConfig parseConfig(KeyReader keys, const HeaderParser &p)
+        {
+            ModelConfig c;
+            const std::string arch = keys.word("architecture");
+            if (arch == "fc")
+                c.architecture = NetworkArchitecture::FC;
+            else if (arch == "conv")
+                c.architecture = NetworkArchitecture::Conv;
+            else
+                p.fail("architecture '" + arch + "' is not 'fc' or 'conv'");
+            c.stateFeatures = keys.unsignedValue("state_features");
+            c.setSize = keys.unsignedValue("set_size");
+            c.maps.size = keys.unsignedValue("map_size");
+            c.maps.resolution = keys.doubleValue("map_resolution");
+            const std::string frame = keys.word("map_frame");
+            if (frame != "robot" && frame != "world")
+                p.fail("map_frame '" + frame + "' is not 'robot' or 'world'");
+            c.maps.robotFrame = frame == "robot";
+            c.minSteps = keys.unsignedValue("min_steps");
+            c.maxSteps = keys.unsignedValue("max_steps");
+            c.propagationStep = keys.doubleValue("propagation_step");
+            c.maxAcceleration = keys.doubleValue("max_acceleration");
+            c.stateEncoderWidth = keys.unsignedValue("state_encoder_width");
+            c.mapEncoderWidth = keys.unsignedValue("map_encoder_width");
+            c.headHidden = keys.unsignedValue("head_hidden");
+            if (c.architecture == NetworkArchitecture::Conv)
+            {
+                const std::vector<std::string> channels = keys.take("conv_channels", 2);
+                c.convChannels1 = p.unsignedValue("conv_channels", channels[0]);
+                c.convChannels2 = p.unsignedValue("conv_channels", channels[1]);
+            }
+            keys.requireAllTaken();
+            try
+            {
+                c.validate();
+            }
+            catch (const std::invalid_argument &e)
+            {
+                p.fail(e.what());
+            }
+            return c;
+        }
+
+        /// The declared tensors must be exactly those the configuration needs, in order. Returns the number of
+        /// values they hold.
+        std::size_t checkTensorShapes(const std::vector<TensorSpec> &declared, const ModelConfig &c,
+                                      const HeaderParser &p)
+        {
+            const std::vector<TensorSpec> specs = c.tensorSpecs();
+            if (declared.size() != specs.size())
+                p.fail("shape mismatch: the header declares " + std::to_string(declared.size()) + " tensors, a " +
+                       (c.architecture == NetworkArchitecture::FC ? "fc" : "conv") + " model with set_size " +
+                       std::to_string(c.setSize) + " has " + std::to_string(specs.size()));
+            std::size_t total = 0;
+            for (std::size_t i = 0; i < specs.size(); ++i)
+            {
+                if (declared[i].name != specs[i].name)
+                    p.fail("tensor " + std::to_string(i) + " is '" + declared[i].name + "', expected '" +
+                           specs[i].name + "'");
+                if (declared[i].shape != specs[i].shape)
+                    p.fail("shape mismatch: tensor '" + specs[i].name + "' is " + shapeText(declared[i].shape) +
+                           ", the header's architecture needs " + shapeText(specs[i].shape));
+                total += specs[i].size();
+            }
+            return total;
+        }
+
+        /// The little-endian float32 tensors after the header: exactly `values` of them, nothing after.
+        std::vector<std::vector<float>> readTensors(const std::string &bytes, std::size_t dataStart,
+                                                    const std::vector<TensorSpec> &specs, std::size_t values,
+                                                    const HeaderParser &p)
+        {
+            const std::size_t available = bytes.size() - dataStart, needed = values * 4;
+            if (available < needed)
+                p.fail("truncated: " + std::to_string(available) + " bytes of tensor data, the header needs " +
+                       std::to_string(needed));
+            if (available > needed)
+                p.fail(std::to_string(available - needed) + " unexpected bytes after the tensor data");
+            const auto *in = reinterpret_cast<const unsigned char *>(bytes.data()) + dataStart;
+            std::vector<std::vector<float>> tensors;
+            for (const TensorSpec &spec : specs)
+            {
+                std::vector<float> t(spec.size());
+                for (float &v : t)
+                {
+                    v = binary_io::getF32(in);
+                    in += 4;
+                }
+                tensors.push_back(std::move(t));
+            }
+            return tensors;
+        }
+    }  // namespace
+
+    ManeuverNetworkModel parseModel(const std::string &bytes, const std::string &source)
+    {
+        const HeaderParser p(source);
+        std::size_t dataStart = 0;
+        const std::vector<std::string> lines = headerLines(bytes, p, dataStart);
+        checkFormatVersion(lines, p);
+        HeaderSections header = splitHeader(lines, p);
 
         ManeuverNetworkModel model;
-        std::map<std::string, std::vector<std::string>> values;
-        std::vector<TensorSpec> declared;
-        for (std::size_t i = 1; i < lines.size(); ++i)
-        {
-            const std::string &line = lines[i];
-            if (!line.empty() && line[0] == '#')
-            {
-                model.comments.push_back(line.size() > 2 && line[1] == ' ' ? line.substr(2) : line.substr(1));
-                continue;
-            }
-            std::vector<std::string> words = splitWords(line);
-            if (words.empty())
-                continue;
-            const std::string key = words[0];
-            words.erase(words.begin());
-            if (key == "tensor")
-            {
-                if (words.empty())
-                    p.fail("header line " + std::to_string(i + 2) + ": 'tensor' needs a name and a shape");
-                TensorSpec spec{words[0], {}};
-                for (std::size_t w = 1; w < words.size(); ++w)
-                    spec.shape.push_back(p.unsignedValue("tensor " + spec.name + " dimension", words[w]));
-                declared.push_back(spec);
-                continue;
-            }
-            if (!declared.empty())
-                p.fail("header line " + std::to_string(i + 2) + ": key '" + key + "' after the tensor list");
-            if (values.count(key) != 0)
-                p.fail("header key '" + key + "' appears twice");
-            values[key] = words;
-        }
-
-        auto take = [&](const std::string &key, std::size_t count) -> std::vector<std::string> {
-            const auto it = values.find(key);
-            if (it == values.end())
-                p.fail("missing header key '" + key + "'");
-            if (it->second.size() != count)
-                p.fail("header key '" + key + "' needs " + std::to_string(count) + " value" +
-                       (count == 1 ? "" : "s") + ", has " + std::to_string(it->second.size()));
-            std::vector<std::string> out = it->second;
-            values.erase(it);
-            return out;
-        };
-        ModelConfig &c = model.config;
-        const std::string arch = take("architecture", 1)[0];
-        if (arch == "fc")
-            c.architecture = NetworkArchitecture::FC;
-        else if (arch == "conv")
-            c.architecture = NetworkArchitecture::Conv;
-        else
-            p.fail("architecture '" + arch + "' is not 'fc' or 'conv'");
-        c.stateFeatures = p.unsignedValue("state_features", take("state_features", 1)[0]);
-        c.setSize = p.unsignedValue("set_size", take("set_size", 1)[0]);
-        c.maps.size = p.unsignedValue("map_size", take("map_size", 1)[0]);
-        c.maps.resolution = p.doubleValue("map_resolution", take("map_resolution", 1)[0]);
-        const std::string frame = take("map_frame", 1)[0];
-        if (frame != "robot" && frame != "world")
-            p.fail("map_frame '" + frame + "' is not 'robot' or 'world'");
-        c.maps.robotFrame = frame == "robot";
-        c.minSteps = p.unsignedValue("min_steps", take("min_steps", 1)[0]);
-        c.maxSteps = p.unsignedValue("max_steps", take("max_steps", 1)[0]);
-        c.propagationStep = p.doubleValue("propagation_step", take("propagation_step", 1)[0]);
-        c.maxAcceleration = p.doubleValue("max_acceleration", take("max_acceleration", 1)[0]);
-        c.stateEncoderWidth = p.unsignedValue("state_encoder_width", take("state_encoder_width", 1)[0]);
-        c.mapEncoderWidth = p.unsignedValue("map_encoder_width", take("map_encoder_width", 1)[0]);
-        c.headHidden = p.unsignedValue("head_hidden", take("head_hidden", 1)[0]);
-        if (c.architecture == NetworkArchitecture::Conv)
-        {
-            const std::vector<std::string> channels = take("conv_channels", 2);
-            c.convChannels1 = p.unsignedValue("conv_channels", channels[0]);
-            c.convChannels2 = p.unsignedValue("conv_channels", channels[1]);
-        }
-        if (!values.empty())
-            p.fail("unknown header key '" + values.begin()->first + "'" +
-                   (values.begin()->first == "conv_channels" ? " (only conv models have conv channels)" : ""));
-        try
-        {
-            c.validate();
-        }
-        catch (const std::invalid_argument &e)
-        {
-            p.fail(e.what());
-        }
-
-        // The declared tensors must be exactly those the architecture needs, in order.
-        const std::vector<TensorSpec> specs = c.tensorSpecs();
-        if (declared.size() != specs.size())
-            p.fail("shape mismatch: the header declares " + std::to_string(declared.size()) + " tensors, a " + arch +
-                   " model with set_size " + std::to_string(c.setSize) + " has " + std::to_string(specs.size()));
-        std::size_t total = 0;
-        for (std::size_t i = 0; i < specs.size(); ++i)
-        {
-            if (declared[i].name != specs[i].name)
-                p.fail("tensor " + std::to_string(i) + " is '" + declared[i].name + "', expected '" + specs[i].name +
-                       "'");
-            if (declared[i].shape != specs[i].shape)
-                p.fail("shape mismatch: tensor '" + specs[i].name + "' is " + shapeText(declared[i].shape) +
-                       ", the header's architecture needs " + shapeText(specs[i].shape));
-            total += specs[i].size();
-        }
-        const std::size_t available = bytes.size() - dataStart, needed = total * 4;
-        if (available < needed)
-            p.fail("truncated: " + std::to_string(available) + " bytes of tensor data, the header needs " +
-                   std::to_string(needed));
-        if (available > needed)
-            p.fail(std::to_string(available - needed) + " unexpected bytes after the tensor data");
-
-        const bool swap = !littleEndianHost();
-        std::size_t offset = dataStart;
-        for (const TensorSpec &spec : specs)
-        {
-            std::vector<float> t(spec.size());
-            for (float &v : t)
-            {
-                char b[4];
-                std::memcpy(b, bytes.data() + offset, 4);
-                offset += 4;
-                if (swap)
-                {
-                    std::swap(b[0], b[3]);
-                    std::swap(b[1], b[2]);
-                }
-                std::memcpy(&v, b, 4);
-            }
-            model.tensors.push_back(std::move(t));
-        }
+        model.comments = std::move(header.comments);
+        model.config = parseConfig(KeyReader(std::move(header.values), p), p);
+        const std::size_t values = checkTensorShapes(header.declared, model.config, p);
+        model.tensors = readTensors(bytes, dataStart, model.config.tensorSpecs(), values, p);
         try
         {
             model.validate();

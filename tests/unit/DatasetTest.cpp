@@ -370,3 +370,34 @@ TEST_F(DatasetTest, OneWriterPerPath)
     for (std::size_t k = 0; k < 3; ++k)
         expectSample(data, k, samples[k]);
 }
+
+TEST(DatasetHeaders, DifferenceNamesTheFirstDifferingField)
+{
+    const DatasetHeader a = smallHeader();
+    DatasetHeader b = a;
+    b.sampleCount = 99;
+    EXPECT_EQ(datasetHeaderDifference(a, b), "") << "the count is not part of the recipe";
+    b.maps.resolution = 0.1;
+    EXPECT_EQ(datasetHeaderDifference(a, b), "map resolution 0.5 vs 0.1");
+    b = a;
+    b.maps.robotFrame = true;
+    EXPECT_EQ(datasetHeaderDifference(a, b), "map frame world vs robot");
+    b = a;
+    b.minSteps = 1;
+    EXPECT_EQ(datasetHeaderDifference(a, b), "step range 2-40 vs 1-40");
+    b = a;
+    b.maxAcceleration = 0.30000000000000004;
+    EXPECT_EQ(datasetHeaderDifference(a, b), "max acceleration 0.3 vs 0.30000000000000004");
+}
+
+TEST_F(DatasetTest, DataFilesInExpandsDirectoriesInNameOrder)
+{
+    fs::create_directories(dir_ / "shards");
+    for (const char *name : {"b.ods", "a.ods", "c.txt", "out.ods"})
+        std::ofstream((dir_ / "shards" / name).string()) << "x";
+    const std::string out = path("shards/out.ods");
+    const std::vector<std::string> files = dataFilesIn({path("single.ods"), path("shards")}, out);
+    EXPECT_EQ(files, (std::vector<std::string>{path("single.ods"), path("shards/a.ods"), path("shards/b.ods")}));
+    fs::create_directories(dir_ / "empty");
+    EXPECT_THROW(dataFilesIn({path("empty")}, out), DatasetError);
+}

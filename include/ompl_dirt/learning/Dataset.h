@@ -35,6 +35,10 @@ namespace ompl_dirt
         std::uint64_t sampleCount = 0;
     };
 
+    /// The first field other than the format version and the sample count in which `a` and `b` differ, described
+    /// ("map size 16 vs 32"), or an empty string when data files with these headers can be read together.
+    std::string datasetHeaderDifference(const DatasetHeader &a, const DatasetHeader &b);
+
     /// A data file that cannot be used: what() is one line "<path>: <problem>".
     class DatasetError : public std::runtime_error
     {
@@ -85,4 +89,9 @@ namespace ompl_dirt
     /// `output` through a DatasetWriter, holding one sample in memory at a time. Returns the samples written.
     /// Throws DatasetError; `output` is then left as it was.
     std::uint64_t mergeDatasets(const std::vector<std::string> &inputs, const std::string &output);
+
+    /// The data files named by `inputs`: files as given (a missing one is left for the reader to report),
+    /// directories as their *.ods files in name order. `output`, a file about to be written, is never taken from a
+    /// directory. Throws DatasetError for a directory that cannot be listed or holds no .ods file.
+    std::vector<std::string> dataFilesIn(const std::vector<std::string> &inputs, const std::string &output);
 }  // namespace ompl_dirt
