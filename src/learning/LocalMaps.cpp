@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 #include <string>
+
+#include "ompl_dirt/world/TimeHeuristic.h"
 
 namespace ompl_dirt
 {
@@ -24,6 +27,14 @@ namespace ompl_dirt
         if (!(std::isfinite(resolution) && resolution > 0.0))
             throw std::invalid_argument("LocalMapParameters: resolution must be finite and > 0, got " +
                                         std::to_string(resolution));
+    }
+
+    std::string describeLocalMaps(const LocalMapParameters &maps)
+    {
+        std::ostringstream out;
+        out << maps.size << "x" << maps.size << " cells of " << maps.resolution << " m, "
+            << (maps.robotFrame ? "robot" : "world") << " frame";
+        return out.str();
     }
 
     LocalMapExtractor::LocalMapExtractor(const World &world, const LocalMapParameters &parameters, double topSpeed,
@@ -69,8 +80,7 @@ namespace ompl_dirt
 
     double LocalMapExtractor::heuristicAt(double x, double y) const
     {
-        const double dx = x - world_.goalCentre.x, dy = y - world_.goalCentre.y;
-        return std::max(0.0, std::sqrt(dx * dx + dy * dy) - world_.goalRadius) * (1.0 / topSpeed_);
+        return timeToGoalDisc({x, y}, world_.goalCentre, world_.goalRadius, topSpeed_);
     }
 
     void LocalMapExtractor::extract(const TreadedState &state, float *occupancy, float *heuristic) const

@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include "ompl_dirt/world/TimeHeuristic.h"
+
 namespace ob = ompl::base;
 namespace oc = ompl::control;
 
@@ -38,8 +40,7 @@ namespace ompl_dirt
 
     double GoalDisc::distanceGoal(const ob::State *state) const
     {
-        const double d = distance(planarPosition(state), centre_) - radius_;
-        return std::isnan(d) ? std::numeric_limits<double>::infinity() : std::max(0.0, d);
+        return distanceToDisc(planarPosition(state), centre_, radius_);
     }
 
     bool GoalDisc::isSatisfied(const ob::State *state) const
@@ -95,7 +96,7 @@ namespace ompl_dirt
         const auto *region = dynamic_cast<const ob::GoalRegion *>(goal);
         if (region == nullptr)
             return identityCost();
-        return ob::Cost(std::max(0.0, region->distanceGoal(state)) / topSpeed_);
+        return ob::Cost(timeHeuristic(region->distanceGoal(state), topSpeed_));
     }
 
     TreadedVehicleProblem::TreadedVehicleProblem(const World &world, const ProblemOptions &options)
@@ -152,7 +153,7 @@ namespace ompl_dirt
 
     double TreadedVehicleProblem::heuristic(const ob::State *state, double speed) const
     {
-        return goal_->distanceGoal(state) / speed;
+        return timeToGoalDisc(planarPosition(state), goal_->centre(), goal_->radius(), speed);
     }
 
     double TreadedVehicleProblem::planarDistance(const ob::State *a, const ob::State *b)

@@ -1,14 +1,15 @@
 #include "ompl_dirt/samplers/LearnedManeuverSampler.h"
 
-#include "ompl_dirt/problem/TreadedVehicleProblem.h"
-#include "ompl_dirt/vehicle/TreadedVehicle.h"
-
 #include <ompl/control/spaces/RealVectorControlSpace.h>
 #include <ompl/util/Exception.h>
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+
+#include "ompl_dirt/learning/TrainingTargets.h"
+#include "ompl_dirt/problem/TreadedVehicleProblem.h"
+#include "ompl_dirt/vehicle/TreadedVehicle.h"
 
 namespace ob = ompl::base;
 namespace oc = ompl::control;
@@ -141,13 +142,14 @@ namespace ompl_dirt
         maps_->extract(s, occupancy_.data(), heuristic_.data());
         network_.forward(features_.data(), occupancy_.data(), heuristic_.data(), predicted_.data(), fromNetwork);
 
-        const double span = static_cast<double>(c.maxSteps - c.minSteps);
+        const ManeuverScale scale{c.maxAcceleration, c.minSteps, c.maxSteps};
         for (std::size_t i = 0; i < fromNetwork; ++i)
         {
+            const TreadManeuver m = decodeTrainingTarget(predicted_.data() + 3 * i, scale);
             double *u = maneuvers[i].control->as<oc::RealVectorControlSpace::ControlType>()->values;
-            for (std::size_t j = 0; j < 2; ++j)
-                u[j] = std::min(std::max(predicted_[3 * i + j] * c.maxAcceleration, controlLow_[j]), controlHigh_[j]);
-            maneuvers[i].steps = c.minSteps + static_cast<unsigned int>(std::lround(predicted_[3 * i + 2] * span));
+            u[0] = std::min(std::max(m.leftAcceleration, controlLow_[0]), controlHigh_[0]);
+            u[1] = std::min(std::max(m.rightAcceleration, controlLow_[1]), controlHigh_[1]);
+            maneuvers[i].steps = m.steps;
         }
         for (std::size_t i = fromNetwork; i < maneuvers.size(); ++i)
             sampleRandom(maneuvers[i]);
@@ -161,8 +163,9 @@ namespace ompl_dirt
         if (!model)
             throw ompl::Exception("learnedSamplerAllocator: no model");
         checkLearnedModel(*problem.spaceInformation(), *model);
+        // The planner's heuristic speed: h_local is the local shape of the heuristic DIRT plans with.
         auto maps = std::make_shared<const LocalMapExtractor>(problem.world(), model->config.maps,
-                                                              problem.options().vehicle.maxTreadSpeed);
+                                                              maxPlanarSpeed(problem.options().vehicle));
         return [maps, model, mode](const oc::SpaceInformation *si) -> ManeuverSamplerPtr {
             return std::make_shared<LearnedManeuverSampler>(si, maps, model, mode);
         };

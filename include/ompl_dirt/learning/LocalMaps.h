@@ -1,10 +1,11 @@
 #pragma once
 
+#include <cstdint>
+#include <string>
+#include <vector>
+
 #include "ompl_dirt/vehicle/TreadedVehicle.h"
 #include "ompl_dirt/world/World.h"
-
-#include <cstdint>
-#include <vector>
 
 namespace ompl_dirt
 {
@@ -27,6 +28,9 @@ namespace ompl_dirt
         }
     };
 
+    /// "16x16 cells of 0.25 m, robot frame".
+    std::string describeLocalMaps(const LocalMapParameters &maps);
+
     /// Number of state features the networks see (see stateFeatures()).
     constexpr std::size_t kStateFeatureCount = 5;
 
@@ -40,7 +44,9 @@ namespace ompl_dirt
     class LocalMapExtractor
     {
     public:
-        /// @param goalCentre, goalRadius, topSpeed define the time heuristic h(p) = max(0, |p - goal| - r) / v
+        /// @param topSpeed v (m/s) of the time heuristic h(p) = timeToGoalDisc(p, goal centre, goal radius, v)
+        ///                 (world/TimeHeuristic.h), the planner's: maxPlanarSpeed(vehicle). The tread-speed state
+        ///                 features are scaled by it too (equal to the top tread speed without side slip).
         /// @param rasterResolution cell size (m) of the world raster used for occupancy lookups
         LocalMapExtractor(const World &world, const LocalMapParameters &parameters, double topSpeed,
                           double rasterResolution = 0.05);

@@ -52,7 +52,8 @@ namespace ompl_dirt
         /// @param si        a treaded-vehicle space (2 controls in [-a_max, a_max]); must outlive the sampler
         /// @param world     the world the local maps are rasterised from (copied)
         /// @param model     a loaded model (loadModelFile); shared, never modified
-        /// @param topSpeed  v_max (m/s) of the time heuristic behind h_local and the state features
+        /// @param topSpeed  v_max (m/s) of the time heuristic behind h_local and the state features: the planner's,
+        ///                  maxPlanarSpeed(vehicle) (learnedSamplerAllocator() passes it)
         /// Throws ompl::Exception if the model does not fit the problem: its step range, propagation step or
         /// acceleration scale differ from the space information's, its state features are not
         /// kStateFeatureCount, or its map parameters differ from options.requiredMaps.
