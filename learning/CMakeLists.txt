@@ -2,17 +2,27 @@
 # library and its tests run the exported model with Eigen.
 find_package(Torch REQUIRED)
 
+# The torch network, its export to the model file, and training (src/); the tool is flags and printing.
+add_library(ompl_dirt_training STATIC src/ManeuverNet.cpp src/Training.cpp)
+target_include_directories(ompl_dirt_training PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(ompl_dirt_training PUBLIC ompl_dirt ${TORCH_LIBRARIES} PRIVATE ${CMAKE_DL_LIBS})
+target_compile_options(ompl_dirt_training PRIVATE -Wall -Wextra)
+
 add_executable(ompl_dirt_train ompl_dirt_train.cpp)
-target_link_libraries(ompl_dirt_train PRIVATE ompl_dirt_cli ompl_dirt ${TORCH_LIBRARIES})
+target_link_libraries(ompl_dirt_train PRIVATE ompl_dirt_training ompl_dirt_cli)
 target_compile_options(ompl_dirt_train PRIVATE -Wall -Wextra)
 install(TARGETS ompl_dirt_train RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 if(OMPL_DIRT_BUILD_TESTS)
     # The Eigen forward against the libtorch forward (random and trained networks, FC and Conv), training
     # determinism, and the model-file round trip through torch.
-    add_test(NAME learning_train_self_test COMMAND ompl_dirt_train --self-test)
-    set_tests_properties(learning_train_self_test PROPERTIES LABELS learning TIMEOUT 300
-                                                            ENVIRONMENT OPENBLAS_NUM_THREADS=1)
+    find_package(GTest REQUIRED)
+    include(GoogleTest)
+    add_executable(ompl_dirt_training_tests tests/TrainingTest.cpp)
+    target_link_libraries(ompl_dirt_training_tests PRIVATE ompl_dirt_training GTest::gtest GTest::gtest_main)
+    target_compile_options(ompl_dirt_training_tests PRIVATE -Wall -Wextra)
+    gtest_discover_tests(ompl_dirt_training_tests TEST_PREFIX learning. DISCOVERY_TIMEOUT 60
+                         PROPERTIES LABELS learning TIMEOUT 300 ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 
     # Bad command lines: exit code 2 and one stderr line "ompl_dirt_train: error: ...".
     set(expect_usage_error ${CMAKE_CURRENT_BINARY_DIR}/ExpectUsageError.cmake)
