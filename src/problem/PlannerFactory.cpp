@@ -49,7 +49,8 @@ namespace ompl_dirt
         context.heuristic = [&problem](const ompl::base::State *s) { return problem.heuristic(s); };
         context.projection = treadedPosition;
         context.world = &problem.world();
-        context.topSpeed = problem.options().vehicle.maxTreadSpeed;
+        // The planner's heuristic speed: h_local is the local shape of the heuristic DIRT plans with.
+        context.topSpeed = maxPlanarSpeed(problem.options().vehicle);
         context.model = [models](NetworkArchitecture architecture) -> std::shared_ptr<const ManeuverNetworkModel> {
             const auto &given = architecture == NetworkArchitecture::FC ? models.fc : models.conv;
             if (given || models.directory.empty())
@@ -123,6 +124,6 @@ namespace ompl_dirt
                                                      LearnedMode mode)
     {
         return learnedSamplerAllocator(*problem.spaceInformation(), problem.world(),
-                                       problem.options().vehicle.maxTreadSpeed, std::move(model), mode);
+                                       maxPlanarSpeed(problem.options().vehicle), std::move(model), mode);
     }
 }  // namespace ompl_dirt

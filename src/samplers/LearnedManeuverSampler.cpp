@@ -1,5 +1,6 @@
 #include "ompl_dirt/samplers/LearnedManeuverSampler.h"
 
+#include "ompl_dirt/learning/TrainingTargets.h"
 #include "ompl_dirt/vehicle/TreadedVehicle.h"
 
 #include <ompl/control/spaces/RealVectorControlSpace.h>
@@ -140,13 +141,14 @@ namespace ompl_dirt
         maps_->extract(s, occupancy_.data(), heuristic_.data());
         network_.forward(features_.data(), occupancy_.data(), heuristic_.data(), predicted_.data(), fromNetwork);
 
-        const double span = static_cast<double>(c.maxSteps - c.minSteps);
+        const ManeuverScale scale{c.maxAcceleration, c.minSteps, c.maxSteps};
         for (std::size_t i = 0; i < fromNetwork; ++i)
         {
+            const TreadManeuver m = decodeTrainingTarget(predicted_.data() + 3 * i, scale);
             double *u = maneuvers[i].control->as<oc::RealVectorControlSpace::ControlType>()->values;
-            for (std::size_t j = 0; j < 2; ++j)
-                u[j] = std::min(std::max(predicted_[3 * i + j] * c.maxAcceleration, controlLow_[j]), controlHigh_[j]);
-            maneuvers[i].steps = c.minSteps + static_cast<unsigned int>(std::lround(predicted_[3 * i + 2] * span));
+            u[0] = std::min(std::max(m.leftAcceleration, controlLow_[0]), controlHigh_[0]);
+            u[1] = std::min(std::max(m.rightAcceleration, controlLow_[1]), controlHigh_[1]);
+            maneuvers[i].steps = m.steps;
         }
         for (std::size_t i = fromNetwork; i < maneuvers.size(); ++i)
             sampleRandom(maneuvers[i]);

@@ -65,7 +65,7 @@ namespace ompl_dirt
     ManeuverSamplerAllocator curatedSamplerAllocator(const TreadedVehicleProblem &problem,
                                                      const CuratedSamplerOptions &options = {});
 
-    /// A learned sampler for a treaded-vehicle problem: its world, the time heuristic at the top tread speed.
+    /// A learned sampler for a treaded-vehicle problem: its world, the time heuristic at the top planar speed.
     ManeuverSamplerAllocator learnedSamplerAllocator(const TreadedVehicleProblem &problem,
                                                      std::shared_ptr<const ManeuverNetworkModel> model,
                                                      LearnedMode mode);
