@@ -17,6 +17,7 @@
 #include "common/ProblemArguments.h"
 #include "ompl_dirt/planner/DIRT.h"
 #include "ompl_dirt/planner/DurationSST.h"
+#include "ompl_dirt/planner/RunProperties.h"
 #include "ompl_dirt/planner/SSTWithProgress.h"
 #include "ompl_dirt/problem/CountingStatePropagator.h"
 #include "ompl_dirt/problem/PlannerFactory.h"
@@ -60,6 +61,7 @@ namespace ob = ompl::base;
 namespace oc = ompl::control;
 namespace ot = ompl::tools;
 namespace po = boost::program_options;
+namespace P = ompl_dirt::properties;
 namespace cli = ompl_dirt::cli;
 
 namespace
@@ -685,31 +687,30 @@ namespace
             double duration = kInfinity;
             if (pdef->hasExactSolution())
                 duration = pdef->getSolutionPath()->as<oc::PathControl>()->length();
-            run["solution duration REAL"] = formatNumber(duration, 17);
-            run["run seed INTEGER"] = std::to_string(runSeed_);
+            run[P::kSolutionDuration.logName()] = formatNumber(duration, 17);
+            run[P::kRunSeed.logName()] = std::to_string(runSeed_);
             const auto *counted = dynamic_cast<const LoopCounter *>(&planner);
-            run["propagations INTEGER"] =
+            run[P::kPropagations.logName()] =
                 std::to_string(counted != nullptr ? counted->propagationsAtReturn() : propagations_.count());
 
             if (const auto *dirt = dynamic_cast<const ompl_dirt::DIRT *>(&planner))
                 dirtTimes_[dirt->getName()].push_back(dirt->statistics().planningTime);
             const auto *counter = dynamic_cast<const LoopCounter *>(&planner);
-            if (counter != nullptr && run.count("iterations INTEGER") == 0)
-                run["iterations INTEGER"] = std::to_string(counter->loopIterations());
+            if (counter != nullptr && run.count(P::kIterations.logName()) == 0)
+                run[P::kIterations.logName()] = std::to_string(counter->loopIterations());
             if (counter != nullptr && stopsAtFirstSolution_.count(&planner) != 0)
             {
                 // Its first solution ends the run, so the run's time and the loop count are the first solution's.
                 const bool solved = std::isfinite(duration);
                 const std::string iterations = solved ? std::to_string(counter->loopIterations()) : "0";
-                const std::string time = solved ? run["time REAL"] : "inf";
+                const std::string time = solved ? run[P::kTime.logName()] : "inf";
                 const std::string cost = formatNumber(duration, 17);
-                for (const char *which : {"first", "best"})
-                {
-                    const std::string prefix = std::string(which) + " solution ";
-                    run[prefix + "iterations INTEGER"] = iterations;
-                    run[prefix + "time REAL"] = time;
-                    run[prefix + "cost REAL"] = cost;
-                }
+                run[P::kFirstSolutionIterations.logName()] = iterations;
+                run[P::kFirstSolutionTime.logName()] = time;
+                run[P::kFirstSolutionCost.logName()] = cost;
+                run[P::kBestSolutionIterations.logName()] = iterations;
+                run[P::kBestSolutionTime.logName()] = time;
+                run[P::kBestSolutionCost.logName()] = cost;
             }
         }
 
@@ -736,15 +737,17 @@ namespace
 
     void addCommonParameters(ot::Benchmark &benchmark, const CommandLine &line, const WorldEntry &entry)
     {
-        benchmark.addExperimentParameter("base seed", "INTEGER", std::to_string(line.seed));
-        benchmark.addExperimentParameter("world source", "TEXT", entry.source);
-        benchmark.addExperimentParameter("integrator", "TEXT", integratorName(line.problem.vehicle.integrator));
-        benchmark.addExperimentParameter("propagation step", "REAL", formatNumber(line.problem.propagationStep));
-        benchmark.addExperimentParameter("min steps", "INTEGER", std::to_string(line.problem.minControlSteps));
-        benchmark.addExperimentParameter("max steps", "INTEGER", std::to_string(line.problem.maxControlSteps));
-        benchmark.addExperimentParameter("build type", "TEXT", OMPL_DIRT_BUILD_TYPE);
+        const auto add = [&benchmark](const ompl_dirt::ExperimentProperty &property, const std::string &value)
+        { benchmark.addExperimentParameter(property.name(), property.typeName(), value); };
+        add(P::kBaseSeed, std::to_string(line.seed));
+        add(P::kWorldSource, entry.source);
+        add(P::kIntegrator, integratorName(line.problem.vehicle.integrator));
+        add(P::kPropagationStep, formatNumber(line.problem.propagationStep));
+        add(P::kMinSteps, std::to_string(line.problem.minControlSteps));
+        add(P::kMaxSteps, std::to_string(line.problem.maxControlSteps));
+        add(P::kBuildType, OMPL_DIRT_BUILD_TYPE);
         // The log's own "OMPL version" line is empty with Debian's OMPL_VERSION.
-        benchmark.addExperimentParameter("ompl version", "TEXT", omplVersion());
+        add(P::kOmplVersion, omplVersion());
     }
 
     ot::Benchmark::Request makeRequest(const CommandLine &line, double maxTime)
@@ -883,7 +886,8 @@ namespace
             const std::size_t space = name.rfind(' ');
             benchmark.addExperimentParameter(name.substr(0, space), name.substr(space + 1), value);
         }
-        benchmark.addExperimentParameter("planner parameters", "TEXT", cli::describePlannerParameters(set.parameters));
+        benchmark.addExperimentParameter(P::kPlannerParameters.name(), P::kPlannerParameters.typeName(),
+                                         cli::describePlannerParameters(set.parameters));
         benchmark.benchmark(makeRequest(line, maxTime));
         ExperimentResult result{benchmark.getRecordedExperimentData(), log};
         saveLog(benchmark, log);
@@ -913,10 +917,11 @@ namespace
                 kinds += (kinds.empty() ? "" : "-") + name;
             std::cout << entry.world.name << ": " << cli::join(set.names) << ", " << line.runs << " runs of "
                       << formatNumber(result.budget, 4) << " s each (--time-budget)" << std::endl;
-            result.experiments.push_back(runExperiment(line, entry, problem, set,
-                                                       {{"time budget REAL", formatNumber(result.budget)},
-                                                        {"wall time budget REAL", formatNumber(result.budget, 17)}},
-                                                       result.budget, base + "." + kinds + ".log", recorder));
+            result.experiments.push_back(
+                runExperiment(line, entry, problem, set,
+                              {{P::kTimeBudget.logName(), formatNumber(result.budget)},
+                               {P::kWallTimeBudget.logName(), formatNumber(result.budget, 17)}},
+                              result.budget, base + "." + kinds + ".log", recorder));
             return result;
         }
 
@@ -927,9 +932,9 @@ namespace
             std::cout << entry.world.name << ": " << cli::join(set.names) << ", " << line.runs << " runs of "
                       << line.iterations << " iterations each (cap " << formatNumber(line.maxTime) << " s per run)"
                       << std::endl;
-            result.experiments.push_back(runExperiment(line, entry, problem, set,
-                                                       {{"iteration budget INTEGER", std::to_string(line.iterations)}},
-                                                       line.maxTime, base + ".dirt.log", recorder));
+            result.experiments.push_back(runExperiment(
+                line, entry, problem, set, {{P::kIterationBudget.logName(), std::to_string(line.iterations)}},
+                line.maxTime, base + ".dirt.log", recorder));
             const std::vector<double> times = recorder.dirtPlanningTimes(set.names.front());
             double sum = 0;
             for (double t : times)
@@ -953,12 +958,12 @@ namespace
                       << formatNumber(result.budget, 4) << " s each"
                       << (line.budget ? " (--budget)" : " (" + formatNumber(line.timeFactor) + " x mean DIRT time)")
                       << std::endl;
-            result.experiments.push_back(runExperiment(
-                line, entry, problem, set,
-                {{"wall time budget REAL", formatNumber(result.budget, 17)},
-                 {"time factor REAL", formatNumber(line.timeFactor)},
-                 {"mean dirt time REAL", formatNumber(result.meanDirtTime, 17)}},
-                result.budget, base + "." + kinds + ".log", recorder));
+            result.experiments.push_back(
+                runExperiment(line, entry, problem, set,
+                              {{P::kWallTimeBudget.logName(), formatNumber(result.budget, 17)},
+                               {P::kTimeFactor.logName(), formatNumber(line.timeFactor)},
+                               {P::kMeanDirtTime.logName(), formatNumber(result.meanDirtTime, 17)}},
+                              result.budget, base + "." + kinds + ".log", recorder));
         }
         return result;
     }
@@ -1008,14 +1013,14 @@ namespace
                 std::vector<double> firstTimes;
                 for (const ot::Benchmark::RunProperties &run : planner.runs)
                 {
-                    const bool exact = numberOf(run, "solved BOOLEAN") == 1.0;
-                    const double first = numberOf(run, "first solution time REAL");
+                    const bool exact = numberOf(run, P::kSolved.logName()) == 1.0;
+                    const double first = numberOf(run, P::kFirstSolutionTime.logName());
                     // Unsolved as +inf: the median is finite only when at least half of the runs solved.
                     firstTimes.push_back(exact && std::isfinite(first) ? first : kInfinity);
                     if (exact)
                     {
                         ++solved;
-                        costSum += numberOf(run, "solution duration REAL");
+                        costSum += numberOf(run, P::kSolutionDuration.logName());
                     }
                 }
                 const std::string solvedText = std::to_string(solved) + "/" + std::to_string(planner.runs.size());

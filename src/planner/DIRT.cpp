@@ -1,6 +1,7 @@
 #include "ompl_dirt/planner/DIRT.h"
 
 #include "ompl_dirt/planner/ControlDurationObjective.h"
+#include "ompl_dirt/planner/RunProperties.h"
 #include "ompl_dirt/planner/StateChecks.h"
 #include "ompl_dirt/planner/TreePath.h"
 
@@ -234,8 +235,9 @@ namespace ompl_dirt
                            "0,1");
         durationCost_ = std::make_shared<ControlDurationObjective>(si);
 
-        addPlannerProgressProperty("best cost REAL", [this] { return std::to_string(progressBestCost_.load()); });
-        addPlannerProgressProperty("iterations INTEGER",
+        addPlannerProgressProperty(properties::kBestCost.logName(),
+                                   [this] { return std::to_string(progressBestCost_.load()); });
+        addPlannerProgressProperty(properties::kIterations.logName(),
                                    [this] { return std::to_string(progressIterations_.load()); });
     }
 
@@ -982,21 +984,20 @@ namespace ompl_dirt
 
         const DirtStatistics &s = stats_;
         s.writeProperties(data.properties);
-        const auto put = [&data](const std::string &name, const auto &value) {
-            setProperty(data.properties, name, value);
-        };
-        put("active nodes INTEGER", index_->size());
-        put("inactive nodes INTEGER", storage_->alive - index_->size());
-        put("freed nodes INTEGER", s.freedNodes);
-        put("maneuver sets INTEGER", s.maneuverSets);
-        put("informed rejections INTEGER", s.informedRejections);
-        for (const auto &[label, e] : {std::pair<std::string, EdgeOutcomes>{"informed", s.informedEdges},
-                                       std::pair<std::string, EdgeOutcomes>{"random", s.randomEdges}})
+        const auto put = [&data](const RunProperty &property, const auto &value)
+        { setProperty(data.properties, property, value); };
+        put(properties::kActiveNodes, index_->size());
+        put(properties::kInactiveNodes, storage_->alive - index_->size());
+        put(properties::kFreedNodes, s.freedNodes);
+        put(properties::kManeuverSets, s.maneuverSets);
+        put(properties::kInformedRejections, s.informedRejections);
+        for (const auto &[names, e] : {std::pair{&properties::kInformedEdges, s.informedEdges},
+                                       std::pair{&properties::kRandomEdges, s.randomEdges}})
         {
-            put(label + " edges accepted INTEGER", e.accepted);
-            put(label + " edges collision INTEGER", e.collision);
-            put(label + " edges pruned INTEGER", e.pruned);
-            put(label + " edges branch and bound INTEGER", e.branchAndBound);
+            put(names->accepted, e.accepted);
+            put(names->collision, e.collision);
+            put(names->pruned, e.pruned);
+            put(names->branchAndBound, e.branchAndBound);
         }
     }
 }  // namespace ompl_dirt

@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "ompl_dirt/planner/ControlDurationObjective.h"
+#include "ompl_dirt/planner/RunProperties.h"
 #include "ompl_dirt/planner/StateChecks.h"
 #include "ompl_dirt/planner/TreePath.h"
 
@@ -126,13 +127,14 @@ namespace ompl_dirt
     void DurationSstStatistics::writeProperties(std::map<std::string, std::string> &properties) const
     {
         SolutionStatistics::writeProperties(properties);
-        setProperty(properties, "active nodes INTEGER", activeNodes);
-        setProperty(properties, "inactive nodes INTEGER", inactiveNodes);
-        setProperty(properties, "freed nodes INTEGER", freedNodes);
-        setProperty(properties, "witnesses INTEGER", witnesses);
-        setProperty(properties, "branch and bound rejected INTEGER", branchAndBoundRejected);
-        setProperty(properties, "dominated rejected INTEGER", dominatedRejected);
-        setProperty(properties, "collision rejected INTEGER", collisionRejected);
+        namespace P = ompl_dirt::properties;
+        setProperty(properties, P::kActiveNodes, activeNodes);
+        setProperty(properties, P::kInactiveNodes, inactiveNodes);
+        setProperty(properties, P::kFreedNodes, freedNodes);
+        setProperty(properties, P::kWitnesses, witnesses);
+        setProperty(properties, P::kBranchAndBoundRejected, branchAndBoundRejected);
+        setProperty(properties, P::kDominatedRejected, dominatedRejected);
+        setProperty(properties, P::kCollisionRejected, collisionRejected);
     }
 
     DurationSST::DurationSST(const oc::SpaceInformationPtr &si) : ob::Planner(si, "DurationSST"), siC_(si.get())
@@ -146,7 +148,8 @@ namespace ompl_dirt
         declareParam<double>("pruning_radius", this, &DurationSST::setPruningRadius, &DurationSST::getPruningRadius,
                              "0.01:.1:100.");
         declareParam<double>("goal_bias", this, &DurationSST::setGoalBias, &DurationSST::getGoalBias, "0.:.05:1.");
-        addPlannerProgressProperty("best cost REAL", [this] { return std::to_string(progressBestCost_.load()); });
+        addPlannerProgressProperty(properties::kBestCost.logName(),
+                                   [this] { return std::to_string(progressBestCost_.load()); });
     }
 
     DurationSST::~DurationSST() = default;

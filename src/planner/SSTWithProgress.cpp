@@ -1,5 +1,7 @@
 #include "ompl_dirt/planner/SSTWithProgress.h"
 
+#include "ompl_dirt/planner/RunProperties.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -14,7 +16,8 @@ namespace ompl_dirt
 {
     SSTWithProgress::SSTWithProgress(const oc::SpaceInformationPtr &si) : oc::SST(si)
     {
-        addPlannerProgressProperty("best cost REAL", [this] { return std::to_string(bestDuration_.load()); });
+        addPlannerProgressProperty(properties::kBestCost.logName(),
+                                   [this] { return std::to_string(bestDuration_.load()); });
     }
 
     SSTWithProgress::~SSTWithProgress()

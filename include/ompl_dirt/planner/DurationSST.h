@@ -32,8 +32,8 @@ namespace ompl_dirt
         unsigned long long dominatedRejected = 0;       ///< extensions no cheaper than their witness's node
         unsigned long long collisionRejected = 0;       ///< extensions with an invalid step
 
-        /// SolutionStatistics' properties plus "active nodes INTEGER", "inactive nodes INTEGER", "freed nodes
-        /// INTEGER", "witnesses INTEGER" and the three rejection counts.
+        /// SolutionStatistics' properties plus the node and witness counts and the three rejection counts
+        /// (properties::kActiveNodes ... kCollisionRejected in RunProperties.h).
         void writeProperties(std::map<std::string, std::string> &properties) const;
     };
 
@@ -53,7 +53,7 @@ namespace ompl_dirt
        here); the radii apply to a metric of the planner's own (a planar projection, e.g. (x, y), or any metric;
        default: the state space's distance); replaced nodes really are deactivated and freed (1.5.2 tests its
        inactive flag before ever setting it); an edge is collision-checked only after it passes the witness test;
-       nodes come from a recycling pool; the progress property "best cost REAL" reports the best duration.
+       nodes come from a recycling pool; the progress property properties::kBestCost reports the best duration.
 
        Parameters (declareParam): selection_radius (default 1.1), pruning_radius (0.3), goal_bias (0), the research
        implementation's values for the treaded vehicle with the planar metric.

@@ -23,8 +23,9 @@ namespace ompl_dirt
        @anchor SSTWithProgress
        @par Short description
        OMPL's control SST, unchanged in how it plans, plus what a benchmark needs to compare it with DIRT:
-       - the progress property "best cost REAL": the duration (s) of SST's current exact solution, "inf" before
-         one. OMPL 1.5.2's SST has no progress properties and publishes its solution only when solve() returns.
+       - the progress property properties::kBestCost (RunProperties.h): the duration (s) of SST's current exact
+         solution, "inf" before one. OMPL 1.5.2's SST has no progress properties and publishes its solution only
+         when solve() returns.
        - per-run statistics (statistics(), and the same names as DIRT's in getPlannerData() properties):
          iterations, and iteration, time and duration of the first and of the current solution.
        - the witnesses' states and controls are freed on clear() and destruction (1.5.2 deletes the witness
@@ -53,7 +54,7 @@ namespace ompl_dirt
         void clear() override;
         ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
         using ompl::base::Planner::solve;
-        /// SST's tree, plus the statistics as PlannerData::properties ("first solution time REAL", ...).
+        /// SST's tree, plus the statistics as PlannerData::properties (properties::kFirstSolutionTime, ...).
         void getPlannerData(ompl::base::PlannerData &data) const override;
 
         const SstStatistics &statistics() const

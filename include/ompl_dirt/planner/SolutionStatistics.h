@@ -1,5 +1,7 @@
 #pragma once
 
+#include "ompl_dirt/planner/RunProperties.h"
+
 #include <limits>
 #include <map>
 #include <sstream>
@@ -7,15 +9,15 @@
 
 namespace ompl_dirt
 {
-    /// `value` printed with 17 significant digits as the PlannerData property `name` ("words TYPE"), which
-    /// OMPL's Benchmark turns into a run column.
+    /// `value` printed with 17 significant digits as the PlannerData property `property`, which OMPL's Benchmark
+    /// turns into a run column.
     template <typename T>
-    void setProperty(std::map<std::string, std::string> &properties, const std::string &name, const T &value)
+    void setProperty(std::map<std::string, std::string> &properties, const RunProperty &property, const T &value)
     {
         std::ostringstream text;
         text.precision(17);
         text << value;
-        properties[name] = text.str();
+        properties[property.logName()] = text.str();
     }
 
     /// What every planner of this project reports about its solutions, cumulative since the last clear().
@@ -54,18 +56,19 @@ namespace ompl_dirt
             bestSolutionCost = cost;
         }
 
-        /// Writes the fields as PlannerData properties: "iterations INTEGER", "first solution iterations
-        /// INTEGER", "first solution time REAL", ... "solution improvements INTEGER".
+        /// Writes the fields as PlannerData properties (RunProperties.h): properties::kIterations,
+        /// kFirstSolutionIterations, kFirstSolutionTime, ... kSolutionImprovements.
         void writeProperties(std::map<std::string, std::string> &properties) const
         {
-            setProperty(properties, "iterations INTEGER", iterations);
-            setProperty(properties, "first solution iterations INTEGER", firstSolutionIteration);
-            setProperty(properties, "first solution time REAL", firstSolutionTime);
-            setProperty(properties, "first solution cost REAL", firstSolutionCost);
-            setProperty(properties, "best solution iterations INTEGER", bestSolutionIteration);
-            setProperty(properties, "best solution time REAL", bestSolutionTime);
-            setProperty(properties, "best solution cost REAL", bestSolutionCost);
-            setProperty(properties, "solution improvements INTEGER", solutionsFound);
+            namespace P = ompl_dirt::properties;
+            setProperty(properties, P::kIterations, iterations);
+            setProperty(properties, P::kFirstSolutionIterations, firstSolutionIteration);
+            setProperty(properties, P::kFirstSolutionTime, firstSolutionTime);
+            setProperty(properties, P::kFirstSolutionCost, firstSolutionCost);
+            setProperty(properties, P::kBestSolutionIterations, bestSolutionIteration);
+            setProperty(properties, P::kBestSolutionTime, bestSolutionTime);
+            setProperty(properties, P::kBestSolutionCost, bestSolutionCost);
+            setProperty(properties, P::kSolutionImprovements, solutionsFound);
         }
     };
 }  // namespace ompl_dirt
