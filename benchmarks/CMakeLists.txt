@@ -10,10 +10,16 @@ target_link_libraries(ompl_dirt_benchmark PRIVATE ompl_dirt_cli ompl_dirt Boost:
 target_compile_definitions(ompl_dirt_benchmark PRIVATE OMPL_DIRT_BUILD_TYPE="$<CONFIG>")
 target_compile_options(ompl_dirt_benchmark PRIVATE -Wall -Wextra -Wpedantic)
 
-# The paper's table and SVG plots from the database ompl_benchmark_statistics makes.
+# The paper's table and SVG plots from the database ompl_benchmark_statistics makes. Reading the database (by column
+# name), the statistics, the tables and the plots are a library of their own that only the report links, so that the
+# planning library does not depend on SQLite.
 find_package(SQLite3 REQUIRED)
+add_library(ompl_dirt_report_lib STATIC report/BenchmarkDatabase.cpp report/MarkdownReport.cpp report/Report.cpp
+                                        report/ReportPlots.cpp report/RunStatistics.cpp report/SqliteDatabase.cpp)
+target_link_libraries(ompl_dirt_report_lib PUBLIC ompl_dirt_cli ompl_dirt PRIVATE SQLite::SQLite3)
+target_compile_options(ompl_dirt_report_lib PRIVATE -Wall -Wextra -Wpedantic)
 add_executable(ompl_dirt_report ompl_dirt_report.cpp)
-target_link_libraries(ompl_dirt_report PRIVATE ompl_dirt_cli SQLite::SQLite3)
+target_link_libraries(ompl_dirt_report PRIVATE ompl_dirt_report_lib ompl_dirt_cli Boost::program_options)
 target_compile_options(ompl_dirt_report PRIVATE -Wall -Wextra -Wpedantic)
 
 install(TARGETS ompl_dirt_benchmark ompl_dirt_report RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

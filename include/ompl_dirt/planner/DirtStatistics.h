@@ -18,6 +18,14 @@ namespace ompl_dirt
         {
             return branchAndBound + pruned + collision + accepted;
         }
+        EdgeOutcomes &operator+=(const EdgeOutcomes &other)
+        {
+            branchAndBound += other.branchAndBound;
+            pruned += other.pruned;
+            collision += other.collision;
+            accepted += other.accepted;
+            return *this;
+        }
     };
 
     /// Per-run statistics of DIRT, cumulative since the last clear(): the solution statistics every planner of
