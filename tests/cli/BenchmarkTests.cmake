@@ -18,7 +18,9 @@
 #       N/A for a planner without values, left out when no run has one; the exact best cost over time, also
 #       for runs without first and best solution columns, whose final solution holds from the end of the run);
 #     MODE=usage_error: TOOL with ARGS ('|'-separated) must exit 2 with one stderr line
-#       "<tool>: error: <problem>" matching EXPECT_ERROR. SETUP=empty_file|text_file writes input.db first.
+#       "<tool>: error: <problem>" matching EXPECT_ERROR. SETUP=empty_file|text_file writes input.db first;
+#       SETUP=drop_column makes input.db a copy of the database DB without the column DROP_COLUMN (TABLE.COLUMN)
+#       and without its views, with SQLITE3.
 # Each test works in its own directory under the build tree, emptied first.
 
 if(CMAKE_SCRIPT_MODE_FILE)
@@ -361,6 +363,19 @@ if(CMAKE_SCRIPT_MODE_FILE)
             file(WRITE "${WORK_DIR}/input.db" "")  # an empty SQLite database: no tables
         elseif(SETUP STREQUAL "text_file")
             file(WRITE "${WORK_DIR}/input.db" "Experiment Greedy\nnot a database\n")
+        elseif(SETUP STREQUAL "drop_column")
+            configure_file("${DB}" "${WORK_DIR}/input.db" COPYONLY)
+            string(REPLACE "." ";" table_and_column "${DROP_COLUMN}")
+            list(GET table_and_column 0 table)
+            list(GET table_and_column 1 column)
+            # OMPL's views read the runs table; SQLite refuses to drop a column a view uses.
+            run_step(views COMMAND "${SQLITE3}" input.db "SELECT name FROM sqlite_master WHERE type = 'view'")
+            string(REGEX MATCHALL "[^\n]+" views "${step_output}")
+            set(drop "")
+            foreach(view ${views})
+                string(APPEND drop "DROP VIEW ${view}; ")
+            endforeach()
+            run_step(drop_column COMMAND "${SQLITE3}" input.db "${drop}ALTER TABLE ${table} DROP COLUMN ${column}")
         endif()
         string(REPLACE "|" ";" arguments "${ARGS}")
         execute_process(COMMAND "${TOOL}" ${arguments} WORKING_DIRECTORY "${WORK_DIR}"
@@ -417,14 +432,17 @@ add_test(NAME benchmark_time_budget
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/benchmark/time_budget -P ${ompl_dirt_benchmark_script})
 set_tests_properties(benchmark_time_budget PROPERTIES LABELS benchmark TIMEOUT 60)
 
-# ompl_dirt_benchmark_usage_test(<name> <tool target> <stderr regex> [SETUP empty_file|text_file] ARGS <arg>...)
+# ompl_dirt_benchmark_usage_test(<name> <tool target> <stderr regex>
+#                                [SETUP empty_file|text_file | SETUP drop_column DB <database> DROP_COLUMN <t.c>]
+#                                ARGS <arg>...)
 function(ompl_dirt_benchmark_usage_test name target error)
-    cmake_parse_arguments(PARSE_ARGV 3 test "" "SETUP" "ARGS")
+    cmake_parse_arguments(PARSE_ARGV 3 test "" "SETUP;DB;DROP_COLUMN" "ARGS")
     string(REPLACE ";" "|" joined_args "${test_ARGS}")
     add_test(NAME benchmark_${name}
              COMMAND ${CMAKE_COMMAND} -DMODE=usage_error -DTOOL=$<TARGET_FILE:${target}> "-DARGS=${joined_args}"
-                     "-DEXPECT_ERROR=${error}" -DSETUP=${test_SETUP}
-                     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/benchmark/${name} -P ${ompl_dirt_benchmark_script})
+                     "-DEXPECT_ERROR=${error}" -DSETUP=${test_SETUP} -DDB=${test_DB} -DDROP_COLUMN=${test_DROP_COLUMN}
+                     -DSQLITE3=${OMPL_DIRT_SQLITE3} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/benchmark/${name}
+                     -P ${ompl_dirt_benchmark_script})
     set_tests_properties(benchmark_${name} PROPERTIES LABELS benchmark TIMEOUT 30)
 endfunction()
 
@@ -464,6 +482,17 @@ ompl_dirt_benchmark_usage_test(report_empty_db ompl_dirt_report "not an ompl_ben
 ompl_dirt_benchmark_usage_test(report_text_file ompl_dirt_report "not an ompl_benchmark_statistics database"
                                SETUP text_file ARGS input.db)
 ompl_dirt_benchmark_usage_test(report_no_db ompl_dirt_report "no database given" ARGS --plots out)
+# The report reads columns by name: a database without a column OMPL always writes is an error naming the database
+# and the column (a run property a log lacks, e.g. runs.propagations, is not: report_data_old).
+if(OMPL_DIRT_SQLITE3)
+    foreach(column runs.time runs.solved experiments.name plannerConfigs.name)
+        string(REPLACE "." "_" test_name "report_missing_${column}")
+        set(error "'input\\.db' is not an ompl_benchmark_statistics database \\(no column ${column}\\)")
+        ompl_dirt_benchmark_usage_test(${test_name} ompl_dirt_report "${error}"
+                                       SETUP drop_column DB ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/report_propagations.db
+                                       DROP_COLUMN ${column} ARGS input.db)
+    endforeach()
+endif()
 
 # A database from a --quick run under load, whose best-cost plot has a y range of a rounding error: the tick loop
 # once never ended there. The report must finish and draw both plots.
