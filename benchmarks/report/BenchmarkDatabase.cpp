@@ -167,23 +167,24 @@ namespace ompl_dirt::report
         {
             if (db.tables().count("progress") == 0 || db.columns("progress").count(P::kBestCost.column()) == 0)
                 return;
-            requireColumns(db, "progress", {"runid", "time"});
+            // OMPL's Benchmark samples the time (s, P::kTime) with every progress property.
+            const std::string time = P::kTime.column(), bestCost = P::kBestCost.column();
+            requireColumns(db, "progress", {"runid", time});
             std::map<long long, std::size_t> rowOfId;
             for (std::size_t i = 0; i < rows.size(); ++i)
                 rowOfId[rows[i].id] = i;
-            const std::string bestCost = P::kBestCost.column();
             SqliteDatabase::Statement p =
-                db.query("SELECT runid, time, " + bestCost + " FROM progress ORDER BY runid, time");
-            const std::optional<int> runColumn = p.column("runid"), timeColumn = p.column("time"),
+                db.query("SELECT runid, " + time + ", " + bestCost + " FROM progress ORDER BY runid, " + time);
+            const std::optional<int> runColumn = p.column("runid"), timeColumn = p.column(time),
                                      costColumn = p.column(bestCost);
             while (p.step())
             {
-                const auto runId = p.number(runColumn), time = p.number(timeColumn);
-                if (!runId || !time)
+                const auto runId = p.number(runColumn), sampleTime = p.number(timeColumn);
+                if (!runId || !sampleTime)
                     continue;
                 const auto it = rowOfId.find(static_cast<long long>(*runId));
                 if (it != rowOfId.end())
-                    rows[it->second].run.progress.emplace_back(*time, p.number(costColumn).value_or(kInfinity));
+                    rows[it->second].run.progress.emplace_back(*sampleTime, p.number(costColumn).value_or(kInfinity));
             }
         }
     }  // namespace

@@ -128,7 +128,8 @@ namespace ompl_dirt
     {
         using Type = PropertyType;
 
-        // ---- Written by ompl::tools::Benchmark itself for every run (read by the benchmark and the report)
+        // ---- Written by ompl::tools::Benchmark itself (read by the benchmark and the report): for every run, and
+        // kTime also with every progress sample (the time since the start of the run)
         inline constexpr RunProperty kSolved{"solved", Type::Boolean};  ///< an exact solution at the end
         inline constexpr RunProperty kTime{"time", Type::Real};         ///< wall time of the run (s)
 
