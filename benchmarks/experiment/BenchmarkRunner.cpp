@@ -5,6 +5,7 @@
 #include "experiment/BenchmarkPlanners.h"
 #include "experiment/Machine.h"
 #include "experiment/RunRecorder.h"
+#include "ompl_dirt/planner/RunProperties.h"
 #include "ompl_dirt/problem/CountingStatePropagator.h"
 #include "ompl_dirt/world/RandomWorldGenerator.h"
 
@@ -16,6 +17,7 @@
 namespace ompl_dirt::benchmark
 {
     namespace ot = ompl::tools;
+    namespace P = properties;
     using cli::formatNumber;
 
     namespace
@@ -23,6 +25,11 @@ namespace ompl_dirt::benchmark
         // ompl::tools::Benchmark stops a run when the whole process's memory grows by this much over its start; it is
         // not a budget here, so it is set out of reach.
         constexpr double kMemoryLimitMb = 1024.0 * 1024.0;
+
+        void addProperty(ot::Benchmark &benchmark, const ExperimentProperty &property, const std::string &value)
+        {
+            benchmark.addExperimentParameter(property.name(), property.typeName(), value);
+        }
 
         std::string logBase(const std::string &log)
         {
@@ -39,15 +46,15 @@ namespace ompl_dirt::benchmark
 
         void addCommonParameters(ot::Benchmark &benchmark, const BenchmarkOptions &options, const WorldEntry &entry)
         {
-            benchmark.addExperimentParameter("base seed", "INTEGER", std::to_string(options.seed));
-            benchmark.addExperimentParameter("world source", "TEXT", entry.source);
-            benchmark.addExperimentParameter("integrator", "TEXT", integratorName(options.problem.vehicle.integrator));
-            benchmark.addExperimentParameter("propagation step", "REAL", formatNumber(options.problem.propagationStep));
-            benchmark.addExperimentParameter("min steps", "INTEGER", std::to_string(options.problem.minControlSteps));
-            benchmark.addExperimentParameter("max steps", "INTEGER", std::to_string(options.problem.maxControlSteps));
-            benchmark.addExperimentParameter("build type", "TEXT", buildType());
+            addProperty(benchmark, P::kBaseSeed, std::to_string(options.seed));
+            addProperty(benchmark, P::kWorldSource, entry.source);
+            addProperty(benchmark, P::kIntegrator, integratorName(options.problem.vehicle.integrator));
+            addProperty(benchmark, P::kPropagationStep, formatNumber(options.problem.propagationStep));
+            addProperty(benchmark, P::kMinSteps, std::to_string(options.problem.minControlSteps));
+            addProperty(benchmark, P::kMaxSteps, std::to_string(options.problem.maxControlSteps));
+            addProperty(benchmark, P::kBuildType, buildType());
             // The log's own "OMPL version" line is empty with Debian's OMPL_VERSION.
-            benchmark.addExperimentParameter("ompl version", "TEXT", omplVersion());
+            addProperty(benchmark, P::kOmplVersion, omplVersion());
         }
 
         ot::Benchmark::Request makeRequest(const BenchmarkOptions &options, double maxTime)
@@ -68,7 +75,7 @@ namespace ompl_dirt::benchmark
         /// Runs the planners of `set` on `problem` as one experiment and saves its log.
         ExperimentResult runExperiment(const BenchmarkOptions &options, const WorldEntry &entry,
                                        TreadedVehicleProblem &problem, const PlannerSet &set,
-                                       const std::vector<std::pair<std::string, std::string>> &properties,
+                                       const std::vector<std::pair<ExperimentProperty, std::string>> &properties,
                                        double maxTime, const std::string &log, RunRecorder &recorder)
         {
             ot::Benchmark benchmark(problem.setup(), entry.world.name);
@@ -77,13 +84,9 @@ namespace ompl_dirt::benchmark
             problem.setup().setPlanner(set.planners.front());  // else SimpleSetup::setup() would allocate a default one
             recorder.attach(benchmark, set.stopsAtFirstSolution);
             addCommonParameters(benchmark, options, entry);
-            for (const auto &[name, value] : properties)
-            {
-                const std::size_t space = name.rfind(' ');
-                benchmark.addExperimentParameter(name.substr(0, space), name.substr(space + 1), value);
-            }
-            benchmark.addExperimentParameter("planner parameters", "TEXT",
-                                             cli::describePlannerParameters(set.parameters));
+            for (const auto &[property, value] : properties)
+                addProperty(benchmark, property, value);
+            addProperty(benchmark, P::kPlannerParameters, cli::describePlannerParameters(set.parameters));
             benchmark.benchmark(makeRequest(options, maxTime));
             ExperimentResult result{benchmark.getRecordedExperimentData(), log};
             saveLog(benchmark, log);
@@ -152,8 +155,8 @@ namespace ompl_dirt::benchmark
             progress << entry.world.name << ": " << cli::join(set.names) << ", " << options.runs << " runs of "
                      << formatNumber(result.budget, 4) << " s each (--time-budget)" << std::endl;
             result.experiments.push_back(runExperiment(options, entry, problem, set,
-                                                       {{"time budget REAL", formatNumber(result.budget)},
-                                                        {"wall time budget REAL", formatNumber(result.budget, 17)}},
+                                                       {{P::kTimeBudget, formatNumber(result.budget)},
+                                                        {P::kWallTimeBudget, formatNumber(result.budget, 17)}},
                                                        result.budget, base + "." + kinds + ".log", recorder));
             return result;
         }
@@ -166,7 +169,7 @@ namespace ompl_dirt::benchmark
                      << options.iterations << " iterations each (cap " << formatNumber(options.maxTime) << " s per run)"
                      << std::endl;
             result.experiments.push_back(runExperiment(
-                options, entry, problem, set, {{"iteration budget INTEGER", std::to_string(options.iterations)}},
+                options, entry, problem, set, {{P::kIterationBudget, std::to_string(options.iterations)}},
                 options.maxTime, base + ".dirt.log", recorder));
             const std::vector<double> times = recorder.dirtPlanningTimes(set.names.front());
             double sum = 0;
@@ -193,9 +196,9 @@ namespace ompl_dirt::benchmark
                                         : " (" + formatNumber(options.timeFactor) + " x mean DIRT time)")
                      << std::endl;
             result.experiments.push_back(runExperiment(options, entry, problem, set,
-                                                       {{"wall time budget REAL", formatNumber(result.budget, 17)},
-                                                        {"time factor REAL", formatNumber(options.timeFactor)},
-                                                        {"mean dirt time REAL", formatNumber(result.meanDirtTime, 17)}},
+                                                       {{P::kWallTimeBudget, formatNumber(result.budget, 17)},
+                                                        {P::kTimeFactor, formatNumber(options.timeFactor)},
+                                                        {P::kMeanDirtTime, formatNumber(result.meanDirtTime, 17)}},
                                                        result.budget, base + "." + kinds + ".log", recorder));
         }
         return result;

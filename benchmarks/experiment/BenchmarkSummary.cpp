@@ -1,6 +1,7 @@
 #include "experiment/BenchmarkSummary.h"
 
 #include "common/CommandLineSupport.h"
+#include "ompl_dirt/planner/RunProperties.h"
 
 #include <cmath>
 #include <iomanip>
@@ -61,14 +62,14 @@ namespace ompl_dirt::benchmark
                 std::vector<double> firstTimes;
                 for (const ot::Benchmark::RunProperties &run : planner.runs)
                 {
-                    const bool exact = numberOf(run, "solved BOOLEAN") == 1.0;
-                    const double first = numberOf(run, "first solution time REAL");
+                    const bool exact = numberOf(run, properties::kSolved.logName()) == 1.0;
+                    const double first = numberOf(run, properties::kFirstSolutionTime.logName());
                     // Unsolved as +inf: the median is finite only when at least half of the runs solved.
                     firstTimes.push_back(exact && std::isfinite(first) ? first : kInfinity);
                     if (exact)
                     {
                         ++solved;
-                        costSum += numberOf(run, "solution duration REAL");
+                        costSum += numberOf(run, properties::kSolutionDuration.logName());
                     }
                 }
                 const std::string solvedText = std::to_string(solved) + "/" + std::to_string(planner.runs.size());

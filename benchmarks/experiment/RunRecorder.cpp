@@ -3,6 +3,7 @@
 #include "common/CommandLineSupport.h"
 #include "experiment/BenchmarkPlanners.h"
 #include "ompl_dirt/planner/DIRT.h"
+#include "ompl_dirt/planner/RunProperties.h"
 #include "ompl_dirt/problem/Seeding.h"
 
 #include <ompl/control/PathControl.h>
@@ -16,6 +17,7 @@ namespace ompl_dirt::benchmark
     namespace ob = ompl::base;
     namespace oc = ompl::control;
     namespace ot = ompl::tools;
+    namespace P = properties;
 
     namespace
     {
@@ -47,31 +49,29 @@ namespace ompl_dirt::benchmark
         double duration = kInfinity;
         if (pdef->hasExactSolution())
             duration = pdef->getSolutionPath()->as<oc::PathControl>()->length();
-        run["solution duration REAL"] = formatNumber(duration, 17);
-        run["run seed INTEGER"] = std::to_string(runSeed_);
-        const auto *counted = dynamic_cast<const LoopCounter *>(&planner);
-        run["propagations INTEGER"] =
-            std::to_string(counted != nullptr ? counted->propagationsAtReturn() : propagations_.count());
+        run[P::kSolutionDuration.logName()] = formatNumber(duration, 17);
+        run[P::kRunSeed.logName()] = std::to_string(runSeed_);
+        const auto *counter = dynamic_cast<const LoopCounter *>(&planner);
+        run[P::kPropagations.logName()] =
+            std::to_string(counter != nullptr ? counter->propagationsAtReturn() : propagations_.count());
 
         if (const auto *dirt = dynamic_cast<const DIRT *>(&planner))
             dirtTimes_[dirt->getName()].push_back(dirt->statistics().planningTime);
-        const auto *counter = dynamic_cast<const LoopCounter *>(&planner);
-        if (counter != nullptr && run.count("iterations INTEGER") == 0)
-            run["iterations INTEGER"] = std::to_string(counter->loopIterations());
+        if (counter != nullptr && run.count(P::kIterations.logName()) == 0)
+            run[P::kIterations.logName()] = std::to_string(counter->loopIterations());
         if (counter != nullptr && stopsAtFirstSolution_.count(&planner) != 0)
         {
             // Its first solution ends the run, so the run's time and the loop count are the first solution's.
             const bool solved = std::isfinite(duration);
             const std::string iterations = solved ? std::to_string(counter->loopIterations()) : "0";
-            const std::string time = solved ? run["time REAL"] : "inf";
+            const std::string time = solved ? run[P::kTime.logName()] : "inf";
             const std::string cost = formatNumber(duration, 17);
-            for (const char *which : {"first", "best"})
-            {
-                const std::string prefix = std::string(which) + " solution ";
-                run[prefix + "iterations INTEGER"] = iterations;
-                run[prefix + "time REAL"] = time;
-                run[prefix + "cost REAL"] = cost;
-            }
+            run[P::kFirstSolutionIterations.logName()] = iterations;
+            run[P::kFirstSolutionTime.logName()] = time;
+            run[P::kFirstSolutionCost.logName()] = cost;
+            run[P::kBestSolutionIterations.logName()] = iterations;
+            run[P::kBestSolutionTime.logName()] = time;
+            run[P::kBestSolutionCost.logName()] = cost;
         }
     }
 }  // namespace ompl_dirt::benchmark
