@@ -38,6 +38,7 @@ endif()
 
 include(GNUInstallDirs)
 include(cmake/Dependencies.cmake)
+include(cmake/Tools.cmake)
 
 add_subdirectory(src)
 if(OMPL_DIRT_BUILD_DEMOS OR OMPL_DIRT_BUILD_BENCHMARKS OR OMPL_DIRT_BUILD_TRAINING)

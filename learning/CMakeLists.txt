@@ -3,15 +3,10 @@
 find_package(Torch REQUIRED)
 
 # The torch network, its export to the model file, and training (src/); the tool is flags and printing.
-add_library(ompl_dirt_training STATIC src/ManeuverNet.cpp src/Training.cpp)
-target_include_directories(ompl_dirt_training PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(ompl_dirt_training PUBLIC ompl_dirt ${TORCH_LIBRARIES} PRIVATE ${CMAKE_DL_LIBS})
-target_compile_options(ompl_dirt_training PRIVATE -Wall -Wextra)
-
-add_executable(ompl_dirt_train ompl_dirt_train.cpp)
-target_link_libraries(ompl_dirt_train PRIVATE ompl_dirt_training ompl_dirt_cli)
-target_compile_options(ompl_dirt_train PRIVATE -Wall -Wextra)
-install(TARGETS ompl_dirt_train RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+ompl_dirt_add_tool_library(ompl_dirt_training SOURCES src/ManeuverNet.cpp src/Training.cpp
+                           LIBRARIES ompl_dirt ${TORCH_LIBRARIES} PRIVATE_LIBRARIES ${CMAKE_DL_LIBS}
+                           INCLUDE_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/src NOT_PEDANTIC)
+ompl_dirt_add_tool(ompl_dirt_train ompl_dirt_train.cpp LIBRARIES ompl_dirt_training INSTALL NOT_PEDANTIC)
 
 if(OMPL_DIRT_BUILD_TESTS)
     # The Eigen forward against the libtorch forward (random and trained networks, FC and Conv), training
@@ -24,21 +19,9 @@ if(OMPL_DIRT_BUILD_TESTS)
     gtest_discover_tests(ompl_dirt_training_tests TEST_PREFIX learning. DISCOVERY_TIMEOUT 60
                          PROPERTIES LABELS learning TIMEOUT 300 ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 
-    # Bad command lines: exit code 2 and one stderr line "ompl_dirt_train: error: ...".
-    set(expect_usage_error ${CMAKE_CURRENT_BINARY_DIR}/ExpectUsageError.cmake)
-    file(WRITE ${expect_usage_error} [=[
-string(REPLACE "|" ";" arguments "${ARGS}")
-execute_process(COMMAND "${TOOL}" ${arguments} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT code STREQUAL "2" OR NOT err MATCHES "^ompl_dirt_train: error: [^\n]*${EXPECT}[^\n]*\n$")
-    message(FATAL_ERROR "expected exit 2 and one line matching '${EXPECT}', got ${code}:\n${err}")
-endif()
-]=])
+    # Bad command lines: exit code 2 and one stderr line "ompl_dirt_train: error: ..." (tests/cli/UsageErrorTest.cmake).
     function(ompl_dirt_train_usage_test name expect)
-        string(REPLACE ";" "|" joined "${ARGN}")
-        add_test(NAME learning_train_${name}
-                 COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:ompl_dirt_train> "-DARGS=${joined}"
-                         "-DEXPECT=${expect}" -P ${expect_usage_error})
-        set_tests_properties(learning_train_${name} PROPERTIES LABELS learning TIMEOUT 60)
+        ompl_dirt_usage_test(learning_train_${name} ompl_dirt_train "${expect}" LABEL learning ARGS ${ARGN})
     endfunction()
     ompl_dirt_train_usage_test(no_data "--data" --arch fc --out m.model)
     ompl_dirt_train_usage_test(bad_arch "--arch" --data d.data --arch rnn --out m.model)

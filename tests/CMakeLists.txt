@@ -9,7 +9,8 @@ target_compile_definitions(ompl_dirt_unit_tests PRIVATE OMPL_DIRT_SOURCE_DIR="${
 target_compile_options(ompl_dirt_unit_tests PRIVATE -Wall -Wextra)
 gtest_discover_tests(ompl_dirt_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
-# Command-line tools, run as a user would.
+# Command-line tools, run as a user would; every tool's usage errors are tested by ompl_dirt_usage_test().
+include(${CMAKE_CURRENT_SOURCE_DIR}/cli/UsageErrorTest.cmake)
 if(OMPL_DIRT_BUILD_DEMOS)
     include(${CMAKE_CURRENT_SOURCE_DIR}/cli/CliTests.cmake OPTIONAL)
 endif()

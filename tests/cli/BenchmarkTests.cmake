@@ -16,11 +16,8 @@
 #     MODE=report_data: ompl_dirt_report on a shipped database DB (tests/cli/data), CASE=old (no column
 #       runs.propagations: the main table as before, the best cost over time) or CASE=propagations (the column,
 #       N/A for a planner without values, left out when no run has one; the exact best cost over time, also
-#       for runs without first and best solution columns, whose final solution holds from the end of the run);
-#     MODE=usage_error: TOOL with ARGS ('|'-separated) must exit 2 with one stderr line
-#       "<tool>: error: <problem>" matching EXPECT_ERROR. SETUP=empty_file|text_file writes input.db first;
-#       SETUP=drop_column makes input.db a copy of the database DB without the column DROP_COLUMN (TABLE.COLUMN)
-#       and without its views, with SQLITE3.
+#       for runs without first and best solution columns, whose final solution holds from the end of the run).
+# The usage errors of both tools are ompl_dirt_usage_test()s (UsageErrorTest.cmake).
 # Each test works in its own directory under the build tree, emptied first.
 
 if(CMAKE_SCRIPT_MODE_FILE)
@@ -358,42 +355,6 @@ if(CMAKE_SCRIPT_MODE_FILE)
         expect_match("${log}" "\nmax_iterations = 0\n" "DIRT without an iteration budget")
         expect_match("${log}" "\npropagations INTEGER\n" "the propagation steps")
         expect_match("${step_output}" "SST-OMPL +2/2|SST-OMPL +[01]/2" "the summary")
-    elseif(MODE STREQUAL "usage_error")
-        if(SETUP STREQUAL "empty_file")
-            file(WRITE "${WORK_DIR}/input.db" "")  # an empty SQLite database: no tables
-        elseif(SETUP STREQUAL "text_file")
-            file(WRITE "${WORK_DIR}/input.db" "Experiment Greedy\nnot a database\n")
-        elseif(SETUP STREQUAL "drop_column")
-            configure_file("${DB}" "${WORK_DIR}/input.db" COPYONLY)
-            string(REPLACE "." ";" table_and_column "${DROP_COLUMN}")
-            list(GET table_and_column 0 table)
-            list(GET table_and_column 1 column)
-            # OMPL's views read the runs table; SQLite refuses to drop a column a view uses.
-            run_step(views COMMAND "${SQLITE3}" input.db "SELECT name FROM sqlite_master WHERE type = 'view'")
-            string(REGEX MATCHALL "[^\n]+" views "${step_output}")
-            set(drop "")
-            foreach(view ${views})
-                string(APPEND drop "DROP VIEW ${view}; ")
-            endforeach()
-            run_step(drop_column COMMAND "${SQLITE3}" input.db "${drop}ALTER TABLE ${table} DROP COLUMN ${column}")
-        endif()
-        string(REPLACE "|" ";" arguments "${ARGS}")
-        execute_process(COMMAND "${TOOL}" ${arguments} WORKING_DIRECTORY "${WORK_DIR}"
-                        RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
-        get_filename_component(tool_name "${TOOL}" NAME_WE)
-        set(report "command: ${TOOL} ${arguments}\nexit code: ${code}\n--- stdout\n${out}--- stderr\n${err}---")
-        if(NOT code STREQUAL "2")
-            message(FATAL_ERROR "expected exit code 2\n${report}")
-        endif()
-        if(NOT err MATCHES "^${tool_name}: error: [^\n]+\n$")
-            message(FATAL_ERROR "expected one stderr line '${tool_name}: error: <problem>'\n${report}")
-        endif()
-        if(NOT err MATCHES "${EXPECT_ERROR}")
-            message(FATAL_ERROR "stderr does not match '${EXPECT_ERROR}'\n${report}")
-        endif()
-        if(NOT out STREQUAL "")
-            message(FATAL_ERROR "expected nothing on stdout\n${report}")
-        endif()
     else()
         message(FATAL_ERROR "BenchmarkTests.cmake: unknown MODE '${MODE}'")
     endif()
@@ -434,16 +395,13 @@ set_tests_properties(benchmark_time_budget PROPERTIES LABELS benchmark TIMEOUT 6
 
 # ompl_dirt_benchmark_usage_test(<name> <tool target> <stderr regex>
 #                                [SETUP empty_file|text_file | SETUP drop_column DB <database> DROP_COLUMN <t.c>]
-#                                ARGS <arg>...)
+#                                ARGS <arg>...): ompl_dirt_usage_test() with the input file input.db.
 function(ompl_dirt_benchmark_usage_test name target error)
     cmake_parse_arguments(PARSE_ARGV 3 test "" "SETUP;DB;DROP_COLUMN" "ARGS")
-    string(REPLACE ";" "|" joined_args "${test_ARGS}")
-    add_test(NAME benchmark_${name}
-             COMMAND ${CMAKE_COMMAND} -DMODE=usage_error -DTOOL=$<TARGET_FILE:${target}> "-DARGS=${joined_args}"
-                     "-DEXPECT_ERROR=${error}" -DSETUP=${test_SETUP} -DDB=${test_DB} -DDROP_COLUMN=${test_DROP_COLUMN}
-                     -DSQLITE3=${OMPL_DIRT_SQLITE3} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/benchmark/${name}
-                     -P ${ompl_dirt_benchmark_script})
-    set_tests_properties(benchmark_${name} PROPERTIES LABELS benchmark TIMEOUT 30)
+    ompl_dirt_usage_test(benchmark_${name} ${target} "${error}" LABEL benchmark SETUP "${test_SETUP}"
+                         DEFINE FILE=input.db "DB=${test_DB}" "DROP_COLUMN=${test_DROP_COLUMN}"
+                                "SQLITE3=${OMPL_DIRT_SQLITE3}"
+                         ARGS ${test_ARGS})
 endfunction()
 
 ompl_dirt_benchmark_usage_test(zero_runs ompl_dirt_benchmark "--runs: '0'" ARGS --runs 0)

@@ -18,20 +18,26 @@ find_package(Python3 COMPONENTS Interpreter QUIET)
 #                    [SVG <file>] [PATH <file>] [GRAPHML <file>] [REPRODUCIBLE] [TIMEOUT <s>])
 # ERROR/OUTPUT: regexes stderr/stdout must match; SVG: a file the run must write, an SVG document; PATH, GRAPHML:
 # files the run must write, a --path table and a --tree GraphML document (RunCli.cmake says what is checked);
-# REPRODUCIBLE: a second run must print the same (planning time aside).
+# REPRODUCIBLE: a second run must print the same (planning time aside). EXIT 2 makes it an ompl_dirt_usage_test(),
+# MALFORMED_WORLD <file> giving it a world file with a bad 'bounds' line.
 function(ompl_dirt_cli_test name)
     cmake_parse_arguments(PARSE_ARGV 1 test "REPRODUCIBLE" "EXIT;ERROR;OUTPUT;MALFORMED_WORLD;SVG;PATH;GRAPHML;TIMEOUT"
                           "ARGS")
+    if(test_EXIT STREQUAL "2")
+        # A usage error: the same test as every tool's.
+        set(setup "")
+        if(DEFINED test_MALFORMED_WORLD)
+            set(setup SETUP malformed_world DEFINE FILE=${test_MALFORMED_WORLD})
+        endif()
+        ompl_dirt_usage_test(cli_${name} ompl_dirt_plan "${test_ERROR}" ${setup} ARGS ${test_ARGS})
+        return()
+    endif()
     string(REPLACE ";" "|" joined_args "${test_ARGS}")
     set(definitions -DTOOL=$<TARGET_FILE:ompl_dirt_plan> -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli/${name}
                     -DEXPECT_EXIT=${test_EXIT} "-DARGS=${joined_args}")
-    foreach(option ERROR OUTPUT MALFORMED_WORLD SVG PATH GRAPHML)
+    foreach(option ERROR OUTPUT SVG PATH GRAPHML)
         if(DEFINED test_${option})
-            set(variable ${option})
-            if(NOT option STREQUAL "MALFORMED_WORLD")
-                set(variable EXPECT_${option})
-            endif()
-            list(APPEND definitions "-D${variable}=${test_${option}}")
+            list(APPEND definitions "-DEXPECT_${option}=${test_${option}}")
         endif()
     endforeach()
     if(DEFINED test_GRAPHML AND Python3_EXECUTABLE)

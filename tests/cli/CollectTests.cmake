@@ -5,9 +5,6 @@
 #       a shard deleted and collected again is byte-identical (seeded); --max-samples stops after whole worlds;
 #       a shard made with other map settings is refused;
 #     MODE=merge: shards merged from the directory and from a file list give the same file with every sample;
-#     MODE=usage_error: TOOL with ARGS ('|'-separated) must exit 2 with one stderr line
-#       "ompl_dirt_collect: error: <problem>" matching EXPECT_ERROR and nothing on stdout.
-#       SETUP=text_file writes a non-data file text.ods first.
 # Each test works in its own directory under the build tree, emptied first. Collections are kept tiny
 # (150 DIRT iterations, 100 candidates per set): each run takes well under a second.
 
@@ -134,19 +131,6 @@ if(CMAKE_SCRIPT_MODE_FILE)
         if(EXISTS "${WORK_DIR}/mixed.ods" OR EXISTS "${WORK_DIR}/mixed.ods.partial")
             message(FATAL_ERROR "a failed merge left a file\n${tool_report}")
         endif()
-    elseif(MODE STREQUAL "usage_error")
-        if(SETUP STREQUAL "text_file")
-            file(WRITE "${WORK_DIR}/text.ods" "not a data file\n")
-        endif()
-        string(REPLACE "|" ";" arguments "${ARGS}")
-        run_tool(usage EXIT 2 ARGS ${arguments})
-        if(NOT tool_error MATCHES "^ompl_dirt_collect: error: [^\n]+\n$")
-            message(FATAL_ERROR "expected one stderr line 'ompl_dirt_collect: error: <problem>'\n${tool_report}")
-        endif()
-        expect_match("${tool_error}" "${EXPECT_ERROR}" "stderr")
-        if(NOT tool_output STREQUAL "")
-            message(FATAL_ERROR "expected nothing on stdout\n${tool_report}")
-        endif()
     else()
         message(FATAL_ERROR "CollectTests.cmake: unknown MODE '${MODE}'")
     endif()
@@ -167,15 +151,12 @@ foreach(mode collect merge)
     set_tests_properties(cli_collect_${mode} PROPERTIES LABELS cli TIMEOUT 60)
 endforeach()
 
-# ompl_dirt_collect_usage_test(<name> <stderr regex> [SETUP text_file] ARGS <arg>...)
+# ompl_dirt_collect_usage_test(<name> <stderr regex> [SETUP text_file] ARGS <arg>...): ompl_dirt_usage_test() with
+# the input file text.ods.
 function(ompl_dirt_collect_usage_test name error)
     cmake_parse_arguments(PARSE_ARGV 2 test "" "SETUP" "ARGS")
-    string(REPLACE ";" "|" joined_args "${test_ARGS}")
-    add_test(NAME cli_collect_${name}
-             COMMAND ${CMAKE_COMMAND} -DMODE=usage_error -DTOOL=$<TARGET_FILE:ompl_dirt_collect>
-                     "-DARGS=${joined_args}" "-DEXPECT_ERROR=${error}" -DSETUP=${test_SETUP}
-                     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli/collect_${name} -P ${ompl_dirt_collect_script})
-    set_tests_properties(cli_collect_${name} PROPERTIES LABELS cli TIMEOUT 30)
+    ompl_dirt_usage_test(cli_collect_${name} ompl_dirt_collect "${error}" SETUP "${test_SETUP}" DEFINE FILE=text.ods
+                         ARGS ${test_ARGS})
 endfunction()
 
 ompl_dirt_collect_usage_test(no_arguments "--out DIR is required" ARGS)

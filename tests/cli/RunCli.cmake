@@ -1,6 +1,6 @@
 # Runs ompl_dirt_plan once, as a user would, and checks what it did. Called by the tests in CliTests.cmake:
 #   cmake -DTOOL=<exe> -DWORK_DIR=<dir> -DEXPECT_EXIT=<code> [-DARGS=a|b|c] [-DEXPECT_ERROR=<regex>]
-#         [-DEXPECT_OUTPUT=<regex>] [-DMALFORMED_WORLD=<file name>] [-DEXPECT_SVG=<file name>]
+#         [-DEXPECT_OUTPUT=<regex>] [-DEXPECT_SVG=<file name>]
 #         [-DEXPECT_PATH=<file name>] [-DEXPECT_GRAPHML=<file name> [-DPYTHON3=<exe>]]
 #         [-DEXPECT_REPRODUCIBLE=ON] -P RunCli.cmake
 # EXPECT_PATH: a --path table (docs/outputs.md): a '# ' header naming the columns, then at least two rows (start
@@ -8,8 +8,7 @@
 # file, a GraphML document with nodes; with PYTHON3 also parsed by xml.etree, which must find as many nodes as
 # the report's "tree size: N vertices", each with "coords" of the same length.
 # ARGS separates the tool's arguments with '|' (a ';' would not survive add_test). The tool runs in WORK_DIR,
-# emptied first, so relative paths in ARGS refer to it. Exit code 2 must come with exactly one stderr line
-# "ompl_dirt_plan: error: <problem>".
+# emptied first, so relative paths in ARGS refer to it. Usage errors (exit code 2) are UsageErrorTest.cmake's.
 foreach(required TOOL WORK_DIR EXPECT_EXIT)
     if(NOT DEFINED ${required})
         message(FATAL_ERROR "RunCli.cmake: ${required} is not set")
@@ -18,11 +17,6 @@ endforeach()
 
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
-if(DEFINED MALFORMED_WORLD)
-    # A 'bounds' line with three values instead of four.
-    file(WRITE "${WORK_DIR}/${MALFORMED_WORLD}" "format ompl_dirt_world 1\nname Broken\nbounds -10 -10 30\n"
-                                              "start 0 0 0\ngoal 20 20 0.5\n")
-endif()
 
 string(REPLACE "|" ";" arguments "${ARGS}")
 execute_process(COMMAND "${TOOL}" ${arguments}
@@ -32,14 +26,6 @@ set(report "command: ${TOOL} ${arguments}\nexit code: ${exit_code}\n--- stdout\n
 
 if(NOT exit_code STREQUAL "${EXPECT_EXIT}")
     message(FATAL_ERROR "expected exit code ${EXPECT_EXIT}\n${report}")
-endif()
-if(EXPECT_EXIT EQUAL 2)
-    if(NOT error MATCHES "^ompl_dirt_plan: error: [^\n]+\n$")
-        message(FATAL_ERROR "expected one stderr line 'ompl_dirt_plan: error: <problem>'\n${report}")
-    endif()
-    if(NOT output STREQUAL "")
-        message(FATAL_ERROR "expected nothing on stdout for a usage error\n${report}")
-    endif()
 endif()
 if(DEFINED EXPECT_ERROR AND NOT error MATCHES "${EXPECT_ERROR}")
     message(FATAL_ERROR "stderr does not match '${EXPECT_ERROR}'\n${report}")
