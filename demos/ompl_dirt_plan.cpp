@@ -10,6 +10,7 @@
 
 #include "common/CommandLineSupport.h"
 #include "common/PlanOutputs.h"
+#include "common/PlanRun.h"
 #include "common/PlannerParameters.h"
 #include "common/ProblemArguments.h"
 #include "ompl_dirt/io/SvgWriter.h"
@@ -238,40 +239,16 @@ namespace
         if (line.seed)
             ompl_dirt::reseedOmpl(*line.seed);
 
-        const ompl_dirt::Footprint footprint{line.problem.vehicle.bodyLength, line.problem.vehicle.bodyWidth};
-        const ompl_dirt::World world = cli::loadWorldByPathOrName(line.world, footprint);
-        ompl_dirt::TreadedVehicleProblem problem(world, line.problem);
-        oc::SimpleSetup &setup = problem.setup();
-        const ompl_dirt::LearnedModels models = cli::modelsFlag(line.models);
-        const ob::PlannerPtr planner = ompl_dirt::findTreadedPlannerKind(line.planner)->make(problem, models);
-        // Before the planner is renamed, so that errors name it plainly ("DIRT"), and before its setup.
-        const std::vector<cli::PlannerParameter> parameters =
-            cli::applyPlannerParameters(*planner, line.planner, line.parameters, kReservedParameters);
-        if (auto *dirt = dynamic_cast<ompl_dirt::DIRT *>(planner.get()))
-        {
-            cli::selectSampler(*dirt, line.sampler);
-            dirt->setName("DIRT-" + dirt->maneuverSamplerRegistry().label(line.sampler));
-        }
-        else if (line.sampler != ompl_dirt::ManeuverSamplerRegistry::randomSamplerName())
-        {
-            // RRT's directed control sampler.
-            const ompl_dirt::ManeuverSamplerAllocator sampler =
-                cli::samplerAllocator(ompl_dirt::treadedSamplerRegistry(problem, models), line.sampler);
-            problem.spaceInformation()->setDirectedControlSamplerAllocator(
-                [sampler](const oc::SpaceInformation *si) -> oc::DirectedControlSamplerPtr { return sampler(si); });
-        }
-        setup.setPlanner(planner);
-        setup.setup();
-
-        const ob::PlannerStatus status =
-            line.iterations ? setup.solve(ompl_dirt::iterationTerminationCondition(*line.iterations))
-                            : setup.solve(ob::timedPlannerTerminationCondition(line.seconds.value_or(kDefaultSeconds)));
-
-        oc::PlannerData tree(problem.spaceInformation());
-        setup.getPlannerData(tree);
-        oc::PathControl *path = setup.haveSolutionPath() ? &setup.getSolutionPath() : nullptr;
-        const bool pathValid = path != nullptr && path->check();
-        const ob::PlannerStatus::StatusType statusType = status;
+        const cli::PlanRun run = cli::runPlan({line.world, line.problem, line.planner, line.sampler, line.models,
+                                               line.iterations, line.seconds.value_or(kDefaultSeconds),
+                                               line.parameters, kReservedParameters});
+        const ompl_dirt::World &world = run.world;
+        oc::SimpleSetup &setup = run.problem->setup();
+        const oc::PlannerData &tree = *run.tree;
+        const oc::PathControl *path = run.path;
+        const bool pathValid = run.pathValid;
+        const std::vector<cli::PlannerParameter> &parameters = run.parameters;
+        const ob::PlannerStatus::StatusType statusType = run.status;
 
         std::ostringstream duration;
         duration << std::fixed << std::setprecision(2);
@@ -305,7 +282,7 @@ namespace
 
         if (!line.svg.empty())
         {
-            ompl_dirt::SvgWriter svg(problem);
+            ompl_dirt::SvgWriter svg(*run.problem);
             std::ostringstream title;
             title << std::fixed << std::setprecision(1) << world.name << ": " << setup.getPlanner()->getName()
                   << ", seed " << (line.seed ? std::to_string(*line.seed) : std::string("none")) << ", "
