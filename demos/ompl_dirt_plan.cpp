@@ -105,7 +105,7 @@ namespace
              "world file (format: docs/world-format.md). When no file FILE exists, FILE may name an embedded "
              "world instead: Greedy or Explore (case-insensitive). Default: Greedy.")
             ("planner", po::value<std::string>()->value_name("NAME"),
-             ("control planner, one of " + ompl_dirt::treadedPlannerNames() + " (default " + kDefaultPlanner + ")" +
+             ("control planner, one of " + cli::join(plannerKinds()) + " (default " + kDefaultPlanner + ")" +
               plannerSummaries())
                  .c_str())
             ("seed", po::value<std::string>()->value_name("N"),
@@ -180,7 +180,7 @@ namespace
         {
             if (ompl_dirt::findTreadedPlannerKind(*planner) == nullptr)
                 throw UsageError("--planner: unknown planner '" + *planner + "' (expected one of: " +
-                                 ompl_dirt::treadedPlannerNames() + ")");
+                                 cli::join(plannerKinds()) + ")");
             line.planner = *planner;
         }
         if (const auto seed = text("seed"))

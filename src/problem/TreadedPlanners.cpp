@@ -54,14 +54,6 @@ namespace ompl_dirt
         return nullptr;
     }
 
-    std::string treadedPlannerNames()
-    {
-        std::string names;
-        for (const TreadedPlannerKind &kind : treadedPlannerKinds())
-            names += (names.empty() ? "" : ", ") + kind.name;
-        return names;
-    }
-
     ob::PlannerTerminationCondition iterationTerminationCondition(unsigned long long iterations)
     {
         auto evaluations = std::make_shared<unsigned long long>(0);

@@ -27,8 +27,6 @@ namespace ompl_dirt
     const std::vector<TreadedPlannerKind> &treadedPlannerKinds();
     /// The entry named `name`; nullptr when there is none.
     const TreadedPlannerKind *findTreadedPlannerKind(const std::string &name);
-    /// "dirt, rrt, sst, sst-ompl".
-    std::string treadedPlannerNames();
 
     /// Stops a planner after `iterations` loop iterations. OMPL's RRT and SST keep no iteration counter one could
     /// bound, but their loop, `while (ptc == false)`, evaluates the condition exactly once per iteration: the
