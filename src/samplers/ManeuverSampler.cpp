@@ -10,25 +10,6 @@ namespace oc = ompl::control;
 
 namespace ompl_dirt
 {
-    unsigned int propagateWhileValid(const oc::SpaceInformation &si, const ob::State *from, const oc::Control *control,
-                                     unsigned int steps, ob::State *result, ob::State *scratch)
-    {
-        const oc::StatePropagatorPtr &propagator = si.getStatePropagator();
-        const double dt = si.getPropagationStepSize();
-        unsigned int valid = 0;
-        if (steps > 0)
-            propagator->propagate(from, control, dt, scratch);
-        while (valid < steps && si.isValid(scratch))
-        {
-            si.copyState(result, scratch);
-            if (++valid < steps)
-                propagator->propagate(result, control, dt, scratch);
-        }
-        if (valid == 0)
-            si.copyState(result, from);
-        return valid;
-    }
-
     ManeuverSampler::ManeuverSampler(const oc::SpaceInformation *si)
       : oc::DirectedControlSampler(si), siC_(si), controlSampler_(si->allocControlSampler())
     {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "ompl_dirt/control/Heuristic.h"
 #include "ompl_dirt/planner/DirtStatistics.h"
 #include "ompl_dirt/planner/StateIndex.h"
 #include "ompl_dirt/samplers/ManeuverSampler.h"

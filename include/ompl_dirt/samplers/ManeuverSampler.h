@@ -12,6 +12,9 @@
 #include <string>
 #include <vector>
 
+#include "ompl_dirt/control/Heuristic.h"
+#include "ompl_dirt/control/Propagation.h"
+
 namespace ompl_dirt
 {
     /// A maneuver slot: a control (storage owned by the caller) held for `steps` propagation steps.
@@ -20,17 +23,6 @@ namespace ompl_dirt
         ompl::control::Control *control = nullptr;
         unsigned int steps = 0;
     };
-
-    /// SpaceInformation::propagateWhileValid without its per-call state allocation: propagates `steps` steps of
-    /// the propagation step from `from`, stopping at the first invalid state, and leaves the last valid state in
-    /// `result` (`from` itself when the first step is invalid). `scratch` is caller-owned work space. The states
-    /// are exactly those SpaceInformation::propagate computes. Returns the number of valid steps.
-    unsigned int propagateWhileValid(const ompl::control::SpaceInformation &si, const ompl::base::State *from,
-                                     const ompl::control::Control *control, unsigned int steps,
-                                     ompl::base::State *result, ompl::base::State *scratch);
-
-    /// Estimated remaining cost (s) from a state; must be admissible for DIRT's branch and bound.
-    using HeuristicFn = std::function<double(const ompl::base::State *)>;
 
     /// @anchor ManeuverSampler
     /// The maneuver-sampler family: it proposes the informed maneuver set that DIRT propagates first from a
