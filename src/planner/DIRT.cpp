@@ -1,5 +1,8 @@
 #include "ompl_dirt/planner/DIRT.h"
 
+#include "DirtNodePool.h"
+#include "Infinity.h"
+#include "ompl_dirt/control/Propagation.h"
 #include "ompl_dirt/planner/ControlDurationObjective.h"
 #include "ompl_dirt/planner/StateChecks.h"
 #include "ompl_dirt/planner/TreePath.h"
@@ -8,15 +11,11 @@
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/base/OptimizationObjective.h>
 #include <ompl/control/PathControl.h>
-#include <ompl/control/PlannerData.h>
 #include <ompl/tools/config/SelfConfig.h>
 #include <ompl/util/Exception.h>
 #include <ompl/util/Time.h>
 
 #include <algorithm>
-#include <deque>
-#include <limits>
-#include <sstream>
 
 namespace ob = ompl::base;
 namespace oc = ompl::control;
@@ -25,9 +24,6 @@ namespace ompl_dirt
 {
     namespace
     {
-        constexpr double kInfinity = std::numeric_limits<double>::infinity();
-        /// PlannerData vertex tag of nodes that are in the tree but no longer selectable.
-        constexpr int kInactiveTag = 1;
         /// Iterations between two recomputations of max_radius over the active nodes (an O(nodes) scan).
         constexpr unsigned long long kRadiusBoundRefreshPeriod = 1024;
 
@@ -50,162 +46,6 @@ namespace ompl_dirt
                    "' is not a minimised sum of costs (see docs/dirt.md)";
         }
     }  // namespace
-
-    /// A propagated maneuver waiting to be tried from its node.
-    struct DIRT::Candidate
-    {
-        oc::Control *control = nullptr;
-        ob::State *end = nullptr;  ///< state after `steps` steps, collision not yet checked
-        unsigned int steps = 0;
-        double cost = 0;           ///< edge cost: duration, or the objective summed over the steps
-        double h = 0;              ///< admissible heuristic of the end state (infinite when not usable)
-        double guide = 0;          ///< ordering heuristic of the end state (infinite when not usable)
-        bool usable = false;       ///< end state finite and within the space's bounds
-        bool informed = false;
-    };
-
-    struct DIRT::Node
-    {
-        ob::State *state = nullptr;
-        oc::Control *control = nullptr;  ///< edge from the parent (nullptr at the root)
-        unsigned int steps = 0;
-        double g = 0, h = 0, guide = 0, radius = 0;
-        double px = 0, py = 0;  ///< planar projection, when the planar index is used
-        Node *parent = nullptr;
-        std::vector<Node *> children;
-        std::vector<Candidate> pending;  ///< untried maneuvers, best heuristic last
-        bool blossomUsed = false, inactive = false, onBestPath = false, alive = false, informedEdge = false;
-
-        double f() const
-        {
-            return g + h;
-        }
-    };
-
-    /// Owns every state, control and node DIRT ever allocates. Released objects go to free lists and are
-    /// reused, so the planner stops allocating once its tree stops growing. Destroying it frees everything.
-    struct DIRT::Storage
-    {
-        explicit Storage(const oc::SpaceInformation *si) : si(si)
-        {
-        }
-        ~Storage()
-        {
-            for (ob::State *s : states)
-                si->freeState(s);
-            for (oc::Control *c : controls)
-                si->freeControl(c);
-        }
-        Storage(const Storage &) = delete;
-        Storage &operator=(const Storage &) = delete;
-
-        ob::State *takeState()
-        {
-            if (freeStates.empty())
-            {
-                states.push_back(si->allocState());
-                return states.back();
-            }
-            ob::State *s = freeStates.back();
-            freeStates.pop_back();
-            return s;
-        }
-        oc::Control *takeControl()
-        {
-            if (freeControls.empty())
-            {
-                controls.push_back(si->allocControl());
-                return controls.back();
-            }
-            oc::Control *c = freeControls.back();
-            freeControls.pop_back();
-            return c;
-        }
-        void give(ob::State *s)
-        {
-            if (s != nullptr)
-                freeStates.push_back(s);
-        }
-        void give(oc::Control *c)
-        {
-            if (c != nullptr)
-                freeControls.push_back(c);
-        }
-        void give(Candidate &c)
-        {
-            give(c.end);
-            give(c.control);
-            c.end = nullptr;
-            c.control = nullptr;
-        }
-
-        Node *takeNode()
-        {
-            Node *n;
-            if (freeNodes.empty())
-            {
-                nodes.emplace_back();
-                n = &nodes.back();
-            }
-            else
-            {
-                n = freeNodes.back();
-                freeNodes.pop_back();
-            }
-            // A recycled node starts clean (its vectors keep their capacity).
-            n->state = nullptr;
-            n->control = nullptr;
-            n->steps = 0;
-            n->g = n->h = n->guide = n->radius = n->px = n->py = 0;
-            n->parent = nullptr;
-            n->blossomUsed = n->inactive = n->onBestPath = n->informedEdge = false;
-            n->alive = true;
-            ++alive;
-            return n;
-        }
-        /// Returns the node's storage (state, control, pending maneuvers) and recycles the slot.
-        void release(Node *n)
-        {
-            give(n->state);
-            give(n->control);
-            for (Candidate &c : n->pending)
-                give(c);
-            n->pending.clear();
-            n->children.clear();
-            n->state = nullptr;
-            n->control = nullptr;
-            n->parent = nullptr;
-            n->blossomUsed = n->inactive = n->onBestPath = n->alive = n->informedEdge = false;
-            freeNodes.push_back(n);
-            --alive;
-        }
-
-        const oc::SpaceInformation *si;
-        std::vector<ob::State *> states, freeStates;
-        std::vector<oc::Control *> controls, freeControls;
-        std::deque<Node> nodes;  // stable addresses
-        std::vector<Node *> freeNodes;
-        std::size_t alive = 0;
-    };
-
-    std::string DirtStatistics::summary() const
-    {
-        std::ostringstream out;
-        out << "iterations " << iterations << ", planning time " << planningTime << " s\n";
-        if (solved())
-            out << "first solution: iteration " << firstSolutionIteration << ", " << firstSolutionTime << " s, cost "
-                << firstSolutionCost << " s\nbest solution: iteration " << bestSolutionIteration << ", "
-                << bestSolutionTime << " s, cost " << bestSolutionCost << " s (" << solutionsFound
-                << " improvements)\n";
-        else
-            out << "no solution\n";
-        out << "nodes: " << activeNodes << " active, " << inactiveNodes << " inactive, " << freedNodes << " freed\n";
-        for (const auto &[label, e] : {std::pair<const char *, EdgeOutcomes>{"informed", informedEdges},
-                                       std::pair<const char *, EdgeOutcomes>{"random", randomEdges}})
-            out << label << " edges: " << e.accepted << " accepted, " << e.collision << " collision, " << e.pruned
-                << " pruned, " << e.branchAndBound << " branch-and-bound\n";
-        return out.str();
-    }
 
     DIRT::DIRT(const oc::SpaceInformationPtr &si)
       : ob::Planner(si, "DIRT"), siC_(si.get()), bestCost_(kInfinity)
@@ -956,29 +796,7 @@ namespace ompl_dirt
         ob::Planner::getPlannerData(data);
         if (roots_.empty())
             return;
-        const double dt = siC_->getPropagationStepSize();
-        std::vector<const Node *> stack(roots_.begin(), roots_.end());
-        for (const Node *root : roots_)
-        {
-            const ob::PlannerDataVertex vertex(root->state, root->inactive ? kInactiveTag : 0);
-            data.addStartVertex(vertex);
-            if (root == bestGoalNode_)
-                data.addGoalVertex(vertex);
-        }
-        while (!stack.empty())
-        {
-            const Node *n = stack.back();
-            stack.pop_back();
-            for (const Node *c : n->children)
-            {
-                const ob::PlannerDataVertex child(c->state, c->inactive ? kInactiveTag : 0);
-                if (c == bestGoalNode_)
-                    data.addGoalVertex(child);
-                data.addEdge(ob::PlannerDataVertex(n->state, n->inactive ? kInactiveTag : 0), child,
-                             oc::PlannerDataEdgeControl(c->control, c->steps * dt));
-                stack.push_back(c);
-            }
-        }
+        addTreeToPlannerData(data, *siC_, roots_, bestGoalNode_, [](const Node *n) { return n->inactive; });
 
         const DirtStatistics &s = stats_;
         s.writeProperties(data.properties);

@@ -2,12 +2,12 @@
 
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/control/PathControl.h>
-#include <ompl/control/PlannerData.h>
 #include <ompl/util/Exception.h>
 
 #include <algorithm>
 #include <cmath>
 
+#include "Infinity.h"
 #include "ompl_dirt/planner/ControlDurationObjective.h"
 #include "ompl_dirt/planner/StateChecks.h"
 #include "ompl_dirt/planner/TreePath.h"
@@ -17,13 +17,6 @@ namespace oc = ompl::control;
 
 namespace ompl_dirt
 {
-    namespace
-    {
-        constexpr double kInfinity = std::numeric_limits<double>::infinity();
-        /// PlannerData vertex tag of nodes that are in the tree but no longer selectable.
-        constexpr int kInactiveTag = 1;
-    }  // namespace
-
     struct DurationSST::Node
     {
         ob::State *state = nullptr;
@@ -508,27 +501,7 @@ namespace ompl_dirt
     void DurationSST::getPlannerData(ob::PlannerData &data) const
     {
         ob::Planner::getPlannerData(data);
-        const double dt = siC_->getPropagationStepSize();
-        const auto vertex = [](const Node *n) { return ob::PlannerDataVertex(n->state, n->active ? 0 : kInactiveTag); };
-        std::vector<const Node *> stack(roots_.begin(), roots_.end());
-        for (const Node *root : roots_)
-        {
-            data.addStartVertex(vertex(root));
-            if (root == bestGoalNode_)
-                data.addGoalVertex(vertex(root));
-        }
-        while (!stack.empty())
-        {
-            const Node *n = stack.back();
-            stack.pop_back();
-            for (const Node *c : n->children)
-            {
-                if (c == bestGoalNode_)
-                    data.addGoalVertex(vertex(c));
-                data.addEdge(vertex(n), vertex(c), oc::PlannerDataEdgeControl(c->control, c->steps * dt));
-                stack.push_back(c);
-            }
-        }
+        addTreeToPlannerData(data, *siC_, roots_, bestGoalNode_, [](const Node *n) { return !n->active; });
         DurationSstStatistics statistics = stats_;  // counted now: getPlannerData may be called mid-run
         countNodes(statistics);
         statistics.writeProperties(data.properties);

@@ -1,7 +1,9 @@
 #pragma once
 
 #include <ompl/base/Planner.h>
+#include <ompl/base/PlannerData.h>
 #include <ompl/control/PathControl.h>
+#include <ompl/control/PlannerData.h>
 #include <ompl/control/SpaceInformation.h>
 
 #include <algorithm>
@@ -10,6 +12,9 @@
 
 namespace ompl_dirt
 {
+    /// PlannerData vertex tag of nodes that are in the tree but no longer selectable (selectable nodes: 0).
+    constexpr int kInactiveVertexTag = 1;
+
     /**
        Publishes the path from the root of a planner's tree to `node` in the planner's problem definition, with
        its cost in `objective` (PlannerSolution::setOptimized), and hands an exact one to the problem's
@@ -46,6 +51,40 @@ namespace ompl_dirt
             std::vector<const ompl::base::State *> states(chain.size());
             std::transform(chain.begin(), chain.end(), states.begin(), [](const Node *n) { return n->state; });
             pdef->getIntermediateSolutionCallback()(&planner, states, ompl::base::Cost(cost));
+        }
+    }
+
+    /**
+       Adds a planner's tree to `data`: every root as a start vertex, every parent-to-child edge with its control
+       and duration (steps times the propagation step), and `goal` (nullptr: none) as a goal vertex. A vertex is
+       tagged kInactiveVertexTag when `inactive(node)` is true, else 0. A Node has `state`, `control`, `steps` as
+       for publishTreePath, and `children`; the roots are visited first, then the tree depth-first.
+    */
+    template <class Node, class IsInactive>
+    void addTreeToPlannerData(ompl::base::PlannerData &data, const ompl::control::SpaceInformation &si,
+                              const std::vector<Node *> &roots, const Node *goal, IsInactive inactive)
+    {
+        const double dt = si.getPropagationStepSize();
+        const auto vertex = [&inactive](const Node *n)
+        { return ompl::base::PlannerDataVertex(n->state, inactive(n) ? kInactiveVertexTag : 0); };
+        std::vector<const Node *> stack(roots.begin(), roots.end());
+        for (const Node *root : roots)
+        {
+            data.addStartVertex(vertex(root));
+            if (root == goal)
+                data.addGoalVertex(vertex(root));
+        }
+        while (!stack.empty())
+        {
+            const Node *n = stack.back();
+            stack.pop_back();
+            for (const Node *c : n->children)
+            {
+                if (c == goal)
+                    data.addGoalVertex(vertex(c));
+                data.addEdge(vertex(n), vertex(c), ompl::control::PlannerDataEdgeControl(c->control, c->steps * dt));
+                stack.push_back(c);
+            }
         }
     }
 }  // namespace ompl_dirt
