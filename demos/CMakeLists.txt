@@ -10,7 +10,7 @@ target_compile_options(ompl_dirt_collect PRIVATE -Wall -Wextra -Wpedantic)
 install(TARGETS ompl_dirt_collect RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # Control problems written like OMPL's demos (no treaded vehicle), for the conformance tests and benchmark.
-add_library(ompl_dirt_ompl_style STATIC ompl_style/OmplStyleProblems.cpp)
+add_library(ompl_dirt_ompl_style STATIC ompl_style/OmplStyleProblems.cpp ompl_style/PlanarProblems.cpp)
 target_include_directories(ompl_dirt_ompl_style PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/ompl_style)
 target_link_libraries(ompl_dirt_ompl_style PUBLIC ompl_dirt)
 target_compile_options(ompl_dirt_ompl_style PRIVATE -Wall -Wextra)
