@@ -15,6 +15,9 @@ if(OMPL_DIRT_BUILD_DEMOS)
 endif()
 include(${CMAKE_CURRENT_SOURCE_DIR}/cli/BenchmarkTests.cmake OPTIONAL)
 
+# No include cycle between the library's folders.
+include(${CMAKE_CURRENT_SOURCE_DIR}/layering/LayeringTests.cmake)
+
 # A downstream project built against the installed package.
 include(${CMAKE_CURRENT_SOURCE_DIR}/consumer/ConsumerTest.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/cli/CollectTests.cmake OPTIONAL)
