@@ -9,6 +9,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
     set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+option(OMPL_DIRT_BUILD_SHARED "Build libompl_dirt as a shared library (OFF: static)" ON)
 option(OMPL_DIRT_BUILD_TESTS "Build the test suite" ON)
 option(OMPL_DIRT_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(OMPL_DIRT_BUILD_DEMOS "Build the command-line tools" ON)
@@ -38,6 +39,10 @@ endif()
 
 include(GNUInstallDirs)
 include(cmake/Dependencies.cmake)
+
+# Installed tools find the installed shared library next to them (bin/../lib), wherever the prefix is.
+file(RELATIVE_PATH bin_to_lib ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+set(CMAKE_INSTALL_RPATH "$ORIGIN/${bin_to_lib}")
 
 add_subdirectory(src)
 if(OMPL_DIRT_BUILD_DEMOS OR OMPL_DIRT_BUILD_BENCHMARKS OR OMPL_DIRT_BUILD_TRAINING)

@@ -11,13 +11,26 @@ foreach(world greedy explore)
 endforeach()
 
 file(GLOB_RECURSE library_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(ompl_dirt ${library_sources} ${embedded_sources})
+if(OMPL_DIRT_BUILD_SHARED)
+    add_library(ompl_dirt SHARED ${library_sources} ${embedded_sources})
+else()
+    add_library(ompl_dirt STATIC ${library_sources} ${embedded_sources})
+endif()
 add_library(ompl_dirt::ompl_dirt ALIAS ompl_dirt)
 target_include_directories(ompl_dirt PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(ompl_dirt PUBLIC ompl_dirt_ompl Eigen3::Eigen PRIVATE fcl)
+target_compile_features(ompl_dirt PUBLIC cxx_std_17)
 target_compile_options(ompl_dirt PRIVATE -Wall -Wextra -Wpedantic)
-set_target_properties(ompl_dirt PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+# The ABI may change with every minor version before 1.0 (the package config accepts the same minor version only),
+# so the SOVERSION is MAJOR.MINOR there and MAJOR from 1.0 on.
+if(PROJECT_VERSION_MAJOR EQUAL 0)
+    set(ompl_dirt_soversion ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+else()
+    set(ompl_dirt_soversion ${PROJECT_VERSION_MAJOR})
+endif()
+# The run path of the installed tools (CMAKE_INSTALL_RPATH) is theirs: the library finds its dependencies as usual.
+set_target_properties(ompl_dirt PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${ompl_dirt_soversion} INSTALL_RPATH "")
 
 # Shipped models: found in the source tree when built from it, else where `cmake --install` puts them.
 target_compile_definitions(ompl_dirt PRIVATE OMPL_DIRT_SOURCE_MODEL_DIR="${PROJECT_SOURCE_DIR}/models"

@@ -17,6 +17,8 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/cli/BenchmarkTests.cmake OPTIONAL)
 
 # No include cycle between the library's folders.
 include(${CMAKE_CURRENT_SOURCE_DIR}/layering/LayeringTests.cmake)
+# package.xml carries the project's version.
+include(${CMAKE_CURRENT_SOURCE_DIR}/packaging/PackagingTests.cmake)
 
 # A downstream project built against the installed package.
 include(${CMAKE_CURRENT_SOURCE_DIR}/consumer/ConsumerTest.cmake OPTIONAL)

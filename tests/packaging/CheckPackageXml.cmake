@@ -1,0 +1,16 @@
+# package.xml names the package, builds it with CMake and carries the version of project(VERSION).
+# Usage: cmake -DPACKAGE_XML=<package.xml> -DVERSION=<project version> -P CheckPackageXml.cmake
+file(READ ${PACKAGE_XML} manifest)
+foreach(expected "<package format=\"3\">" "<name>ompl_dirt</name>" "<build_type>cmake</build_type>")
+    string(FIND "${manifest}" "${expected}" at)
+    if(at EQUAL -1)
+        message(FATAL_ERROR "${PACKAGE_XML} lacks ${expected}")
+    endif()
+endforeach()
+if(NOT manifest MATCHES "<version>([^<]*)</version>")
+    message(FATAL_ERROR "${PACKAGE_XML} has no <version>")
+endif()
+if(NOT CMAKE_MATCH_1 STREQUAL VERSION)
+    message(FATAL_ERROR "${PACKAGE_XML} says version ${CMAKE_MATCH_1}, CMakeLists.txt's project(VERSION) ${VERSION}")
+endif()
+message(STATUS "package.xml: ompl_dirt ${VERSION}")
