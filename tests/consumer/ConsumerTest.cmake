@@ -7,5 +7,6 @@ add_test(NAME consumer_find_package
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer/project
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -DBUILD_TYPE=$<CONFIG> -DCXX=${CMAKE_CXX_COMPILER}
                  -DLIBDIR=${CMAKE_INSTALL_LIBDIR} -DBINDIR=${CMAKE_INSTALL_BINDIR} -DINSTALLED_TOOL=${installed_tool}
+                 -DSHARED=${OMPL_DIRT_BUILD_SHARED}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/RunConsumer.cmake)
 set_tests_properties(consumer_find_package PROPERTIES LABELS install TIMEOUT 900)
