@@ -3,7 +3,7 @@ ompl_dirt_add_tool(ompl_dirt_plan ompl_dirt_plan.cpp LIBRARIES ompl_dirt INSTALL
 ompl_dirt_add_tool(ompl_dirt_collect ompl_dirt_collect.cpp LIBRARIES ompl_dirt INSTALL)
 
 # Control problems written like OMPL's demos (no treaded vehicle), for the conformance tests and benchmark.
-add_library(ompl_dirt_ompl_style STATIC ompl_style/OmplStyleProblems.cpp)
+add_library(ompl_dirt_ompl_style STATIC ompl_style/OmplStyleProblems.cpp ompl_style/PlanarProblems.cpp)
 target_include_directories(ompl_dirt_ompl_style PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/ompl_style)
 target_link_libraries(ompl_dirt_ompl_style PUBLIC ompl_dirt)
 target_compile_options(ompl_dirt_ompl_style PRIVATE -Wall -Wextra)
