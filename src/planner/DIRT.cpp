@@ -342,14 +342,7 @@ namespace ompl_dirt
         // The nearest node n* is the closest of the nodes within max_radius when there are any, so the index's
         // nearest query (which can scan far) is needed only when none is that close.
         collectNeighbours(target, maxRadius_);
-        Node *nearest = nullptr;
-        double nearestDistance = kInfinity;
-        for (const auto &[n, d] : neighbours_)
-            if (d < nearestDistance)
-            {
-                nearest = n;
-                nearestDistance = d;
-            }
+        Node *nearest = closestOf(neighbours_);
         if (nearest == nullptr)
             nearest = index_->nearest(target);
         if (nearest == nullptr)

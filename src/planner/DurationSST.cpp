@@ -261,15 +261,7 @@ namespace ompl_dirt
     {
         nearWitnesses_.clear();
         witnessIndex_->within(state, pruningRadius_, nearWitnesses_);
-        Witness *closest = nullptr;
-        double closestDistance = kInfinity;
-        for (const auto &[witness, distance] : nearWitnesses_)
-            if (distance < closestDistance)
-            {
-                closest = witness;
-                closestDistance = distance;
-            }
-        return closest;
+        return closestOf(nearWitnesses_);
     }
 
     DurationSST::Witness *DurationSST::addWitness(const ob::State *state)

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "ompl_dirt/planner/PlanarGrid.h"
+
 #include <ompl/base/StateSpace.h>
 // GNAT uses std::cout without including <iostream> in OMPL 1.5.2.
 #include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
@@ -8,13 +10,12 @@
 #include <array>
 #include <deque>
 #include <functional>
+#include <limits>
 #include <iostream>
 #include <memory>
 #include <unordered_map>
 #include <utility>
 #include <vector>
-
-#include "ompl_dirt/planner/PlanarGrid.h"
 
 namespace ompl_dirt
 {
@@ -44,6 +45,22 @@ namespace ompl_dirt
         virtual std::size_t size() const = 0;
         virtual void clear() = 0;
     };
+
+    /// The item of `neighbours` (a StateIndex::within() answer) at the smallest distance, the first of equals;
+    /// nullptr when there is none.
+    template <class Item>
+    Item *closestOf(const std::vector<std::pair<Item *, double>> &neighbours)
+    {
+        Item *closest = nullptr;
+        double closestDistance = std::numeric_limits<double>::infinity();
+        for (const auto &[item, distance] : neighbours)
+            if (distance < closestDistance)
+            {
+                closest = item;
+                closestDistance = distance;
+            }
+        return closest;
+    }
 
     /// Euclidean distance of a planar projection, on a grid of square cells (PlanarGrid): O(1) add and remove.
     template <class Item>
