@@ -185,7 +185,7 @@ namespace
         const World world = worldByIndex(2);
         LocalMapParameters parameters;
         parameters.size = static_cast<std::uint32_t>(bm.range(0));
-        const LocalMapExtractor extractor(world, parameters, TreadedVehicleParameters{}.maxTreadSpeed);
+        const LocalMapExtractor extractor(world, parameters, maxPlanarSpeed(TreadedVehicleParameters{}));
         const auto poses = randomPoses(world, 4096);
         std::vector<float> occupancy(parameters.size * parameters.size), heuristic(occupancy.size());
         std::size_t i = 0;
@@ -245,7 +245,7 @@ namespace
         LearnedManeuverSampler sampler(problem.spaceInformation().get(), problem.world(),
                                        std::make_shared<const ManeuverNetworkModel>(randomModel(config, 1)),
                                        bm.range(1) == 0 ? LearnedMode::Exploit : LearnedMode::All,
-                                       problem.options().vehicle.maxTreadSpeed);
+                                       maxPlanarSpeed(problem.options().vehicle));
         const auto &si = problem.spaceInformation();
         std::vector<ompl::control::Control *> controls;
         std::vector<Maneuver> slots;

@@ -231,7 +231,7 @@ namespace
                 return static_cast<std::uint32_t>(cli::parseInteger("random-worlds", part, 0, 4294967295ull));
             };
             o.randomWorlds = {number(spec->substr(0, first)), number(spec->substr(first + 1, second - first - 1)),
-                                 number(spec->substr(second + 1))};
+                              number(spec->substr(second + 1))};
             if (o.randomWorlds[1] >= o.randomWorlds[2] || o.randomWorlds[2] - o.randomWorlds[1] > 1000)
                 throw UsageError("--random-worlds: need A < B and at most 1000 worlds");
         }
@@ -260,15 +260,12 @@ int main(int argc, char **argv)
 {
     CommandLine line;
     // What fails before benchmarking (the command line, a world file) is the user's to fix: exit 2 for any error.
-    const int checked =
-        cli::runReportingErrors(kProgram, kExitUsage,
-                                [&]
-                                {
-                                    line = parseCommandLine(argc, argv);
-                                    if (!line.help)
-                                        bm::checkBeforeRunning(line.options, bm::loadWorlds(line.options).front());
-                                    return kExitOk;
-                                });
+    const int checked = cli::runReportingErrors(kProgram, kExitUsage, [&] {
+        line = parseCommandLine(argc, argv);
+        if (!line.help)
+            bm::checkBeforeRunning(line.options, bm::loadWorlds(line.options).front());
+        return kExitOk;
+    });
     if (checked != kExitOk)
         return checked;
     if (line.help)
@@ -276,21 +273,18 @@ int main(int argc, char **argv)
         printHelp(std::cout);
         return kExitOk;
     }
-    return cli::runReportingErrors(kProgram, kExitFailure,
-                                   [&]
-                                   {
-                                       ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-                                       const bm::BenchmarkResult result = bm::runBenchmark(line.options, std::cout);
-                                       for (const bm::WorldResult &world : result.results)
-                                           bm::printSummary(world, std::cout);
-                                       std::cout << "\n" << bm::machineDescription() << "\n";
-                                       std::cout << "total wall time: " << bm::secondsCell(result.wallSeconds)
-                                                 << " s\n";
-                                       std::cout << "logs:";
-                                       for (const bm::WorldResult &world : result.results)
-                                           for (const bm::ExperimentResult &experiment : world.experiments)
-                                               std::cout << " " << experiment.log;
-                                       std::cout << std::endl;
-                                       return kExitOk;
-                                   });
+    return cli::runReportingErrors(kProgram, kExitFailure, [&] {
+        ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+        const bm::BenchmarkResult result = bm::runBenchmark(line.options, std::cout);
+        for (const bm::WorldResult &world : result.results)
+            bm::printSummary(world, std::cout);
+        std::cout << "\n" << bm::machineDescription() << "\n";
+        std::cout << "total wall time: " << bm::secondsCell(result.wallSeconds) << " s\n";
+        std::cout << "logs:";
+        for (const bm::WorldResult &world : result.results)
+            for (const bm::ExperimentResult &experiment : world.experiments)
+                std::cout << " " << experiment.log;
+        std::cout << std::endl;
+        return kExitOk;
+    });
 }

@@ -6,15 +6,16 @@
 // then planner) -> per experiment timeGrid(), plotBestCost() and plotSuccess() (ompl_dirt::SvgLinePlot) ->
 // markdownFor() with summarise() and totalEdgeOutcomes() per planner -> printed here, and written to --markdown.
 
+#include "common/CommandLineSupport.h"
+#include "report/Report.h"
+
 #include <boost/program_options.hpp>
+
 #include <fstream>
 #include <iostream>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include "common/CommandLineSupport.h"
-#include "report/Report.h"
 
 namespace cli = ompl_dirt::cli;
 namespace po = boost::program_options;

@@ -231,8 +231,9 @@ namespace
                 samples_ = samples;
                 progress_.draw(done(), [this] { return status(); });
             };
-            o.worldDone = [this](const ompl_dirt::WorldReport &world, const ompl_dirt::CollectionTotals &totals)
-            { worldDone(world, totals); };
+            o.worldDone = [this](const ompl_dirt::WorldReport &world, const ompl_dirt::CollectionTotals &totals) {
+                worldDone(world, totals);
+            };
             return o;
         }
 
@@ -379,15 +380,13 @@ namespace
 int main(int argc, char **argv)
 {
     // A data file that cannot be read is the user's to fix, like a bad flag; so is an unwritable output.
-    return cli::runReportingErrors<ompl_dirt::DatasetError>(kProgram, kExitFailure,
-                                                            [&]
-                                                            {
-                                                                const CommandLine line = parseCommandLine(argc, argv);
-                                                                if (line.help)
-                                                                {
-                                                                    printHelp(std::cout);
-                                                                    return kExitOk;
-                                                                }
-                                                                return line.merge.empty() ? collect(line) : merge(line);
-                                                            });
+    return cli::runReportingErrors<ompl_dirt::DatasetError>(kProgram, kExitFailure, [&] {
+        const CommandLine line = parseCommandLine(argc, argv);
+        if (line.help)
+        {
+            printHelp(std::cout);
+            return kExitOk;
+        }
+        return line.merge.empty() ? collect(line) : merge(line);
+    });
 }

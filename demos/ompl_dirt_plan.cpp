@@ -81,7 +81,7 @@ namespace
     {
         bool help = false;
         std::string world = kDefaultWorld;             ///< a world file, or the name of an embedded world
-        std::string planner = kDefaultPlanner;         ///< a PlannerChoice name
+        std::string planner = kDefaultPlanner;         ///< a treadedPlannerKinds() name
         std::string sampler = ompl_dirt::ManeuverSamplerRegistry::randomSamplerName();  ///< DIRT's or RRT's
         std::string models;                            ///< model directory; empty: the shipped models
         std::optional<std::uint32_t> seed;             ///< unseeded when empty

@@ -173,30 +173,26 @@ namespace
 int main(int argc, char **argv)
 {
     // A data file that cannot be read is the user's to fix, like a bad flag.
-    return cli::runReportingErrors<ompl_dirt::DatasetError>(
-        kProgram, cli::kExitFailure,
-        [&]
+    return cli::runReportingErrors<ompl_dirt::DatasetError>(kProgram, cli::kExitFailure, [&] {
+        const CommandLine line = parseCommandLine(argc, argv);
+        if (line.help)
         {
-            const CommandLine line = parseCommandLine(argc, argv);
-            if (line.help)
-            {
-                printHelp(std::cout);
-                return cli::kExitOk;
-            }
-            cli::Progress progress(cli::Progress::modeFor(false), std::chrono::milliseconds(100));
-            training::TrainObserver observer;
-            observer.batchDone = [&progress](const training::BatchProgress &p)
-            {
-                progress.draw((p.epoch - 1 + double(p.batch) / p.batches) / p.epochs, [&p] { return batchStatus(p); },
-                              p.batch == p.batches);
-            };
-            observer.line = [&progress](const std::string &text) { progress.print(text); };
-            const training::TrainResult result =
-                training::trainModelFile(line.data, line.out, line.train, commandText(argc, argv), observer);
-            progress.finish();
-            std::printf("wrote %s: %s, %zu parameters, epoch %d, %.1f s\n", line.out.c_str(),
-                        ompl_dirt::architectureName(result.model.config.architecture).c_str(),
-                        result.model.config.parameterCount(), result.exportedEpoch, result.seconds);
+            printHelp(std::cout);
             return cli::kExitOk;
-        });
+        }
+        cli::Progress progress(cli::Progress::modeFor(false), std::chrono::milliseconds(100));
+        training::TrainObserver observer;
+        observer.batchDone = [&progress](const training::BatchProgress &p) {
+            progress.draw((p.epoch - 1 + double(p.batch) / p.batches) / p.epochs, [&p] { return batchStatus(p); },
+                          p.batch == p.batches);
+        };
+        observer.line = [&progress](const std::string &text) { progress.print(text); };
+        const training::TrainResult result =
+            training::trainModelFile(line.data, line.out, line.train, commandText(argc, argv), observer);
+        progress.finish();
+        std::printf("wrote %s: %s, %zu parameters, epoch %d, %.1f s\n", line.out.c_str(),
+                    ompl_dirt::architectureName(result.model.config.architecture).c_str(),
+                    result.model.config.parameterCount(), result.exportedEpoch, result.seconds);
+        return cli::kExitOk;
+    });
 }

@@ -1,5 +1,8 @@
 #include "BenchmarkDatabase.h"
 
+#include "SqliteDatabase.h"
+#include "common/CommandLineSupport.h"
+
 #include <algorithm>
 #include <filesystem>
 #include <initializer_list>
@@ -9,9 +12,6 @@
 #include <set>
 #include <string>
 #include <vector>
-
-#include "SqliteDatabase.h"
-#include "common/CommandLineSupport.h"
 
 namespace fs = std::filesystem;
 

@@ -1,9 +1,9 @@
 #pragma once
 
+#include "BenchmarkRuns.h"
+
 #include <string>
 #include <vector>
-
-#include "BenchmarkRuns.h"
 
 namespace ompl_dirt::report
 {

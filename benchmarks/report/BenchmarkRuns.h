@@ -2,15 +2,15 @@
 
 // What ompl_dirt_report knows of a benchmark database: per experiment name (world) the runs of each planner.
 
+#include "ompl_dirt/planner/DirtStatistics.h"
+#include "ompl_dirt/planner/RunProperties.h"
+
 #include <limits>
 #include <map>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include "ompl_dirt/planner/DirtStatistics.h"
-#include "ompl_dirt/planner/RunProperties.h"
 
 namespace ompl_dirt::report
 {

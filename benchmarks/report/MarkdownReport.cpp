@@ -1,11 +1,11 @@
 #include "MarkdownReport.h"
 
+#include "RunStatistics.h"
+#include "common/CommandLineSupport.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
-
-#include "RunStatistics.h"
-#include "common/CommandLineSupport.h"
 
 namespace ompl_dirt::report
 {

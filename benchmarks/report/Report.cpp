@@ -1,14 +1,14 @@
 #include "Report.h"
 
-#include <filesystem>
-#include <set>
-#include <stdexcept>
-#include <vector>
-
 #include "BenchmarkDatabase.h"
 #include "MarkdownReport.h"
 #include "ReportPlots.h"
 #include "common/CommandLineSupport.h"
+
+#include <filesystem>
+#include <set>
+#include <stdexcept>
+#include <vector>
 
 namespace fs = std::filesystem;
 

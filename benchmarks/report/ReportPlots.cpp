@@ -1,11 +1,11 @@
 #include "ReportPlots.h"
 
-#include <algorithm>
-#include <cmath>
-
 #include "RunStatistics.h"
 #include "common/CommandLineSupport.h"
 #include "ompl_dirt/io/SvgLinePlot.h"
+
+#include <algorithm>
+#include <cmath>
 
 namespace ompl_dirt::report
 {

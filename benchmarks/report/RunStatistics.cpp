@@ -1,9 +1,9 @@
 #include "RunStatistics.h"
 
+#include "common/CommandLineSupport.h"
+
 #include <algorithm>
 #include <cmath>
-
-#include "common/CommandLineSupport.h"
 
 namespace ompl_dirt::report
 {

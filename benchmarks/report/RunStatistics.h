@@ -3,11 +3,11 @@
 // What the report computes from the runs of one planner: the paper's means over solved runs, medians over all runs,
 // rates, the edge outcomes summed, and the best cost a run holds over time.
 
+#include "BenchmarkRuns.h"
+
 #include <cstddef>
 #include <optional>
 #include <vector>
-
-#include "BenchmarkRuns.h"
 
 namespace ompl_dirt::report
 {

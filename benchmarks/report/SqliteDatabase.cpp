@@ -1,8 +1,8 @@
 #include "SqliteDatabase.h"
 
-#include <sqlite3.h>
-
 #include "common/CommandLineSupport.h"
+
+#include <sqlite3.h>
 
 namespace ompl_dirt::report
 {

@@ -93,19 +93,17 @@ namespace ompl_dirt
             DatasetWriter writer(path, header);
             SampleRecorder recorder(extractor, header, writer);
             std::vector<TreadManeuver> set;
-            dirt->setManeuverSetObserver(
-                [&](const ob::State *state, const std::vector<Maneuver> &maneuvers)
+            dirt->setManeuverSetObserver([&](const ob::State *state, const std::vector<Maneuver> &maneuvers) {
+                set.clear();
+                for (const Maneuver &m : maneuvers)
                 {
-                    set.clear();
-                    for (const Maneuver &m : maneuvers)
-                    {
-                        const double *u = m.control->as<oc::RealVectorControlSpace::ControlType>()->values;
-                        set.push_back({u[0], u[1], m.steps});
-                    }
-                    recorder.record(TreadedStateSpace::read(state), set);
-                    if (observer.planning)
-                        observer.planning(dirt->statistics().iterations, samplesBefore + writer.count());
-                });
+                    const double *u = m.control->as<oc::RealVectorControlSpace::ControlType>()->values;
+                    set.push_back({u[0], u[1], m.steps});
+                }
+                recorder.record(TreadedStateSpace::read(state), set);
+                if (observer.planning)
+                    observer.planning(dirt->statistics().iterations, samplesBefore + writer.count());
+            });
             problem->setup().setPlanner(dirt);
             problem->setup().solve(ob::PlannerTerminationCondition([&stop] { return stop && stop(); }));
             if (stop && stop())

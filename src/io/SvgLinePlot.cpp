@@ -1,5 +1,7 @@
 #include "ompl_dirt/io/SvgLinePlot.h"
 
+#include "ompl_dirt/io/SvgWriter.h"
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -9,8 +11,6 @@
 #include <sstream>
 #include <stdexcept>
 #include <tuple>
-
-#include "ompl_dirt/io/SvgWriter.h"
 
 namespace ompl_dirt
 {

@@ -227,8 +227,9 @@ namespace ompl_dirt
 
     std::string datasetHeaderDifference(const DatasetHeader &a, const DatasetHeader &b)
     {
-        const auto text = [](auto x, auto y)
-        { return binary_io::shortestDecimal(x) + " vs " + binary_io::shortestDecimal(y); };
+        const auto text = [](auto x, auto y) {
+            return binary_io::shortestDecimal(x) + " vs " + binary_io::shortestDecimal(y);
+        };
         if (a.maps.size != b.maps.size)
             return "map size " + text(a.maps.size, b.maps.size);
         if (a.maps.resolution != b.maps.resolution)

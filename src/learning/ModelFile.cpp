@@ -1,5 +1,7 @@
 #include "ompl_dirt/learning/ModelFile.h"
 
+#include "BinaryIo.h"
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -9,8 +11,6 @@
 #include <map>
 #include <random>
 #include <sstream>
-
-#include "BinaryIo.h"
 
 namespace ompl_dirt
 {

@@ -801,8 +801,9 @@ namespace ompl_dirt
 
         const DirtStatistics &s = stats_;
         s.writeProperties(data.properties);
-        const auto put = [&data](const RunProperty &property, const auto &value)
-        { setProperty(data.properties, property, value); };
+        const auto put = [&data](const RunProperty &property, const auto &value) {
+            setProperty(data.properties, property, value);
+        };
         put(properties::kActiveNodes, index_->size());
         put(properties::kInactiveNodes, storage_->alive - index_->size());
         put(properties::kFreedNodes, s.freedNodes);

@@ -3,6 +3,8 @@
 // DIRT's tree: a node, the candidate edges waiting at it, and the pool that owns every state, control and node of
 // one tree. Private to src/planner (DIRT.cpp is its only user).
 
+#include "ompl_dirt/planner/DIRT.h"
+
 #include <ompl/base/State.h>
 #include <ompl/control/Control.h>
 #include <ompl/control/SpaceInformation.h>
@@ -10,8 +12,6 @@
 #include <cstddef>
 #include <deque>
 #include <vector>
-
-#include "ompl_dirt/planner/DIRT.h"
 
 namespace ompl_dirt
 {

@@ -1,17 +1,17 @@
 #include "ompl_dirt/planner/DurationSST.h"
 
+#include "Infinity.h"
+#include "ompl_dirt/planner/ControlDurationObjective.h"
+#include "ompl_dirt/planner/RunProperties.h"
+#include "ompl_dirt/planner/StateChecks.h"
+#include "ompl_dirt/planner/TreePath.h"
+
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/control/PathControl.h>
 #include <ompl/util/Exception.h>
 
 #include <algorithm>
 #include <cmath>
-
-#include "Infinity.h"
-#include "ompl_dirt/planner/ControlDurationObjective.h"
-#include "ompl_dirt/planner/RunProperties.h"
-#include "ompl_dirt/planner/StateChecks.h"
-#include "ompl_dirt/planner/TreePath.h"
 
 namespace ob = ompl::base;
 namespace oc = ompl::control;
@@ -406,8 +406,9 @@ namespace ompl_dirt
     {
         // Costs grow along every edge, so the nodes at least as expensive as the best solution (bar its goal
         // node) form whole subtrees: none of them can lead to a better solution.
-        const auto bounded = [this](const Node &n)
-        { return n.alive && n.parent != nullptr && !n.onBestPath && n.cost >= bestCost_; };
+        const auto bounded = [this](const Node &n) {
+            return n.alive && n.parent != nullptr && !n.onBestPath && n.cost >= bestCost_;
+        };
         std::vector<Node *> doomed, survivingParents;
         for (Node &n : storage_->nodes)
             if (bounded(n))

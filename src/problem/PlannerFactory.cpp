@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <string>
 #include <filesystem>
+#include <mutex>
 
 namespace ompl_dirt
 {
@@ -32,9 +33,31 @@ namespace ompl_dirt
         }
     }  // namespace
 
+    struct LearnedModelCache
+    {
+        std::mutex mutex;
+        std::shared_ptr<const ManeuverNetworkModel> fc, conv;
+    };
+
     LearnedModels LearnedModels::fromDirectory(const std::string &directory)
     {
-        return {nullptr, nullptr, directory};
+        return {nullptr, nullptr, directory, std::make_shared<LearnedModelCache>()};
+    }
+
+    std::shared_ptr<const ManeuverNetworkModel> LearnedModels::model(NetworkArchitecture architecture) const
+    {
+        const bool isFc = architecture == NetworkArchitecture::FC;
+        if (const auto &given = isFc ? fc : conv)
+            return given;
+        if (directory.empty())
+            return nullptr;
+        if (!cache)
+            return loadModel(directory, architecture);
+        const std::lock_guard<std::mutex> lock(cache->mutex);
+        std::shared_ptr<const ManeuverNetworkModel> &loaded = isFc ? cache->fc : cache->conv;
+        if (!loaded)
+            loaded = loadModel(directory, architecture);
+        return loaded;
     }
 
     LearnedModels loadLearnedModels(const std::string &directory)
@@ -51,12 +74,7 @@ namespace ompl_dirt
         context.world = &problem.world();
         // The planner's heuristic speed: h_local is the local shape of the heuristic DIRT plans with.
         context.topSpeed = maxPlanarSpeed(problem.options().vehicle);
-        context.model = [models](NetworkArchitecture architecture) -> std::shared_ptr<const ManeuverNetworkModel> {
-            const auto &given = architecture == NetworkArchitecture::FC ? models.fc : models.conv;
-            if (given || models.directory.empty())
-                return given;
-            return loadModel(models.directory, architecture);
-        };
+        context.model = [models](NetworkArchitecture architecture) { return models.model(architecture); };
         return makeSamplerRegistry(context);
     }
 

@@ -1,11 +1,11 @@
 #include "ompl_dirt/problem/TreadedVehicleProblem.h"
 
+#include "ompl_dirt/world/TimeHeuristic.h"
+
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/util/Exception.h>
 
 #include <cmath>
-
-#include "ompl_dirt/world/TimeHeuristic.h"
 
 namespace ob = ompl::base;
 namespace oc = ompl::control;

@@ -39,6 +39,13 @@ namespace ompl_dirt
     {
         if (label.empty() || !factory)
             throw ompl::Exception("ManeuverSamplerRegistry: a sampler needs a label and a factory");
+        if (entries_.use_count() > 1)
+        {
+            // Copies share their entries until one of them adds: the others do not see what this one adds.
+            const std::lock_guard<std::mutex> lock(*mutex_);
+            entries_ = std::make_shared<std::vector<Entry>>(*entries_);
+            mutex_ = std::make_shared<std::mutex>();
+        }
         const std::lock_guard<std::mutex> lock(*mutex_);
         Entry entry{nameOf(label), label, description, std::move(factory), {}};
         const auto same =

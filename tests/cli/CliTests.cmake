@@ -24,7 +24,15 @@ function(ompl_dirt_cli_test name)
     cmake_parse_arguments(PARSE_ARGV 1 test "REPRODUCIBLE" "EXIT;ERROR;OUTPUT;MALFORMED_WORLD;SVG;PATH;GRAPHML;TIMEOUT"
                           "ARGS")
     if(test_EXIT STREQUAL "2")
-        # A usage error: the same test as every tool's.
+        # A usage error: the same test as every tool's, which checks stderr alone.
+        foreach(option OUTPUT SVG PATH GRAPHML TIMEOUT)
+            if(DEFINED test_${option})
+                message(FATAL_ERROR "ompl_dirt_cli_test(${name}): EXIT 2 takes ERROR and MALFORMED_WORLD, not ${option}")
+            endif()
+        endforeach()
+        if(test_REPRODUCIBLE)
+            message(FATAL_ERROR "ompl_dirt_cli_test(${name}): EXIT 2 does not take REPRODUCIBLE")
+        endif()
         set(setup "")
         if(DEFINED test_MALFORMED_WORLD)
             set(setup SETUP malformed_world DEFINE FILE=${test_MALFORMED_WORLD})
@@ -149,3 +157,14 @@ ompl_dirt_cli_test(tree_directory EXIT 2 ARGS --tree no_such_dir/tree.graphml
                    ERROR "--tree: directory 'no_such_dir' does not exist")
 ompl_dirt_cli_test(outputs_same_file EXIT 2 ARGS --svg out.txt --path ./out.txt
                    ERROR "--path: '\\./out\\.txt' is also the file of --svg")
+
+# --sampler: the catalog's names; only DIRT (maneuver sets) and RRT (directed sampler) use one.
+ompl_dirt_cli_test(unknown_sampler EXIT 2 ARGS --sampler bogus
+                   ERROR "--sampler: unknown sampler 'bogus' \\(expected one of: random, curated, fc-exploit")
+ompl_dirt_cli_test(sampler_with_sst EXIT 2 ARGS --planner sst --sampler curated ERROR "sst samples plain controls")
+ompl_dirt_cli_test(sampler_with_sst_ompl EXIT 2 ARGS --planner sst-ompl --sampler curated
+                   ERROR "sst-ompl samples plain controls")
+ompl_dirt_cli_test(learned_sampler_without_models EXIT 2 ARGS --sampler fc-all --models no_such_dir --iterations 10
+                   ERROR "--models: no_such_dir/fc.model")
+ompl_dirt_cli_test(rrt_with_learned_sampler EXIT 0 ARGS --planner rrt --sampler conv-exploit --seed 3 --iterations 2000
+                   OUTPUT "planner: +RRT\n")

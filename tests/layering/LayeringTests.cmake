@@ -10,8 +10,11 @@ add_test(NAME layering_check_accepts_acyclic
 set_tests_properties(layering_check_finds_cycle PROPERTIES WILL_FAIL TRUE)
 add_test(NAME layering_check_names_cycle
          COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_LIST_DIR}/cyclic -P ${check})
-set_tests_properties(layering_check_names_cycle PROPERTIES PASS_REGULAR_EXPRESSION
-    "include cycle between folders: alpha -> beta -> gamma -> alpha.*alpha -> beta: include/ompl_dirt/alpha/Alpha.h.*beta -> gamma: src/beta/Beta.cpp.*gamma -> alpha: include/ompl_dirt/gamma/Gamma.h")
+string(CONCAT names_cycle "include cycle between folders: alpha -> beta -> gamma -> alpha"
+              ".*alpha -> beta: include/ompl_dirt/alpha/Alpha.h"
+              ".*beta -> gamma: src/beta/Beta.cpp"
+              ".*gamma -> alpha: include/ompl_dirt/gamma/Gamma.h")
+set_tests_properties(layering_check_names_cycle PROPERTIES PASS_REGULAR_EXPRESSION "${names_cycle}")
 set_tests_properties(layering_check_accepts_acyclic PROPERTIES PASS_REGULAR_EXPRESSION
     "include graph: 3 folders, 3 edges between them, no cycle")
 set_tests_properties(layering_no_include_cycle layering_check_finds_cycle layering_check_names_cycle

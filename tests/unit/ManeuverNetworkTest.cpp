@@ -379,7 +379,7 @@ namespace
         std::unique_ptr<LearnedManeuverSampler> makeSampler(LearnedMode mode, std::uint32_t seed)
         {
             auto s = std::make_unique<LearnedManeuverSampler>(problem.spaceInformation().get(), problem.world(), model,
-                                                              mode, problem.options().vehicle.maxTreadSpeed);
+                                                              mode, maxPlanarSpeed(problem.options().vehicle));
             s->setLocalSeed(seed);
             return s;
         }
@@ -419,7 +419,7 @@ namespace
         {
             LearnedManeuverSampler sampler(problem.spaceInformation().get(), problem.world(),
                                            std::make_shared<const ManeuverNetworkModel>(model), LearnedMode::All,
-                                           problem.options().vehicle.maxTreadSpeed, options);
+                                           maxPlanarSpeed(problem.options().vehicle), options);
         }
         catch (const ompl::Exception &e)
         {
@@ -475,7 +475,7 @@ TEST(LearnedSamplerTest, RejectsAModelThatDoesNotFitTheProblem)
 
     // A shared extractor must have the model's map parameters.
     const auto otherMaps = std::make_shared<const LocalMapExtractor>(problem.world(), LocalMapParameters{16, 0.5, true},
-                                                                     problem.options().vehicle.maxTreadSpeed);
+                                                                     maxPlanarSpeed(problem.options().vehicle));
     try
     {
         LearnedManeuverSampler sampler(problem.spaceInformation().get(), otherMaps,

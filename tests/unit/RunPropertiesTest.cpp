@@ -1,8 +1,8 @@
+#include "ompl_dirt/planner/RunProperties.h"
+
 #include <gtest/gtest.h>
 
 #include <string>
-
-#include "ompl_dirt/planner/RunProperties.h"
 
 namespace P = ompl_dirt::properties;
 

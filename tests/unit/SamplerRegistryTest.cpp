@@ -172,3 +172,46 @@ TEST(SamplerCatalog, DirtSelectsFromItsRegistry)
     EXPECT_EQ(dirt->getManeuverSamplerName(), "random");
     EXPECT_THROW(dirt->setManeuverSamplerName("curated"), ompl::Exception);
 }
+
+TEST(SamplerRegistry, ACopyThatAddsNoLongerSharesItsEntries)
+{
+    ManeuverSamplerRegistry shared;
+    auto made = std::make_shared<int>(0);
+    shared.add("Counted", "", [made] {
+        ++*made;
+        return randomAllocator();
+    });
+    ManeuverSamplerRegistry copy = shared;
+    copy.allocator("counted");
+    copy.add("Mine", "", [] { return randomAllocator(); });
+    EXPECT_TRUE(copy.contains("mine"));
+    EXPECT_FALSE(shared.contains("mine"));
+    shared.allocator("counted");  // made before the copy added: still made once
+    EXPECT_EQ(*made, 1);
+}
+
+TEST(SamplerCatalog, ASamplerRegisteredInOneDirtStaysThere)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    const TreadedVehicleProblem problem(defaultWorld("Greedy"));
+    const ManeuverSamplerRegistry registry = treadedSamplerRegistry(problem);
+    const auto first = makeDirt(problem), second = makeDirt(problem);
+    first->setManeuverSamplerRegistry(registry);
+    second->setManeuverSamplerRegistry(registry);
+    first->registerManeuverSampler("mine", randomAllocator());
+    EXPECT_TRUE(first->maneuverSamplerRegistry().contains("mine"));
+    EXPECT_FALSE(second->maneuverSamplerRegistry().contains("mine"));
+    EXPECT_FALSE(registry.contains("mine"));
+}
+
+TEST(SamplerCatalog, ModelsOfADirectoryAreReadOnceForAllCopies)
+{
+    const LearnedModels models = LearnedModels::fromDirectory(std::string(OMPL_DIRT_SOURCE_DIR) + "/models");
+    const LearnedModels copy = models;
+    const auto fc = models.model(NetworkArchitecture::FC);
+    ASSERT_TRUE(fc);
+    EXPECT_EQ(copy.model(NetworkArchitecture::FC), fc);
+    EXPECT_NE(copy.model(NetworkArchitecture::Conv), nullptr);
+    EXPECT_EQ(LearnedModels{}.model(NetworkArchitecture::Conv), nullptr);
+    EXPECT_THROW(LearnedModels::fromDirectory("/nonexistent").model(NetworkArchitecture::FC), ModelFileError);
+}

@@ -1,11 +1,11 @@
+#include "ompl_dirt/io/SvgLinePlot.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstddef>
 #include <limits>
 #include <string>
-
-#include "ompl_dirt/io/SvgLinePlot.h"
 
 using ompl_dirt::SvgLinePlot;
 

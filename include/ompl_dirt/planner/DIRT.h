@@ -160,10 +160,11 @@ namespace ompl_dirt
         /// Where maneuver sets come from. Default: RandomManeuverSampler.
         void setManeuverSamplerAllocator(ManeuverSamplerAllocator allocator);
         /// Makes a sampler selectable by name through the "maneuver_sampler" parameter (e.g. from a benchmark's
-        /// parameter sweep); `name` is used as it is. "random" is always registered.
+        /// parameter sweep), in this planner only; `name` is lower case (ompl::Exception otherwise). "random" is
+        /// always registered.
         void registerManeuverSampler(const std::string &name, ManeuverSamplerAllocator allocator);
-        /// The samplers "maneuver_sampler" selects from (e.g. treadedSamplerRegistry()); every registry has
-        /// "random", to which the selection goes back.
+        /// The samplers "maneuver_sampler" selects from (e.g. treadedSamplerRegistry()), in place of those
+        /// registered before; every registry has "random", to which the selection goes back.
         void setManeuverSamplerRegistry(ManeuverSamplerRegistry registry);
         const ManeuverSamplerRegistry &maneuverSamplerRegistry() const
         {

@@ -65,8 +65,9 @@ namespace ompl_dirt
                               const std::vector<Node *> &roots, const Node *goal, IsInactive inactive)
     {
         const double dt = si.getPropagationStepSize();
-        const auto vertex = [&inactive](const Node *n)
-        { return ompl::base::PlannerDataVertex(n->state, inactive(n) ? kInactiveVertexTag : 0); };
+        const auto vertex = [&inactive](const Node *n) {
+            return ompl::base::PlannerDataVertex(n->state, inactive(n) ? kInactiveVertexTag : 0);
+        };
         std::vector<const Node *> stack(roots.begin(), roots.end());
         for (const Node *root : roots)
         {

@@ -12,6 +12,8 @@
 
 namespace ompl_dirt
 {
+    struct LearnedModelCache;
+
     /// Trained networks for the learned samplers: given, or read from `directory` when a learned sampler of that
     /// architecture is first used. Any may be empty.
     struct LearnedModels
@@ -19,9 +21,14 @@ namespace ompl_dirt
         std::shared_ptr<const ManeuverNetworkModel> fc;
         std::shared_ptr<const ManeuverNetworkModel> conv;
         std::string directory;  ///< holds fc.model and conv.model; read only for a model not given
+        std::shared_ptr<LearnedModelCache> cache;  ///< the models read from `directory`, shared by copies
 
-        /// The models of `directory`, each read when first needed (a missing file throws ModelFileError then).
+        /// The models of `directory`, each read once, when first needed (a missing file throws ModelFileError then).
         static LearnedModels fromDirectory(const std::string &directory);
+
+        /// The model of `architecture`: the one given, else the one of `directory` (read on the first call; thread-
+        /// safe), else nullptr. Throws ModelFileError for a file that does not load.
+        std::shared_ptr<const ManeuverNetworkModel> model(NetworkArchitecture architecture) const;
     };
 
     /// Where the shipped models are: $OMPL_DIRT_MODELS if set, else the source tree's models/ when it exists,

@@ -1,5 +1,8 @@
 #pragma once
 
+#include "ompl_dirt/control/Heuristic.h"
+#include "ompl_dirt/control/Propagation.h"
+
 #include <ompl/base/State.h>
 #include <ompl/control/Control.h>
 #include <ompl/control/ControlSampler.h>
@@ -11,9 +14,6 @@
 #include <memory>
 #include <string>
 #include <vector>
-
-#include "ompl_dirt/control/Heuristic.h"
-#include "ompl_dirt/control/Propagation.h"
 
 namespace ompl_dirt
 {

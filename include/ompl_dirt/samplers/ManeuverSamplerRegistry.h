@@ -17,7 +17,8 @@ namespace ompl_dirt
     /// Maneuver samplers by name: each entry makes its allocator when it is first asked for (a learned sampler's
     /// model is loaded and its world rasterised then, not before), and keeps it. DIRT's "maneuver_sampler" parameter
     /// selects from one; tools list an entry's name and description in --help and put its label in planner names
-    /// ("DIRT-" + label). Copies share the entries. Thread-safe.
+    /// ("DIRT-" + label). Copies share the entries, and the allocators made, until one of them adds an entry.
+    /// Thread-safe, but for add() while the registry is being copied.
     class ManeuverSamplerRegistry
     {
     public:
