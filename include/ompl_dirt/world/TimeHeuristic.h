@@ -11,7 +11,10 @@ namespace ompl_dirt
     /// Planar distance (m) from p to the disc (centre, radius): 0 inside, +infinity when p has a NaN coordinate.
     inline double distanceToDisc(const Point2 &p, const Point2 &centre, double radius)
     {
-        const double d = distance(p, centre) - radius;
+        // sqrt, not std::hypot (distance()): the local maps evaluate this for every cell of every maneuver set, and
+        // hypot's care for overflow costs as much as the rest of the map; coordinates here are far from overflowing.
+        const double dx = p.x - centre.x, dy = p.y - centre.y;
+        const double d = std::sqrt(dx * dx + dy * dy) - radius;
         return std::isnan(d) ? std::numeric_limits<double>::infinity() : std::max(0.0, d);
     }
 
@@ -22,7 +25,8 @@ namespace ompl_dirt
     /// objective's cost-to-go and the local maps of the learned samplers all use it.
     inline double timeHeuristic(double planarDistanceToGoal, double speed)
     {
-        return std::max(0.0, planarDistanceToGoal) / speed;
+        // A product: where speed is fixed over a loop (the local maps), 1 / speed is computed once.
+        return std::max(0.0, planarDistanceToGoal) * (1.0 / speed);
     }
 
     /// timeHeuristic() of the goal disc (centre, radius) from p.
