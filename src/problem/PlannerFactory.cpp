@@ -62,7 +62,8 @@ namespace ompl_dirt
 
     LearnedModels loadLearnedModels(const std::string &directory)
     {
-        return {loadModel(directory, NetworkArchitecture::FC), loadModel(directory, NetworkArchitecture::Conv), {}};
+        return {loadModel(directory, NetworkArchitecture::FC), loadModel(directory, NetworkArchitecture::Conv), {},
+                nullptr};
     }
 
     ManeuverSamplerRegistry treadedSamplerRegistry(const TreadedVehicleProblem &problem, const LearnedModels &models)

@@ -27,7 +27,8 @@ function(ompl_dirt_cli_test name)
         # A usage error: the same test as every tool's, which checks stderr alone.
         foreach(option OUTPUT SVG PATH GRAPHML TIMEOUT)
             if(DEFINED test_${option})
-                message(FATAL_ERROR "ompl_dirt_cli_test(${name}): EXIT 2 takes ERROR and MALFORMED_WORLD, not ${option}")
+                message(FATAL_ERROR
+                        "ompl_dirt_cli_test(${name}): EXIT 2 takes ERROR and MALFORMED_WORLD, not ${option}")
             endif()
         endforeach()
         if(test_REPRODUCIBLE)
