@@ -34,11 +34,7 @@ namespace ompl_dirt::benchmark
 
         std::string cell(double value, int decimals)
         {
-            if (std::isnan(value))
-                return "n/a";
-            if (std::isinf(value))
-                return "none";
-            return cli::formatFixed(value, decimals);
+            return cli::formatCell(value, decimals, "n/a", "none");
         }
     }  // namespace
 

@@ -15,11 +15,7 @@ namespace ompl_dirt::report
 
         std::string fixed(double value, int decimals)
         {
-            if (std::isnan(value))
-                return "N/A";
-            if (std::isinf(value))
-                return "∞";
-            return cli::formatFixed(value, decimals);
+            return cli::formatCell(value, decimals, "N/A", "∞");
         }
 
         /// Three significant digits, never in exponent notation.

@@ -172,6 +172,15 @@ namespace ompl_dirt::cli
         return text.str();
     }
 
+    std::string formatCell(double value, int decimals, const std::string &notANumber, const std::string &infinite)
+    {
+        if (std::isnan(value))
+            return notANumber;
+        if (std::isinf(value))
+            return infinite;
+        return formatFixed(value, decimals);
+    }
+
     std::string join(const std::vector<std::string> &items, const std::string &separator)
     {
         std::string text;

@@ -116,6 +116,9 @@ namespace ompl_dirt::cli
     /// `value` with `decimals` digits after the point. NaN and infinities are the caller's to spell.
     std::string formatFixed(double value, int decimals);
 
+    /// formatFixed() for a table cell: `notANumber` for NaN ("n/a", "N/A"), `infinite` for an infinity ("none", "∞").
+    std::string formatCell(double value, int decimals, const std::string &notANumber, const std::string &infinite);
+
     std::string join(const std::vector<std::string> &items, const std::string &separator = ", ");
 
     /// A planner's name without OMPL's "control_" or "geometric_" prefix, which benchmark logs add.
