@@ -14,6 +14,16 @@ namespace ompl_dirt::benchmark
 {
     namespace
     {
+        /// The entry of `choices` (a table of structs with a `name`) named `name`; nullptr when none is.
+        template <class Choice>
+        const Choice *findNamed(const std::vector<Choice> &choices, const std::string &name)
+        {
+            for (const Choice &choice : choices)
+                if (choice.name == name)
+                    return &choice;
+            return nullptr;
+        }
+
         /// "" for no change from the defaults, else "[name=value,...]": appended to a planner's name in the log.
         std::string configurationLabel(const std::vector<cli::PlannerParameter> &parameters,
                                        const DirtProblemOptions &options = {})
@@ -78,10 +88,7 @@ namespace ompl_dirt::benchmark
 
     const TimedPlannerChoice *findTimedPlanner(const std::string &name)
     {
-        for (const TimedPlannerChoice &choice : timedPlannerChoices())
-            if (choice.name == name)
-                return &choice;
-        return nullptr;
+        return findNamed(timedPlannerChoices(), name);
     }
 
     std::vector<const TimedPlannerChoice *> timedPlanners(const BenchmarkOptions &options)
@@ -127,10 +134,7 @@ namespace ompl_dirt::benchmark
 
     const DirtConfiguration *findConfiguration(const std::string &name)
     {
-        for (const DirtConfiguration &configuration : dirtConfigurations())
-            if (configuration.name == name)
-                return &configuration;
-        return nullptr;
+        return findNamed(dirtConfigurations(), name);
     }
 
     const std::vector<cli::ReservedParameter> &reservedParameters()

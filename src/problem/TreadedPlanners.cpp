@@ -15,18 +15,17 @@ namespace ompl_dirt
     const std::vector<TreadedPlannerKind> &treadedPlannerKinds()
     {
         static const std::vector<TreadedPlannerKind> kinds = {
-            {"dirt", "DIRT with random maneuvers, keeps improving until the budget is spent", true,
+            {"dirt", "DIRT with random maneuvers, keeps improving until the budget is spent",
              [](const TreadedVehicleProblem &problem, const LearnedModels &models) -> ob::PlannerPtr {
                  return makeDirt(problem, models);
              }},
-            {"rrt", "OMPL control RRT, stops at its first solution", false,
+            {"rrt", "OMPL control RRT, stops at its first solution",
              [](const TreadedVehicleProblem &problem, const LearnedModels &) -> ob::PlannerPtr {
                  return std::make_shared<oc::RRT>(problem.spaceInformation());
              }},
             {"sst",
              "SST minimising the duration (radii on the planar distance), keeps improving until the budget is "
              "spent",
-             true,
              [](const TreadedVehicleProblem &problem, const LearnedModels &) -> ob::PlannerPtr {
                  auto sst = std::make_shared<DurationSST>(problem.spaceInformation());
                  configureDurationSst(*sst);
@@ -36,7 +35,6 @@ namespace ompl_dirt
             {"sst-ompl",
              "OMPL's control SST (optimises a lower bound of the duration), keeps improving until the "
              "budget is spent",
-             true,
              [](const TreadedVehicleProblem &problem, const LearnedModels &) -> ob::PlannerPtr {
                  auto sst = std::make_shared<SSTWithProgress>(problem.spaceInformation());
                  sst->setName("SST-OMPL");

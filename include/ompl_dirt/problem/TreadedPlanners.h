@@ -17,7 +17,6 @@ namespace ompl_dirt
     {
         std::string name;     ///< what --planner takes: "dirt", "rrt", "sst", "sst-ompl"
         std::string summary;  ///< one line for --help
-        bool anytime;         ///< keeps improving its solution until the budget is spent (RRT stops at its first)
         /// A new planner for the problem, which outlives it; DIRT gets the problem's samplers with `models`.
         std::function<ompl::base::PlannerPtr(const TreadedVehicleProblem &, const LearnedModels &)> make;
     };
