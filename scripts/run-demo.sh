@@ -16,7 +16,8 @@ while [ $# -gt 0 ]; do
 done
 samplers="${SAMPLERS:-random,curated,fc-exploit,fc-all,conv-exploit,conv-all}"
 
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DOMPL_DIRT_BUILD_TESTS=OFF
+source scripts/lib/builds.sh
+configure_demo_build build
 cmake --build build -j"$jobs" --target ompl_dirt_plan ompl_dirt_benchmark ompl_dirt_report
 mkdir -p results
 rm -f results/demo.*.log results/demo.db

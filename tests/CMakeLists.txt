@@ -15,9 +15,13 @@ if(OMPL_DIRT_BUILD_DEMOS)
     include(${CMAKE_CURRENT_SOURCE_DIR}/cli/CliTests.cmake OPTIONAL)
 endif()
 include(${CMAKE_CURRENT_SOURCE_DIR}/cli/BenchmarkTests.cmake OPTIONAL)
+# Two processes with one seed plan and benchmark alike.
+include(${CMAKE_CURRENT_SOURCE_DIR}/cli/DeterminismTests.cmake)
 
 # No include cycle between the library's folders.
 include(${CMAKE_CURRENT_SOURCE_DIR}/layering/LayeringTests.cmake)
+# README command 1 then command 2 in one build directory.
+include(${CMAKE_CURRENT_SOURCE_DIR}/scripts/ScriptsTests.cmake)
 # package.xml carries the project's version.
 include(${CMAKE_CURRENT_SOURCE_DIR}/packaging/PackagingTests.cmake)
 
