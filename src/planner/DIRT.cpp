@@ -3,9 +3,9 @@
 #include "DirtNodePool.h"
 #include "Infinity.h"
 #include "ompl_dirt/control/Propagation.h"
+#include "ompl_dirt/control/StateChecks.h"
 #include "ompl_dirt/planner/ControlDurationObjective.h"
 #include "ompl_dirt/planner/RunProperties.h"
-#include "ompl_dirt/planner/StateChecks.h"
 #include "ompl_dirt/planner/TreePath.h"
 
 #include <ompl/base/goals/GoalRegion.h>
@@ -17,6 +17,7 @@
 #include <ompl/util/Time.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace ob = ompl::base;
 namespace oc = ompl::control;
@@ -127,8 +128,8 @@ namespace ompl_dirt
 
     void DIRT::setPlanarRegionMetric(PlanarProjectionFn projection, double cellSize)
     {
-        if (!projection || !(cellSize > 0))
-            throw ompl::Exception(getName(), "planar region metric needs a projection and a positive cell size");
+        if (!projection || !(cellSize > 0 && std::isfinite(cellSize)))
+            throw ompl::Exception(getName(), "planar region metric needs a projection and a finite cell size > 0");
         projection_ = std::move(projection);
         cellSize_ = cellSize;
         regionMetric_ = [p = projection_](const ob::State *a, const ob::State *b) {

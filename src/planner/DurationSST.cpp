@@ -3,7 +3,7 @@
 #include "Infinity.h"
 #include "ompl_dirt/planner/ControlDurationObjective.h"
 #include "ompl_dirt/planner/RunProperties.h"
-#include "ompl_dirt/planner/StateChecks.h"
+#include "ompl_dirt/control/StateChecks.h"
 #include "ompl_dirt/planner/TreePath.h"
 
 #include <ompl/base/goals/GoalSampleableRegion.h>

@@ -1,5 +1,7 @@
 #include "ompl_dirt/samplers/ManeuverSampler.h"
 
+#include "ompl_dirt/control/StateChecks.h"
+
 #include <ompl/control/spaces/RealVectorControlSpace.h>
 #include <ompl/util/Exception.h>
 
@@ -44,7 +46,9 @@ namespace ompl_dirt
 
     std::size_t ManeuverSampler::sampleManeuverSet(const ob::State *state, std::vector<Maneuver> &maneuvers)
     {
-        if (maneuvers.empty())
+        // A state with a non-finite or out-of-bounds component has no maneuvers: the implementations would turn
+        // it into a local map index or a network input.
+        if (maneuvers.empty() || !usable(state))
             return 0;
         const std::size_t count = doSampleManeuverSet(state, maneuvers);
         if (count > maneuvers.size())
@@ -64,13 +68,26 @@ namespace ompl_dirt
 
     unsigned int ManeuverSampler::sampleTo(oc::Control *control, const ob::State *source, ob::State *dest)
     {
+        // Neither state reaches an implementation unless the space's distance can measure it (OMPL's SO(2)
+        // asserts on an angle out of bounds).
+        if (!usable(source) || !usable(dest))
+        {
+            siC_->copyState(dest, source);
+            return 0;
+        }
         return doSampleTo(control, source, dest);
     }
 
     unsigned int ManeuverSampler::sampleTo(oc::Control *control, const oc::Control * /*previous*/,
                                            const ob::State *source, ob::State *dest)
     {
-        return doSampleTo(control, source, dest);
+        return sampleTo(control, source, dest);
+    }
+
+    bool ManeuverSampler::usable(const ob::State *state) const
+    {
+        // The locations are read here, not kept: the space computes them in its setup(), which may come later.
+        return finiteAndInBounds(*siC_, siC_->getStateSpace()->getValueLocations(), state);
     }
 
     unsigned int ManeuverSampler::doSampleTo(oc::Control *control, const ob::State *source, ob::State *dest)

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace ob = ompl::base;
 namespace oc = ompl::control;
@@ -203,8 +204,17 @@ namespace ompl_dirt
     TreadedState integrateTreaded(const TreadedVehicleParameters &params, const TreadedState &start, double aLeft,
                                   double aRight, double duration, double integrationStep)
     {
-        const int steps =
-            integrationStep > 0.0 ? std::max(1, static_cast<int>(std::lround(duration / integrationStep))) : 1;
+        const double stepCount = integrationStep > 0.0 ? std::round(duration / integrationStep) : 1.0;
+        const bool integrable = std::isfinite(start.x) && std::isfinite(start.y) && std::isfinite(start.theta) &&
+                                std::isfinite(start.vLeft) && std::isfinite(start.vRight) && std::isfinite(aLeft) &&
+                                std::isfinite(aRight) && std::isfinite(duration) && duration >= 0.0 &&
+                                stepCount <= kMaxIntegrationSteps;
+        if (!integrable)
+        {
+            const double nan = std::numeric_limits<double>::quiet_NaN();
+            return {nan, nan, nan, nan, nan};
+        }
+        const int steps = std::max(1, static_cast<int>(stepCount));
         const double h = duration / steps;
         const double vmax = params.maxTreadSpeed;
         TreadedState s = start;

@@ -151,11 +151,13 @@ namespace ompl_dirt
         /// for branch and bound and dominance, and to order maneuvers and pick greedy descents. When none is given,
         /// DIRT bounds with the objective's costToGo (optimize_objective) or 0, and orders by the goal's
         /// distanceGoal (a GoalRegion) — a guide that never enters a bound, so the guarantees stay. See docs/dirt.md.
+        /// A state whose estimate is NaN is unusable and never enters the tree; +infinity orders a state last, and
+        /// once a solution exists branch and bound removes it.
         void setHeuristic(HeuristicFn heuristic);
         /// Region metric on states. Default: the state space distance, indexed by OMPL's GNAT.
         void setRegionMetric(RegionMetricFn metric);
         /// Region metric = Euclidean distance of a planar projection, indexed by a grid with cells of
-        /// `cellSize` (faster than GNAT, removal is O(1)).
+        /// `cellSize` (faster than GNAT, removal is O(1)); throws ompl::Exception unless it is finite and > 0.
         void setPlanarRegionMetric(PlanarProjectionFn projection, double cellSize = 2.0);
         /// Where maneuver sets come from. Default: RandomManeuverSampler.
         void setManeuverSamplerAllocator(ManeuverSamplerAllocator allocator);

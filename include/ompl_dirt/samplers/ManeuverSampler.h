@@ -39,7 +39,8 @@ namespace ompl_dirt
 
         /// Writes up to maneuvers.size() maneuvers for `state` into the given slots (their controls are
         /// preallocated by the caller) and returns how many it wrote. Fewer than asked is allowed (e.g. few
-        /// collision-free candidates); 0 means none. Steps lie in the space information's duration range.
+        /// collision-free candidates); 0 means none, always the answer for a state with a non-finite component or
+        /// outside the state space's bounds. Steps lie in the space information's duration range.
         std::size_t sampleManeuverSet(const ompl::base::State *state, std::vector<Maneuver> &maneuvers);
 
         /// One maneuver with the control uniform in the control bounds and the duration uniform in steps.
@@ -59,7 +60,8 @@ namespace ompl_dirt
         virtual std::string name() const = 0;
 
         /// DirectedControlSampler: a maneuver from `source` towards `dest`; `dest` is overwritten with the
-        /// state reached, and the number of valid steps is returned. The default takes the best of the
+        /// state reached, and the number of valid steps is returned (0, with `dest` = `source`, when either state
+        /// has a non-finite component or lies outside the bounds). The default takes the best of the
         /// informed set by distance to `dest`.
         unsigned int sampleTo(ompl::control::Control *control, const ompl::base::State *source,
                               ompl::base::State *dest) override;
@@ -91,6 +93,9 @@ namespace ompl_dirt
         std::vector<double> controlLow_, controlHigh_;  ///< bounds of a real-vector control space, else empty
 
     private:
+        /// Every real of `state` finite and the state within the space's bounds.
+        bool usable(const ompl::base::State *state) const;
+
         std::vector<ompl::control::Control *> sampleToControls_;
         std::vector<Maneuver> sampleToSlots_;
         ompl::base::State *sampleToState_ = nullptr;

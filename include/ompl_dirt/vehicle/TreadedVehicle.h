@@ -74,8 +74,15 @@ namespace ompl_dirt
     /// slip (the lateral velocity -omega x_v adds to the forward one). The time heuristic divides by it.
     double maxPlanarSpeed(const TreadedVehicleParameters &params);
 
+    /// The most integration steps one integrateTreaded() call takes: 10^4 s at the default 0.01 s step, far beyond
+    /// any maneuver, and short of a call that would seem to hang.
+    constexpr double kMaxIntegrationSteps = 1e6;
+
     /// Advances a state by `duration` seconds under constant tread accelerations (a_l, a_r).
     /// Pure function of its inputs; allocates nothing. theta of the result is wrapped to [-pi, pi).
+    /// Inputs it cannot integrate give a state whose five components are all NaN, which no bounds and no validity
+    /// checker accept: a non-finite component of `start`, a non-finite acceleration, a duration that is not finite
+    /// and >= 0 (the vehicle does not propagate backward), or more than kMaxIntegrationSteps steps.
     TreadedState integrateTreaded(const TreadedVehicleParameters &params, const TreadedState &start, double aLeft,
                                   double aRight, double duration, double integrationStep);
 
@@ -85,8 +92,15 @@ namespace ompl_dirt
     public:
         TreadedVehiclePropagator(const ompl::control::SpaceInformationPtr &si, const TreadedVehicleParameters &params);
 
+        /// integrateTreaded() from `state` under `control` (a_l, a_r): what it cannot integrate gives a NaN state.
         void propagate(const ompl::base::State *state, const ompl::control::Control *control, double duration,
                        ompl::base::State *result) const override;
+
+        /// Negative durations are not integrated (they give a NaN state).
+        bool canPropagateBackward() const override
+        {
+            return false;
+        }
 
         const TreadedVehicleParameters &parameters() const
         {
