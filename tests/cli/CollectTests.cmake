@@ -5,8 +5,12 @@
 #       a shard deleted and collected again is byte-identical (seeded); --max-samples stops after whole worlds;
 #       a shard made with other map settings is refused;
 #     MODE=merge: shards merged from the directory and from a file list give the same file with every sample;
+#     MODE=kill: a collection killed with SIGKILL three times (during world 0, just after world 2's shard, during
+#       world 4; KillWhen.sh waits for those files), and run again each time, ends with the same files, byte for
+#       byte, as an uninterrupted one: no .partial file is left and every shard is complete;
 # Each test works in its own directory under the build tree, emptied first. Collections are kept tiny
-# (150 DIRT iterations, 100 candidates per set): each run takes well under a second.
+# (150 DIRT iterations, 100 candidates per set): each run takes well under a second. MODE=kill plans 1000
+# iterations per world, about 0.1 s, so that a kill can land while a world is planned.
 
 if(CMAKE_SCRIPT_MODE_FILE)
     set(tiny --iterations 150 --candidates 100)
@@ -131,6 +135,34 @@ if(CMAKE_SCRIPT_MODE_FILE)
         if(EXISTS "${WORK_DIR}/mixed.ods" OR EXISTS "${WORK_DIR}/mixed.ods.partial")
             message(FATAL_ERROR "a failed merge left a file\n${tool_report}")
         endif()
+    elseif(MODE STREQUAL "kill")
+        set(collection --out data --worlds 0:6 --seed 4 --iterations 1000 --candidates 100 --quiet)
+        run_tool(uninterrupted EXIT 0 ARGS --out reference --worlds 0:6 --seed 4 --iterations 1000 --candidates 100
+                 --quiet)
+        # Each moment: a glob that KillWhen.sh waits for. A world's partial file exists while it is planned.
+        foreach(moment "data/shard_4_0.ods.partial" "data/shard_4_2.ods" "data/shard_4_4.ods.partial")
+            execute_process(COMMAND "${BASH}" "${KILL_WHEN}" KILL "${moment}" "" -- "${TOOL}" ${collection}
+                            WORKING_DIRECTORY "${WORK_DIR}" RESULT_VARIABLE code OUTPUT_VARIABLE out
+                            ERROR_VARIABLE err)
+            if(NOT code EQUAL 0 OR NOT out STREQUAL "signalled: exit code 137\n")
+                message(FATAL_ERROR "no SIGKILL when ${moment} appeared: exit code ${code}\n${out}${err}")
+            endif()
+        endforeach()
+        file(GLOB partial RELATIVE "${WORK_DIR}/data" "${WORK_DIR}/data/*.partial")
+        if(NOT partial)
+            message(FATAL_ERROR "the last kill, during world 4, left no partial file to clean up")
+        endif()
+        run_tool(resumed EXIT 0 ARGS ${collection})
+        expect_match("${tool_output}" "[1-5] collected, [1-5] present already" "the resumed run's summary")
+        file(GLOB shards RELATIVE "${WORK_DIR}/reference" "${WORK_DIR}/reference/*")
+        expect_files("${WORK_DIR}/data" ${shards})
+        foreach(shard ${shards})
+            file(SHA256 "${WORK_DIR}/reference/${shard}" expected)
+            file(SHA256 "${WORK_DIR}/data/${shard}" resumed)
+            if(NOT expected STREQUAL resumed)
+                message(FATAL_ERROR "${shard} after three kills differs from the uninterrupted run's")
+            endif()
+        endforeach()
     else()
         message(FATAL_ERROR "CollectTests.cmake: unknown MODE '${MODE}'")
     endif()
@@ -144,9 +176,15 @@ if(NOT TARGET ompl_dirt_collect)
 endif()
 set(ompl_dirt_collect_script ${CMAKE_CURRENT_LIST_FILE})
 
-foreach(mode collect merge)
+find_program(OMPL_DIRT_BASH bash DOC "bash, to run tests/cli/KillWhen.sh")
+set(modes collect merge)
+if(OMPL_DIRT_BASH)
+    list(APPEND modes kill)
+endif()
+foreach(mode ${modes})
     add_test(NAME cli_collect_${mode}
              COMMAND ${CMAKE_COMMAND} -DMODE=${mode} -DTOOL=$<TARGET_FILE:ompl_dirt_collect>
+                     -DBASH=${OMPL_DIRT_BASH} -DKILL_WHEN=${CMAKE_CURRENT_LIST_DIR}/KillWhen.sh
                      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli/collect_${mode} -P ${ompl_dirt_collect_script})
     set_tests_properties(cli_collect_${mode} PROPERTIES LABELS cli TIMEOUT 60)
 endforeach()
