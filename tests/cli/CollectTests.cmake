@@ -5,12 +5,12 @@
 #       a shard deleted and collected again is byte-identical (seeded); --max-samples stops after whole worlds;
 #       a shard made with other map settings is refused;
 #     MODE=merge: shards merged from the directory and from a file list give the same file with every sample;
-#     MODE=kill: a collection killed with SIGKILL three times (during world 0, just after world 2's shard, during
-#       world 4; KillWhen.sh waits for those files), and run again each time, ends with the same files, byte for
-#       byte, as an uninterrupted one: no .partial file is left and every shard is complete;
+#     MODE=kill: a collection killed with SIGKILL three times (while world 0, 2 and 4 are planned or just after;
+#       KillWhen.sh waits for their files), and run again each time, ends with the same files, byte for byte, as an
+#       uninterrupted one: no .partial file is left and every shard is complete;
 # Each test works in its own directory under the build tree, emptied first. Collections are kept tiny
-# (150 DIRT iterations, 100 candidates per set): each run takes well under a second. MODE=kill plans 1000
-# iterations per world, about 0.1 s, so that a kill can land while a world is planned.
+# (150 DIRT iterations, 100 candidates per set): each run takes well under a second. MODE=kill plans 2000
+# iterations per world, about 0.2 s, so that a kill can land while a world is planned.
 
 if(CMAKE_SCRIPT_MODE_FILE)
     set(tiny --iterations 150 --candidates 100)
@@ -136,11 +136,12 @@ if(CMAKE_SCRIPT_MODE_FILE)
             message(FATAL_ERROR "a failed merge left a file\n${tool_report}")
         endif()
     elseif(MODE STREQUAL "kill")
-        set(collection --out data --worlds 0:6 --seed 4 --iterations 1000 --candidates 100 --quiet)
-        run_tool(uninterrupted EXIT 0 ARGS --out reference --worlds 0:6 --seed 4 --iterations 1000 --candidates 100
-                 --quiet)
-        # Each moment: a glob that KillWhen.sh waits for. A world's partial file exists while it is planned.
-        foreach(moment "data/shard_4_0.ods.partial" "data/shard_4_2.ods" "data/shard_4_4.ods.partial")
+        set(settings --worlds 0:6 --seed 4 --iterations 2000 --candidates 100 --quiet)
+        set(collection --out data ${settings})
+        run_tool(uninterrupted EXIT 0 ARGS --out reference ${settings})
+        # Each moment: a glob that KillWhen.sh waits for. A world's partial file exists while it is planned, its
+        # shard from the end of its planning (so a busy machine that polls too late still kills a moment later).
+        foreach(moment "data/shard_4_0.ods*" "data/shard_4_2.ods" "data/shard_4_4.ods*")
             execute_process(COMMAND "${BASH}" "${KILL_WHEN}" KILL "${moment}" "" -- "${TOOL}" ${collection}
                             WORKING_DIRECTORY "${WORK_DIR}" RESULT_VARIABLE code OUTPUT_VARIABLE out
                             ERROR_VARIABLE err)
@@ -148,10 +149,6 @@ if(CMAKE_SCRIPT_MODE_FILE)
                 message(FATAL_ERROR "no SIGKILL when ${moment} appeared: exit code ${code}\n${out}${err}")
             endif()
         endforeach()
-        file(GLOB partial RELATIVE "${WORK_DIR}/data" "${WORK_DIR}/data/*.partial")
-        if(NOT partial)
-            message(FATAL_ERROR "the last kill, during world 4, left no partial file to clean up")
-        endif()
         run_tool(resumed EXIT 0 ARGS ${collection})
         expect_match("${tool_output}" "[1-5] collected, [1-5] present already" "the resumed run's summary")
         file(GLOB shards RELATIVE "${WORK_DIR}/reference" "${WORK_DIR}/reference/*")

@@ -31,7 +31,7 @@ arrived() {
 for _ in $(seq 1 24000); do  # 24000 x 5 ms = 120 s
     if arrived; then
         kill -s "$signal" "$pid"
-        wait "$pid"
+        { wait "$pid"; } 2> /dev/null  # no "Killed" line from bash
         echo "signalled: exit code $?"
         exit 0
     fi
@@ -43,6 +43,6 @@ for _ in $(seq 1 24000); do  # 24000 x 5 ms = 120 s
     sleep 0.005
 done
 kill -s KILL "$pid"
-wait "$pid"
+{ wait "$pid"; } 2> /dev/null
 echo "KillWhen.sh: '$pattern' did not hold '$regex' within 120 s; '$*' killed" >&2
 exit 1
