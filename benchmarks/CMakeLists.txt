@@ -7,8 +7,10 @@ target_compile_options(ompl_dirt_microbenchmarks PRIVATE -Wall -Wextra)
 # DIRT against OMPL's SST and RRT with ompl::tools::Benchmark; its logs load into ompl_benchmark_statistics. The
 # experiments are the library ompl_dirt_benchmarking (experiment/); the tool is its command line.
 ompl_dirt_add_tool_library(ompl_dirt_benchmarking
-                           SOURCES experiment/BenchmarkPlanners.cpp experiment/BenchmarkRunner.cpp
-                                   experiment/BenchmarkSummary.cpp experiment/Machine.cpp experiment/RunRecorder.cpp
+                           SOURCES experiment/BenchmarkLog.cpp experiment/BenchmarkPlanners.cpp
+                                   experiment/BenchmarkRunner.cpp experiment/BenchmarkSummary.cpp
+                                   experiment/Interruption.cpp experiment/Machine.cpp
+                                   experiment/ResumableExperiment.cpp experiment/RunRecorder.cpp
                            LIBRARIES ompl_dirt_cli ompl_dirt)
 target_compile_definitions(ompl_dirt_benchmarking PRIVATE OMPL_DIRT_BUILD_TYPE="$<CONFIG>")
 ompl_dirt_add_tool(ompl_dirt_benchmark ompl_dirt_benchmark.cpp LIBRARIES ompl_dirt_benchmarking INSTALL)

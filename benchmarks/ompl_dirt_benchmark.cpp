@@ -19,6 +19,7 @@
 #include "experiment/BenchmarkPlanners.h"
 #include "experiment/BenchmarkRunner.h"
 #include "experiment/BenchmarkSummary.h"
+#include "experiment/Interruption.h"
 #include "experiment/Machine.h"
 #include "ompl_dirt/samplers/ManeuverSamplerRegistry.h"
 
@@ -128,6 +129,9 @@ namespace
             ("budget", po::value<std::string>()->value_name("S"),
              "fixed wall-time budget of an SST or RRT run in seconds, instead of F x the mean DIRT time; "
              "required when --planners has no dirt")
+            ("resume", po::bool_switch(),
+             "finish an interrupted benchmark: give the same flags again; finished logs are read, a partial log "
+             "(OUT.<world>.<planners>.log.partial) is continued from its first missing run")
             ("progress-interval", po::value<std::string>()->value_name("S"),
              "how often the Benchmark samples the planners' progress properties (best cost), in seconds "
              "(default 0.01)")
@@ -163,9 +167,15 @@ namespace
             << "  ompl_benchmark_statistics -d OUT.db OUT.*.log\n"
             << "  ompl_dirt_report OUT.db --markdown OUT.md --plots plots\n"
             << "\n"
+            << "Resuming. After each run the experiment's finished runs are in OUT.<world>.<planners>.log.partial,\n"
+            << "a log ompl_benchmark_statistics loads; the finished experiment replaces it by its log. SIGINT or\n"
+            << "SIGTERM abandons the run in progress and exits with 130; after that, or a kill, the same command\n"
+            << "with --resume runs only the missing runs (run k keeps its seed) and writes the same logs.\n"
+            << "\n"
             << optionsDescription() << "\n"
             << "Exit status: 0 benchmark run and logs written; 1 a log could not be written;\n"
-            << "             2 bad command line or unusable world file (one line on stderr).\n";
+            << "             2 bad command line, unusable world file or nothing to --resume (one line on stderr);\n"
+            << "             130 interrupted (the finished runs stay in the partial log).\n";
     }
 
     CommandLine parseCommandLine(int argc, char **argv)
@@ -244,6 +254,7 @@ namespace
             o.maxTime = cli::parsePositiveNumber("max-time", *seconds, 1e6);
         if (const auto seconds = text("budget"))
             o.budget = cli::parsePositiveNumber("budget", *seconds, 1e6);
+        o.resume = vm["resume"].as<bool>();
         if (const auto seconds = text("progress-interval"))
             o.progressInterval = cli::parsePositiveNumber("progress-interval", *seconds, 10.0);
         if (!o.has("dirt") && !bm::timedPlanners(o).empty() && !o.budget && !o.timeBudget)
@@ -263,7 +274,11 @@ int main(int argc, char **argv)
     const int checked = cli::runReportingErrors(kProgram, kExitUsage, [&] {
         line = parseCommandLine(argc, argv);
         if (!line.help)
-            bm::checkBeforeRunning(line.options, bm::loadWorlds(line.options).front());
+        {
+            const std::vector<bm::WorldEntry> worlds = bm::loadWorlds(line.options);
+            bm::checkBeforeRunning(line.options, worlds.front());
+            bm::checkResumable(line.options, worlds);
+        }
         return kExitOk;
     });
     if (checked != kExitOk)
@@ -275,7 +290,13 @@ int main(int argc, char **argv)
     }
     return cli::runReportingErrors(kProgram, kExitFailure, [&] {
         ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-        const bm::BenchmarkResult result = bm::runBenchmark(line.options, std::cout);
+        bm::catchInterruptions();
+        const bm::BenchmarkResult result = bm::runBenchmark(line.options, std::cout, bm::interruptRequested);
+        if (result.interruption)
+        {
+            bm::printInterruption(*result.interruption, kProgram, std::cerr);
+            return bm::kExitInterrupted;
+        }
         for (const bm::WorldResult &world : result.results)
             bm::printSummary(world, std::cout);
         std::cout << "\n" << bm::machineDescription() << "\n";

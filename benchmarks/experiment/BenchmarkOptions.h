@@ -37,6 +37,7 @@ namespace ompl_dirt::benchmark
         double progressInterval = 0.01;                 ///< progress property sampling period (s)
         ProblemOptions problem;                         ///< integrator and maneuver step range
         std::vector<cli::PlannerParameter> parameters;  ///< --param, each qualified with a planner kind
+        bool resume = false;                            ///< continue the logs and partial logs of these options
 
         bool has(const std::string &planner) const
         {

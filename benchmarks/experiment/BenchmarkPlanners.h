@@ -19,6 +19,7 @@
 #include <functional>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace ompl_dirt::benchmark
@@ -38,6 +39,9 @@ namespace ompl_dirt::benchmark
         /// The problem's propagation count when solve() returned (CountingStatePropagator), before the Benchmark
         /// re-propagates the solution to check it; 0 without a counting propagator.
         virtual unsigned long long propagationsAtReturn() const = 0;
+        /// From now on solve() also stops as soon as `stop` (may be empty) returns true: an interrupted benchmark
+        /// abandons its run at once.
+        virtual void stopWhen(std::function<bool()> stop) = 0;
     };
 
     template <class Base>
@@ -52,7 +56,7 @@ namespace ompl_dirt::benchmark
         {
             const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(budget_);
             const ob::PlannerTerminationCondition bounded([this, &ptc, deadline] {
-                if (ptc || std::chrono::steady_clock::now() >= deadline)
+                if (ptc || std::chrono::steady_clock::now() >= deadline || (stop_ && stop_()))
                     return true;
                 ++iterations_;
                 return false;
@@ -81,9 +85,14 @@ namespace ompl_dirt::benchmark
         {
             return propagations_;
         }
+        void stopWhen(std::function<bool()> stop) override
+        {
+            stop_ = std::move(stop);
+        }
 
     private:
         double budget_;
+        std::function<bool()> stop_;
         unsigned long long iterations_ = 0;
         unsigned long long propagations_ = 0;
     };

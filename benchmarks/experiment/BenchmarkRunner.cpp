@@ -4,6 +4,7 @@
 #include "common/ProblemArguments.h"
 #include "experiment/BenchmarkPlanners.h"
 #include "experiment/Machine.h"
+#include "experiment/ResumableExperiment.h"
 #include "experiment/RunRecorder.h"
 #include "ompl_dirt/planner/RunProperties.h"
 #include "ompl_dirt/problem/CountingStatePropagator.h"
@@ -11,12 +12,15 @@
 
 #include <chrono>
 #include <cmath>
+#include <filesystem>
+#include <map>
 #include <set>
 #include <stdexcept>
 
 namespace ompl_dirt::benchmark
 {
     namespace ot = ompl::tools;
+    namespace fs = std::filesystem;
     namespace P = properties;
     using cli::formatNumber;
 
@@ -25,11 +29,6 @@ namespace ompl_dirt::benchmark
         // ompl::tools::Benchmark stops a run when the whole process's memory grows by this much over its start; it is
         // not a budget here, so it is set out of reach.
         constexpr double kMemoryLimitMb = 1024.0 * 1024.0;
-
-        void addProperty(ot::Benchmark &benchmark, const ExperimentProperty &property, const std::string &value)
-        {
-            benchmark.addExperimentParameter(property.name(), property.typeName(), value);
-        }
 
         std::string logBase(const std::string &log)
         {
@@ -44,17 +43,24 @@ namespace ompl_dirt::benchmark
             return integrator == Integrator::Euler ? "euler" : "rk4";
         }
 
-        void addCommonParameters(ot::Benchmark &benchmark, const BenchmarkOptions &options, const WorldEntry &entry)
+        using Properties = std::map<std::string, std::string>;
+
+        void addProperty(Properties &properties, const ExperimentProperty &property, const std::string &value)
         {
-            addProperty(benchmark, P::kBaseSeed, std::to_string(options.seed));
-            addProperty(benchmark, P::kWorldSource, entry.source);
-            addProperty(benchmark, P::kIntegrator, integratorName(options.problem.vehicle.integrator));
-            addProperty(benchmark, P::kPropagationStep, formatNumber(options.problem.propagationStep));
-            addProperty(benchmark, P::kMinSteps, std::to_string(options.problem.minControlSteps));
-            addProperty(benchmark, P::kMaxSteps, std::to_string(options.problem.maxControlSteps));
-            addProperty(benchmark, P::kBuildType, buildType());
+            properties[property.logName()] = value;
+        }
+
+        void addCommonParameters(Properties &properties, const BenchmarkOptions &options, const WorldEntry &entry)
+        {
+            addProperty(properties, P::kBaseSeed, std::to_string(options.seed));
+            addProperty(properties, P::kWorldSource, entry.source);
+            addProperty(properties, P::kIntegrator, integratorName(options.problem.vehicle.integrator));
+            addProperty(properties, P::kPropagationStep, formatNumber(options.problem.propagationStep));
+            addProperty(properties, P::kMinSteps, std::to_string(options.problem.minControlSteps));
+            addProperty(properties, P::kMaxSteps, std::to_string(options.problem.maxControlSteps));
+            addProperty(properties, P::kBuildType, buildType());
             // The log's own "OMPL version" line is empty with Debian's OMPL_VERSION.
-            addProperty(benchmark, P::kOmplVersion, omplVersion());
+            addProperty(properties, P::kOmplVersion, omplVersion());
         }
 
         ot::Benchmark::Request makeRequest(const BenchmarkOptions &options, double maxTime)
@@ -66,31 +72,61 @@ namespace ompl_dirt::benchmark
             return request;
         }
 
-        void saveLog(const ot::Benchmark &benchmark, const std::string &path)
+        /// "sst-rrt": the planner kinds in a log's name.
+        std::string kindsLabel(const std::vector<std::string> &kinds)
         {
-            cli::writeOutputFile(path, "the log",
-                                 [&benchmark](std::ostream &out) { return benchmark.saveResultsToStream(out); });
+            std::string label;
+            for (const std::string &kind : kinds)
+                label += (label.empty() ? "" : "-") + kind;
+            return label;
         }
 
-        /// Runs the planners of `set` on `problem` as one experiment and saves its log.
-        ExperimentResult runExperiment(const BenchmarkOptions &options, const WorldEntry &entry,
-                                       TreadedVehicleProblem &problem, const PlannerSet &set,
-                                       const std::vector<std::pair<ExperimentProperty, std::string>> &properties,
-                                       double maxTime, const std::string &log, RunRecorder &recorder)
+        /// Runs the planners of `set` on `problem` as one experiment whose log is `log` (ResumableExperiment.h) and
+        /// adds it to `result`; false, with result.interruption set, when `stop` interrupted it. `title` goes to
+        /// `progress` once the log to resume, if any, has been found to fit.
+        bool runExperiment(const BenchmarkOptions &options, const WorldEntry &entry, TreadedVehicleProblem &problem,
+                           const PlannerSet &set,
+                           const std::vector<std::pair<ExperimentProperty, std::string>> &properties, double maxTime,
+                           const std::string &log, const std::string &title, RunRecorder &recorder,
+                           const std::function<bool()> &stop, std::ostream &progress, WorldResult &result)
         {
-            ot::Benchmark benchmark(problem.setup(), entry.world.name);
-            for (const ob::PlannerPtr &planner : set.planners)
-                benchmark.addPlanner(planner);
-            problem.setup().setPlanner(set.planners.front());  // else SimpleSetup::setup() would allocate a default one
-            recorder.attach(benchmark, set.stopsAtFirstSolution);
-            addCommonParameters(benchmark, options, entry);
+            ExperimentPlan plan;
+            plan.name = entry.world.name;
+            plan.log = log;
+            plan.request = makeRequest(options, maxTime);
+            plan.resume = options.resume;
+            addCommonParameters(plan.properties, options, entry);
             for (const auto &[property, value] : properties)
-                addProperty(benchmark, property, value);
-            addProperty(benchmark, P::kPlannerParameters, cli::describePlannerParameters(set.parameters));
-            benchmark.benchmark(makeRequest(options, maxTime));
-            ExperimentResult result{benchmark.getRecordedExperimentData(), log};
-            saveLog(benchmark, log);
-            return result;
+                addProperty(plan.properties, property, value);
+            addProperty(plan.properties, P::kPlannerParameters, cli::describePlannerParameters(set.parameters));
+            problem.setup().setPlanner(set.planners.front());  // else SimpleSetup::setup() would allocate a default one
+            ResumableExperiment experiment(problem, set, plan);
+            progress << title << std::endl;
+            if (!experiment.resumedFrom().empty())
+                progress << "  resumed from " << experiment.resumedFrom() << ": " << experiment.resumedRuns() << " of "
+                         << options.runs * set.planners.size() << " runs finished" << std::endl;
+            ExperimentOutcome outcome = experiment.run(recorder, stop);
+            if (outcome.interrupted)
+            {
+                std::error_code error;
+                const std::string partial = partialLogPath(log);
+                result.interruption = Interruption{entry.world.name, outcome.interruptedPlanner,
+                                                   outcome.interruptedRun, fs::exists(partial, error) ? partial : ""};
+                return false;
+            }
+            result.experiments.push_back({std::move(outcome.data), log});
+            return true;
+        }
+
+        /// Whether any experiment of `worlds` has a log or a partial log.
+        bool anyLogExists(const BenchmarkOptions &options, const std::vector<WorldEntry> &worlds)
+        {
+            std::error_code error;
+            for (const WorldEntry &entry : worlds)
+                for (const std::string &log : experimentLogs(options, entry))
+                    if (fs::exists(log, error) || fs::exists(partialLogPath(log), error))
+                        return true;
+            return false;
         }
     }  // namespace
 
@@ -129,7 +165,32 @@ namespace ompl_dirt::benchmark
         addTimedPlanners(options, problem, 1.0, set);
     }
 
-    WorldResult runWorld(const BenchmarkOptions &options, const WorldEntry &entry, std::ostream &progress)
+    std::vector<std::string> experimentLogs(const BenchmarkOptions &options, const WorldEntry &entry)
+    {
+        const std::string base = logBase(options.log) + "." + entry.slug;
+        if (options.timeBudget)
+            return {base + "." + kindsLabel(options.planners) + ".log"};
+        std::vector<std::string> logs;
+        if (options.has("dirt"))
+            logs.push_back(base + ".dirt.log");
+        std::vector<std::string> timed;
+        for (const TimedPlannerChoice *choice : timedPlanners(options))
+            timed.push_back(choice->name);
+        if (!timed.empty())
+            logs.push_back(base + "." + kindsLabel(timed) + ".log");
+        return logs;
+    }
+
+    void checkResumable(const BenchmarkOptions &options, const std::vector<WorldEntry> &worlds)
+    {
+        if (options.resume && !anyLogExists(options, worlds))
+            throw cli::UsageError("--resume: nothing to resume, no log of this command and no partial log (" +
+                                  partialLogPath(experimentLogs(options, worlds.front()).front()) +
+                                  ", ...) exists; run without --resume to start");
+    }
+
+    WorldResult runWorld(const BenchmarkOptions &options, const WorldEntry &entry, std::ostream &progress,
+                         const std::function<bool()> &stop)
     {
         WorldResult result;
         result.entry = &entry;
@@ -139,7 +200,7 @@ namespace ompl_dirt::benchmark
         RunRecorder recorder(problem, options.seed, *counter);
         // One registry for the world: a learned sampler's model and local maps are made once for all its DIRTs.
         const ManeuverSamplerRegistry samplers = treadedSamplerRegistry(problem, options.models);
-        const std::string base = logBase(options.log) + "." + entry.slug;
+        const std::vector<std::string> logs = experimentLogs(options, entry);
 
         if (options.timeBudget)
         {
@@ -149,15 +210,13 @@ namespace ompl_dirt::benchmark
             if (options.has("dirt"))
                 addDirtPlanners(options, problem, samplers, result.budget, set);
             addTimedPlanners(options, problem, result.budget, set);
-            std::string kinds;
-            for (const std::string &name : options.planners)
-                kinds += (kinds.empty() ? "" : "-") + name;
-            progress << entry.world.name << ": " << cli::join(set.names) << ", " << options.runs << " runs of "
-                     << formatNumber(result.budget, 4) << " s each (--time-budget)" << std::endl;
-            result.experiments.push_back(runExperiment(options, entry, problem, set,
-                                                       {{P::kTimeBudget, formatNumber(result.budget)},
-                                                        {P::kWallTimeBudget, formatNumber(result.budget, 17)}},
-                                                       result.budget, base + "." + kinds + ".log", recorder));
+            const std::string title = entry.world.name + ": " + cli::join(set.names) + ", " +
+                                      std::to_string(options.runs) + " runs of " + formatNumber(result.budget, 4) +
+                                      " s each (--time-budget)";
+            runExperiment(options, entry, problem, set,
+                          {{P::kTimeBudget, formatNumber(result.budget)},
+                           {P::kWallTimeBudget, formatNumber(result.budget, 17)}},
+                          result.budget, logs.front(), title, recorder, stop, progress, result);
             return result;
         }
 
@@ -165,13 +224,14 @@ namespace ompl_dirt::benchmark
         {
             PlannerSet set;
             addDirtPlanners(options, problem, samplers, options.maxTime, set);
-            progress << entry.world.name << ": " << cli::join(set.names) << ", " << options.runs << " runs of "
-                     << options.iterations << " iterations each (cap " << formatNumber(options.maxTime) << " s per run)"
-                     << std::endl;
-            result.experiments.push_back(runExperiment(
-                options, entry, problem, set, {{P::kIterationBudget, std::to_string(options.iterations)}},
-                options.maxTime, base + ".dirt.log", recorder));
-            const std::vector<double> times = recorder.dirtPlanningTimes(set.names.front());
+            const std::string title = entry.world.name + ": " + cli::join(set.names) + ", " +
+                                      std::to_string(options.runs) + " runs of " + std::to_string(options.iterations) +
+                                      " iterations each (cap " + formatNumber(options.maxTime) + " s per run)";
+            const std::string iterations = std::to_string(options.iterations);
+            if (!runExperiment(options, entry, problem, set, {{P::kIterationBudget, iterations}}, options.maxTime,
+                               logs.front(), title, recorder, stop, progress, result))
+                return result;
+            const std::vector<double> times = dirtPlanningTimes(result.experiments.back().data, set.names.front());
             double sum = 0;
             for (double t : times)
                 sum += t;
@@ -187,29 +247,35 @@ namespace ompl_dirt::benchmark
                                          ", so there is no wall-time budget for the other planners");
             PlannerSet set;
             addTimedPlanners(options, problem, result.budget, set);
-            std::string kinds;
-            for (const TimedPlannerChoice *choice : timedPlanners(options))
-                kinds += (kinds.empty() ? "" : "-") + choice->name;
-            progress << entry.world.name << ": " << cli::join(set.names) << ", " << options.runs << " runs of "
-                     << formatNumber(result.budget, 4) << " s each"
-                     << (options.budget ? " (--budget)"
-                                        : " (" + formatNumber(options.timeFactor) + " x mean DIRT time)")
-                     << std::endl;
-            result.experiments.push_back(runExperiment(options, entry, problem, set,
-                                                       {{P::kWallTimeBudget, formatNumber(result.budget, 17)},
-                                                        {P::kTimeFactor, formatNumber(options.timeFactor)},
-                                                        {P::kMeanDirtTime, formatNumber(result.meanDirtTime, 17)}},
-                                                       result.budget, base + "." + kinds + ".log", recorder));
+            const std::string title =
+                entry.world.name + ": " + cli::join(set.names) + ", " + std::to_string(options.runs) + " runs of " +
+                formatNumber(result.budget, 4) + " s each" +
+                (options.budget ? " (--budget)" : " (" + formatNumber(options.timeFactor) + " x mean DIRT time)");
+            runExperiment(options, entry, problem, set,
+                          {{P::kWallTimeBudget, formatNumber(result.budget, 17)},
+                           {P::kTimeFactor, formatNumber(options.timeFactor)},
+                           {P::kMeanDirtTime, formatNumber(result.meanDirtTime, 17)}},
+                          result.budget, logs.back(), title, recorder, stop, progress, result);
         }
         return result;
     }
-    BenchmarkResult runBenchmark(const BenchmarkOptions &options, std::ostream &progress)
+
+    BenchmarkResult runBenchmark(const BenchmarkOptions &options, std::ostream &progress,
+                                 const std::function<bool()> &stop)
     {
         BenchmarkResult result;
         result.worlds = loadWorlds(options);
         const auto start = std::chrono::steady_clock::now();
         for (const WorldEntry &entry : result.worlds)
-            result.results.push_back(runWorld(options, entry, progress));
+        {
+            result.results.push_back(runWorld(options, entry, progress, stop));
+            if (result.results.back().interruption)
+            {
+                result.interruption = result.results.back().interruption;
+                result.interruption->resumable = anyLogExists(options, result.worlds);
+                break;
+            }
+        }
         result.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         return result;
     }

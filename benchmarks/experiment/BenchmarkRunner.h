@@ -10,7 +10,9 @@
 
 #include <ompl/tools/benchmark/Benchmark.h>
 
+#include <functional>
 #include <limits>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -32,30 +34,52 @@ namespace ompl_dirt::benchmark
     /// that does not load is a cli::UsageError before anything runs, not after the first experiment.
     void checkBeforeRunning(const BenchmarkOptions &options, const WorldEntry &entry);
 
+    /// The logs of the experiments of `entry` in the order they run: OUT.<world>.dirt.log and
+    /// OUT.<world>.<planners>.log (the wall-time-budgeted one), or with a time budget the one log of all planners.
+    std::vector<std::string> experimentLogs(const BenchmarkOptions &options, const WorldEntry &entry);
+
+    /// With options.resume: a cli::UsageError when no experiment of `worlds` has a log or a partial log to resume.
+    void checkResumable(const BenchmarkOptions &options, const std::vector<WorldEntry> &worlds);
+
     struct ExperimentResult
     {
         ompl::tools::Benchmark::CompleteExperiment data;
         std::string log;
     };
 
+    /// Where an interrupted benchmark stopped.
+    struct Interruption
+    {
+        std::string world, planner;
+        unsigned int run = 0;      ///< the abandoned run of `planner`
+        std::string partialLog;    ///< the finished runs of the experiment (absent before its first run ended)
+        bool resumable = false;    ///< some log or partial log of the benchmark exists for --resume
+    };
+
     struct WorldResult
     {
         const WorldEntry *entry = nullptr;
-        std::vector<ExperimentResult> experiments;
+        std::vector<ExperimentResult> experiments;  ///< the finished ones
         double meanDirtTime = std::numeric_limits<double>::quiet_NaN();
         double budget = std::numeric_limits<double>::quiet_NaN();
+        std::optional<Interruption> interruption;  ///< set when `stop` ended an experiment
     };
 
-    /// Runs the experiments of one world, writes their logs and a line per experiment on `progress`.
-    WorldResult runWorld(const BenchmarkOptions &options, const WorldEntry &entry, std::ostream &progress);
+    /// Runs the experiments of one world (see ResumableExperiment.h), writes their logs and a line per experiment
+    /// on `progress`. `stop` (may be empty) is polled while planning: when it returns true the run in progress is
+    /// abandoned and the result says where.
+    WorldResult runWorld(const BenchmarkOptions &options, const WorldEntry &entry, std::ostream &progress,
+                         const std::function<bool()> &stop = {});
 
     struct BenchmarkResult
     {
         std::vector<WorldEntry> worlds;
-        std::vector<WorldResult> results;  ///< one per world; each points into `worlds`
+        std::vector<WorldResult> results;  ///< one per world begun; each points into `worlds`
         double wallSeconds = 0.0;          ///< of all experiments
+        std::optional<Interruption> interruption;  ///< the benchmark stopped there, the later worlds not begun
     };
 
-    /// runWorld() for every world of `options`.
-    BenchmarkResult runBenchmark(const BenchmarkOptions &options, std::ostream &progress);
+    /// runWorld() for every world of `options`, until `stop` interrupts one.
+    BenchmarkResult runBenchmark(const BenchmarkOptions &options, std::ostream &progress,
+                                 const std::function<bool()> &stop = {});
 }  // namespace ompl_dirt::benchmark

@@ -76,6 +76,17 @@ namespace ompl_dirt::benchmark
         out << std::right;
     }
 
+    void printInterruption(const Interruption &interruption, const std::string &program, std::ostream &out)
+    {
+        out << program << ": interrupted in run " << interruption.run << " of " << interruption.planner << " on "
+            << interruption.world << "; "
+            << (interruption.partialLog.empty() ? "no run of that experiment had finished"
+                                                : "its finished runs are in " + interruption.partialLog)
+            << (interruption.resumable ? ". Run the same command with --resume to finish the benchmark."
+                                       : ". Nothing is left to resume: run the same command again to start over.")
+            << std::endl;
+    }
+
     std::string secondsCell(double seconds)
     {
         return cell(seconds, 1);

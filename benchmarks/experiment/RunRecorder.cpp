@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 
 namespace ompl_dirt::benchmark
 {
@@ -24,12 +25,12 @@ namespace ompl_dirt::benchmark
         constexpr double kInfinity = std::numeric_limits<double>::infinity();
     }
 
-    void RunRecorder::attach(ot::Benchmark &benchmark, std::set<const ob::Planner *> stopsAtFirstSolution)
+    void RunRecorder::attach(ot::Benchmark &benchmark, std::uint32_t runIndex,
+                             const std::set<const ob::Planner *> &stopsAtFirstSolution)
     {
-        stopsAtFirstSolution_ = std::move(stopsAtFirstSolution);
-        benchmark.setPlannerSwitchEvent([this](const ob::PlannerPtr &) { runIndex_ = 0; });
-        benchmark.setPreRunEvent([this](const ob::PlannerPtr &) {
-            runSeed_ = baseSeed_ * 1000U + runIndex_++;
+        stopsAtFirstSolution_ = stopsAtFirstSolution;
+        benchmark.setPreRunEvent([this, runIndex](const ob::PlannerPtr &) {
+            runSeed_ = baseSeed_ * 1000U + runIndex;
             reseedOmpl(runSeed_);
             propagations_.reset();
         });
@@ -37,10 +38,15 @@ namespace ompl_dirt::benchmark
             [this](const ob::PlannerPtr &planner, ot::Benchmark::RunProperties &run) { record(*planner, run); });
     }
 
-    std::vector<double> RunRecorder::dirtPlanningTimes(const std::string &name) const
+    std::vector<double> dirtPlanningTimes(const ot::Benchmark::CompleteExperiment &experiment, const std::string &name)
     {
-        const auto it = dirtTimes_.find(name);
-        return it == dirtTimes_.end() ? std::vector<double>() : it->second;
+        std::vector<double> times;
+        for (const ot::Benchmark::PlannerExperiment &planner : experiment.planners)
+            if (planner.name == "control_" + name)
+                for (const ot::Benchmark::RunProperties &run : planner.runs)
+                    if (const auto time = run.find(P::kPlanningTime.logName()); time != run.end())
+                        times.push_back(std::stod(time->second));
+        return times;
     }
 
     void RunRecorder::record(const ob::Planner &planner, ot::Benchmark::RunProperties &run)
@@ -56,7 +62,7 @@ namespace ompl_dirt::benchmark
             std::to_string(counter != nullptr ? counter->propagationsAtReturn() : propagations_.count());
 
         if (const auto *dirt = dynamic_cast<const DIRT *>(&planner))
-            dirtTimes_[dirt->getName()].push_back(dirt->statistics().planningTime);
+            run[P::kPlanningTime.logName()] = formatNumber(dirt->statistics().planningTime, 17);
         if (counter != nullptr && run.count(P::kIterations.logName()) == 0)
             run[P::kIterations.logName()] = std::to_string(counter->loopIterations());
         if (counter != nullptr && stopsAtFirstSolution_.count(&planner) != 0)

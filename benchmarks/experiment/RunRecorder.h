@@ -7,7 +7,6 @@
 #include <ompl/tools/benchmark/Benchmark.h>
 
 #include <cstdint>
-#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -25,12 +24,11 @@ namespace ompl_dirt::benchmark
         {
         }
 
-        /// Installs the Benchmark's events: run k of each planner is seeded with baseSeed * 1000 + k. The planners
-        /// in `stopsAtFirstSolution` get their first and best solution properties from the run's end.
-        void attach(ompl::tools::Benchmark &benchmark, std::set<const ompl::base::Planner *> stopsAtFirstSolution = {});
-
-        /// DirtStatistics::planningTime of every run of the DIRT planner named `name` recorded so far.
-        std::vector<double> dirtPlanningTimes(const std::string &name) const;
+        /// Installs the events of `benchmark`, which does one run, run `runIndex` (from 0) of its planner: it is
+        /// seeded with baseSeed * 1000 + runIndex, whichever runs came before it in this process. The planners in
+        /// `stopsAtFirstSolution` get their first and best solution properties from the run's end.
+        void attach(ompl::tools::Benchmark &benchmark, std::uint32_t runIndex,
+                    const std::set<const ompl::base::Planner *> &stopsAtFirstSolution);
 
     private:
         void record(const ompl::base::Planner &planner, ompl::tools::Benchmark::RunProperties &run);
@@ -38,9 +36,12 @@ namespace ompl_dirt::benchmark
         TreadedVehicleProblem &problem_;
         std::uint32_t baseSeed_;
         CountingStatePropagator &propagations_;
-        std::uint32_t runIndex_ = 0;
         std::uint32_t runSeed_ = 0;
         std::set<const ompl::base::Planner *> stopsAtFirstSolution_;
-        std::map<std::string, std::vector<double>> dirtTimes_;
     };
+
+    /// The "planning time" of every run of the DIRT planner named `name` ("DIRT-Random", without OMPL's "control_")
+    /// in `experiment`; a run without one is left out.
+    std::vector<double> dirtPlanningTimes(const ompl::tools::Benchmark::CompleteExperiment &experiment,
+                                          const std::string &name);
 }  // namespace ompl_dirt::benchmark

@@ -17,6 +17,15 @@
 #       runs.propagations: the main table as before, the best cost over time) or CASE=propagations (the column,
 #       N/A for a planner without values, left out when no run has one; the exact best cost over time, also
 #       for runs without first and best solution columns, whose final solution holds from the end of the run).
+#     MODE=resume: a quick benchmark (20000 DIRT iterations) killed with SIGKILL three times (once DIRT's partial
+#       log exists, once SST's does, and just after the next --resume read SST's; KillWhen.sh waits for these files)
+#       and resumed each time with --resume ends with logs that hold every run once (seeds 1000 to 1002 per planner)
+#       and no partial log; in the database of ompl_benchmark_statistics its DIRT runs equal an uninterrupted run's
+#       in every column but the times and the memory;
+#     MODE=interrupt: SIGINT during DIRT's runs leaves the valid partial log of those finished, which
+#       ompl_benchmark_statistics loads, and exit code 130 with a line naming it and --resume; --resume with another
+#       --runs or --seed is refused naming the difference; SIGTERM during the resumed run also stops with 130, and
+#       --resume then finishes.
 # The usage errors of both tools are ompl_dirt_usage_test()s (UsageErrorTest.cmake).
 # Each test works in its own directory under the build tree, emptied first.
 
@@ -355,6 +364,123 @@ if(CMAKE_SCRIPT_MODE_FILE)
         expect_match("${log}" "\nmax_iterations = 0\n" "DIRT without an iteration budget")
         expect_match("${log}" "\npropagations INTEGER\n" "the propagation steps")
         expect_match("${step_output}" "SST-OMPL +2/2|SST-OMPL +[01]/2" "the summary")
+    elseif(MODE STREQUAL "resume" OR MODE STREQUAL "interrupt")
+        # signal_when(<signal> <glob> <regex> <expected exit code> <arg>...): the benchmark with <arg>..., sent
+        # <signal> once a file matching <glob> holds a line matching <regex>; sets signalled_output/_error.
+        function(signal_when signal pattern regex code)
+            execute_process(COMMAND "${BASH}" "${KILL_WHEN}" ${signal} "${pattern}" "${regex}" -- "${BENCHMARK}" ${ARGN}
+                            WORKING_DIRECTORY "${WORK_DIR}" RESULT_VARIABLE helper OUTPUT_VARIABLE out
+                            ERROR_VARIABLE err)
+            file(READ "${WORK_DIR}/KillWhen.out" tool_out)
+            file(READ "${WORK_DIR}/KillWhen.err" tool_err)
+            if(NOT helper EQUAL 0 OR NOT out STREQUAL "signalled: exit code ${code}\n")
+                message(FATAL_ERROR "SIG${signal} when ${pattern} held '${regex}': ${out}${err}\n"
+                                    "--- stdout\n${tool_out}--- stderr\n${tool_err}---")
+            endif()
+            set(signalled_output "${tool_out}" PARENT_SCOPE)
+            set(signalled_error "${tool_err}" PARENT_SCOPE)
+        endfunction()
+
+        # The files of WORK_DIR matching `glob`, for checking that no partial or temporary log is left.
+        function(expect_no_files glob)
+            file(GLOB left RELATIVE "${WORK_DIR}" "${WORK_DIR}/${glob}")
+            if(left)
+                message(FATAL_ERROR "left behind: ${left}")
+            endif()
+        endfunction()
+
+        # The runs of a database with everything but the time and memory columns, DIRT's or all planners' seeds.
+        function(dirt_rows db out)
+            string(CONCAT columns "SELECT group_concat(name) FROM pragma_table_info('runs') WHERE name NOT IN ('id', "
+                                  "'experimentid', 'time', 'memory', 'planning_time', 'first_solution_time', "
+                                  "'best_solution_time')")
+            run_step(columns COMMAND "${SQLITE3}" ${db} "${columns}")
+            string(STRIP "${step_output}" columns)
+            string(CONCAT rows "SELECT ${columns} FROM runs JOIN plannerConfigs ON plannerid = plannerConfigs.id "
+                               "WHERE plannerConfigs.name = 'control_DIRT-Random' ORDER BY runs.id")
+            run_step(dirt_rows COMMAND "${SQLITE3}" ${db} "${rows}")
+            set(${out} "${step_output}" PARENT_SCOPE)
+        endfunction()
+        string(CONCAT seeds_per_planner
+               "SELECT plannerConfigs.name || ': ' || group_concat(run_seed) FROM (SELECT * FROM runs ORDER BY id) "
+               "AS r JOIN plannerConfigs ON r.plannerid = plannerConfigs.id GROUP BY plannerConfigs.name ORDER BY "
+               "plannerConfigs.name")
+        string(CONCAT all_seeds "^control_DIRT-Random: 1000,1001,1002\ncontrol_RRT: 1000,1001,1002\n"
+                                "control_SST: 1000,1001,1002\n$")
+        # DIRT runs of about 0.3 s and SST runs as long: the moments KillWhen.sh waits for last that long.
+        set(quick --quick --iterations 20000 --world Greedy)
+        set(logs greedy.dirt.log greedy.sst-rrt.log)
+
+        if(MODE STREQUAL "resume")
+            run_step(uninterrupted COMMAND "${BENCHMARK}" ${quick} --log whole.log)
+            signal_when(KILL "killed.greedy.dirt.log.partial" "" 137 ${quick} --log killed.log)
+            signal_when(KILL "killed.greedy.sst-rrt.log.partial" "" 137 ${quick} --log killed.log --resume)
+            expect_match("${signalled_output}" "\n  resumed from killed\\.greedy\\.dirt\\.log\\.partial: [12] of 3 runs"
+                         "the first resumed run")
+            signal_when(KILL KillWhen.out "resumed from killed\\.greedy\\.sst-rrt\\.log\\.partial" 137 ${quick}
+                        --log killed.log --resume)
+            expect_match("${signalled_output}" "\n  resumed from killed\\.greedy\\.dirt\\.log: 3 of 3 runs finished\n"
+                         "the second resumed run")
+            run_step(resumed COMMAND "${BENCHMARK}" ${quick} --log killed.log --resume)
+            expect_match("${step_output}" "\n  resumed from killed\\.greedy\\.sst-rrt\\.log\\.partial: [1-5] of 6 runs"
+                         "the last resumed run")
+            expect_match("${step_output}" "logs: killed\\.greedy\\.dirt\\.log killed\\.greedy\\.sst-rrt\\.log\n"
+                         "the last resumed run")
+            expect_no_files("*.partial")
+            expect_no_files("*.tmp")
+
+            run_step(statistics_whole COMMAND "${STATISTICS}" -d whole.db whole.greedy.dirt.log
+                     whole.greedy.sst-rrt.log)
+            run_step(statistics_killed COMMAND "${STATISTICS}" -d killed.db killed.greedy.dirt.log
+                     killed.greedy.sst-rrt.log)
+            run_step(seeds COMMAND "${SQLITE3}" killed.db "${seeds_per_planner}")
+            expect_match("${step_output}" "${all_seeds}" "every run once in the resumed logs")
+            dirt_rows(whole.db whole_rows)
+            dirt_rows(killed.db killed_rows)
+            if(NOT whole_rows STREQUAL killed_rows OR whole_rows STREQUAL "")
+                message(FATAL_ERROR "DIRT's resumed runs differ from the uninterrupted ones:\n${whole_rows}---\n"
+                                    "${killed_rows}")
+            endif()
+        else()
+            signal_when(INT "int.greedy.dirt.log.partial" "" 130 ${quick} --log int.log)
+            string(CONCAT interrupted "^ompl_dirt_benchmark: interrupted in run [12] of DIRT-Random on Greedy; its "
+                                      "finished runs are in int\\.greedy\\.dirt\\.log\\.partial\\. Run the same "
+                                      "command with --resume to finish the benchmark\\.\n$")
+            expect_match("${signalled_error}" "${interrupted}" "the interruption message")
+            expect_no_files("int.greedy.dirt.log")
+            expect_no_files("*.tmp")
+            run_step(statistics_partial COMMAND "${STATISTICS}" -d partial.db int.greedy.dirt.log.partial)
+            run_step(partial_runs COMMAND "${SQLITE3}" partial.db "SELECT group_concat(run_seed) FROM runs")
+            expect_match("${step_output}" "^1000(,1001)?\n$" "the runs of the partial log")
+
+            # Other flags than the partial log's: refused before anything runs or prints, naming the difference.
+            foreach(case "--runs;2;3 runs per planner, this command's 2"
+                         "--seed;2;'base seed INTEGER' is 1, this command's 2")
+                list(GET case 0 flag)
+                list(GET case 1 value)
+                list(GET case 2 difference)
+                execute_process(COMMAND "${BENCHMARK}" ${quick} --log int.log --resume ${flag} ${value}
+                                WORKING_DIRECTORY "${WORK_DIR}" RESULT_VARIABLE code OUTPUT_VARIABLE out
+                                ERROR_VARIABLE err)
+                string(CONCAT mismatch "^ompl_dirt_benchmark: error: --resume: int\\.greedy\\.dirt\\.log\\.partial is "
+                                       "of another command \\(${difference}\\): resume with the flags that wrote it, "
+                                       "or run without --resume\n$")
+                if(NOT code EQUAL 2 OR NOT out STREQUAL "" OR NOT err MATCHES "${mismatch}")
+                    message(FATAL_ERROR "--resume ${flag} ${value}: exit code ${code}\n${out}---\n${err}")
+                endif()
+            endforeach()
+
+            signal_when(TERM "int.greedy.sst-rrt.log.partial" "" 130 ${quick} --log int.log --resume)
+            expect_match("${signalled_error}"
+                         "interrupted in run [0-9] of (SST|RRT) on Greedy; its finished runs are in int\\.greedy\\."
+                         "the interruption message")
+            expect_match("${signalled_error}" "in int\\.greedy\\.sst-rrt\\.log\\.partial\\." "the partial log")
+            run_step(resumed COMMAND "${BENCHMARK}" ${quick} --log int.log --resume)
+            expect_no_files("*.partial")
+            run_step(statistics COMMAND "${STATISTICS}" -d int.db int.greedy.dirt.log int.greedy.sst-rrt.log)
+            run_step(seeds COMMAND "${SQLITE3}" int.db "${seeds_per_planner}")
+            expect_match("${step_output}" "${all_seeds}" "every run once after SIGINT, SIGTERM and --resume")
+        endif()
     else()
         message(FATAL_ERROR "BenchmarkTests.cmake: unknown MODE '${MODE}'")
     endif()
@@ -382,6 +508,22 @@ else()
     message(STATUS "ompl_benchmark_statistics not found (Debian package ompl-demos): benchmark_quick_pipeline skipped")
 endif()
 
+# Killed, interrupted and resumed benchmarks: KillWhen.sh (bash) signals them at chosen moments.
+find_program(OMPL_DIRT_BASH bash DOC "bash, to run tests/cli/KillWhen.sh")
+if(OMPL_DIRT_BENCHMARK_STATISTICS AND OMPL_DIRT_SQLITE3 AND OMPL_DIRT_BASH)
+    foreach(mode resume interrupt)
+        add_test(NAME benchmark_${mode}
+                 COMMAND ${CMAKE_COMMAND} -DMODE=${mode} -DBENCHMARK=$<TARGET_FILE:ompl_dirt_benchmark>
+                         -DSTATISTICS=${OMPL_DIRT_BENCHMARK_STATISTICS} -DSQLITE3=${OMPL_DIRT_SQLITE3}
+                         -DBASH=${OMPL_DIRT_BASH} -DKILL_WHEN=${CMAKE_CURRENT_LIST_DIR}/KillWhen.sh
+                         -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/benchmark/${mode} -P ${ompl_dirt_benchmark_script})
+        set_tests_properties(benchmark_${mode} PROPERTIES LABELS benchmark TIMEOUT 120)
+    endforeach()
+else()
+    message(STATUS "ompl_benchmark_statistics, sqlite3 or bash not found: benchmark_resume, benchmark_interrupt "
+                   "skipped")
+endif()
+
 add_test(NAME benchmark_parameters
          COMMAND ${CMAKE_COMMAND} -DMODE=parameters -DBENCHMARK=$<TARGET_FILE:ompl_dirt_benchmark>
                  -DSTATISTICS=${OMPL_DIRT_BENCHMARK_STATISTICS} -DSQLITE3=${OMPL_DIRT_SQLITE3}
@@ -405,6 +547,9 @@ function(ompl_dirt_benchmark_usage_test name target error)
 endfunction()
 
 ompl_dirt_benchmark_usage_test(zero_runs ompl_dirt_benchmark "--runs: '0'" ARGS --runs 0)
+ompl_dirt_benchmark_usage_test(resume_nothing ompl_dirt_benchmark
+                               "--resume: nothing to resume, no log of this command and no partial log \\(none\\.greedy\\.dirt\\.log\\.partial, \\.\\.\\.\\) exists"
+                               ARGS --quick --world Greedy --log none.log --resume)
 ompl_dirt_benchmark_usage_test(unknown_planner ompl_dirt_benchmark "'prm'" ARGS --planners dirt,prm)
 ompl_dirt_benchmark_usage_test(unknown_sampler ompl_dirt_benchmark "--sampler: unknown sampler 'foo'"
                                ARGS --sampler foo)

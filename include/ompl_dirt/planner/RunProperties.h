@@ -175,6 +175,8 @@ namespace ompl_dirt
         inline constexpr RunProperty kSolutionDuration{"solution duration", Type::Real};  ///< s; inf unsolved
         inline constexpr RunProperty kRunSeed{"run seed", Type::Integer};
         inline constexpr RunProperty kPropagations{"propagations", Type::Integer};  ///< propagation steps
+        /// DIRT's runs: DirtStatistics::planningTime (s), of which the wall-time budget of SST and RRT is the mean
+        inline constexpr RunProperty kPlanningTime{"planning time", Type::Real};
 
         // ---- ompl_dirt_benchmark, per experiment
         inline constexpr ExperimentProperty kBaseSeed{"base seed", Type::Integer};
