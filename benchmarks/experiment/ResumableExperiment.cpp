@@ -8,8 +8,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <exception>
 #include <filesystem>
-#include <optional>
 #include <sstream>
 #include <system_error>
 #include <utility>
@@ -155,22 +155,57 @@ namespace ompl_dirt::benchmark
             return true;
         }
 
-        /// One run of one planner, as a Benchmark of its own.
-        ot::Benchmark::PlannerExperiment runOnce(TreadedVehicleProblem &problem, const PlannerSet &set,
-                                                 std::size_t planner, unsigned int run, const ExperimentPlan &plan,
-                                                 RunRecorder &recorder)
+        /// Runs the missing runs of planner `i` of `set` as one Benchmark (which starts `lscpu` once, not once a
+        /// run), adding each finished run to `record` and calling `save` after it: from the pre-run event of the
+        /// next run, when OMPL has stored the run's progress too, and at the end. False when `interrupted` ended it;
+        /// a run it cut short is not added. OMPL catches what an event throws, so a failure of `save` stops the
+        /// remaining runs at once and is thrown here.
+        bool runPlanner(TreadedVehicleProblem &problem, const PlannerSet &set, std::size_t i,
+                        const ExperimentPlan &plan, RunRecorder &recorder, const std::function<bool()> &interrupted,
+                        ot::Benchmark::PlannerExperiment &record, const std::function<void()> &save)
         {
+            const auto first = static_cast<unsigned int>(record.runs.size());
+            if (first >= plan.request.runCount) return true;
+            if (interrupted()) return false;
             ot::Benchmark benchmark(problem.setup(), plan.name);
-            benchmark.addPlanner(set.planners[planner]);
-            recorder.attach(benchmark, run, set.stopsAtFirstSolution);
+            benchmark.addPlanner(set.planners[i]);
+            std::exception_ptr failure;
+            std::size_t taken = 0;
+            const auto takeFinishedRuns = [&]
+            {
+                const Experiment &data = benchmark.getRecordedExperimentData();
+                if (failure || interrupted() || data.planners.empty() || taken == data.planners.front().runs.size())
+                    return;
+                const ot::Benchmark::PlannerExperiment &ran = data.planners.front();
+                try
+                {
+                    for (; taken < ran.runs.size(); ++taken)
+                    {
+                        record.runs.push_back(ran.runs[taken]);
+                        if (taken < ran.runsProgressData.size())
+                            record.runsProgressData.push_back(ran.runsProgressData[taken]);
+                    }
+                    save();
+                }
+                catch (...)
+                {
+                    failure = std::current_exception();
+                }
+            };
+            auto *counter = dynamic_cast<LoopCounter *>(set.planners[i].get());
+            if (counter != nullptr) counter->stopWhen([&] { return failure != nullptr || interrupted(); });
+            recorder.attach(benchmark, first, set.stopsAtFirstSolution, takeFinishedRuns);
             ot::Benchmark::Request request = plan.request;
-            request.runCount = 1;
+            request.runCount = plan.request.runCount - first;
             benchmark.benchmark(request);
-            const Experiment &data = benchmark.getRecordedExperimentData();
-            if (data.planners.empty() || data.planners.front().runs.size() != 1)
-                throw std::runtime_error("the Benchmark recorded no result for run " + std::to_string(run) + " of " +
-                                         set.names[planner]);
-            return data.planners.front();
+            takeFinishedRuns();
+            if (counter != nullptr) counter->stopWhen({});
+            if (failure) std::rethrow_exception(failure);
+            if (interrupted()) return false;
+            if (record.runs.size() != plan.request.runCount)
+                throw std::runtime_error("the Benchmark recorded no result for run " +
+                                         std::to_string(record.runs.size()) + " of " + set.names[i]);
+            return true;
         }
     }  // namespace
 
@@ -215,31 +250,25 @@ namespace ompl_dirt::benchmark
             return outcome;
         }
 
-        for (const ob::PlannerPtr &planner : set_.planners)
-            if (auto *counter = dynamic_cast<LoopCounter *>(planner.get())) counter->stopWhen(stop);
         const double durationBefore = outcome.data.totalDuration;
         const auto started = std::chrono::steady_clock::now();
         const auto interrupted = [&stop] { return stop && stop(); };
+        const auto savePartialLog = [&]
+        {
+            outcome.data.totalDuration =
+                durationBefore + std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+            writeBenchmarkLog(partial, outcome.data, problem_.setup());
+        };
         for (std::size_t i = 0; i < set_.planners.size(); ++i)
         {
             if (outcome.data.planners.size() == i) outcome.data.planners.push_back(planners_[i]);
             ot::Benchmark::PlannerExperiment &record = outcome.data.planners[i];
-            for (auto run = static_cast<unsigned int>(record.runs.size()); run < plan_.request.runCount; ++run)
+            if (!runPlanner(problem_, set_, i, plan_, recorder, interrupted, record, savePartialLog))
             {
-                std::optional<ot::Benchmark::PlannerExperiment> one;
-                if (!interrupted()) one = runOnce(problem_, set_, i, run, plan_, recorder);
-                if (!one || interrupted())  // not begun, or cut short: the partial log holds the finished runs
-                {
-                    outcome.interrupted = true;
-                    outcome.interruptedPlanner = set_.names[i];
-                    outcome.interruptedRun = run;
-                    return outcome;
-                }
-                record.runs.push_back(one->runs.front());
-                if (!one->runsProgressData.empty()) record.runsProgressData.push_back(one->runsProgressData.front());
-                outcome.data.totalDuration =
-                    durationBefore + std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-                writeBenchmarkLog(partial, outcome.data, problem_.setup());
+                outcome.interrupted = true;
+                outcome.interruptedPlanner = set_.names[i];
+                outcome.interruptedRun = static_cast<unsigned int>(record.runs.size());
+                return outcome;
             }
         }
         writeBenchmarkLog(plan_.log, outcome.data, problem_.setup());

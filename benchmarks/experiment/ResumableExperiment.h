@@ -1,9 +1,10 @@
 #pragma once
 
 // One experiment of ompl_dirt_benchmark, run so that a killed benchmark loses at most the run in progress.
-// ompl::tools::Benchmark writes its log only at the end, so each run is a Benchmark of its own (one planner, one
-// run) and the runs are gathered into one CompleteExperiment: after every finished run it is written as the valid log
-// "<log>.partial" (temporary file and rename), at the end as "<log>", and the partial log is removed. With resume,
+// ompl::tools::Benchmark writes its log only at the end, so each planner's runs are a Benchmark of their own and the
+// runs are gathered into one CompleteExperiment as they finish (in the next run's pre-run event): after every
+// finished run it is written as the valid log "<log>.partial" (temporary file and rename), at the end as "<log>",
+// and the partial log is removed. With resume,
 // a finished "<log>" is read instead of run, and a "<log>.partial" continued from its first missing run. A log
 // written by another command (other runs, budgets, planners, parameters, ...) is refused, not mixed in.
 

@@ -25,12 +25,16 @@ namespace ompl_dirt::benchmark
         constexpr double kInfinity = std::numeric_limits<double>::infinity();
     }
 
-    void RunRecorder::attach(ot::Benchmark &benchmark, std::uint32_t runIndex,
-                             const std::set<const ob::Planner *> &stopsAtFirstSolution)
+    void RunRecorder::attach(ot::Benchmark &benchmark, std::uint32_t firstRun,
+                             const std::set<const ob::Planner *> &stopsAtFirstSolution,
+                             const std::function<void()> &beforeEachRun)
     {
         stopsAtFirstSolution_ = stopsAtFirstSolution;
-        benchmark.setPreRunEvent([this, runIndex](const ob::PlannerPtr &) {
-            runSeed_ = baseSeed_ * 1000U + runIndex;
+        nextRun_ = firstRun;
+        benchmark.setPreRunEvent([this, beforeEachRun](const ob::PlannerPtr &) {
+            if (beforeEachRun)
+                beforeEachRun();
+            runSeed_ = baseSeed_ * 1000U + nextRun_++;
             reseedOmpl(runSeed_);
             propagations_.reset();
         });

@@ -7,6 +7,7 @@
 #include <ompl/tools/benchmark/Benchmark.h>
 
 #include <cstdint>
+#include <functional>
 #include <set>
 #include <string>
 #include <vector>
@@ -24,11 +25,13 @@ namespace ompl_dirt::benchmark
         {
         }
 
-        /// Installs the events of `benchmark`, which does one run, run `runIndex` (from 0) of its planner: it is
-        /// seeded with baseSeed * 1000 + runIndex, whichever runs came before it in this process. The planners in
-        /// `stopsAtFirstSolution` get their first and best solution properties from the run's end.
-        void attach(ompl::tools::Benchmark &benchmark, std::uint32_t runIndex,
-                    const std::set<const ompl::base::Planner *> &stopsAtFirstSolution);
+        /// Installs the events of `benchmark`, whose planner does its runs `firstRun`, `firstRun` + 1, ... (from 0):
+        /// run k is seeded with baseSeed * 1000 + k, whichever runs came before it in this process, just after
+        /// `beforeEachRun` (may be empty) is called. The planners in `stopsAtFirstSolution` get their first and best
+        /// solution properties from the run's end.
+        void attach(ompl::tools::Benchmark &benchmark, std::uint32_t firstRun,
+                    const std::set<const ompl::base::Planner *> &stopsAtFirstSolution,
+                    const std::function<void()> &beforeEachRun);
 
     private:
         void record(const ompl::base::Planner &planner, ompl::tools::Benchmark::RunProperties &run);
@@ -36,6 +39,7 @@ namespace ompl_dirt::benchmark
         TreadedVehicleProblem &problem_;
         std::uint32_t baseSeed_;
         CountingStatePropagator &propagations_;
+        std::uint32_t nextRun_ = 0;
         std::uint32_t runSeed_ = 0;
         std::set<const ompl::base::Planner *> stopsAtFirstSolution_;
     };
