@@ -192,14 +192,22 @@ namespace ompl_dirt::benchmark
                     failure = std::current_exception();
                 }
             };
-            auto *counter = dynamic_cast<LoopCounter *>(set.planners[i].get());
-            if (counter != nullptr) counter->stopWhen([&] { return failure != nullptr || interrupted(); });
+            // The planner polls this run's state only while it runs here, whatever way this function is left.
+            struct StopRequest
+            {
+                LoopCounter *counter;
+                ~StopRequest()
+                {
+                    if (counter != nullptr) counter->stopWhen({});
+                }
+            } const stopRequest{dynamic_cast<LoopCounter *>(set.planners[i].get())};
+            if (stopRequest.counter != nullptr)
+                stopRequest.counter->stopWhen([&] { return failure != nullptr || interrupted(); });
             recorder.attach(benchmark, first, set.stopsAtFirstSolution, takeFinishedRuns);
             ot::Benchmark::Request request = plan.request;
             request.runCount = plan.request.runCount - first;
             benchmark.benchmark(request);
             takeFinishedRuns();
-            if (counter != nullptr) counter->stopWhen({});
             if (failure) std::rethrow_exception(failure);
             if (interrupted()) return false;
             if (record.runs.size() != plan.request.runCount)
