@@ -3,10 +3,13 @@
 #include "common/CommandLineSupport.h"
 #include "experiment/BenchmarkPlanners.h"
 #include "ompl_dirt/planner/DIRT.h"
+#include "ompl_dirt/planner/ProcessMemory.h"
 #include "ompl_dirt/planner/RunProperties.h"
 #include "ompl_dirt/problem/Seeding.h"
 
 #include <ompl/control/PathControl.h>
+
+#include <malloc.h>
 
 #include <cmath>
 #include <limits>
@@ -32,6 +35,10 @@ namespace ompl_dirt::benchmark
             runSeed_ = baseSeed_ * 1000U + runIndex_++;
             reseedOmpl(runSeed_);
             propagations_.reset();
+            // DIRT's "peak resident memory" is the process's peak at the end of its solve: from here on, the run's
+            // own (the heap trimmed first, so that what earlier runs freed does not count).
+            malloc_trim(0);
+            resetPeakResidentMemory();
         });
         benchmark.setPostRunEvent(
             [this](const ob::PlannerPtr &planner, ot::Benchmark::RunProperties &run) { record(*planner, run); });

@@ -4,6 +4,7 @@
 #include "Infinity.h"
 #include "ompl_dirt/control/Propagation.h"
 #include "ompl_dirt/planner/ControlDurationObjective.h"
+#include "ompl_dirt/planner/ProcessMemory.h"
 #include "ompl_dirt/planner/RunProperties.h"
 #include "ompl_dirt/planner/StateChecks.h"
 #include "ompl_dirt/planner/TreePath.h"
@@ -724,6 +725,7 @@ namespace ompl_dirt
         }
         stats_.planningTime += ompl::time::seconds(ompl::time::now() - solveStart_);
         updateNodeCounts();
+        stats_.peakResidentMemory = std::max(stats_.peakResidentMemory, peakResidentMemoryMiB().value_or(0.0));
 
         if (bestGoalNode_ != nullptr)
             return ob::PlannerStatus::EXACT_SOLUTION;
@@ -809,6 +811,8 @@ namespace ompl_dirt
         put(properties::kFreedNodes, s.freedNodes);
         put(properties::kManeuverSets, s.maneuverSets);
         put(properties::kInformedRejections, s.informedRejections);
+        if (s.peakResidentMemory > 0.0)
+            put(properties::kPeakResidentMemory, s.peakResidentMemory);
         for (const auto &[names, e] : {std::pair{&properties::kInformedEdges, s.informedEdges},
                                        std::pair{&properties::kRandomEdges, s.randomEdges}})
         {

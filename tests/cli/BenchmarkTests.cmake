@@ -2,11 +2,12 @@
 # - included by tests/CMakeLists.txt, it declares the tests;
 # - run as `cmake -DMODE=... -P BenchmarkTests.cmake`, it is the test itself:
 #     MODE=pipeline: a quick benchmark on Greedy -> ompl_benchmark_statistics -> ompl_dirt_report, checking each
-#       step's exit code and output, that the database holds the runs and seeds, that DIRT's runs are
-#       reproducible from their seeds, that the Markdown tables (the maneuver outcomes for DIRT only, summed over
-#       its runs), the best cost over time (a cell "mean / median (solved/runs)" per planner and time, the
-#       solved counts never falling) and the SVG plots, the best-cost plot with its bands, are written; the
-#       column "propagation steps/s" is there exactly when the database's DIRT runs have "propagations";
+#       step's exit code and output, that the database holds the runs and seeds and DIRT's peak resident memory,
+#       that DIRT's runs are reproducible from their seeds, that the Markdown tables (the maneuver outcomes for
+#       DIRT only, summed over its runs), the best cost over time (a cell "mean / median (solved/runs)" per
+#       planner and time, the solved counts never falling) and the SVG plots, the best-cost plot with its bands,
+#       are written; the column "propagation steps/s" is there exactly when the database's DIRT runs have
+#       "propagations";
 #     MODE=parameters: a quick benchmark with --param dirt.blossom_number=7 --param sst.selection_radius=0.5 writes
 #       the values into each planner's block of the logs (and, with ompl_benchmark_statistics, into the
 #       database's plannerConfigs) and into the experiment property "planner parameters"; RRT keeps its defaults;
@@ -126,6 +127,13 @@ if(CMAKE_SCRIPT_MODE_FILE)
                    "plannerid = plannerConfigs.id WHERE plannerConfigs.name = 'control_DIRT-Random' ORDER BY runs.id)")
             run_step(seeds COMMAND "${SQLITE3}" quick.db "${dirt_seeds}")
             expect_match("${step_output}" "^1000,1001\n" "DIRT's run seeds")
+            # DIRT's runs record the process's peak resident memory (MiB): a few MiB at least, far below a GiB.
+            string(CONCAT dirt_memory
+                   "SELECT count(*) FROM runs JOIN plannerConfigs ON plannerid = plannerConfigs.id WHERE "
+                   "plannerConfigs.name = 'control_DIRT-Random' AND peak_resident_memory > 1 AND "
+                   "peak_resident_memory < 1024")
+            run_step(memory COMMAND "${SQLITE3}" quick.db "${dirt_memory}")
+            expect_match("${step_output}" "^2\n" "DIRT's peak resident memory")
 
             # 3. Run k of a seed is reproducible: DIRT again, same seeds, same iteration-determined results.
             run_step(benchmark_again COMMAND "${BENCHMARK}" --quick --runs 2 --iterations 2000 --world Greedy

@@ -1,4 +1,5 @@
 #include "ompl_dirt/planner/DIRT.h"
+#include "ompl_dirt/planner/ProcessMemory.h"
 #include "ompl_dirt/problem/PlannerFactory.h"
 #include "ompl_dirt/problem/Seeding.h"
 #include "ompl_dirt/problem/TreadedVehicleProblem.h"
@@ -214,6 +215,11 @@ TEST_F(DirtTest, PlannerDataHasControlsDurationsAndStatistics)
     EXPECT_TRUE(data.properties.count("random edges pruned INTEGER"));
     EXPECT_TRUE(run.dirt->getPlannerProgressProperties().count("best cost REAL"));
     EXPECT_TRUE(run.dirt->getPlannerProgressProperties().count("iterations INTEGER"));
+    // The process's peak resident memory (MiB) at the end of the solve, as Linux reports it.
+    const double peak = std::stod(data.properties.at("peak resident memory REAL"));
+    EXPECT_DOUBLE_EQ(peak, run.dirt->statistics().peakResidentMemory);
+    EXPECT_GT(peak, 1.0);
+    EXPECT_LE(peak, peakResidentMemoryMiB().value());
 }
 
 TEST_F(DirtTest, ParametersAreDeclaredForBenchmarks)

@@ -37,6 +37,9 @@ namespace ompl_dirt
         unsigned long long freedNodes = 0;     ///< removed from the tree (pruned leaves, branch and bound)
         unsigned long long maneuverSets = 0;   ///< maneuver sets asked of the sampler
         unsigned long long informedRejections = 0;  ///< selection targets drawn outside the informed set, redrawn
+        /// The process's peak resident memory (MiB, peakResidentMemoryMiB()) at the end of each solve(), the
+        /// largest; 0 where the system does not report it.
+        double peakResidentMemory = 0.0;
 
         EdgeOutcomes informedEdges;  ///< candidates from informed maneuver sets
         EdgeOutcomes randomEdges;    ///< candidates from random maneuvers (random sets and the random tail)

@@ -151,6 +151,9 @@ namespace ompl_dirt
         // ---- DIRT (DirtStatistics)
         inline constexpr RunProperty kManeuverSets{"maneuver sets", Type::Integer};
         inline constexpr RunProperty kInformedRejections{"informed rejections", Type::Integer};
+        /// MiB: the process's peak resident memory (VmHWM) at the end of the solve, the largest over the solve()
+        /// calls of the tree; ompl_dirt_benchmark resets the peak before every run, so there it is the run's own.
+        inline constexpr RunProperty kPeakResidentMemory{"peak resident memory", Type::Real};
         inline constexpr EdgeOutcomeProperties kInformedEdges{"informed",
                                                               {"informed edges accepted", Type::Integer},
                                                               {"informed edges collision", Type::Integer},
