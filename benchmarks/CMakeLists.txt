@@ -8,10 +8,15 @@ target_compile_options(ompl_dirt_microbenchmarks PRIVATE -Wall -Wextra)
 # experiments are the library ompl_dirt_benchmarking (experiment/); the tool is its command line.
 ompl_dirt_add_tool_library(ompl_dirt_benchmarking
                            SOURCES experiment/BenchmarkPlanners.cpp experiment/BenchmarkRunner.cpp
-                                   experiment/BenchmarkSummary.cpp experiment/Machine.cpp experiment/RunRecorder.cpp
+                                   experiment/BenchmarkSummary.cpp experiment/ChildProcess.cpp experiment/LongRun.cpp
+                                   experiment/Machine.cpp experiment/RunRecorder.cpp
                            LIBRARIES ompl_dirt_cli ompl_dirt)
 target_compile_definitions(ompl_dirt_benchmarking PRIVATE OMPL_DIRT_BUILD_TYPE="$<CONFIG>")
 ompl_dirt_add_tool(ompl_dirt_benchmark ompl_dirt_benchmark.cpp LIBRARIES ompl_dirt_benchmarking INSTALL)
+
+# Long DIRT runs (a million iterations per sampler and world), each in a child process: peak memory, node counts and
+# the iteration rate as the tree grows.
+ompl_dirt_add_tool(ompl_dirt_longrun ompl_dirt_longrun.cpp LIBRARIES ompl_dirt_benchmarking INSTALL)
 
 # The paper's table and SVG plots from the database ompl_benchmark_statistics makes. Reading the database (by column
 # name), the statistics, the tables and the plots are a library of their own that only the report links, so that the

@@ -15,6 +15,7 @@ if(OMPL_DIRT_BUILD_DEMOS)
     include(${CMAKE_CURRENT_SOURCE_DIR}/cli/CliTests.cmake OPTIONAL)
 endif()
 include(${CMAKE_CURRENT_SOURCE_DIR}/cli/BenchmarkTests.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/cli/LongRunTests.cmake OPTIONAL)
 
 # No include cycle between the library's folders.
 include(${CMAKE_CURRENT_SOURCE_DIR}/layering/LayeringTests.cmake)

@@ -47,4 +47,13 @@ namespace ompl_dirt::benchmark
                " hardware threads; OMPL " + omplVersion() + " (OMPL_VERSION_VALUE " +
                std::to_string(OMPL_VERSION_VALUE) + "); build " + buildType() + "; planning is single-threaded";
     }
+
+    std::string loadDescription()
+    {
+        std::ifstream loadavg("/proc/loadavg");
+        std::string one, five, fifteen;
+        if (!(loadavg >> one >> five >> fifteen))
+            return "load average: unknown";
+        return "load average: " + one + " " + five + " " + fifteen + " (1, 5, 15 min)";
+    }
 }  // namespace ompl_dirt::benchmark

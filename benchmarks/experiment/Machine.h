@@ -15,4 +15,7 @@ namespace ompl_dirt::benchmark
     /// "machine: <CPU>, N hardware threads; OMPL 1.5.2 (OMPL_VERSION_VALUE ...); build Release; planning is
     /// single-threaded".
     std::string machineDescription();
+    /// "load average: 0.39 0.12 0.03 (1, 5, 15 min)" from /proc/loadavg: how busy the machine was, which stretches
+    /// wall times; "load average: unknown" without it.
+    std::string loadDescription();
 }  // namespace ompl_dirt::benchmark

@@ -45,6 +45,14 @@ namespace ompl_dirt::cli
         return LearnedModels::fromDirectory(directory.empty() ? shippedModelDirectory() : directory);
     }
 
+    std::vector<std::string> catalogSamplerNames()
+    {
+        std::vector<std::string> names;
+        for (const SamplerDescription &sampler : samplerCatalog())
+            names.push_back(sampler.name);
+        return names;
+    }
+
     void requireCatalogSampler(const std::string &name)
     {
         for (const SamplerDescription &sampler : samplerCatalog())

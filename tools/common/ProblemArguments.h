@@ -10,6 +10,7 @@
 #include <boost/program_options.hpp>
 
 #include <string>
+#include <vector>
 
 namespace ompl_dirt::cli
 {
@@ -21,6 +22,9 @@ namespace ompl_dirt::cli
     /// The learned samplers' models from the --models directory, the shipped ones when `directory` is empty; each
     /// is read when a learned sampler first needs it (samplerAllocator(), selectSampler()).
     LearnedModels modelsFlag(const std::string &directory);
+
+    /// The names of samplerCatalog(), in its order: what a --sampler list takes.
+    std::vector<std::string> catalogSamplerNames();
 
     /// UsageError "--sampler: unknown sampler ..." unless `name` is in samplerCatalog().
     void requireCatalogSampler(const std::string &name);

@@ -1,0 +1,199 @@
+#include "experiment/LongRun.h"
+
+#include "common/CommandLineSupport.h"
+#include "common/ProblemArguments.h"
+#include "experiment/ChildProcess.h"
+#include "ompl_dirt/planner/ProcessMemory.h"
+#include "ompl_dirt/problem/Seeding.h"
+
+#include <ompl/base/PlannerTerminationCondition.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace ompl_dirt::benchmark
+{
+    namespace ob = ompl::base;
+
+    namespace
+    {
+        /// CPU seconds of the calling thread: the planning thread's own time, which other processes on a shared
+        /// machine do not stretch as they stretch wall time.
+        double threadCpuSeconds()
+        {
+            timespec now{};
+            clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+            return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+        }
+
+        /// The numbers of `result` as one line (the world and the sampler are the request's).
+        std::string encode(const LongRunResult &r)
+        {
+            std::ostringstream out;
+            out.precision(17);
+            out << r.iterations << ' ' << r.peakResidentMemory << ' ' << r.activeNodes << ' ' << r.inactiveNodes << ' '
+                << r.freedNodes << ' ' << r.bestCost << ' ' << r.cpuSeconds << ' ' << r.wallSeconds << ' '
+                << r.rates.size();
+            for (const RateSample &sample : r.rates)
+                out << ' ' << sample.iteration << ' ' << sample.window << ' ' << sample.rate;
+            return out.str();
+        }
+
+        LongRunResult decode(const std::string &text)
+        {
+            std::istringstream in(text);
+            // inf (no solution) does not read back through operator>>: the cost goes as a word.
+            std::string cost;
+            LongRunResult r;
+            std::size_t rates = 0;
+            in >> r.iterations >> r.peakResidentMemory >> r.activeNodes >> r.inactiveNodes >> r.freedNodes >> cost >>
+                r.cpuSeconds >> r.wallSeconds >> rates;
+            r.rates.resize(in ? rates : 0);
+            for (RateSample &sample : r.rates)
+                in >> sample.iteration >> sample.window >> sample.rate;
+            if (!in)
+                throw std::runtime_error("unreadable answer of a long run's process: '" + text + "'");
+            r.bestCost = std::stod(cost);
+            return r;
+        }
+
+        std::string rateCell(double rate)
+        {
+            return cli::formatCell(rate, 0, "n/a", "n/a");
+        }
+    }  // namespace
+
+    double LongRunResult::rateRetained() const
+    {
+        if (rates.size() < 2 || !(rates.front().rate > 0.0))
+            return std::numeric_limits<double>::quiet_NaN();
+        return rates.back().rate / rates.front().rate;
+    }
+
+    std::vector<unsigned long long> longRunCheckpoints(unsigned long long iterations)
+    {
+        std::vector<unsigned long long> checkpoints;
+        for (const unsigned long long at : {iterations / 20, iterations / 5, iterations})
+            if (at >= longRunWindow(iterations) && (checkpoints.empty() || at > checkpoints.back()))
+                checkpoints.push_back(at);
+        return checkpoints;
+    }
+
+    unsigned long long longRunWindow(unsigned long long iterations)
+    {
+        return std::max<unsigned long long>(1, iterations / 100);
+    }
+
+    void requireSamplerModels(const std::vector<std::string> &samplers, const LearnedModels &models)
+    {
+        // A fresh cache: what is read here is freed on return, and the runs read their own.
+        const LearnedModels check = LearnedModels::fromDirectory(models.directory);
+        for (const NetworkArchitecture architecture : {NetworkArchitecture::FC, NetworkArchitecture::Conv})
+            for (const LearnedMode mode : {LearnedMode::Exploit, LearnedMode::All})
+            {
+                const std::string name = ManeuverSamplerRegistry::nameOf(learnedSamplerLabel(architecture, mode));
+                if (std::find(samplers.begin(), samplers.end(), name) == samplers.end())
+                    continue;
+                try
+                {
+                    if (!check.model(architecture))
+                        throw cli::UsageError("--models: no " + architectureName(architecture) + " model for '" + name +
+                                              "'");
+                }
+                catch (const ModelFileError &e)
+                {
+                    throw cli::UsageError(std::string("--models: ") + e.what());
+                }
+            }
+    }
+
+    LongRunResult runLongRun(const LongRunRequest &request)
+    {
+        const auto wallStart = std::chrono::steady_clock::now();
+        const double cpuStart = threadCpuSeconds();
+        reseedOmpl(request.seed);
+        resetPeakResidentMemory();  // in a child process: its peak from here on, not the one it was forked with
+
+        const ProblemOptions options;
+        const World world =
+            cli::loadWorldByPathOrName(request.world, {options.vehicle.bodyLength, options.vehicle.bodyWidth});
+        TreadedVehicleProblem problem(world, options);
+        const std::shared_ptr<DIRT> dirt = makeDirt(problem, request.models);
+        cli::selectSampler(*dirt, request.sampler);
+        problem.setup().setPlanner(dirt);
+        problem.setup().setup();
+
+        LongRunResult result;
+        result.world = request.world;
+        result.sampler = request.sampler;
+        unsigned long long done = 0;
+        const auto solveTo = [&](unsigned long long iteration) {
+            // In pieces of at most what max_iterations (an unsigned int) can say.
+            while (done < iteration)
+            {
+                const auto piece = static_cast<unsigned int>(
+                    std::min<unsigned long long>(iteration - done, std::numeric_limits<unsigned int>::max()));
+                dirt->setMaxIterations(piece);
+                dirt->solve(ob::plannerNonTerminatingCondition());
+                done += piece;
+            }
+        };
+        const unsigned long long window = longRunWindow(request.iterations);
+        for (const unsigned long long checkpoint : longRunCheckpoints(request.iterations))
+        {
+            solveTo(checkpoint - window);
+            const double before = threadCpuSeconds();
+            solveTo(checkpoint);
+            const double seconds = threadCpuSeconds() - before;
+            result.rates.push_back(
+                {checkpoint, window, seconds > 0.0 ? static_cast<double>(window) / seconds : std::nan("")});
+        }
+
+        const DirtStatistics &statistics = dirt->statistics();
+        result.iterations = statistics.iterations;
+        result.peakResidentMemory = statistics.peakResidentMemory;
+        result.activeNodes = statistics.activeNodes;
+        result.inactiveNodes = statistics.inactiveNodes;
+        result.freedNodes = statistics.freedNodes;
+        result.bestCost = statistics.bestSolutionCost;
+        result.cpuSeconds = threadCpuSeconds() - cpuStart;
+        result.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+        return result;
+    }
+
+    LongRunResult runLongRunInChildProcess(const LongRunRequest &request)
+    {
+        LongRunResult result = decode(runInChildProcess([&request] { return encode(runLongRun(request)); }));
+        result.world = request.world;
+        result.sampler = request.sampler;
+        return result;
+    }
+
+    void printLongRunTable(const std::vector<LongRunResult> &results, std::ostream &out)
+    {
+        out << "| world | sampler | iterations | peak RSS (MiB) | active | inactive | freed | best cost (s) |";
+        const std::vector<unsigned long long> checkpoints =
+            results.empty() ? std::vector<unsigned long long>() : longRunCheckpoints(results.front().iterations);
+        for (const unsigned long long checkpoint : checkpoints)
+            out << " it/s at " << checkpoint << " |";
+        out << " last / first | CPU (s) | wall (s) |\n|---|---|";
+        for (std::size_t column = 0; column < 9 + checkpoints.size(); ++column)
+            out << "---:|";
+        out << "\n";
+        for (const LongRunResult &r : results)
+        {
+            out << "| " << r.world << " | " << r.sampler << " | " << r.iterations << " | "
+                << cli::formatFixed(r.peakResidentMemory, 1) << " | " << r.activeNodes << " | " << r.inactiveNodes
+                << " | " << r.freedNodes << " | " << cli::formatCell(r.bestCost, 2, "n/a", "none") << " |";
+            for (const RateSample &sample : r.rates)
+                out << " " << rateCell(sample.rate) << " |";
+            out << " " << cli::formatCell(r.rateRetained(), 2, "n/a", "n/a") << " | "
+                << cli::formatFixed(r.cpuSeconds, 1) << " | " << cli::formatFixed(r.wallSeconds, 1) << " |\n";
+        }
+    }
+}  // namespace ompl_dirt::benchmark
