@@ -74,27 +74,22 @@ namespace ompl_dirt
             return removeFrom(overflow_, item);  // added when the array could not grow to its cell
         }
 
-        /// Calls visit(entry, distance) for every entry within `radius` of (x, y) (inclusive).
+        /// Calls visit(entry, distance) for every entry within `radius` of (x, y) (inclusive), cell by cell (rows
+        /// of cells from the lowest, each from the left), in each cell in its order. `visit` must not change the
+        /// grid.
         template <typename Visit>
         void forEachWithin(double x, double y, double radius, Visit &&visit) const
         {
             const double r2 = radius * radius;
-            const auto consider = [&](const Entry &e) {
-                const double dx = e.x - x, dy = e.y - y, d2 = dx * dx + dy * dy;
-                if (d2 <= r2)
-                    visit(e, std::sqrt(d2));
-            };
             if (ni_ > 0)
             {
                 const int i0 = std::max(index(x - radius), i0_), i1 = std::min(index(x + radius), i0_ + ni_ - 1);
                 const int j0 = std::max(index(y - radius), j0_), j1 = std::min(index(y + radius), j0_ + nj_ - 1);
                 for (int j = j0; j <= j1; ++j)
                     for (int i = i0; i <= i1; ++i)
-                        for (const Entry &e : cell(i, j))
-                            consider(e);
+                        visitWithin(cell(i, j), x, y, r2, visit);
             }
-            for (const Entry &e : overflow_)
-                consider(e);
+            visitWithin(overflow_, x, y, r2, visit);
         }
 
         /// The entry nearest to (x, y); nullptr when empty.
@@ -162,6 +157,32 @@ namespace ompl_dirt
         }
 
     private:
+        /// forEachWithin() on one list of entries. Which entries of a cell are inside the radius is as good as
+        /// random, so a branch per entry is mispredicted about as often as not, and a long run (whose cells fill
+        /// up) spends most of its queries there: the entries inside are picked without a branch first, a block at
+        /// a time, and visited after. The same entries in the same order, with the same distances.
+        template <typename Visit>
+        static void visitWithin(const std::vector<Entry> &entries, double x, double y, double r2, Visit &visit)
+        {
+            constexpr std::size_t kBlock = 256;
+            std::uint32_t inside[kBlock];
+            double squared[kBlock];
+            for (std::size_t start = 0; start < entries.size(); start += kBlock)
+            {
+                const std::size_t end = std::min(entries.size(), start + kBlock);
+                std::size_t count = 0;
+                for (std::size_t k = start; k < end; ++k)
+                {
+                    const double dx = entries[k].x - x, dy = entries[k].y - y, d2 = dx * dx + dy * dy;
+                    inside[count] = static_cast<std::uint32_t>(k - start);
+                    squared[count] = d2;
+                    count += d2 <= r2 ? 1 : 0;  // false for NaN, as the comparison was before
+                }
+                for (std::size_t n = 0; n < count; ++n)
+                    visit(entries[start + inside[n]], std::sqrt(squared[n]));
+            }
+        }
+
         int index(double v) const
         {
             // Clamped in double: a huge or non-finite coordinate must not overflow the int conversion.
