@@ -17,6 +17,7 @@ endif()
 include(${CMAKE_CURRENT_SOURCE_DIR}/cli/BenchmarkTests.cmake OPTIONAL)
 # Two processes with one seed plan and benchmark alike.
 include(${CMAKE_CURRENT_SOURCE_DIR}/cli/DeterminismTests.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/cli/LongRunTests.cmake OPTIONAL)
 
 # No include cycle between the library's folders.
 include(${CMAKE_CURRENT_SOURCE_DIR}/layering/LayeringTests.cmake)
