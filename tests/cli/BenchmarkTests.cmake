@@ -400,8 +400,8 @@ if(CMAKE_SCRIPT_MODE_FILE)
         # The runs of a database with everything but the time and memory columns, DIRT's or all planners' seeds.
         function(dirt_rows db out)
             string(CONCAT columns "SELECT group_concat(name) FROM pragma_table_info('runs') WHERE name NOT IN ('id', "
-                                  "'experimentid', 'time', 'memory', 'planning_time', 'first_solution_time', "
-                                  "'best_solution_time')")
+                                  "'experimentid', 'time', 'memory', 'peak_resident_memory', 'planning_time', "
+                                  "'first_solution_time', 'best_solution_time')")
             run_step(columns COMMAND "${SQLITE3}" ${db} "${columns}")
             string(STRIP "${step_output}" columns)
             string(CONCAT rows "SELECT ${columns} FROM runs JOIN plannerConfigs ON plannerid = plannerConfigs.id "
