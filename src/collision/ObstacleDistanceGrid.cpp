@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace ompl_dirt
@@ -10,6 +11,41 @@ namespace ompl_dirt
     {
         // Float storage and rounding: keep verdicts strictly inside the exact decision boundary.
         constexpr double kMargin = 1e-4;
+
+        /// Grid points along a side of `extent` metres (one more than the cells: points lie on cell corners).
+        double pointsAlong(double extent, double resolution)
+        {
+            return std::ceil(extent / resolution) + 1;
+        }
+
+        /// Grid points from `low` to `high` (m), clipped to the `count` points from `origin`, as the constructor
+        /// loops over them.
+        double pointsBetween(double low, double high, double origin, double resolution, int count)
+        {
+            const int first = clampedCellIndex(low, origin, resolution, count);
+            return clampedCellIndex(high, origin, resolution, count) - first + 1.0;
+        }
+    }  // namespace
+
+    ObstacleDistanceGrid::Cost ObstacleDistanceGrid::construction(const World &world, double resolution, double cap)
+    {
+        Cost cost;
+        const double nx = pointsAlong(world.width(), resolution), ny = pointsAlong(world.height(), resolution);
+        cost.cells = nx * ny;
+        // NaN (an empty or non-finite world) is not affordable either.
+        if (!(cost.cells <= kMaxCells))
+        {
+            cost.cells = std::numeric_limits<double>::infinity();
+            return cost;
+        }
+        for (const OrientedBox &box : world.obstacles)
+        {
+            const AxisAlignedBounds b = box.boundingBox();
+            cost.obstacleCellVisits +=
+                pointsBetween(b.xMin - cap, b.xMax + cap + resolution, world.xMin, resolution, static_cast<int>(nx)) *
+                pointsBetween(b.yMin - cap, b.yMax + cap + resolution, world.yMin, resolution, static_cast<int>(ny));
+        }
+        return cost;
     }
 
     ObstacleDistanceGrid::ObstacleDistanceGrid(const World &world, double resolution, double cap)
@@ -17,8 +53,10 @@ namespace ompl_dirt
     {
         if (!(resolution > 0) || !(cap > 0))
             throw std::invalid_argument("ObstacleDistanceGrid: resolution and cap must be positive");
-        nx_ = static_cast<int>(std::ceil(world.width() / resolution)) + 1;
-        ny_ = static_cast<int>(std::ceil(world.height() / resolution)) + 1;
+        if (!construction(world, resolution, cap).affordable())
+            throw std::invalid_argument("ObstacleDistanceGrid: the grid of this world would be too large");
+        nx_ = static_cast<int>(pointsAlong(world.width(), resolution));
+        ny_ = static_cast<int>(pointsAlong(world.height(), resolution));
         distances_.assign(static_cast<std::size_t>(nx_) * ny_, static_cast<float>(cap));
         for (const OrientedBox &box : world.obstacles)
         {

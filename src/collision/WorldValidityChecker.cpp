@@ -15,8 +15,12 @@ namespace ompl_dirt
       , outerRadius_(0.5 * std::hypot(footprint.length, footprint.width))
       , fcl_(world, footprint)
     {
-        if (options.useDistanceGrid)
-            grid_.emplace(world, options.gridResolution, outerRadius_ + 2.0 * options.gridResolution + 0.1);
+        // Without the grid FCL decides every state: the same answers, only slower (a pre-check must not cost
+        // gigabytes for a huge world).
+        const double cap = outerRadius_ + 2.0 * options.gridResolution + 0.1;
+        if (options.useDistanceGrid &&
+            ObstacleDistanceGrid::construction(world, options.gridResolution, cap).affordable())
+            grid_.emplace(world, options.gridResolution, cap);
     }
 
     ValidityCheckCounters WorldValidityChecker::counters() const

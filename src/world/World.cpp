@@ -207,6 +207,13 @@ namespace ompl_dirt
     {
         if (!(world.xMax > world.xMin) || !(world.yMax > world.yMin))
             fail(source, 0, "bounds are empty");
+        if (!(world.width() <= kMaxWorldSide) || !(world.height() <= kMaxWorldSide))
+        {
+            std::ostringstream message;
+            message << "bounds are " << world.width() << " m by " << world.height() << " m; at most "
+                    << kMaxWorldSide << " m a side";
+            fail(source, 0, message.str());
+        }
         if (!(world.goalRadius > 0))
             fail(source, 0, "goal radius must be positive");
         if (!std::isfinite(world.startVLeft) || !std::isfinite(world.startVRight))

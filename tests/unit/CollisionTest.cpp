@@ -324,6 +324,33 @@ namespace ompl_dirt
         EXPECT_EQ(n.fclCalls + n.outOfBounds, n.calls);
     }
 
+    TEST(CollisionTest, AWorldTooLargeForTheGridIsCheckedByFclAlone)
+    {
+        // 1000 m x 1000 m at 0.1 m would be 10^8 grid points (400 MB).
+        World world = defaultWorld("Greedy");
+        world.xMax = world.xMin + kMaxWorldSide;
+        world.yMax = world.yMin + kMaxWorldSide;
+        ASSERT_NO_THROW(validateWorld(world, "large"));
+        EXPECT_FALSE(ObstacleDistanceGrid::construction(world, 0.1, 1.0).affordable());
+        EXPECT_THROW(ObstacleDistanceGrid(world, 0.1, 1.0), std::invalid_argument);
+        Checker c(world);
+        EXPECT_FALSE(c.checker.usesDistanceGrid());
+        EXPECT_FALSE(c.checker.isPoseValid(10, 10, 0));  // inside Greedy's box
+        EXPECT_TRUE(c.checker.isPoseValid(500, 500, 0));
+        EXPECT_EQ(c.checker.counters().fclCalls, 2u);
+
+        // Boxes whose bounding boxes each cover most of a grid the size of the limit: too many visits.
+        World boxes = defaultWorld("Greedy");
+        boxes.xMax = boxes.xMin + 390;
+        boxes.yMax = boxes.yMin + 390;
+        boxes.obstacles.assign(8, {{200, 200}, 500, 0.1, M_PI / 4});
+        const ObstacleDistanceGrid::Cost cost = ObstacleDistanceGrid::construction(boxes, 0.1, 1.0);
+        EXPECT_LE(cost.cells, ObstacleDistanceGrid::kMaxCells);
+        EXPECT_GT(cost.obstacleCellVisits, ObstacleDistanceGrid::kMaxObstacleCellVisits);
+        EXPECT_FALSE(Checker(boxes).checker.usesDistanceGrid());
+        EXPECT_TRUE(Checker(defaultWorld("Explore")).checker.usesDistanceGrid());
+    }
+
     TEST(CollisionTest, GridSeesObstaclesThatReachFarOutsideTheWorkspace)
     {
         // A wall whose left face is at x = 20 and which extends 1e9 m to the right (the format accepts it).

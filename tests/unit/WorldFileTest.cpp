@@ -601,6 +601,14 @@ namespace ompl_dirt
         expectSameWorld(parseWorld(in, kSource), parseWorldText(join(validLines()), kSource));
     }
 
+    TEST(WorldFileTest, BoundsLongerThanTheLimitAreRejected)
+    {
+        // Overflowing to an infinite width or asking for a distance grid of gigabytes, such bounds are an error.
+        expectErrorWithoutLine(withLine(3, "bounds -1e308 -10 1e308 30"), {"bounds are inf m by 40 m", "1000 m"});
+        expectErrorWithoutLine(withLine(3, "bounds -10 -10 30 1000000"), {"at most 1000 m a side"});
+        EXPECT_NO_THROW(parseWorldText(withLine(3, "bounds -10 -10 990 30"), kSource));
+    }
+
     TEST(WorldFileTest, ValidateWorldChecksHandBuiltWorlds)
     {
         World w;  // defaults: the spec's bounds, start and goal, no obstacles

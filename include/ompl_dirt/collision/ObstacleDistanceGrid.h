@@ -22,8 +22,28 @@ namespace ompl_dirt
             Unknown
         };
 
+        /// A grid that construction() finds larger than this is not built: its memory (4 bytes a cell) and time
+        /// would be out of all proportion to a pre-check (a 1000 m world at 0.1 m has 10^8 cells).
+        static constexpr double kMaxCells = 1 << 24;
+        /// The same for the cells the obstacles' bounding boxes visit, summed over the boxes (about 1 s).
+        static constexpr double kMaxObstacleCellVisits = 1 << 26;
+
+        /// What building the grid of `world` would take, counted without building it (in doubles: no overflow).
+        struct Cost
+        {
+            double cells = 0;                ///< grid points
+            double obstacleCellVisits = 0;   ///< distance evaluations, one per box and grid point near it
+            bool affordable() const
+            {
+                return cells <= kMaxCells && obstacleCellVisits <= kMaxObstacleCellVisits;
+            }
+        };
+        static Cost construction(const World &world, double resolution, double cap);
+
         /// @param resolution grid spacing (m)
         /// @param cap distances beyond cap are stored as cap (m); must exceed the outer radius + resolution
+        /// Throws std::invalid_argument for a non-positive resolution or cap, and for a grid that is not
+        /// construction().affordable().
         ObstacleDistanceGrid(const World &world, double resolution, double cap);
 
         /// Distance (m) from grid point nearest to p to the nearest obstacle, clipped at cap.

@@ -13,7 +13,9 @@ namespace ompl_dirt
     /// Options of the treaded vehicle's validity check.
     struct ValidityCheckOptions
     {
-        bool useDistanceGrid = true;  ///< answer clear-cut states from the grid; FCL decides the rest
+        /// Answer clear-cut states from the grid; FCL decides the rest. A grid that would not be
+        /// ObstacleDistanceGrid::Cost::affordable() is not built, and FCL decides all.
+        bool useDistanceGrid = true;
         double gridResolution = 0.1;  ///< spacing of the distance grid (m)
     };
 
@@ -64,6 +66,11 @@ namespace ompl_dirt
         const World &world() const
         {
             return world_;
+        }
+        /// Whether the distance grid was built (asked for, and affordable for this world).
+        bool usesDistanceGrid() const
+        {
+            return grid_.has_value();
         }
 
     private:

@@ -47,6 +47,10 @@ namespace ompl_dirt
         }
     };
 
+    /// The longest side of a world's bounds (m) that validateWorld() accepts: far beyond any world a treaded vehicle
+    /// plans in (the shipped ones are 40 m), and small enough that what is built over the bounds stays bounded.
+    constexpr double kMaxWorldSide = 1000.0;
+
     /// A world file that cannot be used. what() is one line: "<source>[:<line>]: <problem>".
     class WorldFileError : public std::runtime_error
     {
@@ -64,7 +68,8 @@ namespace ompl_dirt
     void writeWorld(std::ostream &output, const World &world);
     void saveWorld(const std::string &path, const World &world);
 
-    /// Semantic checks (bounds, sizes, start and goal placement). Throws WorldFileError prefixed by `source`.
+    /// Semantic checks (bounds, at most kMaxWorldSide a side, sizes, start and goal placement). Throws WorldFileError
+    /// prefixed by `source`.
     void validateWorld(const World &world, const std::string &source, const Footprint &footprint = {});
 
     /// The evaluation worlds shipped with the library ("Greedy", "Explore"), embedded in it.
