@@ -200,10 +200,18 @@ namespace ompl_dirt
                 fail(path, "truncated while reading (was the file changed during the read?)");
         }
 
-        void decode(const unsigned char *in, std::size_t count, float *out)
+        /// Decodes `count` values of sample `sample` of `path`. A NaN or an infinity is a corrupt file: the writer
+        /// never writes one, and training on it would silently give a useless model.
+        void decode(const unsigned char *in, std::size_t count, float *out, const std::string &path,
+                    std::uint64_t sample)
         {
             for (std::size_t k = 0; k < count; ++k)
+            {
                 out[k] = getF32(in + 4 * k);
+                if (!std::isfinite(out[k]))
+                    fail(path, "corrupt: sample " + std::to_string(sample) + " holds a non-finite value (" +
+                                   (std::isnan(out[k]) ? "NaN" : "infinity") + ")");
+            }
         }
 
         /// Headers of all `paths`, checked to agree with the first; throws naming the first offender.
@@ -414,13 +422,13 @@ namespace ompl_dirt
             {
                 readSampleBytes(opened, path, bytes);
                 const unsigned char *in = bytes.data();
-                decode(in, h.stateFeatures, data.states.data() + k * h.stateFeatures);
+                decode(in, h.stateFeatures, data.states.data() + k * h.stateFeatures, path, i);
                 in += 4 * h.stateFeatures;
-                decode(in, cells, data.occupancy.data() + k * cells);
+                decode(in, cells, data.occupancy.data() + k * cells, path, i);
                 in += 4 * cells;
-                decode(in, cells, data.heuristic.data() + k * cells);
+                decode(in, cells, data.heuristic.data() + k * cells, path, i);
                 in += 4 * cells;
-                decode(in, setValues, data.maneuvers.data() + k * setValues);
+                decode(in, setValues, data.maneuvers.data() + k * setValues, path, i);
             }
         }
         if (k != total)
@@ -450,7 +458,7 @@ namespace ompl_dirt
                 const unsigned char *in = bytes.data();
                 for (std::vector<float> *values : {&sample.state, &sample.occupancy, &sample.heuristic, &sample.maneuvers})
                 {
-                    decode(in, values->size(), values->data());
+                    decode(in, values->size(), values->data(), path, i);
                     in += 4 * values->size();
                 }
                 writer.append(sample);

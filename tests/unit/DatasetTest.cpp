@@ -321,6 +321,37 @@ TEST_F(DatasetTest, UncommittedFileIsAnError)
     expectError({path("a.ods")}, path("a.ods"), "never committed");
 }
 
+TEST_F(DatasetTest, NonFiniteValuesAreAnError)
+{
+    // The writer refuses them, so a NaN on disk is corruption: a reader that passed it on would train on it.
+    const DatasetHeader header = smallHeader();
+    writeFile(path("a.ods"), header, randomSamples(header, 3, 16));
+    std::vector<unsigned char> bytes = readBytes(path("a.ods"));
+    const std::size_t sampleBytes = (bytes.size() - 72) / 3;
+    const std::size_t nanAt = 72 + 2 * sampleBytes + 8;  // sample 2, its third state feature
+    bytes[nanAt] = 0x00, bytes[nanAt + 1] = 0x00, bytes[nanAt + 2] = 0xc0, bytes[nanAt + 3] = 0x7f;  // quiet NaN
+    writeBytes(path("a.ods"), bytes);
+    writeFile(path("b.ods"), header, randomSamples(header, 1, 17));
+    // Two files: readDatasetHeader() reads only the header, which is fine.
+    expectError({path("b.ods"), path("a.ods")}, path("a.ods"), "sample 2 holds a non-finite value (NaN)");
+    EXPECT_NO_THROW(readDatasetHeader(path("a.ods")));
+
+    try
+    {
+        mergeDatasets({path("a.ods")}, path("merged.ods"));
+        ADD_FAILURE() << "merged a file holding a NaN";
+    }
+    catch (const DatasetError &e)
+    {
+        EXPECT_EQ(std::string(e.what()).rfind(path("a.ods") + ": ", 0), 0u) << "names the input: " << e.what();
+    }
+    EXPECT_FALSE(fs::exists(path("merged.ods")));
+
+    bytes[nanAt + 2] = 0x80;  // +infinity
+    writeBytes(path("a.ods"), bytes);
+    expectError({path("b.ods"), path("a.ods")}, path("a.ods"), "(infinity)");
+}
+
 TEST_F(DatasetTest, MismatchingHeadersAreAnError)
 {
     const DatasetHeader header = smallHeader(4);
