@@ -37,6 +37,8 @@ if(OMPL_DIRT_TSAN)
     add_link_options(-fsanitize=thread)
 endif()
 
+include(cmake/Fuzzing.cmake)
+
 include(GNUInstallDirs)
 include(cmake/Dependencies.cmake)
 include(cmake/Tools.cmake)
@@ -61,6 +63,10 @@ if(OMPL_DIRT_BUILD_TESTS)
 endif()
 if(OMPL_DIRT_BUILD_TRAINING)
     add_subdirectory(learning)
+endif()
+if(OMPL_DIRT_BUILD_TESTS OR OMPL_DIRT_FUZZ)
+    # After the tools' folders: the flag fuzzers link the tools' command-line libraries.
+    add_subdirectory(tests/fuzz)
 endif()
 
 include(cmake/Install.cmake)
