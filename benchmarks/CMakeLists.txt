@@ -11,7 +11,11 @@ ompl_dirt_add_tool_library(ompl_dirt_benchmarking
                                    experiment/BenchmarkSummary.cpp experiment/Machine.cpp experiment/RunRecorder.cpp
                            LIBRARIES ompl_dirt_cli ompl_dirt)
 target_compile_definitions(ompl_dirt_benchmarking PRIVATE OMPL_DIRT_BUILD_TYPE="$<CONFIG>")
-ompl_dirt_add_tool(ompl_dirt_benchmark ompl_dirt_benchmark.cpp LIBRARIES ompl_dirt_benchmarking INSTALL)
+# Each tool's command line (flags and their parsing) is a library of its own, which the tool and its fuzz target
+# (tests/fuzz/) link.
+ompl_dirt_add_tool_library(ompl_dirt_benchmark_command_line SOURCES BenchmarkCommandLine.cpp
+                           LIBRARIES ompl_dirt_benchmarking)
+ompl_dirt_add_tool(ompl_dirt_benchmark ompl_dirt_benchmark.cpp LIBRARIES ompl_dirt_benchmark_command_line INSTALL)
 
 # The paper's table and SVG plots from the database ompl_benchmark_statistics makes. Reading the database (by column
 # name), the statistics, the tables and the plots are a library of their own that only the report links, so that the
@@ -21,9 +25,13 @@ ompl_dirt_add_tool_library(ompl_dirt_report_lib
                            SOURCES report/BenchmarkDatabase.cpp report/MarkdownReport.cpp report/Report.cpp
                                    report/ReportPlots.cpp report/RunStatistics.cpp report/SqliteDatabase.cpp
                            LIBRARIES ompl_dirt_cli ompl_dirt PRIVATE_LIBRARIES SQLite::SQLite3)
-ompl_dirt_add_tool(ompl_dirt_report ompl_dirt_report.cpp LIBRARIES ompl_dirt_report_lib INSTALL)
+ompl_dirt_add_tool_library(ompl_dirt_report_command_line SOURCES ReportCommandLine.cpp LIBRARIES ompl_dirt_report_lib)
+ompl_dirt_add_tool(ompl_dirt_report ompl_dirt_report.cpp LIBRARIES ompl_dirt_report_command_line INSTALL)
 
 # DIRT as a drop-in against OMPL's RRT and KPIECE1 on the OMPL-style control problems.
 if(TARGET ompl_dirt_ompl_style)
-    ompl_dirt_add_tool(ompl_dirt_conformance ompl_dirt_conformance.cpp LIBRARIES ompl_dirt_ompl_style)
+    ompl_dirt_add_tool_library(ompl_dirt_conformance_command_line SOURCES ConformanceCommandLine.cpp
+                               LIBRARIES ompl_dirt_cli)
+    ompl_dirt_add_tool(ompl_dirt_conformance ompl_dirt_conformance.cpp
+                       LIBRARIES ompl_dirt_conformance_command_line ompl_dirt_ompl_style)
 endif()

@@ -11,6 +11,7 @@
 #include <iostream>
 #include <thread>
 
+#include "ConformanceCommandLine.h"
 #include "OmplStyleProblems.h"
 #include "common/CommandLineSupport.h"
 #include "ompl_dirt/planner/DIRT.h"
@@ -19,6 +20,7 @@ namespace ob = ompl::base;
 namespace oc = ompl::control;
 namespace po = boost::program_options;
 namespace cli = ompl_dirt::cli;
+namespace conformance_tool = ompl_dirt::conformance_tool;
 using namespace ompl_dirt::ompl_style;
 
 namespace
@@ -43,30 +45,17 @@ namespace
 
     int run(int argc, char **argv)
     {
-        po::options_description options("Options", 110, 60);
-        options.add_options()("runs", po::value<std::string>()->value_name("N"),
-                              "seeded runs per planner and problem (default 20)")(
-            "iterations", po::value<std::string>()->value_name("N"), "iteration budget per run (default 20000)")(
-            "quick", po::bool_switch(), "3 runs of 5000 iterations, for CI")("help", "print this help and exit");
-        const po::variables_map flags = cli::parseFlags(argc, argv, options);
-        if (flags.count("help"))
+        const conformance_tool::CommandLine line = conformance_tool::parseCommandLine(argc, argv);
+        if (line.help)
         {
             std::cout << "Usage: " << kProgram << " [options]\n\n"
                       << "Runs DIRT (defaults only), OMPL's RRT and KPIECE1 on the OMPL-style control problems to\n"
                       << "their first exact solution within an iteration budget; run k is seeded with k + 1.\n\n"
-                      << options;
+                      << conformance_tool::optionsDescription();
             return cli::kExitOk;
         }
-        const bool quick = flags["quick"].as<bool>();
-        const auto runsText = cli::flagText(flags, "runs");
-        const auto iterationsText = cli::flagText(flags, "iterations");
-        const auto runs = static_cast<std::uint32_t>(runsText ? cli::parseInteger("runs", *runsText, 1, 1000)
-                                                     : quick  ? 3
-                                                              : 20);
-        const unsigned long long iterations = iterationsText
-                                                  ? cli::parseInteger("iterations", *iterationsText, 1, 100000000)
-                                              : quick ? 5000
-                                                      : 20000;
+        const std::uint32_t runs = line.runs;
+        const unsigned long long iterations = line.iterations;
 
         ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
         std::cout << "machine: " << std::thread::hardware_concurrency() << " hardware threads; one planning thread\n"

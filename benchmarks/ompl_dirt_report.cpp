@@ -6,6 +6,7 @@
 // then planner) -> per experiment timeGrid(), plotBestCost() and plotSuccess() (ompl_dirt::SvgLinePlot) ->
 // markdownFor() with summarise() and totalEdgeOutcomes() per planner -> printed here, and written to --markdown.
 
+#include "ReportCommandLine.h"
 #include "common/CommandLineSupport.h"
 #include "report/Report.h"
 
@@ -22,31 +23,9 @@ namespace po = boost::program_options;
 
 namespace
 {
-    using cli::kExitFailure, cli::kExitOk, cli::UsageError;
-
-    constexpr const char *kProgram = "ompl_dirt_report";
-
-    struct CommandLine
-    {
-        bool help = false;
-        ompl_dirt::report::ReportOptions options;
-    };
-
-    po::options_description optionsDescription()
-    {
-        po::options_description options("Options", 110, 60);
-        options.add_options()("markdown", po::value<std::string>()->value_name("OUT.md"),
-                              "also write the Markdown to OUT.md");
-        options.add_options()(
-            "plots", po::value<std::string>()->value_name("DIR"),
-            "write two SVG plots per experiment into DIR (created if missing): <world>_best_cost.svg, "
-            "the median over runs of the best solution's duration over time, with a band from the "
-            "runs' 25 % to 75 % quantile (a run without a solution counting as infinite), and "
-            "<world>_success.svg, the fraction of runs with a solution by time t; the Markdown "
-            "links them");
-        options.add_options()("help,h", "print this help and exit");
-        return options;
-    }
+    using cli::kExitFailure, cli::kExitOk;
+    using ompl_dirt::report_tool::CommandLine, ompl_dirt::report_tool::kProgram,
+        ompl_dirt::report_tool::optionsDescription, ompl_dirt::report_tool::parseCommandLine;
 
     void printHelp(std::ostream &out)
     {
@@ -66,36 +45,6 @@ namespace
             << optionsDescription() << "\n"
             << "Exit status: 0 report written; 1 an output file could not be written;\n"
             << "             2 bad command line, or DB missing or not such a database (one line on stderr).\n";
-    }
-
-    CommandLine parseCommandLine(int argc, char **argv)
-    {
-        po::options_description all = optionsDescription();
-        all.add_options()("database", po::value<std::vector<std::string>>());
-        po::positional_options_description positionals;
-        positionals.add("database", -1);
-        const po::variables_map vm = cli::parseFlags(argc, argv, all, positionals);
-        CommandLine line;
-        if (vm.count("help"))
-        {
-            line.help = true;
-            return line;
-        }
-        if (const auto markdown = cli::flagText(vm, "markdown"))
-            line.options.markdown = cli::requireNonEmpty("markdown", *markdown, "path");
-        if (const auto plots = cli::flagText(vm, "plots"))
-            line.options.plots = cli::requireNonEmpty("plots", *plots, "path");
-        const std::vector<std::string> databases =
-            vm.count("database") ? vm["database"].as<std::vector<std::string>>() : std::vector<std::string>();
-        if (databases.empty())
-            throw UsageError("no database given (usage: " + std::string(kProgram) +
-                             " DB [--markdown OUT.md] [--plots DIR])");
-        if (databases.size() > 1)
-            throw UsageError("more than one database: '" + databases[0] + "' and '" + databases[1] + "'");
-        line.options.database = databases.front();
-        if (!line.options.markdown.empty())
-            cli::requireParentDirectory("markdown", line.options.markdown);
-        return line;
     }
 
     int run(int argc, char **argv)

@@ -7,6 +7,7 @@
 // the maneuver-set observer -> SampleRecorder (learning/) -> DatasetWriter, committed as DIR/shard_S_k.ods.
 // This file parses flags, shows progress and prints the summary.
 
+#include "CollectCommandLine.h"
 #include "common/CommandLineSupport.h"
 #include "common/Progress.h"
 #include "ompl_dirt/collection/DataCollection.h"
@@ -38,6 +39,8 @@ namespace
     using cli::kExitFailure, cli::kExitOk, cli::UsageError;
 
     constexpr const char *kProgram = "ompl_dirt_collect";
+    using ompl_dirt::collect_tool::CommandLine, ompl_dirt::collect_tool::optionsDescription,
+        ompl_dirt::collect_tool::parseCommandLine;
     constexpr int kExitInterrupted = 130;
 
     /// Set by SIGINT/SIGTERM: the current world is abandoned (its partial file removed), finished shards stay.
@@ -45,64 +48,6 @@ namespace
     extern "C" void onInterrupt(int)
     {
         interrupted = 1;
-    }
-
-    // ---- Command line --------------------------------------------------------------------------------------
-
-    struct CommandLine
-    {
-        bool help = false;
-        ompl_dirt::CollectionOptions collect;  ///< what to collect, unless merging
-        std::string merge;                     ///< output file of --merge; collecting when empty
-        std::vector<std::string> inputs;       ///< --merge inputs: files or directories of shards
-        bool quiet = false;                    ///< no progress output
-    };
-
-    /// "A:B" with A < B.
-    void parseWorldRange(const std::string &value, CommandLine &line)
-    {
-        const std::size_t colon = value.find(':');
-        if (colon == std::string::npos)
-            cli::badValue("worlds", value, "a range A:B of world indices (e.g. 0:100)");
-        constexpr unsigned long long kMaxIndex = std::numeric_limits<std::uint32_t>::max();
-        line.collect.worldsBegin = cli::parseInteger("worlds", value.substr(0, colon), 0, kMaxIndex);
-        line.collect.worldsEnd = cli::parseInteger("worlds", value.substr(colon + 1), 0, kMaxIndex + 1);
-        if (line.collect.worldsBegin >= line.collect.worldsEnd)
-            throw UsageError("--worlds: empty range '" + value + "' (A:B holds the worlds A to B - 1, so A < B)");
-    }
-
-    po::options_description optionsDescription()
-    {
-        const ompl_dirt::LocalMapParameters maps;
-        po::options_description options("Options", 110, 60);
-        // Values are taken as text and parsed here, so every bad value gets a message naming its flag.
-        // clang-format off
-        options.add_options()
-            ("out", po::value<std::string>()->value_name("DIR"),
-             "directory of the shards, created if missing; world k goes to DIR/shard_S_k.ods")
-            ("worlds", po::value<std::string>()->value_name("A:B"),
-             "collect the random training worlds A, A+1, ..., B-1")
-            ("seed", po::value<std::string>()->value_name("S"),
-             "world seed: world k is generateRandomWorld(S, k), planned with OMPL reseeded to (S * 100003 + k) "
-             "mod 2^32 (default 1)")
-            ("iterations", po::value<std::string>()->value_name("N"), "DIRT iterations per world (default 3000)")
-            ("candidates", po::value<std::string>()->value_name("M"),
-             "random maneuvers the curator propagates per set (default 1000)")
-            ("map-size", po::value<std::string>()->value_name("N"),
-             ("local maps are N x N cells, 1 to 256 (default " + std::to_string(maps.size) + ")").c_str())
-            ("map-resolution", po::value<std::string>()->value_name("M"),
-             "local map cell size in metres (default 0.25)")
-            ("world-frame", po::bool_switch(), "world-aligned local maps (default: rotated with the heading)")
-            ("max-samples", po::value<std::string>()->value_name("N"),
-             "stop after the world in which the samples in DIR's shards of the range reach N (whole worlds only, "
-             "so a shard always holds its entire world)")
-            ("merge", po::value<std::string>()->value_name("OUT.ods"),
-             "merge the data files given as arguments (files, or directories whose *.ods files are taken in name "
-             "order) into OUT.ods instead of collecting")
-            ("quiet", po::bool_switch(), "no progress output")
-            ("help", "print this help and exit");
-        // clang-format on
-        return options;
     }
 
     void printHelp(std::ostream &out)
@@ -123,68 +68,6 @@ namespace
             << optionsDescription() << "\n"
             << "Exit status: 0 done; 1 failure while collecting or writing; 2 bad command line, path or input file\n"
             << "             (one line on stderr); 130 interrupted (the finished shards stay).\n";
-    }
-
-    CommandLine parseCommandLine(int argc, char **argv)
-    {
-        CommandLine line;
-        po::options_description all = optionsDescription();
-        all.add_options()("input", po::value<std::vector<std::string>>());
-        po::positional_options_description positionals;
-        positionals.add("input", -1);
-        const po::variables_map vm = cli::parseFlags(argc, argv, all, positionals);
-        if (vm.count("help"))
-        {
-            line.help = true;
-            return line;
-        }
-        const auto text = [&vm](const char *flag) { return cli::flagText(vm, flag); };
-        line.quiet = vm["quiet"].as<bool>();
-        if (vm.count("input"))
-            line.inputs = vm["input"].as<std::vector<std::string>>();
-
-        if (const auto merge = text("merge"))
-        {
-            line.merge = cli::requireNonEmpty("merge", *merge, "file name");
-            for (const char *flag :
-                 {"out", "worlds", "seed", "iterations", "candidates", "map-size", "map-resolution", "max-samples"})
-                if (vm.count(flag))
-                    throw UsageError(std::string("--merge takes input files, not --") + flag);
-            if (vm["world-frame"].as<bool>())
-                throw UsageError("--merge takes input files, not --world-frame");
-            if (line.inputs.empty())
-                throw UsageError("--merge: no input files given");
-            return line;
-        }
-
-        if (!line.inputs.empty())
-            throw UsageError("unexpected argument '" + line.inputs.front() + "' (input files go with --merge)");
-        const auto out = text("out");
-        if (!out || out->empty())
-            throw UsageError("--out DIR is required (see --help)");
-        line.collect.directory = *out;
-        const auto worlds = text("worlds");
-        if (!worlds)
-            throw UsageError("--worlds A:B is required (see --help)");
-        parseWorldRange(*worlds, line);
-        if (const auto seed = text("seed"))
-            line.collect.seed = static_cast<std::uint32_t>(
-                cli::parseInteger("seed", *seed, 0, std::numeric_limits<std::uint32_t>::max()));
-        if (const auto iterations = text("iterations"))
-            line.collect.iterations =
-                static_cast<unsigned int>(cli::parseInteger("iterations", *iterations, 1, 1000000000));
-        if (const auto candidates = text("candidates"))
-            line.collect.candidates =
-                static_cast<unsigned int>(cli::parseInteger("candidates", *candidates, 1, 1000000));
-        if (const auto size = text("map-size"))
-            line.collect.maps.size = static_cast<std::uint32_t>(cli::parseInteger("map-size", *size, 1, 256));
-        if (const auto resolution = text("map-resolution"))
-            line.collect.maps.resolution = cli::parsePositiveNumber("map-resolution", *resolution, 100.0);
-        line.collect.maps.robotFrame = !vm["world-frame"].as<bool>();
-        if (const auto maxSamples = text("max-samples"))
-            line.collect.maxSamples =
-                cli::parseInteger("max-samples", *maxSamples, 1, std::numeric_limits<long long>::max());
-        return line;
     }
 
     // ---- Formatting and progress -----------------------------------------------------------------------------

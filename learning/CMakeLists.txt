@@ -1,12 +1,21 @@
 # The libtorch training tool (docs/learning.md). This folder is the only place that links torch: the planning
 # library and its tests run the exported model with Eigen.
+
+# The tool's command line needs no torch: it is built without the tool too, for its fuzz target (tests/fuzz/).
+ompl_dirt_add_tool_library(ompl_dirt_train_command_line SOURCES TrainCommandLine.cpp LIBRARIES ompl_dirt_cli)
+target_include_directories(ompl_dirt_train_command_line PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+if(NOT OMPL_DIRT_BUILD_TRAINING)
+    return()
+endif()
+
 find_package(Torch REQUIRED)
 
 # The torch network, its export to the model file, and training (src/); the tool is flags and printing.
 ompl_dirt_add_tool_library(ompl_dirt_training SOURCES src/ManeuverNet.cpp src/Training.cpp
                            LIBRARIES ompl_dirt ${TORCH_LIBRARIES} PRIVATE_LIBRARIES ${CMAKE_DL_LIBS}
                            INCLUDE_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/src NOT_PEDANTIC)
-ompl_dirt_add_tool(ompl_dirt_train ompl_dirt_train.cpp LIBRARIES ompl_dirt_training INSTALL NOT_PEDANTIC)
+ompl_dirt_add_tool(ompl_dirt_train ompl_dirt_train.cpp LIBRARIES ompl_dirt_train_command_line ompl_dirt_training
+                   INSTALL NOT_PEDANTIC)
 
 if(OMPL_DIRT_BUILD_TESTS)
     # The Eigen forward against the libtorch forward (random and trained networks, FC and Conv), training

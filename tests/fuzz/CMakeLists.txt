@@ -35,3 +35,12 @@ ompl_dirt_fuzz_target(world WorldFuzzer.cpp LIBRARIES ompl_dirt)
 ompl_dirt_fuzz_target(model ModelFuzzer.cpp LIBRARIES ompl_dirt)
 ompl_dirt_fuzz_target(dataset DatasetFuzzer.cpp LIBRARIES ompl_dirt)
 
+# The tools' command lines, where the tool's folder is part of this build.
+foreach(tool plan collect benchmark report conformance train)
+    if(TARGET ompl_dirt_${tool}_command_line)
+        string(SUBSTRING ${tool} 0 1 initial)
+        string(TOUPPER ${initial} initial)
+        string(SUBSTRING ${tool} 1 -1 rest)
+        ompl_dirt_fuzz_target(${tool}_flags ${initial}${rest}FlagsFuzzer.cpp LIBRARIES ompl_dirt_${tool}_command_line)
+    endif()
+endforeach()

@@ -1,0 +1,196 @@
+#include "BenchmarkCommandLine.h"
+
+#include "common/CommandLineSupport.h"
+#include "common/ProblemArguments.h"
+#include "experiment/BenchmarkPlanners.h"
+#include "ompl_dirt/samplers/ManeuverSamplerRegistry.h"
+
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace po = boost::program_options;
+
+namespace ompl_dirt::benchmark_tool
+{
+    namespace
+    {
+        namespace bm = benchmark;
+        using bm::kMaxRuns, bm::kMaxSeed, cli::UsageError;
+
+        constexpr unsigned int kQuickRuns = 3, kQuickIterations = 5000;
+
+        std::string plannerNames()
+        {
+            return cli::join(bm::plannerKinds());
+        }
+
+        std::vector<std::string> configurationNames()
+        {
+            std::vector<std::string> names;
+            for (const bm::DirtConfiguration &configuration : bm::dirtConfigurations())
+                names.push_back(configuration.name);
+            return names;
+        }
+
+        std::vector<std::string> samplerNames()
+        {
+            std::vector<std::string> names;
+            for (const SamplerDescription &sampler : samplerCatalog())
+                names.push_back(sampler.name);
+            return names;
+        }
+    }  // namespace
+
+    po::options_description optionsDescription()
+    {
+        po::options_description options("Options", 110, 60);
+        // Values are taken as text and parsed here, so every bad value gets a message naming its flag.
+        options.add_options()
+            ("world", po::value<std::vector<std::string>>()->multitoken()->value_name("FILE_OR_NAME..."),
+             "worlds to benchmark, one experiment each: world files (docs/world-format.md) or the embedded "
+             "worlds Greedy and Explore (case-insensitive). Default: both embedded worlds.")
+            ("planners", po::value<std::string>()->value_name("LIST"),
+             ("comma-separated planners, from " + plannerNames() +
+              " (default dirt,sst,rrt). sst is SST with exact durations and the research implementation's radii "
+              "on the planar distance; sst-ompl is OMPL 1.5.2's SST with its defaults, which optimises a lower bound "
+              "of the duration").c_str())
+            ("sampler", po::value<std::string>()->value_name("LIST"),
+             ("comma-separated maneuver samplers for DIRT, from " + samplerCatalogNames() +
+              " (default random); each is its own planner in the DIRT experiment, logged as DIRT-<Sampler>. "
+              "SST and RRT get the mean wall time of the first one's runs").c_str())
+            ("runs", po::value<std::string>()->value_name("N"),
+             ("runs per planner and world, 1 to " + std::to_string(kMaxRuns) + " (default 30)").c_str())
+            ("iterations", po::value<std::string>()->value_name("N"),
+             "DIRT's iteration budget per run (default 50000); the other planners get DIRT's mean wall time")
+            ("time-budget", po::value<std::string>()->value_name("S"),
+             "instead of --iterations: every planner, DIRT included, gets S seconds per run, in one experiment per "
+             "world")
+            ("config", po::value<std::string>()->value_name("LIST"),
+             "comma-separated DIRT configurations, each its own planner (default: default): default; classic (the "
+             "defaults with uniform selection and sampling: cheapest_selection=0, informed_sampling=0); parity (the "
+             "research implementation: classic and goal_pruning_exemption=0, heuristic speed 1 m/s); a planner that "
+             "differs from the defaults carries the difference in its name, e.g. DIRT-Random[goal_pruning_exemption=0]")
+            ("seed", po::value<std::string>()->value_name("S"),
+             ("base seed, 1 to " + std::to_string(kMaxSeed) +
+              " (default 1): run k (from 0) of every planner is seeded with S*1000+k").c_str())
+            ("models", po::value<std::string>()->value_name("DIR"),
+             "directory with fc.model and conv.model for the learned samplers (default: the shipped models, "
+             "$OMPL_DIRT_MODELS if set)")
+            ("random-worlds", po::value<std::string>()->value_name("S:A:B"),
+             "also benchmark the random worlds A to B-1 of seed S (generateRandomWorld); the shipped "
+             "models were trained on seed 1, so other seeds are held out")
+            ("log", po::value<std::string>()->value_name("OUT.log"),
+             "base name of the log files (default ompl_dirt_benchmark.log): OUT.<world>.dirt.log holds DIRT's "
+             "experiment, OUT.<world>.<planners>.log (e.g. OUT.greedy.sst-rrt.log) the wall-time-budgeted one")
+            ("param", po::value<std::vector<std::string>>()->value_name("KIND.NAME=VALUE"),
+             "set a parameter (ompl::base::ParamSet) of every planner of KIND (dirt, sst or rrt) before the runs; "
+             "repeatable, e.g. dirt.blossom_number=7 or sst.selection_radius=0.5. An unknown NAME's error lists "
+             "the planner's; DIRT's maneuver_sampler and max_iterations are --sampler's and --iterations'. The "
+             "values are in each planner's block of the log and in the experiment property \"planner parameters\"")
+            ("quick", po::bool_switch(),
+             ("a short run for CI: " + std::to_string(kQuickRuns) + " runs, " + std::to_string(kQuickIterations) +
+              " iterations, unless --runs or --iterations are given").c_str());
+        cli::addProblemFlags(options);
+        options.add_options()
+            ("time-factor", po::value<std::string>()->value_name("F"),
+             "wall-time budget of an SST or RRT run = F x the mean planning time of the DIRT runs on the same "
+             "world (default 1.0)")
+            ("max-time", po::value<std::string>()->value_name("S"),
+             "safety cap on one DIRT run in seconds (default 60); DIRT normally stops at its iteration budget")
+            ("budget", po::value<std::string>()->value_name("S"),
+             "fixed wall-time budget of an SST or RRT run in seconds, instead of F x the mean DIRT time; "
+             "required when --planners has no dirt")
+            ("progress-interval", po::value<std::string>()->value_name("S"),
+             "how often the Benchmark samples the planners' progress properties (best cost), in seconds "
+             "(default 0.01)")
+            ("help", "print this help and exit");
+        return options;
+    }
+
+    CommandLine parseCommandLine(int argc, char **argv)
+    {
+        CommandLine line;
+        const po::variables_map vm = cli::parseFlags(argc, argv, optionsDescription());
+        if (vm.count("help"))
+        {
+            line.help = true;
+            return line;
+        }
+        const auto text = [&vm](const char *flag) { return cli::flagText(vm, flag); };
+        bm::BenchmarkOptions &o = line.options;
+
+        if (vm.count("world"))
+        {
+            o.worlds = vm["world"].as<std::vector<std::string>>();
+            for (const std::string &world : o.worlds)
+                cli::requireNonEmpty("world", world, "file name");
+        }
+        if (const auto planners = text("planners"))
+            o.planners = cli::parseNameList("planners", *planners, bm::plannerKinds(), "planner");
+        if (vm.count("param"))
+        {
+            o.parameters =
+                cli::parsePlannerParameters(vm["param"].as<std::vector<std::string>>(), bm::plannerKinds(), true);
+            cli::requireRunningKinds(o.parameters, o.planners, "--planners");
+        }
+        if (const auto samplers = text("sampler"))
+            o.samplers = cli::parseNameList("sampler", *samplers, samplerNames(), "sampler");
+        if (const auto configurations = text("config"))
+            o.configurations = cli::parseNameList("config", *configurations, configurationNames(), "configuration");
+        if (vm["quick"].as<bool>())
+        {
+            o.runs = kQuickRuns;
+            o.iterations = kQuickIterations;
+        }
+        if (const auto seconds = text("time-budget"))
+        {
+            for (const char *flag : {"iterations", "time-factor", "budget"})
+                if (vm.count(flag))
+                    throw UsageError(std::string("--time-budget gives every planner the same wall time: it cannot "
+                                                 "be combined with --") + flag);
+            o.timeBudget = cli::parsePositiveNumber("time-budget", *seconds, 1e6);
+        }
+        if (const auto runs = text("runs"))
+            o.runs = static_cast<unsigned int>(cli::parseInteger("runs", *runs, 1, kMaxRuns));
+        if (const auto iterations = text("iterations"))
+            o.iterations = static_cast<unsigned int>(
+                cli::parseInteger("iterations", *iterations, 1, std::numeric_limits<unsigned int>::max()));
+        if (const auto seed = text("seed"))
+            o.seed = static_cast<std::uint32_t>(cli::parseInteger("seed", *seed, 1, kMaxSeed));
+        if (const auto models = text("models"))
+            o.models = cli::modelsFlag(cli::requireNonEmpty("models", *models, "directory name"));
+        else
+            o.models = cli::modelsFlag("");
+        if (const auto spec = text("random-worlds"))
+        {
+            const auto first = spec->find(':'), second = spec->rfind(':');
+            if (first == std::string::npos || second == first)
+                throw UsageError("--random-worlds: '" + *spec + "' is not S:A:B");
+            const auto number = [&](const std::string &part) {
+                return static_cast<std::uint32_t>(cli::parseInteger("random-worlds", part, 0, 4294967295ull));
+            };
+            o.randomWorlds = {number(spec->substr(0, first)), number(spec->substr(first + 1, second - first - 1)),
+                              number(spec->substr(second + 1))};
+            if (o.randomWorlds[1] >= o.randomWorlds[2] || o.randomWorlds[2] - o.randomWorlds[1] > 1000)
+                throw UsageError("--random-worlds: need A < B and at most 1000 worlds");
+        }
+        if (const auto log = text("log"))
+            o.log = cli::requireNonEmpty("log", *log, "file name");
+        cli::readProblemFlags(vm, o.problem);
+        if (const auto factor = text("time-factor"))
+            o.timeFactor = cli::parsePositiveNumber("time-factor", *factor, 1e6);
+        if (const auto seconds = text("max-time"))
+            o.maxTime = cli::parsePositiveNumber("max-time", *seconds, 1e6);
+        if (const auto seconds = text("budget"))
+            o.budget = cli::parsePositiveNumber("budget", *seconds, 1e6);
+        if (const auto seconds = text("progress-interval"))
+            o.progressInterval = cli::parsePositiveNumber("progress-interval", *seconds, 10.0);
+        if (!o.has("dirt") && !bm::timedPlanners(o).empty() && !o.budget && !o.timeBudget)
+            throw UsageError("--planners without dirt needs --budget S or --time-budget S (the wall time of one "
+                             "SST or RRT run)");
+
+        cli::requireParentDirectory("log", o.log);  // before benchmarking, not after an hour of it
+        return line;
+    }
+}  // namespace ompl_dirt::benchmark_tool

@@ -1,0 +1,39 @@
+#include "ConformanceCommandLine.h"
+
+#include "common/CommandLineSupport.h"
+
+namespace po = boost::program_options;
+
+namespace ompl_dirt::conformance_tool
+{
+    po::options_description optionsDescription()
+    {
+        po::options_description options("Options", 110, 60);
+        options.add_options()("runs", po::value<std::string>()->value_name("N"),
+                              "seeded runs per planner and problem (default 20)")(
+            "iterations", po::value<std::string>()->value_name("N"), "iteration budget per run (default 20000)")(
+            "quick", po::bool_switch(), "3 runs of 5000 iterations, for CI")("help", "print this help and exit");
+        return options;
+    }
+
+    CommandLine parseCommandLine(int argc, char **argv)
+    {
+        const po::variables_map flags = cli::parseFlags(argc, argv, optionsDescription());
+        CommandLine line;
+        if (flags.count("help"))
+        {
+            line.help = true;
+            return line;
+        }
+        const bool quick = flags["quick"].as<bool>();
+        const auto runsText = cli::flagText(flags, "runs");
+        const auto iterationsText = cli::flagText(flags, "iterations");
+        line.runs = static_cast<std::uint32_t>(runsText ? cli::parseInteger("runs", *runsText, 1, 1000)
+                                               : quick  ? 3
+                                                        : 20);
+        line.iterations = iterationsText ? cli::parseInteger("iterations", *iterationsText, 1, 100000000)
+                          : quick        ? 5000
+                                         : 20000;
+        return line;
+    }
+}  // namespace ompl_dirt::conformance_tool

@@ -1,0 +1,25 @@
+#pragma once
+
+// The command line of ompl_dirt_report: its flags and the report options they parse into. A library of its own
+// (ompl_dirt_report_command_line), linked by the tool and by its fuzz target (tests/fuzz/ReportFlagsFuzzer.cpp).
+
+#include "report/Report.h"
+
+#include <boost/program_options.hpp>
+
+namespace ompl_dirt::report_tool
+{
+    constexpr const char *kProgram = "ompl_dirt_report";
+
+    struct CommandLine
+    {
+        bool help = false;
+        report::ReportOptions options;
+    };
+
+    boost::program_options::options_description optionsDescription();
+
+    /// The command line argv[0..argc); throws cli::UsageError for a bad one. Opens no database; the directory of
+    /// --markdown is checked to exist.
+    CommandLine parseCommandLine(int argc, char **argv);
+}  // namespace ompl_dirt::report_tool
