@@ -64,6 +64,9 @@ endfunction()
 
 # Bad command lines: exit code 2 and one line on stderr.
 ompl_dirt_cli_test(unknown_flag EXIT 2 ARGS --no-such-flag ERROR "no-such-flag")
+# A word holding a placeholder of program_options' messages (found by fuzz_plan_flags: it used to hang).
+ompl_dirt_cli_test(placeholder_in_unknown_flag EXIT 2 ARGS -%original_token%
+                   ERROR "unrecognised option '-%original_token%'")
 ompl_dirt_cli_test(bad_seed EXIT 2 ARGS --seed abc ERROR "--seed")
 ompl_dirt_cli_test(negative_seed EXIT 2 ARGS --seed -5 ERROR "--seed")
 ompl_dirt_cli_test(unknown_planner EXIT 2 ARGS --planner no_such_planner ERROR "no_such_planner")

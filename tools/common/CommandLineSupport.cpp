@@ -8,12 +8,35 @@
 #include <iomanip>
 #include <iostream>
 #include <limits>
+#include <map>
 #include <sstream>
 
 namespace po = boost::program_options;
 
 namespace ompl_dirt::cli
 {
+    namespace
+    {
+        /// Boost 1.74's error_with_option_name::what() replaces each placeholder "%name%" of its message by its value
+        /// for as long as the message holds one, so a value that holds its own placeholder never ends: the word
+        /// "-%original_token%" hung every tool. The values are the user's words; what() gets them with each '%'
+        /// swapped for a byte no message has, and the message gets the '%' back.
+        class OptionErrorMessage : po::error_with_option_name
+        {
+        public:
+            static std::string of(po::error_with_option_name &error)
+            {
+                constexpr char kStandIn = '\x1a';  // ASCII SUB, not in any template or sensible argument
+                std::map<std::string, std::string> &values = error.*(&OptionErrorMessage::m_substitutions);
+                for (auto &entry : values)
+                    std::replace(entry.second.begin(), entry.second.end(), '%', kStandIn);
+                std::string message = error.what();
+                std::replace(message.begin(), message.end(), kStandIn, '%');
+                return message;
+            }
+        };
+    }  // namespace
+
     void printError(const std::string &program, const std::string &message)
     {
         // The libraries' messages are one line already; this keeps the promise for those that are not.
@@ -140,6 +163,10 @@ namespace ompl_dirt::cli
         {
             po::store(po::command_line_parser(argc, argv).options(options).positional(positionals).run(), flags);
             po::notify(flags);
+        }
+        catch (po::error_with_option_name &e)
+        {
+            throw UsageError(OptionErrorMessage::of(e) + " (see --help)");
         }
         catch (const po::error &e)
         {
