@@ -42,6 +42,9 @@ if(OMPL_DIRT_BUILD_TESTS)
     ompl_dirt_train_usage_test(missing_value "--seed" --data d.data --arch fc --out m.model --seed)
     ompl_dirt_train_usage_test(missing_data_file "no-such-file.ods" --data no-such-file.ods --arch fc --out m.model)
     ompl_dirt_train_usage_test(unwritable_out "--out" --data d.data --arch fc --out /no/such/dir/m.model)
+    # A name longer than the system's NAME_MAX (found by fuzz_train_flags: it ended the tool with exit code 1).
+    string(REPEAT "x" 300 too_long_name)
+    ompl_dirt_train_usage_test(out_name_too_long "--out" --data d.data --arch fc --out ${too_long_name}.model)
 
     # End to end: a small data set from the collector, a short training run per architecture, a loadable model.
     if(TARGET ompl_dirt_collect)

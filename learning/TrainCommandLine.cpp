@@ -99,8 +99,12 @@ namespace ompl_dirt::train_tool
         if (const auto threads = text("threads"))
             line.train.threads = static_cast<int>(cli::parseInteger("threads", *threads, 1, 256));
         // The output fails before the training time is spent, not after it.
-        const std::filesystem::path outPath = std::filesystem::absolute(line.out);
-        if (access(outPath.parent_path().c_str(), W_OK) != 0 || std::filesystem::is_directory(outPath))
+        // With error codes: a name the system refuses (longer than NAME_MAX, say) cannot be written either.
+        std::error_code error;
+        const std::filesystem::path outPath = std::filesystem::absolute(line.out, error);
+        const bool writable = !error && access(outPath.parent_path().c_str(), W_OK) == 0 &&
+                              !std::filesystem::is_directory(outPath, error) && !error;
+        if (!writable)
             throw UsageError("--out " + line.out + ": cannot write a file there");
         return line;
     }
