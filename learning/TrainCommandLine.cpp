@@ -99,12 +99,15 @@ namespace ompl_dirt::train_tool
         if (const auto threads = text("threads"))
             line.train.threads = static_cast<int>(cli::parseInteger("threads", *threads, 1, 256));
         // The output fails before the training time is spent, not after it.
-        // With error codes: a name the system refuses (longer than NAME_MAX, say) cannot be written either.
+        // With error codes: a name the system refuses (longer than NAME_MAX, say) cannot be written either. A file
+        // that does not exist yet is the usual case; its status is not_found, with an error code set.
         std::error_code error;
         const std::filesystem::path outPath = std::filesystem::absolute(line.out, error);
-        const bool writable = !error && access(outPath.parent_path().c_str(), W_OK) == 0 &&
-                              !std::filesystem::is_directory(outPath, error) && !error;
-        if (!writable)
+        const bool absolute = !error;
+        const std::filesystem::file_status status = std::filesystem::status(outPath, error);
+        const bool known = !error || status.type() == std::filesystem::file_type::not_found;
+        if (!absolute || !known || access(outPath.parent_path().c_str(), W_OK) != 0 ||
+            std::filesystem::is_directory(status))
             throw UsageError("--out " + line.out + ": cannot write a file there");
         return line;
     }
