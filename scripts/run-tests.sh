@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Builds ompl_dirt three times and runs the tests in each: Release (the whole suite), AddressSanitizer +
-# UndefinedBehaviorSanitizer (the whole suite but the install test), and ThreadSanitizer (the multi-threaded
-# planning tests, label threads). Usage: scripts/run-tests.sh   (JOBS=N to change the build parallelism, default 2)
+# Builds ompl_dirt four times and runs the tests in each: Release (the whole suite), AddressSanitizer +
+# UndefinedBehaviorSanitizer (the whole suite but the install test), ThreadSanitizer (the multi-threaded planning
+# tests, label threads), and clang's libFuzzer build (a fixed number of runs of each fuzz target).
+# Usage: scripts/run-tests.sh   (JOBS=N to change the build parallelism, default 2)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs="${JOBS:-2}"
@@ -28,3 +29,34 @@ cmake --build build-tsan -j"$jobs" --target ompl_dirt_conformance_tests
 # Only the conformance binary is built here, so ctest runs the tests of label threads (the others are not built).
 TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
     ctest --test-dir build-tsan --output-on-failure --no-tests=error -j"$jobs" -L threads
+
+echo "== libFuzzer build (clang, ASan + UBSan) and a fixed number of fuzzing runs per target"
+# docs/fuzzing.md. Only the fuzz targets and what they link are built. Each runs from its seed corpus, copied to a
+# scratch directory (libFuzzer adds the inputs it finds to the first directory it is given), plus its regression
+# cases, with a fixed seed and number of runs; a crash, sanitizer report, leak, timeout or out-of-memory ends the
+# script, leaving the input in build-fuzz/findings/.
+CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" -DOMPL_DIRT_FUZZ=ON -DOMPL_DIRT_BUILD_TRAINING=OFF
+# Target:runs, sized so that the stage (build and runs) takes about 6 minutes on 2 cores (docs/fuzzing.md).
+fuzz_runs=(world:40000 model:30000 dataset:5000 plan_flags:20000 collect_flags:20000 benchmark_flags:20000
+           report_flags:20000 conformance_flags:20000 train_flags:20000)
+fuzz_targets=()
+for entry in "${fuzz_runs[@]}"; do
+    fuzz_targets+=("fuzz_${entry%%:*}")
+done
+cmake --build build-fuzz -j"$jobs" --target "${fuzz_targets[@]}"
+fuzz_scratch="$(mktemp -d)"
+trap 'rm -rf "$fuzz_scratch"' EXIT
+mkdir -p build-fuzz/findings
+for entry in "${fuzz_runs[@]}"; do
+    target="${entry%%:*}"
+    cp -r "tests/fuzz/corpus/$target" "$fuzz_scratch/$target"
+    inputs=("$fuzz_scratch/$target")
+    if [ -d "tests/fuzz/regressions/$target" ]; then
+        inputs+=("tests/fuzz/regressions/$target")
+    fi
+    echo "-- fuzz_$target: ${entry##*:} runs"
+    ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+        "build-fuzz/tests/fuzz/fuzz_$target" -seed=1 -runs="${entry##*:}" -timeout=10 -rss_limit_mb=2048 \
+        -print_final_stats=1 -artifact_prefix="build-fuzz/findings/$target-" "${inputs[@]}"
+done
