@@ -37,6 +37,8 @@ if(OMPL_DIRT_TSAN)
     add_link_options(-fsanitize=thread)
 endif()
 
+include(cmake/Fuzzing.cmake)
+
 include(GNUInstallDirs)
 include(cmake/Dependencies.cmake)
 include(cmake/Tools.cmake)
@@ -59,8 +61,13 @@ if(OMPL_DIRT_BUILD_TESTS)
     enable_testing()
     add_subdirectory(tests)
 endif()
-if(OMPL_DIRT_BUILD_TRAINING)
+# learning/ holds the training tool (OMPL_DIRT_BUILD_TRAINING) and its command line, which its fuzz target links.
+if(TARGET ompl_dirt_cli AND (OMPL_DIRT_BUILD_TRAINING OR OMPL_DIRT_BUILD_TESTS OR OMPL_DIRT_FUZZ))
     add_subdirectory(learning)
+endif()
+if(OMPL_DIRT_BUILD_TESTS OR OMPL_DIRT_FUZZ)
+    # After the tools' folders: the flag fuzzers link the tools' command-line libraries.
+    add_subdirectory(tests/fuzz)
 endif()
 
 include(cmake/Install.cmake)
