@@ -21,7 +21,9 @@ ompl_dirt_add_tool(ompl_dirt_benchmark ompl_dirt_benchmark.cpp LIBRARIES ompl_di
 
 # Long DIRT runs (a million iterations per sampler and world), each in a child process: peak memory, node counts and
 # the iteration rate as the tree grows.
-ompl_dirt_add_tool(ompl_dirt_longrun ompl_dirt_longrun.cpp LIBRARIES ompl_dirt_benchmarking INSTALL)
+ompl_dirt_add_tool_library(ompl_dirt_longrun_command_line SOURCES LongRunCommandLine.cpp LIBRARIES ompl_dirt_cli ompl_dirt)
+ompl_dirt_add_tool(ompl_dirt_longrun ompl_dirt_longrun.cpp LIBRARIES ompl_dirt_longrun_command_line ompl_dirt_benchmarking
+                   INSTALL)
 
 # The paper's table and SVG plots from the database ompl_benchmark_statistics makes. Reading the database (by column
 # name), the statistics, the tables and the plots are a library of their own that only the report links, so that the

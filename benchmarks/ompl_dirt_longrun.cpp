@@ -2,9 +2,10 @@
 // process of its own, reporting the peak resident memory, the tree's node counts and the iteration rate as the tree
 // grows. Run with --help for the flags.
 //
-// The path of one run: main() -> parseCommandLine() -> per world and sampler runLongRunInChildProcess()
+// The path of one run: main() -> parseCommandLine() (LongRunCommandLine.h) -> per world and sampler runLongRunInChildProcess()
 // (benchmarks/experiment/LongRun.h) -> printLongRunTable() and the machine.
 
+#include "LongRunCommandLine.h"
 #include "common/CommandLineSupport.h"
 #include "common/ProblemArguments.h"
 #include "experiment/LongRun.h"
@@ -13,58 +14,20 @@
 
 #include <ompl/util/Console.h>
 
-#include <boost/program_options.hpp>
-
 #include <iostream>
 #include <string>
 #include <vector>
 
-namespace po = boost::program_options;
 namespace cli = ompl_dirt::cli;
 namespace bm = ompl_dirt::benchmark;
 
 namespace
 {
     using cli::kExitFailure, cli::kExitOk, cli::kExitUsage;
+    using ompl_dirt::longrun_tool::CommandLine, ompl_dirt::longrun_tool::optionsDescription,
+        ompl_dirt::longrun_tool::parseCommandLine;
 
     constexpr const char *kProgram = "ompl_dirt_longrun";
-    constexpr unsigned long long kDefaultIterations = 1000000, kQuickIterations = 10000, kMinIterations = 100,
-                                 kMaxIterations = 4294967295ull;
-
-    struct CommandLine
-    {
-        bool help = false;
-        std::vector<std::string> worlds{"Greedy", "Explore"};
-        std::vector<std::string> samplers;  ///< samplerCatalog() names
-        unsigned long long iterations = kDefaultIterations;
-        std::uint32_t seed = 1;
-        ompl_dirt::LearnedModels models;
-    };
-
-    po::options_description optionsDescription()
-    {
-        po::options_description options("Options", 110, 60);
-        // Values are taken as text and parsed here, so every bad value gets a message naming its flag.
-        options.add_options()
-            ("iterations", po::value<std::string>()->value_name("N"),
-             ("DIRT iterations per run, " + std::to_string(kMinIterations) + " or more (default " +
-              std::to_string(kDefaultIterations) + ")").c_str())
-            ("sampler", po::value<std::string>()->value_name("LIST"),
-             ("comma-separated maneuver samplers, from " + ompl_dirt::samplerCatalogNames() + " (default: all)")
-                 .c_str())
-            ("world", po::value<std::vector<std::string>>()->multitoken()->value_name("FILE_OR_NAME..."),
-             "worlds: world files (docs/world-format.md) or the embedded worlds Greedy and Explore "
-             "(case-insensitive). Default: Greedy Explore.")
-            ("seed", po::value<std::string>()->value_name("N"),
-             "OMPL's seed for every run, 1 to 4294967295 (default 1): each run is reproducible")
-            ("models", po::value<std::string>()->value_name("DIR"),
-             "directory with fc.model and conv.model (default: the shipped models, $OMPL_DIRT_MODELS if set)")
-            ("quick", po::bool_switch(),
-             ("a short run for CI: " + std::to_string(kQuickIterations) + " iterations unless --iterations is given")
-                 .c_str())
-            ("help", "print this help and exit");
-        return options;
-    }
 
     void printHelp(std::ostream &out)
     {
@@ -81,44 +44,22 @@ namespace
             << optionsDescription() << "\n"
             << "Exit status: 0 all runs done; 1 a run failed; 2 bad command line or world (one line on stderr).\n";
     }
-
-    CommandLine parseCommandLine(int argc, char **argv)
-    {
-        CommandLine line;
-        const po::variables_map vm = cli::parseFlags(argc, argv, optionsDescription());
-        if (vm.count("help"))
-        {
-            line.help = true;
-            return line;
-        }
-        const auto text = [&vm](const char *flag) { return cli::flagText(vm, flag); };
-        if (vm["quick"].as<bool>())
-            line.iterations = kQuickIterations;
-        if (const auto iterations = text("iterations"))
-            line.iterations = cli::parseInteger("iterations", *iterations, kMinIterations, kMaxIterations);
-        line.samplers = cli::catalogSamplerNames();
-        if (const auto samplers = text("sampler"))
-            line.samplers = cli::parseNameList("sampler", *samplers, cli::catalogSamplerNames(), "sampler");
-        if (vm.count("world"))
-        {
-            line.worlds = vm["world"].as<std::vector<std::string>>();
-            for (const std::string &world : line.worlds)
-                cli::loadWorldByPathOrName(cli::requireNonEmpty("world", world, "file name"), {});
-        }
-        if (const auto seed = text("seed"))
-            line.seed = static_cast<std::uint32_t>(cli::parseInteger("seed", *seed, 1, 4294967295ull));
-        const auto models = text("models");
-        line.models = cli::modelsFlag(models ? cli::requireNonEmpty("models", *models, "directory name") : "");
-        bm::requireSamplerModels(line.samplers, line.models);
-        return line;
-    }
 }  // namespace
 
 int main(int argc, char **argv)
 {
     CommandLine line;
+    ompl_dirt::LearnedModels models;
     const int checked = cli::runReportingErrors(kProgram, kExitUsage, [&] {
         line = parseCommandLine(argc, argv);
+        if (!line.help)
+        {
+            // Before the first run, not after an hour of runs.
+            for (const std::string &world : line.worlds)
+                cli::loadWorldByPathOrName(world, {});
+            models = cli::modelsFlag(line.models);
+            bm::requireSamplerModels(line.samplers, models);
+        }
         return kExitOk;
     });
     if (checked != kExitOk)
@@ -139,7 +80,7 @@ int main(int argc, char **argv)
                 std::cout << "run " << results.size() + 1 << "/" << runs << ": " << world << ", " << sampler << ", "
                           << line.iterations << " iterations" << std::endl;  // flushed before the child starts
                 results.push_back(
-                    bm::runLongRunInChildProcess({world, sampler, line.iterations, line.seed, line.models}));
+                    bm::runLongRunInChildProcess({world, sampler, line.iterations, line.seed, models}));
             }
         std::cout << "\n";
         bm::printLongRunTable(results, std::cout);
