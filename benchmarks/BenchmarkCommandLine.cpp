@@ -32,14 +32,6 @@ namespace ompl_dirt::benchmark_tool
                 names.push_back(configuration.name);
             return names;
         }
-
-        std::vector<std::string> samplerNames()
-        {
-            std::vector<std::string> names;
-            for (const SamplerDescription &sampler : samplerCatalog())
-                names.push_back(sampler.name);
-            return names;
-        }
     }  // namespace
 
     po::options_description optionsDescription()
@@ -138,7 +130,7 @@ namespace ompl_dirt::benchmark_tool
             cli::requireRunningKinds(o.parameters, o.planners, "--planners");
         }
         if (const auto samplers = text("sampler"))
-            o.samplers = cli::parseNameList("sampler", *samplers, samplerNames(), "sampler");
+            o.samplers = cli::parseNameList("sampler", *samplers, cli::catalogSamplerNames(), "sampler");
         if (const auto configurations = text("config"))
             o.configurations = cli::parseNameList("config", *configurations, configurationNames(), "configuration");
         if (vm["quick"].as<bool>())
