@@ -16,6 +16,8 @@ packages=(
     clang libclang-rt-14-dev
     # The training tool ompl_dirt_train (optional component); OpenBLAS replaces the slow reference BLAS.
     libtorch-dev libopenblas0
+    # The Slurm test of the sweep runner (a private single-node cluster) and the local runner (GNU parallel).
+    slurmctld slurmd slurm-client slurm-wlm-basic-plugins parallel
 )
 
 missing=()

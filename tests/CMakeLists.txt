@@ -23,6 +23,8 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/cli/LongRunTests.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/layering/LayeringTests.cmake)
 # README command 1 then command 2 in one build directory.
 include(${CMAKE_CURRENT_SOURCE_DIR}/scripts/ScriptsTests.cmake)
+# A private single-node Slurm cluster runs an array job and a job that depends on it.
+include(${CMAKE_CURRENT_SOURCE_DIR}/slurm/SlurmTests.cmake)
 # package.xml carries the project's version.
 include(${CMAKE_CURRENT_SOURCE_DIR}/packaging/PackagingTests.cmake)
 
