@@ -2,6 +2,7 @@
 
 #include "common/CommandLineSupport.h"
 #include "common/ProblemArguments.h"
+#include "common/Shard.h"
 #include "experiment/BenchmarkPlanners.h"
 #include "ompl_dirt/samplers/ManeuverSamplerRegistry.h"
 
@@ -96,6 +97,12 @@ namespace ompl_dirt::benchmark_tool
             ("resume", po::bool_switch(),
              "finish an interrupted benchmark: give the same flags again; finished logs are read, a partial log "
              "(OUT.<world>.<planners>.log.partial) is continued from its first missing run")
+            ("shard", po::value<std::string>()->value_name("K/N"),
+             "run only the K-th (from 1) of N equal parts of the grid of (world, run) cells, each run with the seed "
+             "it has in the whole benchmark, into logs of its own: OUT.<world>.<planners>.shard-K-of-N.log, so all "
+             "shards can share one --log and one directory, and ompl_benchmark_statistics -d OUT.db OUT.*.log "
+             "merges them. SST and RRT then need --budget or --time-budget, as one shard's mean DIRT time is not "
+             "the whole benchmark's. scripts/sweep.sh runs the shards on Slurm or with GNU parallel")
             ("progress-interval", po::value<std::string>()->value_name("S"),
              "how often the Benchmark samples the planners' progress properties (best cost), in seconds "
              "(default 0.01)")
@@ -182,6 +189,13 @@ namespace ompl_dirt::benchmark_tool
         o.resume = vm["resume"].as<bool>();
         if (const auto seconds = text("progress-interval"))
             o.progressInterval = cli::parsePositiveNumber("progress-interval", *seconds, 10.0);
+        if (const auto shard = text("shard"))
+        {
+            o.shard = cli::parseShard("shard", *shard);
+            if (o.shard.sharded() && !bm::timedPlanners(o).empty() && !o.budget && !o.timeBudget)
+                throw UsageError("--shard with SST or RRT needs --budget S or --time-budget S: their default budget "
+                                 "is the mean DIRT time over all runs of a world, which one shard does not know");
+        }
         if (!o.has("dirt") && !bm::timedPlanners(o).empty() && !o.budget && !o.timeBudget)
             throw UsageError("--planners without dirt needs --budget S or --time-budget S (the wall time of one "
                              "SST or RRT run)");

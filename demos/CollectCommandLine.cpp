@@ -1,6 +1,7 @@
 #include "CollectCommandLine.h"
 
 #include "common/CommandLineSupport.h"
+#include "common/Shard.h"
 
 #include <cstdint>
 #include <limits>
@@ -52,6 +53,10 @@ namespace ompl_dirt::collect_tool
             ("max-samples", po::value<std::string>()->value_name("N"),
              "stop after the world in which the samples in DIR's shards of the range reach N (whole worlds only, "
              "so a shard always holds its entire world)")
+            ("shard", po::value<std::string>()->value_name("K/N"),
+             "collect only the K-th (from 1) of N equal parts of the worlds A:B (e.g. --worlds 0:100 --shard 2/4 "
+             "collects 25:50); the shards of a world are the same whichever process makes them, so N processes "
+             "with one --out make the files of the whole range, and --merge OUT.ods DIR joins them")
             ("merge", po::value<std::string>()->value_name("OUT.ods"),
              "merge the data files given as arguments (files, or directories whose *.ods files are taken in name "
              "order) into OUT.ods instead of collecting")
@@ -83,7 +88,8 @@ namespace ompl_dirt::collect_tool
         {
             line.merge = cli::requireNonEmpty("merge", *merge, "file name");
             for (const char *flag :
-                 {"out", "worlds", "seed", "iterations", "candidates", "map-size", "map-resolution", "max-samples"})
+                 {"out", "worlds", "seed", "iterations", "candidates", "map-size", "map-resolution", "max-samples",
+                  "shard"})
                 if (vm.count(flag))
                     throw UsageError(std::string("--merge takes input files, not --") + flag);
             if (vm["world-frame"].as<bool>())
@@ -120,6 +126,20 @@ namespace ompl_dirt::collect_tool
         if (const auto maxSamples = text("max-samples"))
             line.collect.maxSamples =
                 cli::parseInteger("max-samples", *maxSamples, 1, std::numeric_limits<long long>::max());
+        if (const auto shardText = text("shard"))
+        {
+            if (line.collect.maxSamples)
+                throw UsageError("--shard cannot be combined with --max-samples: where the whole range would stop "
+                                 "depends on the worlds before a shard's");
+            line.shard = cli::parseShard("shard", *shardText);
+            const unsigned long long worlds = line.collect.worldsEnd - line.collect.worldsBegin;
+            if (line.shard.count > worlds)
+                throw UsageError("--shard " + *shardText + ": the " + std::to_string(worlds) +
+                                 " worlds of --worlds cannot fill " + std::to_string(line.shard.count) + " shards");
+            const cli::ItemRange part = cli::shardItems(line.shard, worlds);
+            line.collect.worldsEnd = line.collect.worldsBegin + part.end;
+            line.collect.worldsBegin += part.begin;
+        }
         return line;
     }
 

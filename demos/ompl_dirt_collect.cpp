@@ -61,6 +61,8 @@ namespace
             << "gives a node, with the state features and local maps there (format: docs/learning.md).\n"
             << "Each world is written to its own shard when it is done; worlds whose shard exists are skipped, so\n"
             << "an interrupted run resumes where it stopped and disjoint ranges can run in parallel into one DIR.\n"
+            << "A sweep: N processes (Slurm array tasks) with --shard 1/N ... N/N and one --out DIR, then\n"
+            << "--merge OUT.ods DIR (scripts/sweep.sh collect does both).\n"
             << "Worlds without a valid planning problem are skipped and counted.\n"
             << "\n"
             << "Progress goes to stderr: a bar on a terminal, else one line per world. A summary goes to stdout.\n"
@@ -224,7 +226,8 @@ namespace
         const double seconds = secondsSince(start);
         std::cout << std::fixed << std::setprecision(1);
         std::cout << "worlds:       " << options.worldsBegin << ":" << options.worldsEnd << " seed " << options.seed
-                  << ": " << totals.collected << " collected, " << totals.present << " present already, "
+                  << (line.shard.sharded() ? " (shard " + line.shard.text() + ")" : std::string()) << ": "
+                  << totals.collected << " collected, " << totals.present << " present already, "
                   << totals.noProblem << " skipped (no valid problem)\n"
                   << "samples:      " << totals.samples << " collected, " << totals.presentSamples
                   << " in shards present already; " << totals.smallSets << " sets smaller than "

@@ -3,6 +3,7 @@
 // What one ompl_dirt_benchmark run is asked to do: the command line as data.
 
 #include "common/PlannerParameters.h"
+#include "common/Shard.h"
 #include "ompl_dirt/problem/PlannerFactory.h"
 #include "ompl_dirt/problem/TreadedVehicleProblem.h"
 #include "ompl_dirt/samplers/ManeuverSamplerRegistry.h"
@@ -38,6 +39,7 @@ namespace ompl_dirt::benchmark
         ProblemOptions problem;                         ///< integrator and maneuver step range
         std::vector<cli::PlannerParameter> parameters;  ///< --param, each qualified with a planner kind
         bool resume = false;                            ///< continue the logs and partial logs of these options
+        cli::Shard shard;  ///< run only this part of the (world, run) grid (BenchmarkRunner.h), into logs of its own
 
         bool has(const std::string &planner) const
         {

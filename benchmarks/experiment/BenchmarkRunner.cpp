@@ -10,6 +10,7 @@
 #include "ompl_dirt/problem/CountingStatePropagator.h"
 #include "ompl_dirt/world/RandomWorldGenerator.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -63,9 +64,10 @@ namespace ompl_dirt::benchmark
             addProperty(properties, P::kOmplVersion, omplVersion());
         }
 
-        ot::Benchmark::Request makeRequest(const BenchmarkOptions &options, double maxTime)
+        ot::Benchmark::Request makeRequest(const BenchmarkOptions &options, const WorldEntry &entry, double maxTime)
         {
-            ot::Benchmark::Request request(maxTime, kMemoryLimitMb, options.runs, options.progressInterval);
+            const auto runs = static_cast<unsigned int>(entry.runs.size());
+            ot::Benchmark::Request request(maxTime, kMemoryLimitMb, runs, options.progressInterval);
             request.displayProgress = false;
             request.saveConsoleOutput = false;  // would write ompl_<host>_<date>.console into the working directory
             request.simplify = false;
@@ -93,9 +95,15 @@ namespace ompl_dirt::benchmark
             ExperimentPlan plan;
             plan.name = entry.world.name;
             plan.log = log;
-            plan.request = makeRequest(options, maxTime);
+            plan.request = makeRequest(options, entry, maxTime);
+            plan.firstRun = static_cast<unsigned int>(entry.runs.begin);
             plan.resume = options.resume;
             addCommonParameters(plan.properties, options, entry);
+            if (options.shard.sharded())
+            {
+                addProperty(plan.properties, P::kShard, options.shard.text());
+                addProperty(plan.properties, P::kShardFirstRun, std::to_string(entry.runs.begin));
+            }
             for (const auto &[property, value] : properties)
                 addProperty(plan.properties, property, value);
             addProperty(plan.properties, P::kPlannerParameters, cli::describePlannerParameters(set.parameters));
@@ -104,7 +112,7 @@ namespace ompl_dirt::benchmark
             progress << title << std::endl;
             if (!experiment.resumedFrom().empty())
                 progress << "  resumed from " << experiment.resumedFrom() << ": " << experiment.resumedRuns() << " of "
-                         << options.runs * set.planners.size() << " runs finished" << std::endl;
+                         << entry.runs.size() * set.planners.size() << " runs finished" << std::endl;
             ExperimentOutcome outcome = experiment.run(recorder, stop);
             if (outcome.interrupted)
             {
@@ -128,6 +136,34 @@ namespace ompl_dirt::benchmark
                         return true;
             return false;
         }
+
+        /// "30 runs", or a shard's "runs 15 to 29 (shard 2/4)".
+        std::string runsText(const BenchmarkOptions &options, const WorldEntry &entry)
+        {
+            if (!options.shard.sharded())
+                return std::to_string(entry.runs.size()) + " runs";
+            const std::string shard = " (shard " + options.shard.text() + ")";
+            if (entry.runs.size() == 1)
+                return "run " + std::to_string(entry.runs.begin) + shard;
+            return "runs " + std::to_string(entry.runs.begin) + " to " + std::to_string(entry.runs.end - 1) + shard;
+        }
+
+        /// Each world's cells of options.shard (see loadWorlds()).
+        void assignShardRuns(const BenchmarkOptions &options, std::vector<WorldEntry> &worlds)
+        {
+            const unsigned long long cells = worlds.size() * static_cast<unsigned long long>(options.runs);
+            if (options.shard.count > cells)
+                throw cli::UsageError("--shard " + options.shard.text() + ": " + std::to_string(cells) +
+                                      " (world, run) cells cannot fill " + std::to_string(options.shard.count) +
+                                      " shards; use at most " + std::to_string(cells));
+            const cli::ItemRange items = cli::shardItems(options.shard, cells);
+            for (std::size_t w = 0; w < worlds.size(); ++w)
+            {
+                const unsigned long long first = w * options.runs, end = first + options.runs;
+                const unsigned long long begin = std::clamp(items.begin, first, end);
+                worlds[w].runs = {begin - first, std::clamp(items.end, begin, end) - first};
+            }
+        }
     }  // namespace
 
     std::vector<WorldEntry> loadWorlds(const BenchmarkOptions &options)
@@ -136,14 +172,17 @@ namespace ompl_dirt::benchmark
         std::vector<WorldEntry> worlds;
         if (options.worlds.empty() && options.randomWorlds.empty())
             for (const std::string &name : defaultWorldNames())
-                worlds.push_back({defaultWorld(name), "embedded", ""});
+                worlds.push_back({defaultWorld(name), "embedded", "", {}});
         else
             for (const std::string &spec : options.worlds)
-                worlds.push_back({cli::loadWorldByPathOrName(spec, footprint), spec, ""});
+                worlds.push_back({cli::loadWorldByPathOrName(spec, footprint), spec, "", {}});
         if (!options.randomWorlds.empty())
             for (std::uint32_t k = options.randomWorlds[1]; k < options.randomWorlds[2]; ++k)
-                worlds.push_back({generateRandomWorld(options.randomWorlds[0], k),
-                                  "random " + std::to_string(options.randomWorlds[0]) + ":" + std::to_string(k), ""});
+            {
+                const std::string source =
+                    "random " + std::to_string(options.randomWorlds[0]) + ":" + std::to_string(k);
+                worlds.push_back({generateRandomWorld(options.randomWorlds[0], k), source, "", {}});
+            }
         std::set<std::string> used;
         for (WorldEntry &entry : worlds)
         {
@@ -153,6 +192,7 @@ namespace ompl_dirt::benchmark
                 entry.slug = base + "-" + std::to_string(i);
             used.insert(entry.slug);
         }
+        assignShardRuns(options, worlds);
         return worlds;
     }
 
@@ -168,22 +208,25 @@ namespace ompl_dirt::benchmark
     std::vector<std::string> experimentLogs(const BenchmarkOptions &options, const WorldEntry &entry)
     {
         const std::string base = logBase(options.log) + "." + entry.slug;
+        const std::string end = (options.shard.sharded() ? "." + options.shard.label() : std::string()) + ".log";
         if (options.timeBudget)
-            return {base + "." + kindsLabel(options.planners) + ".log"};
+            return {base + "." + kindsLabel(options.planners) + end};
         std::vector<std::string> logs;
         if (options.has("dirt"))
-            logs.push_back(base + ".dirt.log");
+            logs.push_back(base + ".dirt" + end);
         std::vector<std::string> timed;
         for (const TimedPlannerChoice *choice : timedPlanners(options))
             timed.push_back(choice->name);
         if (!timed.empty())
-            logs.push_back(base + "." + kindsLabel(timed) + ".log");
+            logs.push_back(base + "." + kindsLabel(timed) + end);
         return logs;
     }
 
     void checkResumable(const BenchmarkOptions &options, const std::vector<WorldEntry> &worlds)
     {
-        if (options.resume && !anyLogExists(options, worlds))
+        // A shard of a resubmitted sweep may never have started: it starts now (the other shards still refuse the
+        // logs of other flags).
+        if (options.resume && !options.shard.sharded() && !anyLogExists(options, worlds))
             throw cli::UsageError("--resume: nothing to resume, no log of this command and no partial log (" +
                                   partialLogPath(experimentLogs(options, worlds.front()).front()) +
                                   ", ...) exists; run without --resume to start");
@@ -211,7 +254,7 @@ namespace ompl_dirt::benchmark
                 addDirtPlanners(options, problem, samplers, result.budget, set);
             addTimedPlanners(options, problem, result.budget, set);
             const std::string title = entry.world.name + ": " + cli::join(set.names) + ", " +
-                                      std::to_string(options.runs) + " runs of " + formatNumber(result.budget, 4) +
+                                      runsText(options, entry) + " of " + formatNumber(result.budget, 4) +
                                       " s each (--time-budget)";
             runExperiment(options, entry, problem, set,
                           {{P::kTimeBudget, formatNumber(result.budget)},
@@ -225,7 +268,7 @@ namespace ompl_dirt::benchmark
             PlannerSet set;
             addDirtPlanners(options, problem, samplers, options.maxTime, set);
             const std::string title = entry.world.name + ": " + cli::join(set.names) + ", " +
-                                      std::to_string(options.runs) + " runs of " + std::to_string(options.iterations) +
+                                      runsText(options, entry) + " of " + std::to_string(options.iterations) +
                                       " iterations each (cap " + formatNumber(options.maxTime) + " s per run)";
             const std::string iterations = std::to_string(options.iterations);
             if (!runExperiment(options, entry, problem, set, {{P::kIterationBudget, iterations}}, options.maxTime,
@@ -248,7 +291,7 @@ namespace ompl_dirt::benchmark
             PlannerSet set;
             addTimedPlanners(options, problem, result.budget, set);
             const std::string title =
-                entry.world.name + ": " + cli::join(set.names) + ", " + std::to_string(options.runs) + " runs of " +
+                entry.world.name + ": " + cli::join(set.names) + ", " + runsText(options, entry) + " of " +
                 formatNumber(result.budget, 4) + " s each" +
                 (options.budget ? " (--budget)" : " (" + formatNumber(options.timeFactor) + " x mean DIRT time)");
             runExperiment(options, entry, problem, set,
@@ -268,6 +311,8 @@ namespace ompl_dirt::benchmark
         const auto start = std::chrono::steady_clock::now();
         for (const WorldEntry &entry : result.worlds)
         {
+            if (entry.runs.size() == 0)
+                continue;  // none of its runs is in this shard
             result.results.push_back(runWorld(options, entry, progress, stop));
             if (result.results.back().interruption)
             {

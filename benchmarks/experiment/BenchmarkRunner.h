@@ -5,6 +5,7 @@
 // or with a time budget one experiment of all planners; each experiment is an ompl::tools::Benchmark whose log is
 // saved for ompl_benchmark_statistics.
 
+#include "common/Shard.h"
 #include "experiment/BenchmarkOptions.h"
 #include "ompl_dirt/world/World.h"
 
@@ -24,10 +25,13 @@ namespace ompl_dirt::benchmark
         World world;
         std::string source;  ///< the --world argument, or "embedded"
         std::string slug;    ///< lower-case file name part, unique among the worlds
+        cli::ItemRange runs;  ///< the runs of this world in options.shard: all runs 0 .. options.runs - 1 unsharded
     };
 
     /// The worlds of `options`: the files and names of options.worlds and the random worlds, or both embedded ones.
-    /// Throws cli::UsageError or WorldFileError for a world that does not load.
+    /// With options.shard, each world's `runs` are its (world, run) cells of the shard: cell w * runs + k is run k of
+    /// world w, and the shard holds the cells cli::shardItems() gives it (a world may have none). Throws
+    /// cli::UsageError or WorldFileError for a world that does not load, cli::UsageError for more shards than cells.
     std::vector<WorldEntry> loadWorlds(const BenchmarkOptions &options);
 
     /// Builds every planner of `options` on `entry`'s problem: a bad --param, a duplicate planner name or a model
@@ -36,9 +40,11 @@ namespace ompl_dirt::benchmark
 
     /// The logs of the experiments of `entry` in the order they run: OUT.<world>.dirt.log and
     /// OUT.<world>.<planners>.log (the wall-time-budgeted one), or with a time budget the one log of all planners.
+    /// A shard's logs carry it before ".log": OUT.<world>.dirt.shard-2-of-4.log.
     std::vector<std::string> experimentLogs(const BenchmarkOptions &options, const WorldEntry &entry);
 
-    /// With options.resume: a cli::UsageError when no experiment of `worlds` has a log or a partial log to resume.
+    /// With options.resume: a cli::UsageError when no experiment of `worlds` has a log or a partial log to resume;
+    /// not for a shard, which may be one that never started.
     void checkResumable(const BenchmarkOptions &options, const std::vector<WorldEntry> &worlds);
 
     struct ExperimentResult

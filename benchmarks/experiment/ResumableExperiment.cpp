@@ -203,7 +203,7 @@ namespace ompl_dirt::benchmark
             } const stopRequest{dynamic_cast<LoopCounter *>(set.planners[i].get())};
             if (stopRequest.counter != nullptr)
                 stopRequest.counter->stopWhen([&] { return failure != nullptr || interrupted(); });
-            recorder.attach(benchmark, first, set.stopsAtFirstSolution, takeFinishedRuns);
+            recorder.attach(benchmark, plan.firstRun + first, set.stopsAtFirstSolution, takeFinishedRuns);
             ot::Benchmark::Request request = plan.request;
             request.runCount = plan.request.runCount - first;
             benchmark.benchmark(request);
@@ -212,7 +212,7 @@ namespace ompl_dirt::benchmark
             if (interrupted()) return false;
             if (record.runs.size() != plan.request.runCount)
                 throw std::runtime_error("the Benchmark recorded no result for run " +
-                                         std::to_string(record.runs.size()) + " of " + set.names[i]);
+                                         std::to_string(plan.firstRun + record.runs.size()) + " of " + set.names[i]);
             return true;
         }
     }  // namespace
@@ -275,7 +275,7 @@ namespace ompl_dirt::benchmark
             {
                 outcome.interrupted = true;
                 outcome.interruptedPlanner = set_.names[i];
-                outcome.interruptedRun = static_cast<unsigned int>(record.runs.size());
+                outcome.interruptedRun = plan_.firstRun + static_cast<unsigned int>(record.runs.size());
                 return outcome;
             }
         }

@@ -29,6 +29,7 @@ namespace ompl_dirt::benchmark
         std::string log;                                ///< the final log
         std::map<std::string, std::string> properties;  ///< experiment properties by log name, "base seed INTEGER"
         ompl::tools::Benchmark::Request request;        ///< time and memory per run, runs per planner, progress
+        unsigned int firstRun = 0;                      ///< the index of the first run (a shard's), for its seed
         bool resume = false;                            ///< continue the log or partial log found
     };
 

@@ -5,7 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 #include <sstream>
+#include <string>
 
 namespace ompl_dirt::report
 {
@@ -53,6 +55,32 @@ namespace ompl_dirt::report
             return "";
         }
 
+        /// "30", the runs each planner has: the rows' run count would be one shard's when the database was made from
+        /// the logs of ompl_dirt_benchmark --shard.
+        std::string runsPerPlanner(const Experiment &experiment)
+        {
+            if (experiment.planners.empty())
+                return experiment.value("runcount");
+            std::size_t fewest = experiment.planners.front().runs.size(), most = fewest;
+            for (const PlannerRuns &p : experiment.planners)
+            {
+                fewest = std::min(fewest, p.runs.size());
+                most = std::max(most, p.runs.size());
+            }
+            return fewest == most ? std::to_string(most) : std::to_string(fewest) + "–" + std::to_string(most);
+        }
+
+        /// How many shards' logs (ompl_dirt_benchmark --shard) the experiment's rows come from; 0 when none is a
+        /// shard's.
+        std::size_t shardCount(const Experiment &experiment)
+        {
+            std::set<std::string> shards;
+            for (const auto &row : experiment.rows)
+                if (const auto it = row.find(P::kShard.column()); it != row.end() && !it->second.empty())
+                    shards.insert(it->second);
+            return shards.size();
+        }
+
         std::string describeExperiment(const Experiment &experiment)
         {
             std::ostringstream out;
@@ -62,15 +90,22 @@ namespace ompl_dirt::report
             std::vector<std::string> dirt, timed;
             for (const PlannerRuns &p : experiment.planners)
                 (p.name.rfind("DIRT", 0) == 0 ? dirt : timed).push_back(p.name);
-            out << "Runs per planner: " << experiment.value("runcount") << ".";
+            out << "Runs per planner: " << runsPerPlanner(experiment) << ".";
+            if (const std::size_t shards = shardCount(experiment); shards > 0)
+                out << " Merged from the logs of " << shards << " shard" << (shards == 1 ? "" : "s")
+                    << " (ompl_dirt_benchmark --shard).";
             if (!dirt.empty() && !iterations.empty())
                 out << " " << cli::join(dirt) << ": " << iterations << " iterations per run.";
             if (!timed.empty() && !budget.empty())
             {
                 out << " " << cli::join(timed) << ": " << significant(std::stod(budget)) << " s of wall time per run";
-                if (!factor.empty() && !experiment.value(P::kMeanDirtTime).empty() &&
-                    std::isfinite(std::stod(experiment.value(P::kMeanDirtTime))))
+                // With --budget the log holds a factor and a mean DIRT time too, but the budget is not their product.
+                const std::string mean = experiment.value(P::kMeanDirtTime);
+                if (!factor.empty() && !mean.empty() && std::isfinite(std::stod(mean)) &&
+                    std::abs(std::stod(budget) - std::stod(factor) * std::stod(mean)) <= 1e-5 * std::stod(budget))
                     out << " (" << factor << " × the mean DIRT planning time)";
+                else if (!factor.empty())
+                    out << " (fixed)";
                 out << ".";
             }
             if (!experiment.value(P::kBaseSeed).empty())

@@ -587,6 +587,16 @@ ompl_dirt_benchmark_usage_test(param_iterations_is_a_flag ompl_dirt_benchmark
                                "DIRT's max_iterations is set by --iterations" ARGS --param dirt.max_iterations=10)
 ompl_dirt_benchmark_usage_test(param_planner_not_run ompl_dirt_benchmark "is for rrt, but --planners runs dirt, sst"
                                ARGS --planners dirt,sst --param rrt.goal_bias=0.1)
+ompl_dirt_benchmark_usage_test(shard_malformed ompl_dirt_benchmark "--shard: '2of4' is not K/N" ARGS --shard 2of4)
+ompl_dirt_benchmark_usage_test(shard_zero ompl_dirt_benchmark "--shard: '0' is not an integer from 1 to 4"
+                               ARGS --shard 0/4 --planners dirt)
+ompl_dirt_benchmark_usage_test(shard_past_count ompl_dirt_benchmark "--shard: '5' is not an integer from 1 to 4"
+                               ARGS --shard 5/4 --planners dirt)
+ompl_dirt_benchmark_usage_test(shard_needs_budget ompl_dirt_benchmark
+                               "--shard with SST or RRT needs --budget S or --time-budget S" ARGS --shard 1/2)
+ompl_dirt_benchmark_usage_test(shard_more_than_cells ompl_dirt_benchmark
+                               "--shard 1/7: 6 \\(world, run\\) cells cannot fill 7 shards"
+                               ARGS --shard 1/7 --planners dirt --runs 3)
 ompl_dirt_benchmark_usage_test(report_missing_db ompl_dirt_report "no database 'missing\\.db'" ARGS missing.db)
 ompl_dirt_benchmark_usage_test(report_empty_db ompl_dirt_report "not an ompl_benchmark_statistics database"
                                SETUP empty_file ARGS input.db)

@@ -2,9 +2,10 @@
 # tests/CMakeLists.txt. Each tool test runs the built tool through RunCli.cmake in its own directory under the
 # build tree.
 
-# tools/common, unit by unit (gtest): --param parsing and checking, the --path table, the progress display.
+# tools/common, unit by unit (gtest): --param parsing and checking, the --path table, the progress display, --shard.
 add_executable(ompl_dirt_cli_unit_tests ${PROJECT_SOURCE_DIR}/tools/common/tests/PlannerParametersTest.cpp
-                                       ${PROJECT_SOURCE_DIR}/tools/common/tests/ProgressTest.cpp)
+                                       ${PROJECT_SOURCE_DIR}/tools/common/tests/ProgressTest.cpp
+                                       ${PROJECT_SOURCE_DIR}/tools/common/tests/ShardTest.cpp)
 target_link_libraries(ompl_dirt_cli_unit_tests PRIVATE ompl_dirt_cli GTest::gtest GTest::gtest_main)
 target_compile_options(ompl_dirt_cli_unit_tests PRIVATE -Wall -Wextra)
 gtest_discover_tests(ompl_dirt_cli_unit_tests TEST_PREFIX cli_ DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)

@@ -210,6 +210,15 @@ ompl_dirt_collect_usage_test(unknown_flag "no-such-flag" ARGS --out data --world
 ompl_dirt_collect_usage_test(out_is_a_file "--out: 'text\\.ods' exists and is not a directory" SETUP text_file
                              ARGS --out text.ods --worlds 0:1)
 ompl_dirt_collect_usage_test(stray_argument "unexpected argument 'extra\\.ods'" ARGS --out data --worlds 0:1 extra.ods)
+ompl_dirt_collect_usage_test(shard_malformed "--shard: '1-4' is not K/N" ARGS --out data --worlds 0:8 --shard 1-4)
+ompl_dirt_collect_usage_test(shard_past_count "--shard: '5' is not an integer from 1 to 4"
+                             ARGS --out data --worlds 0:8 --shard 5/4)
+ompl_dirt_collect_usage_test(shard_more_than_worlds "--shard 1/9: the 8 worlds of --worlds cannot fill 9 shards"
+                             ARGS --out data --worlds 0:8 --shard 1/9)
+ompl_dirt_collect_usage_test(shard_and_max_samples "--shard cannot be combined with --max-samples"
+                             ARGS --out data --worlds 0:8 --shard 1/2 --max-samples 10)
+ompl_dirt_collect_usage_test(merge_with_shard "--merge takes input files, not --shard"
+                             ARGS --merge out.ods --shard 1/2 in.ods)
 ompl_dirt_collect_usage_test(merge_no_inputs "--merge: no input files" ARGS --merge out.ods)
 ompl_dirt_collect_usage_test(merge_with_worlds "--merge takes input files, not --worlds"
                              ARGS --merge out.ods --worlds 0:1 in.ods)

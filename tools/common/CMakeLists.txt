@@ -3,7 +3,7 @@
 # progress display, formatting. Tool
 # code, so a static library that is neither part of the planning library nor installed.
 add_library(ompl_dirt_cli STATIC CommandLineSupport.cpp ProblemArguments.cpp PlannerParameters.cpp PlanOutputs.cpp
-                             PlanRun.cpp Progress.cpp)
+                             PlanRun.cpp Progress.cpp Shard.cpp)
 target_include_directories(ompl_dirt_cli PUBLIC ${PROJECT_SOURCE_DIR}/tools)
 target_link_libraries(ompl_dirt_cli PUBLIC ompl_dirt Boost::program_options)
 target_compile_options(ompl_dirt_cli PRIVATE -Wall -Wextra -Wpedantic)

@@ -196,5 +196,8 @@ namespace ompl_dirt
         inline constexpr ExperimentProperty kWallTimeBudget{"wall time budget", Type::Real};  ///< s
         inline constexpr ExperimentProperty kTimeFactor{"time factor", Type::Real};
         inline constexpr ExperimentProperty kMeanDirtTime{"mean dirt time", Type::Real};  ///< s
+        /// Only in a shard's logs (ompl_dirt_benchmark --shard K/N): "K/N", and the index of its first run.
+        inline constexpr ExperimentProperty kShard{"shard", Type::Text};
+        inline constexpr ExperimentProperty kShardFirstRun{"shard first run", Type::Integer};
     }                                                                                     // namespace properties
 }  // namespace ompl_dirt
