@@ -25,6 +25,8 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/layering/LayeringTests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/scripts/ScriptsTests.cmake)
 # A private single-node Slurm cluster runs an array job and a job that depends on it.
 include(${CMAKE_CURRENT_SOURCE_DIR}/slurm/SlurmTests.cmake)
+# scripts/sweep.sh: sharded sweeps on Slurm and with GNU parallel equal the unsharded runs.
+include(${CMAKE_CURRENT_SOURCE_DIR}/sweep/SweepTests.cmake)
 # package.xml carries the project's version.
 include(${CMAKE_CURRENT_SOURCE_DIR}/packaging/PackagingTests.cmake)
 

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# ompl_dirt_benchmark --shard with --resume, as a resubmitted sweep runs it: a shard that never started starts
+# (there is nothing to resume, and that is no error for a shard), and a finished shard is read, not run again.
+# Usage: ShardResumeTest.sh WORK_DIR BENCHMARK
+set -euo pipefail
+
+work=${1:?usage: ShardResumeTest.sh WORK_DIR BENCHMARK}
+benchmark=${2:?benchmark tool}
+rm -rf "$work"
+mkdir -p "$work"
+cd "$work"
+flags=(--world Greedy --planners dirt --runs 4 --iterations 300 --log sweep.log --shard 2/2 --resume)
+
+"$benchmark" "${flags[@]}" > first.out
+[ -f sweep.greedy.dirt.shard-2-of-2.log ] || { echo "FAIL: the shard that never started wrote no log" >&2; exit 1; }
+grep -q "runs 2 to 3 (shard 2/2)" first.out || { echo "FAIL: first.out: $(cat first.out)" >&2; exit 1; }
+cp sweep.greedy.dirt.shard-2-of-2.log first.log
+
+"$benchmark" "${flags[@]}" > second.out
+grep -q "resumed from sweep.greedy.dirt.shard-2-of-2.log: 2 of 2 runs finished" second.out ||
+    { echo "FAIL: the finished shard was not read: $(cat second.out)" >&2; exit 1; }
+cmp first.log sweep.greedy.dirt.shard-2-of-2.log || { echo "FAIL: resuming a finished shard rewrote it" >&2; exit 1; }
+
+# Another shard count names other logs: shard 2/3 starts anew beside those of 2/2.
+status=0
+"$benchmark" "${flags[@]/2\/2/2\/3}" > /dev/null 2> third.err || status=$?
+[ "$status" -eq 0 ] || { echo "FAIL: shard 2/3 exited $status: $(cat third.err)" >&2; exit 1; }
+[ -f sweep.greedy.dirt.shard-2-of-3.log ] || { echo "FAIL: shard 2/3 wrote no log of its own" >&2; exit 1; }
+echo "ShardResumeTest.sh: shards resume as a resubmitted sweep needs"
