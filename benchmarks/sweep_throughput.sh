@@ -35,6 +35,13 @@ else
     merge_flags=(--random-worlds 1:0:20 --runs 500 --iterations 20 --planners dirt)
 fi
 
+# A shard needs a (world, run) cell: the sweeps have 8 (--quick) and 80 cells.
+cells=$([ "$quick" = true ] && echo 8 || echo 80)
+if [ "$shards" -gt "$cells" ]; then
+    echo "(using $cells shards, one per (world, run) cell of the sweep, not $shards)"
+    shards=$cells
+fi
+
 seconds_since() { awk -v a="$1" -v b="$(date +%s.%N)" 'BEGIN { printf "%.3f", b - a }'; }
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.3f", a / b }'; }
 # The wall time of the shards in a GNU parallel joblog: the last end minus the first start.
@@ -43,20 +50,28 @@ shard_wall() {
          END { printf "%.3f", hi - lo }' "$1"
 }
 
+# sweep OUT FLAGS...: scripts/sweep.sh with GNU parallel, its output in OUT.txt, shown when it fails.
+sweep() {
+    local dir=$1
+    shift
+    rm -rf "$dir"
+    bash "$here/scripts/sweep.sh" benchmark --runner parallel --shards "$shards" --jobs "$shards" --bin "$bin" \
+        --out "$dir" -- "$@" > "$dir.txt" 2>&1 || { tail -n 20 "$dir.txt" >&2; exit 1; }
+}
+
 echo "== sweep: ompl_dirt_benchmark ${sweep_flags[*]}"
+rm -rf "$out/one"
 mkdir -p "$out/one"
 start=$(date +%s.%N)
 "$benchmark" "${sweep_flags[@]}" --log "$out/one/sweep.log" > /dev/null
 one=$(seconds_since "$start")
 start=$(date +%s.%N)
-bash "$here/scripts/sweep.sh" benchmark --runner parallel --shards "$shards" --jobs "$shards" --bin "$bin" \
-    --out "$out/sharded" -- "${sweep_flags[@]}" > /dev/null 2>&1
+sweep "$out/sharded" "${sweep_flags[@]}"
 sharded_total=$(seconds_since "$start")
 sharded=$(shard_wall "$out/sharded/jobs/parallel.joblog")
 
 echo "== merge: a sweep of ${merge_flags[*]}"
-bash "$here/scripts/sweep.sh" benchmark --runner parallel --shards "$shards" --jobs "$shards" --bin "$bin" \
-    --out "$out/merge" -- "${merge_flags[@]}" > /dev/null 2>&1
+sweep "$out/merge" "${merge_flags[@]}"
 runs=$(sqlite3 "$out/merge/sweep.db" "SELECT COUNT(*) FROM runs")
 logs=$(find "$out/merge/logs" -name '*.log' | wc -l)
 start=$(date +%s.%N)
@@ -70,7 +85,8 @@ echo
 echo "| measurement | value |"
 echo "|---|---:|"
 echo "| one process: wall time | $(printf '%.2f' "$one") s |"
-echo "| $shards shards on $shards cores (GNU parallel): wall time of the shards | $(printf '%.2f' "$sharded") s |"
+sharded_label="$shards shards at a time (GNU parallel) on $(nproc) cores"
+echo "| $sharded_label: wall time of the shards | $(printf '%.2f' "$sharded") s |"
 echo "| $shards shards / one process | $(ratio "$sharded" "$one") |"
 echo "| $shards shards, all of sweep.sh (shards, merge, report) | $(printf '%.2f' "$sharded_total") s |"
 echo "| merge of $runs runs in $logs shard logs: ompl_benchmark_statistics | $(printf '%.2f' "$statistics") s |"

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Runs a sweep as N shards and merges them: on Slurm as one job array and a merge job that depends on it, or on
 # this machine with GNU parallel (or one shard after another). The shards and the merge are the tools' own steps:
-#   benchmark: ompl_dirt_benchmark FLAGS --shard K/N --log OUT/logs/sweep.log  (K = 1 .. N)
-#              -> ompl_benchmark_statistics -d OUT/sweep.db OUT/logs/sweep.*.log -> ompl_dirt_report OUT/sweep.db
-#   collect:   ompl_dirt_collect FLAGS --shard K/N --out OUT/data -> ompl_dirt_collect --merge OUT/data.ods OUT/data
+#   benchmark: ompl_dirt_benchmark FLAGS --log OUT/logs/sweep.log --resume --shard K/N  (K = 1 .. N)
+#              -> ompl_benchmark_statistics -d OUT/sweep.db OUT/logs/sweep.*.shard-*-of-N.log -> ompl_dirt_report
+#   collect:   ompl_dirt_collect FLAGS --out OUT/data --shard K/N -> ompl_dirt_collect --merge OUT/data.ods OUT/data
 #              [-> ompl_dirt_train --data OUT/data.ods TRAIN_FLAGS]
 # Every shard runs the runs (worlds) it would run in the unsharded command, with the same seeds, so the merged
 # result is the unsharded one. The job scripts are written to OUT/jobs/ first. See docs/sweeps.md.
@@ -13,10 +13,15 @@ usage() {
     cat <<'EOF'
 Usage: scripts/sweep.sh benchmark|collect --shards N --out DIR [options] -- TOOL_FLAGS...
 
-TOOL_FLAGS go to every shard of ompl_dirt_benchmark or ompl_dirt_collect (not --log, --shard, --out, --merge:
-the sweep sets those), e.g.
+TOOL_FLAGS go to every shard of ompl_dirt_benchmark or ompl_dirt_collect (not --log, --shard, --out, --merge,
+--resume: the sweep sets those). Relative paths in them, in --out and in --train are taken from the directory
+sweep.sh runs in, on every runner. E.g.
   scripts/sweep.sh benchmark --shards 4 --out sweep -- --random-worlds 2:0:40 --planners dirt --runs 10
   scripts/sweep.sh collect --shards 8 --out data --train "--arch fc --out data/fc.model" -- --worlds 0:400
+
+A benchmark shard always runs with --resume: submitting the same sweep again finishes what is missing (finished
+shards are read, interrupted ones continue, requeued tasks resume); remove OUT/logs to start over. A collection
+shard skips the worlds whose files exist.
 
 Options:
   --runner slurm|parallel|serial  where the shards run (default parallel): a Slurm job array (sbatch) and a
@@ -25,21 +30,31 @@ Options:
   --out DIR               the sweep's directory (created; on Slurm it must be on a file system the nodes share)
   --bin DIR               where the ompl_dirt tools are: a build tree (DIR/benchmarks/..., DIR/demos/...) or a
                           directory holding them (default: this checkout's build/, else PATH)
-  --jobs J                parallel: shards at a time (default: the number of cores)
   --train "FLAGS"         collect: then train on the merged data, ompl_dirt_train --data OUT/data.ods FLAGS
-  --cpus-per-task C, --mem M, --time T, --partition P, --account A
-                          Slurm: each shard's request (sbatch's options of the same names; the merge job gets
-                          --time and the partition and account, one CPU)
+                          (FLAGS split at blanks)
+  --setup "COMMANDS"      bash commands each job runs first, e.g. "module load gcc" or "source env.sh"
+  --jobs J                parallel: shards at a time (default: the number of cores)
+  --cpus-per-task C, --mem M, --time T
+                          Slurm: each shard's request (sbatch's options of the same names)
+  --merge-cpus C, --merge-mem M, --merge-time T
+                          Slurm: the merge job's request (default: 1 CPU, the shards' --time)
+  --partition P, --account A
+                          Slurm: for every job
   --sbatch-arg ARG        Slurm: one more sbatch option for every job (repeatable), e.g. --sbatch-arg=--qos=long
   --wait                  Slurm: wait for the merge job and exit 0 only when it finished its merge
   --dry-run               write the job scripts and print the commands, run nothing
-Exit status: 0 done (or submitted); 1 a shard or the merge failed; 2 bad arguments.
+Exit status: 0 done (or submitted); 1 a shard, the merge or a submission failed; 2 bad arguments.
 EOF
 }
 
 fail_usage() {
     echo "sweep.sh: $*" >&2
     exit 2
+}
+
+fail() {
+    echo "sweep.sh: $*" >&2
+    exit 1
 }
 
 kind=${1:-}
@@ -49,26 +64,37 @@ case "$kind" in
     *) fail_usage "first argument must be benchmark or collect (see --help)" ;;
 esac
 
-runner=parallel shards="" out="" bin="" jobs="" train="" wait=false dry_run=false
-slurm_args=() merge_slurm_args=()
+runner=parallel shards="" out="" bin="" jobs="" train="" setup="" wait=false dry_run=false
+shard_requests=() merge_requests=() every_job=() merge_time=""
 while [ $# -gt 0 ]; do
-    case "$1" in
+    option=$1
+    case "$option" in
         --) shift; break ;;
-        --runner) runner=${2:-}; shift 2 ;;
-        --shards) shards=${2:-}; shift 2 ;;
-        --out) out=${2:-}; shift 2 ;;
-        --bin) bin=${2:-}; shift 2 ;;
-        --jobs) jobs=${2:-}; shift 2 ;;
-        --train) train=${2:-}; shift 2 ;;
-        --cpus-per-task | --mem) slurm_args+=("$1=${2:-}"); shift 2 ;;
-        --time | --partition | --account)
-            slurm_args+=("$1=${2:-}"); merge_slurm_args+=("$1=${2:-}"); shift 2 ;;
-        --sbatch-arg) slurm_args+=("${2:-}"); merge_slurm_args+=("${2:-}"); shift 2 ;;
-        --sbatch-arg=*) slurm_args+=("${1#*=}"); merge_slurm_args+=("${1#*=}"); shift ;;
-        --wait) wait=true; shift ;;
-        --dry-run) dry_run=true; shift ;;
+        --wait) wait=true; shift; continue ;;
+        --dry-run) dry_run=true; shift; continue ;;
         -h | --help) usage; exit 0 ;;
-        *) fail_usage "unknown option '$1' (tool flags go after --; see --help)" ;;
+        --sbatch-arg=*) every_job+=("${option#*=}"); shift; continue ;;
+        --runner | --shards | --out | --bin | --jobs | --train | --setup | --cpus-per-task | --mem | --time | \
+            --merge-cpus | --merge-mem | --merge-time | --partition | --account | --sbatch-arg)
+            [ $# -ge 2 ] || fail_usage "$option needs a value" ;;
+        *) fail_usage "unknown option '$option' (tool flags go after --; see --help)" ;;
+    esac
+    value=$2
+    shift 2
+    case "$option" in
+        --runner) runner=$value ;;
+        --shards) shards=$value ;;
+        --out) out=$value ;;
+        --bin) bin=$value ;;
+        --jobs) jobs=$value ;;
+        --train) train=$value ;;
+        --setup) setup=$value ;;
+        --cpus-per-task | --mem | --time) shard_requests+=("$option=$value") ;;
+        --merge-cpus) merge_requests+=("--cpus-per-task=$value") ;;
+        --merge-mem) merge_requests+=("--mem=$value") ;;
+        --merge-time) merge_time=$value ;;
+        --partition | --account) every_job+=("$option=$value") ;;
+        --sbatch-arg) every_job+=("$value") ;;
     esac
 done
 tool_flags=("$@")
@@ -81,10 +107,16 @@ esac
 [ -n "$out" ] || fail_usage "--out DIR is required"
 [ -z "$jobs" ] || [[ "$jobs" =~ ^[1-9][0-9]*$ ]] || fail_usage "--jobs: '$jobs' is not a whole number of 1 or more"
 [ -z "$train" ] || [ "$kind" = collect ] || fail_usage "--train goes with collect"
-if [ "$wait" = true ] && [ "$runner" != slurm ]; then fail_usage "--wait goes with --runner slurm"; fi
+if [ "$runner" != slurm ]; then
+    [ "$wait" = false ] || fail_usage "--wait goes with --runner slurm"
+    if [ $((${#shard_requests[@]} + ${#merge_requests[@]} + ${#every_job[@]})) -gt 0 ] || [ -n "$merge_time" ]; then
+        fail_usage "the Slurm requests (--cpus-per-task, --mem, --time, ...) go with --runner slurm"
+    fi
+fi
+[ "$runner" = parallel ] || [ -z "$jobs" ] || fail_usage "--jobs goes with --runner parallel"
 for flag in "${tool_flags[@]}"; do
     case "$flag" in
-        --shard | --shard=* | --log | --log=* | --out | --out=* | --merge | --merge=*)
+        --shard | --shard=* | --log | --log=* | --out | --out=* | --merge | --merge=* | --resume)
             fail_usage "'$flag' is the sweep's to set, not a tool flag" ;;
     esac
 done
@@ -109,8 +141,6 @@ find_tool() {
     [ -z "$bin" ] || fail_usage "$name not found in --bin $bin"
 }
 
-mkdir -p "$out/jobs"
-out=$(cd "$out" && pwd)
 # The words, each quoted for bash, separated by blanks.
 quoted() {
     local words=() word
@@ -118,24 +148,35 @@ quoted() {
     echo "${words[*]}"
 }
 
+submit_dir=$PWD
+mkdir -p "$out/jobs"
+out=$(cd "$out" && pwd)
+marker="$out/jobs/merged"
+rm -f "$marker"  # from an earlier submission: only this one's merge may write it
+
 # The shard script takes K as its argument or from Slurm's SLURM_ARRAY_TASK_ID; the merge script runs once.
 if [ "$kind" = benchmark ]; then
     benchmark=$(find_tool ompl_dirt_benchmark)
     report=$(find_tool ompl_dirt_report)
     statistics=$(command -v ompl_benchmark_statistics) || fail_usage "ompl_benchmark_statistics not found (ompl-demos)"
     mkdir -p "$out/logs"
-    shard_command="$(quoted "$benchmark" "${tool_flags[@]}" --log "$out/logs/sweep.log") --shard \"\$k/$shards\""
+    shard_command="$(quoted "$benchmark" "${tool_flags[@]}" --log "$out/logs/sweep.log" --resume)"
+    shard_command+=" --shard \"\$k/$shards\""
+    # This sweep's logs only: an earlier sweep into OUT with another N left logs of other names.
+    logs="sweep.*.shard-*-of-$shards.log"
+    [ "$shards" -gt 1 ] || logs="sweep.*.log"
     merge_commands="rm -f $(quoted "$out/sweep.db")
-$(quoted "$statistics" -d "$out/sweep.db") $(quoted "$out/logs")/sweep.*.log > /dev/null
+$(quoted "$statistics" -d "$out/sweep.db") $(quoted "$out/logs")/$logs > /dev/null
 $(quoted "$report" "$out/sweep.db" --markdown "$out/report.md" --plots "$out/plots")"
 else
     collect=$(find_tool ompl_dirt_collect)
     shard_command="$(quoted "$collect" --quiet "${tool_flags[@]}" --out "$out/data") --shard \"\$k/$shards\""
     merge_commands="$(quoted "$collect" --merge "$out/data.ods" "$out/data")"
     if [ -n "$train" ]; then
+        trainer=$(find_tool ompl_dirt_train)
         read -r -a train_flags <<<"$train"
         merge_commands+="
-$(quoted "$(find_tool ompl_dirt_train)" --data "$out/data.ods" "${train_flags[@]}")"
+$(quoted "$trainer" --data "$out/data.ods" "${train_flags[@]}")"
     fi
 fi
 
@@ -144,15 +185,19 @@ cat >"$out/jobs/shard.sh" <<EOF
 # Shard K of $shards of a $kind sweep (written by scripts/sweep.sh); K is \$1, or SLURM_ARRAY_TASK_ID in a job array.
 set -euo pipefail
 k=\${1:-\${SLURM_ARRAY_TASK_ID:?no shard: give K from 1 to $shards, or run as a Slurm array task}}
+cd $(quoted "$submit_dir")
+$setup
 $shard_command
 EOF
 cat >"$out/jobs/merge.sh" <<EOF
 #!/usr/bin/env bash
 # The merge of the $shards shards of a $kind sweep (written by scripts/sweep.sh), after every shard succeeded.
 set -euo pipefail
-rm -f $(quoted "$out/jobs/merged")
+cd $(quoted "$submit_dir")
+$setup
+rm -f $(quoted "$marker")
 $merge_commands
-touch $(quoted "$out/jobs/merged")
+touch $(quoted "$marker")
 EOF
 chmod +x "$out/jobs/shard.sh" "$out/jobs/merge.sh"
 
@@ -161,10 +206,24 @@ run() {
     [ "$dry_run" = true ] || "$@"
 }
 
+# Whether Slurm job $1 (the merge) completed; the marker file where Slurm no longer knows the job.
+slurm_job_completed() {
+    local state
+    state=$(timeout 10 scontrol show job -o "$1" 2>/dev/null | grep -o 'JobState=[A-Z_]*' | head -n 1) || true
+    if [ -n "$state" ]; then
+        [ "$state" = JobState=COMPLETED ]
+    else
+        [ -f "$marker" ]
+    fi
+}
+
+name="ompl_dirt-$kind-$(basename "$out")"
 case "$runner" in
     serial)
-        for k in $(seq 1 "$shards"); do run bash "$out/jobs/shard.sh" "$k"; done
-        run bash "$out/jobs/merge.sh"
+        for k in $(seq 1 "$shards"); do
+            run bash "$out/jobs/shard.sh" "$k" || fail "shard $k of $shards failed"
+        done
+        run bash "$out/jobs/merge.sh" || fail "the merge failed"
         ;;
     parallel)
         parallel --version 2>/dev/null | grep -q "GNU parallel" ||
@@ -172,37 +231,40 @@ case "$runner" in
         export PARALLEL_HOME=${PARALLEL_HOME:-$out/jobs/parallel}
         mkdir -p "$PARALLEL_HOME"
         run parallel --will-cite --halt now,fail=1 --jobs "${jobs:-$(nproc)}" --line-buffer --tagstring "shard {}" \
-            --joblog "$out/jobs/parallel.joblog" bash "$out/jobs/shard.sh" {} ::: $(seq 1 "$shards")
-        run bash "$out/jobs/merge.sh"
+            --joblog "$out/jobs/parallel.joblog" bash "$out/jobs/shard.sh" {} ::: $(seq 1 "$shards") ||
+            fail "a shard failed (see the lines tagged with its number, and $out/jobs/parallel.joblog)"
+        run bash "$out/jobs/merge.sh" || fail "the merge failed"
         ;;
     slurm)
-        name="ompl_dirt-$kind"
-        array_command=(sbatch --parsable --job-name="$name" --array="1-$shards" --chdir="$out"
-            --output="$out/jobs/shard-%a.out" "${slurm_args[@]}" "$out/jobs/shard.sh")
+        merge_requests+=("--time=${merge_time:-$(printf '%s\n' "${shard_requests[@]}" | sed -n 's/^--time=//p')}")
+        [ "${merge_requests[-1]}" != "--time=" ] || unset 'merge_requests[-1]'
+        array_command=(sbatch --parsable --job-name="$name" --array="1-$shards" --chdir="$submit_dir"
+            --output="$out/jobs/shard-%A_%a.out" "${shard_requests[@]}" "${every_job[@]}" "$out/jobs/shard.sh")
+        merge_command=(sbatch --parsable --job-name="$name-merge" --kill-on-invalid-dep=yes --chdir="$submit_dir"
+            --output="$out/jobs/merge-%j.out" "${merge_requests[@]}" "${every_job[@]}")
         if [ "$dry_run" = true ]; then
             run "${array_command[@]}"
-            run sbatch --parsable --job-name="$name-merge" --dependency=afterok:ARRAY_JOB --kill-on-invalid-dep=yes \
-                --chdir="$out" --output="$out/jobs/merge.out" "${merge_slurm_args[@]}" "$out/jobs/merge.sh"
+            run "${merge_command[@]}" --dependency=afterok:ARRAY_JOB "$out/jobs/merge.sh"
             exit 0
         fi
         command -v sbatch >/dev/null || fail_usage "--runner slurm needs sbatch (Debian package slurm-client)"
-        array=$(run "${array_command[@]}" | tail -n 1)
+        array=$(run "${array_command[@]}") || fail "sbatch refused the array job"
         array=${array%%;*}
-        merge_command=(sbatch --parsable --job-name="$name-merge" --dependency="afterok:$array"
-            --kill-on-invalid-dep=yes --chdir="$out" --output="$out/jobs/merge.out" "${merge_slurm_args[@]}")
         [ "$wait" = false ] || merge_command+=(--wait)
-        # sbatch --wait returns 0 also for a merge job cancelled because a shard failed: the marker file decides.
-        merge=$(run "${merge_command[@]}" "$out/jobs/merge.sh" | tail -n 1) || true
+        status=0
+        merge=$(run "${merge_command[@]}" --dependency="afterok:$array" "$out/jobs/merge.sh") || status=$?
         merge=${merge%%;*}
-        echo "shards: Slurm array job $array ($shards tasks, logs $out/jobs/shard-*.out); merge: job $merge"
-        if [ "$wait" = true ]; then
-            if [ ! -f "$out/jobs/merged" ]; then
-                echo "sweep.sh: the merge job $merge did not finish its merge: a shard failed or the merge failed" \
-                    "(see $out/jobs/shard-*.out and $out/jobs/merge.out)" >&2
-                exit 1
-            fi
-        else
-            exit 0
+        if [ -z "$merge" ]; then
+            timeout 10 scancel "$array" || true
+            fail "sbatch refused the merge job (exit $status): the array job $array was cancelled"
+        fi
+        echo "shards: Slurm array job $array ($shards tasks, output $out/jobs/shard-${array}_K.out);" \
+            "merge: job $merge (output $out/jobs/merge-$merge.out)"
+        [ "$wait" = true ] || exit 0
+        # sbatch --wait exits 0 also for a merge job cancelled because a shard failed: the job's state decides.
+        if [ "$status" -ne 0 ] || ! slurm_job_completed "$merge"; then
+            fail "the merge job $merge did not complete: a shard failed or the merge failed (see" \
+                "$out/jobs/shard-${array}_*.out and $out/jobs/merge-$merge.out)"
         fi
         ;;
 esac

@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace ompl_dirt::report
 {
@@ -81,6 +82,21 @@ namespace ompl_dirt::report
             return shards.size();
         }
 
+        /// "Host vm (AMD EPYC)"; the logs of shards that ran on several machines name each: "Hosts node1, node2".
+        std::string hostsText(const Experiment &experiment, const std::string &cpu)
+        {
+            std::vector<std::string> hosts;
+            for (const auto &row : experiment.rows)
+            {
+                const auto it = row.find("hostname");
+                if (it != row.end() && std::find(hosts.begin(), hosts.end(), it->second) == hosts.end())
+                    hosts.push_back(it->second);
+            }
+            if (hosts.size() > 1)
+                return "Hosts " + cli::join(hosts);
+            return "Host " + experiment.value("hostname") + (cpu.empty() ? "" : " (" + cpu + ")");
+        }
+
         std::string describeExperiment(const Experiment &experiment)
         {
             std::ostringstream out;
@@ -116,7 +132,7 @@ namespace ompl_dirt::report
                     << experiment.value(P::kPropagationStep) << " s.";
             const std::string cpu = cpuModel(experiment.value("cpuinfo"));
             const std::string ompl = experiment.value(P::kOmplVersion);
-            out << " Host " << experiment.value("hostname") << (cpu.empty() ? "" : " (" + cpu + ")") << ", "
+            out << " " << hostsText(experiment, cpu) << ", "
                 << (ompl.empty() ? experiment.value("version") : "OMPL " + ompl);
             if (!experiment.value(P::kBuildType).empty())
                 out << ", " << experiment.value(P::kBuildType) << " build";

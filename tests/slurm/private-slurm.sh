@@ -10,7 +10,6 @@
 #     . tests/slurm/private-slurm.sh
 #     trap private_slurm_stop EXIT
 #     private_slurm_start "$dir" || exit $?   # 0: the node is idle, SLURM_CONF exported; 77: "SKIP: ..." printed
-#     require_gnu_parallel || exit $?         # 77 when `parallel` is not GNU parallel (moreutils ships another)
 
 _private_slurm_pids=()
 _private_slurm_dir=""
@@ -168,11 +167,3 @@ private_slurm_stop() {
     _private_slurm_pids=()
 }
 
-# Returns 0 when `parallel` is GNU parallel, else 77 with a "SKIP: ..." line on stderr.
-require_gnu_parallel() {
-    local version
-    version=$(parallel --version 2>/dev/null) || true
-    [[ $version == "GNU parallel"* ]] && return 0
-    echo "SKIP: no GNU parallel (scripts/install-deps.sh installs it; moreutils' parallel is another program)" >&2
-    return 77
-}

@@ -28,7 +28,7 @@ set_tests_properties(slurm_sweep_benchmark_and_collect PROPERTIES
 
 add_test(NAME sweep_shard_resume
          COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/ShardResumeTest.sh ${CMAKE_CURRENT_BINARY_DIR}/sweep_shard_resume
-                 $<TARGET_FILE:ompl_dirt_benchmark>)
+                 $<TARGET_FILE:ompl_dirt_benchmark> ${PROJECT_SOURCE_DIR}/tests/cli/KillWhen.sh ${Python3_EXECUTABLE})
 set_tests_properties(sweep_shard_resume PROPERTIES LABELS sweep TIMEOUT 60)
 
 add_test(NAME sweep_usage_errors
