@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <tuple>
 
 namespace po = boost::program_options;
 
@@ -13,19 +14,6 @@ namespace ompl_dirt::collect_tool
     namespace
     {
         using cli::UsageError;
-
-        /// "A:B" with A < B.
-        void parseWorldRange(const std::string &value, CommandLine &line)
-        {
-            const std::size_t colon = value.find(':');
-            if (colon == std::string::npos)
-                cli::badValue("worlds", value, "a range A:B of world indices (e.g. 0:100)");
-            constexpr unsigned long long kMaxIndex = std::numeric_limits<std::uint32_t>::max();
-            line.collect.worldsBegin = cli::parseInteger("worlds", value.substr(0, colon), 0, kMaxIndex);
-            line.collect.worldsEnd = cli::parseInteger("worlds", value.substr(colon + 1), 0, kMaxIndex + 1);
-            if (line.collect.worldsBegin >= line.collect.worldsEnd)
-                throw UsageError("--worlds: empty range '" + value + "' (A:B holds the worlds A to B - 1, so A < B)");
-        }
     }  // namespace
 
     po::options_description optionsDescription()
@@ -108,7 +96,7 @@ namespace ompl_dirt::collect_tool
         const auto worlds = text("worlds");
         if (!worlds)
             throw UsageError("--worlds A:B is required (see --help)");
-        parseWorldRange(*worlds, line);
+        std::tie(line.collect.worldsBegin, line.collect.worldsEnd) = cli::parseWorldRange("worlds", *worlds);
         if (const auto seed = text("seed"))
             line.collect.seed = static_cast<std::uint32_t>(
                 cli::parseInteger("seed", *seed, 0, std::numeric_limits<std::uint32_t>::max()));

@@ -33,6 +33,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/packaging/PackagingTests.cmake)
 # A downstream project built against the installed package.
 include(${CMAKE_CURRENT_SOURCE_DIR}/consumer/ConsumerTest.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/cli/CollectTests.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/cli/WorldsTests.cmake)
 
 # DIRT as a drop-in on control problems written like OMPL's demos, and several planners in several threads.
 if(TARGET ompl_dirt_ompl_style)

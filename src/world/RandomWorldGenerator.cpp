@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace ompl_dirt
@@ -69,6 +71,55 @@ namespace ompl_dirt
             std::vector<char> cells_;
             std::size_t covered_ = 0;
         };
+
+        /// The Hard family needs room for its trap and wall between start and goal.
+        double minStartGoalDistance(const RandomWorldOptions &o)
+        {
+            return o.family == WorldFamily::Hard ? std::max(o.minStartGoalDistance, 20.0) : o.minStartGoalDistance;
+        }
+
+        /// A box of `length` along the direction `yaw` and `thickness` across it, centred at `centre`.
+        OrientedBox wall(const Point2 &centre, double length, double thickness, double yaw)
+        {
+            return {centre, length, thickness, yaw};
+        }
+
+        /// The Hard family's structures on the way from start to goal: a U-shaped trap of 0.5 m walls (inner width
+        /// 3-5 m, depth 2.5-4 m) a third to a half of the way, its mouth facing the start, so that driving straight
+        /// at the goal ends in it; and a wall across the whole workspace two thirds to four fifths of the way with
+        /// one gap of 1.5-2 m, within 8 m of the straight line.
+        struct HardStructures
+        {
+            std::vector<OrientedBox> boxes;
+            Point2 gap;  ///< the centre of the wall's gap, which the scattered boxes keep clear of
+        };
+
+        HardStructures hardStructures(PortableRng &rng, const Point2 &start, const Point2 &goal,
+                                      const RandomWorldOptions &o)
+        {
+            const double length = distance(start, goal);
+            const Point2 u{(goal.x - start.x) / length, (goal.y - start.y) / length}, n{-u.y, u.x};
+            const double yaw = std::atan2(u.y, u.x);
+            const auto along = [&](double s, double t) {
+                return Point2{start.x + u.x * s + n.x * t, start.y + u.y * s + n.y * t};
+            };
+            constexpr double kThickness = 0.5;
+            std::vector<OrientedBox> boxes;
+
+            const double back = rng.uniform(0.35, 0.5) * length, width = rng.uniform(3.0, 5.0);
+            const double depth = rng.uniform(2.5, 4.0);
+            boxes.push_back(wall(along(back, 0), width + 2 * kThickness, kThickness, yaw + M_PI_2));
+            for (const double side : {-1.0, 1.0})
+                boxes.push_back(wall(along(back - depth / 2, side * (width + kThickness) / 2), depth, kThickness, yaw));
+
+            const double across = rng.uniform(0.65, 0.8) * length, gap = rng.uniform(1.5, 2.0);
+            const double offset = rng.uniform(-8.0, 8.0);
+            const double reach = 2 * std::hypot(o.xMax - o.xMin, o.yMax - o.yMin);  // past the bounds both ways
+            const double lower = offset - gap / 2 + reach, upper = reach - offset - gap / 2;  // the two pieces
+            boxes.push_back(wall(along(across, offset - gap / 2 - lower / 2), lower, kThickness, yaw + M_PI_2));
+            boxes.push_back(wall(along(across, offset + gap / 2 + upper / 2), upper, kThickness, yaw + M_PI_2));
+            return {boxes, along(across, offset)};
+        }
     }  // namespace
 
     double measureCoverage(const World &world, double resolution)
@@ -79,59 +130,131 @@ namespace ompl_dirt
         return raster.coverage();
     }
 
-    World generateRandomWorld(std::uint64_t seed, std::uint64_t index, const RandomWorldOptions &options)
+    namespace
+    {
+        void checkOptions(const RandomWorldOptions &o)
+        {
+            if (!(o.xMax > o.xMin) || !(o.yMax > o.yMin) || !(o.coverage >= 0 && o.coverage < 0.9) ||
+                !(o.minSide > 0 && o.maxSide >= o.minSide) || !(o.clearance >= 0) || !(o.goalRadius > 0) ||
+                !(o.rasterResolution > 0) || !(o.passageResolution > 0) || o.maxWorldAttempts < 1 ||
+                !(o.footprint.length > 0 && o.footprint.width > 0))
+                throw std::invalid_argument("generateRandomWorld: inconsistent RandomWorldOptions");
+            const double spanX = o.xMax - o.xMin - 2 * o.clearance, spanY = o.yMax - o.yMin - 2 * o.clearance;
+            if (spanX <= 0 || spanY <= 0 || std::hypot(spanX, spanY) < minStartGoalDistance(o))
+                throw std::invalid_argument("generateRandomWorld: bounds too small for the start-goal distance");
+        }
+
+        /// One attempt: start, goal and boxes from `rng`; false when the Hard family's structures do not fit.
+        bool drawWorld(PortableRng &rng, const RandomWorldOptions &o, World &world, double &coverage)
+        {
+            const auto samplePoint = [&]
+            {
+                return Point2{rng.uniform(o.xMin + o.clearance, o.xMax - o.clearance),
+                              rng.uniform(o.yMin + o.clearance, o.yMax - o.clearance)};
+            };
+            const Point2 start = samplePoint();
+            Point2 goal = samplePoint();
+            for (int attempt = 0; distance(start, goal) < minStartGoalDistance(o); ++attempt)
+            {
+                if (attempt == o.maxBoxAttempts)
+                    throw std::runtime_error("generateRandomWorld: no goal " + std::to_string(minStartGoalDistance(o)) +
+                                             " m from the start found");
+                goal = samplePoint();
+            }
+            world.startX = start.x;
+            world.startY = start.y;
+            world.startTheta = rng.uniform(-M_PI, M_PI);
+            world.goalCentre = goal;
+            world.obstacles.clear();
+
+            CoverageRaster raster(o.xMin, o.yMin, o.xMax, o.yMax, o.rasterResolution);
+            std::vector<Point2> keepClear = {start, goal};
+            const auto clear = [&](const OrientedBox &box)
+            {
+                return std::all_of(keepClear.begin(), keepClear.end(),
+                                   [&](const Point2 &p) { return box.distanceTo(p) >= o.clearance; });
+            };
+            if (o.family == WorldFamily::Hard)
+            {
+                const HardStructures structures = hardStructures(rng, start, goal, o);
+                for (const OrientedBox &box : structures.boxes)
+                {
+                    if (!clear(box)) return false;
+                    world.obstacles.push_back(box);
+                    raster.add(box);
+                }
+                keepClear.push_back(structures.gap);  // a narrow gap, not a closed one
+            }
+            int attempts = 0;
+            while (raster.coverage() < o.coverage)
+            {
+                if (++attempts > o.maxBoxAttempts)
+                    throw std::runtime_error("generateRandomWorld: coverage " + std::to_string(o.coverage) +
+                                             " not reached after " + std::to_string(o.maxBoxAttempts) + " boxes");
+                OrientedBox box{{rng.uniform(o.xMin, o.xMax), rng.uniform(o.yMin, o.yMax)},
+                                rng.uniform(o.minSide, o.maxSide),
+                                rng.uniform(o.minSide, o.maxSide),
+                                rng.uniform(-M_PI_2, M_PI_2)};
+                if (!clear(box)) continue;
+                world.obstacles.push_back(box);
+                raster.add(box);
+            }
+            coverage = raster.coverage();
+            return true;
+        }
+
+        std::string familyName(WorldFamily family)
+        {
+            return family == WorldFamily::Hard ? "hard" : "scattered";
+        }
+    }  // namespace
+
+    std::vector<std::string> GeneratedWorld::comments(std::uint64_t seed, std::uint64_t index) const
+    {
+        std::ostringstream coverageText;
+        coverageText.precision(4);
+        coverageText << "coverage " << coverage << " of the workspace";
+        std::vector<std::string> lines = {"generated: family " + family + ", seed " + std::to_string(seed) +
+                                              ", index " + std::to_string(index) + ", attempt " +
+                                              std::to_string(attempt),
+                                          coverageText.str()};
+        if (passage) lines.push_back("passage check: " + passage->describe());
+        return lines;
+    }
+
+    GeneratedWorld generateWorld(std::uint64_t seed, std::uint64_t index, const RandomWorldOptions &options)
     {
         const RandomWorldOptions &o = options;
-        if (!(o.xMax > o.xMin) || !(o.yMax > o.yMin) || !(o.coverage >= 0 && o.coverage < 0.9) ||
-            !(o.minSide > 0 && o.maxSide >= o.minSide) || !(o.clearance >= 0) || !(o.goalRadius > 0) ||
-            !(o.rasterResolution > 0))
-            throw std::invalid_argument("generateRandomWorld: inconsistent RandomWorldOptions");
-        const double spanX = o.xMax - o.xMin - 2 * o.clearance, spanY = o.yMax - o.yMin - 2 * o.clearance;
-        if (spanX <= 0 || spanY <= 0 || std::hypot(spanX, spanY) < o.minStartGoalDistance)
-            throw std::invalid_argument("generateRandomWorld: bounds too small for the start-goal distance");
-
+        checkOptions(o);
+        const bool needsWay = o.requirePassage || o.family == WorldFamily::Hard;
         PortableRng seeder(seed);
-        PortableRng rng(seeder.next() ^ (index * 0xD1B54A32D192ED03ull + 0x8CB92BA72F3D8DD7ull));
-        World world;
-        world.name = "random_" + std::to_string(seed) + "_" + std::to_string(index);
+        // Attempt 0 of the Scattered family is the spec's world k of seed s; the Hard family has streams of its own.
+        const std::uint64_t base = (seeder.next() ^ (index * 0xD1B54A32D192ED03ull + 0x8CB92BA72F3D8DD7ull)) ^
+                                   (o.family == WorldFamily::Hard ? 0xA0761D6478BD642Full : 0ull);
+        GeneratedWorld result;
+        result.family = familyName(o.family);
+        World &world = result.world;
+        const std::string prefix = o.family == WorldFamily::Hard ? "hard_" : needsWay ? "solvable_" : "random_";
+        world.name = prefix + std::to_string(seed) + "_" + std::to_string(index);
         world.xMin = o.xMin;
         world.yMin = o.yMin;
         world.xMax = o.xMax;
         world.yMax = o.yMax;
         world.goalRadius = o.goalRadius;
-
-        const auto samplePoint = [&] {
-            return Point2{rng.uniform(o.xMin + o.clearance, o.xMax - o.clearance),
-                          rng.uniform(o.yMin + o.clearance, o.yMax - o.clearance)};
-        };
-        Point2 start = samplePoint(), goal = samplePoint();
-        for (int attempt = 0; distance(start, goal) < o.minStartGoalDistance; ++attempt)
+        for (result.attempt = 0; result.attempt < o.maxWorldAttempts; ++result.attempt)
         {
-            if (attempt == o.maxBoxAttempts)
-                throw std::runtime_error("generateRandomWorld: no goal " + std::to_string(o.minStartGoalDistance) +
-                                         " m from the start found");
-            goal = samplePoint();
+            PortableRng rng(base + static_cast<std::uint64_t>(result.attempt) * 0x9E3779B97F4A7C15ull);
+            if (!drawWorld(rng, o, world, result.coverage)) continue;
+            if (!needsWay) return result;
+            result.passage = checkPassage(world, o.footprint, o.passageResolution);
+            if (result.passage->passable) return result;
         }
-        world.startX = start.x;
-        world.startY = start.y;
-        world.startTheta = rng.uniform(-M_PI, M_PI);
-        world.goalCentre = goal;
+        throw std::runtime_error("generateRandomWorld: no world with a way through for the footprint in " +
+                                 std::to_string(o.maxWorldAttempts) + " attempts (" + world.name + ")");
+    }
 
-        CoverageRaster raster(o.xMin, o.yMin, o.xMax, o.yMax, o.rasterResolution);
-        int attempts = 0;
-        while (raster.coverage() < o.coverage)
-        {
-            if (++attempts > o.maxBoxAttempts)
-                throw std::runtime_error("generateRandomWorld: coverage " + std::to_string(o.coverage) +
-                                         " not reached after " + std::to_string(o.maxBoxAttempts) + " boxes");
-            OrientedBox box{{rng.uniform(o.xMin, o.xMax), rng.uniform(o.yMin, o.yMax)},
-                            rng.uniform(o.minSide, o.maxSide), rng.uniform(o.minSide, o.maxSide),
-                            rng.uniform(-M_PI_2, M_PI_2)};
-            if (box.distanceTo(start) < o.clearance || box.distanceTo(goal) < o.clearance)
-                continue;
-            world.obstacles.push_back(box);
-            raster.add(box);
-        }
-        return world;
+    World generateRandomWorld(std::uint64_t seed, std::uint64_t index, const RandomWorldOptions &options)
+    {
+        return generateWorld(seed, index, options).world;
     }
 }  // namespace ompl_dirt

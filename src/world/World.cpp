@@ -236,7 +236,7 @@ namespace ompl_dirt
         }
     }
 
-    void writeWorld(std::ostream &output, const World &world)
+    void writeWorld(std::ostream &output, const World &world, const std::vector<std::string> &comments)
     {
         // The format's name is one word; anything else would not read back as written.
         if (world.name.empty() || world.name.find_first_of(" \t\r\n\v\f#") != std::string::npos)
@@ -245,6 +245,11 @@ namespace ompl_dirt
         const auto precision = output.precision();
         output << std::setprecision(std::numeric_limits<double>::max_digits10);
         output << "format ompl_dirt_world " << kFormatVersion << "\n";
+        for (std::string comment : comments)
+        {
+            std::replace_if(comment.begin(), comment.end(), [](char c) { return c == '\n' || c == '\r'; }, ' ');
+            output << "# " << comment << "\n";
+        }
         output << "name " << world.name << "\n";
         output << "bounds " << world.xMin << ' ' << world.yMin << ' ' << world.xMax << ' ' << world.yMax << "\n";
         output << "start " << world.startX << ' ' << world.startY << ' ' << world.startTheta << ' '
@@ -257,12 +262,12 @@ namespace ompl_dirt
         output.precision(precision);
     }
 
-    void saveWorld(const std::string &path, const World &world)
+    void saveWorld(const std::string &path, const World &world, const std::vector<std::string> &comments)
     {
         std::ofstream file(path);
         if (!file)
             fail(path, 0, "cannot open for writing");
-        writeWorld(file, world);
+        writeWorld(file, world, comments);
         if (!file)
             fail(path, 0, "write failed");
     }

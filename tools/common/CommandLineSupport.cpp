@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -75,6 +76,19 @@ namespace ompl_dirt::cli
     void badValue(const std::string &flag, const std::string &value, const std::string &expected)
     {
         throw UsageError("--" + flag + ": '" + value + "' is not " + expected);
+    }
+
+    std::pair<unsigned long long, unsigned long long> parseWorldRange(const std::string &flag, const std::string &value)
+    {
+        const std::size_t colon = value.find(':');
+        if (colon == std::string::npos)
+            badValue(flag, value, "a range A:B of world indices (e.g. 0:100)");
+        constexpr unsigned long long kMaxIndex = std::numeric_limits<std::uint32_t>::max();
+        const unsigned long long begin = parseInteger(flag, value.substr(0, colon), 0, kMaxIndex);
+        const unsigned long long end = parseInteger(flag, value.substr(colon + 1), 0, kMaxIndex + 1);
+        if (begin >= end)
+            throw UsageError("--" + flag + ": empty range '" + value + "' (A:B holds the worlds A to B - 1, so A < B)");
+        return {begin, end};
     }
 
     unsigned long long parseInteger(const std::string &flag, const std::string &value, unsigned long long min,

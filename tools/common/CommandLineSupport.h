@@ -71,6 +71,9 @@ namespace ompl_dirt::cli
     unsigned long long parseInteger(const std::string &flag, const std::string &value, unsigned long long min,
                                     unsigned long long max);
 
+    /// "A:B", the world indices A to B - 1 of a --worlds flag, with A < B <= 2^32; else a UsageError naming `flag`.
+    std::pair<unsigned long long, unsigned long long> parseWorldRange(const std::string &flag, const std::string &value);
+
     /// A number > 0 and <= `max` that is all of `value`; else badValue(): "<what> > 0 and <= <max>".
     double parsePositiveNumber(const std::string &flag, const std::string &value, double max,
                                const std::string &what = "a number");

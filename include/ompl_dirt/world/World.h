@@ -64,9 +64,10 @@ namespace ompl_dirt
     World parseWorldText(const std::string &text, const std::string &source, const Footprint &footprint = {});
     World loadWorld(const std::string &path, const Footprint &footprint = {});
 
-    /// Writes `world` in the text format; parseWorld() reads it back exactly (17 significant digits).
-    void writeWorld(std::ostream &output, const World &world);
-    void saveWorld(const std::string &path, const World &world);
+    /// Writes `world` in the text format; parseWorld() reads it back exactly (17 significant digits). Each of
+    /// `comments` becomes a "# ..." line after the format line (line breaks in it become blanks).
+    void writeWorld(std::ostream &output, const World &world, const std::vector<std::string> &comments = {});
+    void saveWorld(const std::string &path, const World &world, const std::vector<std::string> &comments = {});
 
     /// Semantic checks (bounds, at most kMaxWorldSide a side, sizes, start and goal placement). Throws WorldFileError
     /// prefixed by `source`.
