@@ -245,12 +245,64 @@ namespace ompl_dirt::report
             return md.str();
         }
 
+        /// The collision fraction of a planner's edges of `kind` over its runs, NaN when none was tried.
+        double collisionFraction(const PlannerRuns &planner, const EdgeKind &kind)
+        {
+            const std::optional<EdgeOutcomes> total = totalEdgeOutcomes(planner, kind);
+            if (!total || total->tried() == 0)
+                return kNaN;
+            return static_cast<double>(total->collision) / static_cast<double>(total->tried());
+        }
+
+        /// With more than one experiment (a suite of worlds): each planner's runs of all experiments pooled, the
+        /// figures a suite is judged by.
+        std::string suiteTable(const std::vector<Experiment> &experiments)
+        {
+            std::vector<PlannerRuns> pooled;
+            std::vector<std::size_t> experimentsOf;
+            for (const Experiment &experiment : experiments)
+                for (const PlannerRuns &planner : experiment.planners)
+                {
+                    auto it = std::find_if(pooled.begin(), pooled.end(),
+                                           [&](const PlannerRuns &p) { return p.name == planner.name; });
+                    if (it == pooled.end())
+                    {
+                        pooled.push_back({planner.name, {}});
+                        experimentsOf.push_back(0);
+                        it = pooled.end() - 1;
+                    }
+                    it->runs.insert(it->runs.end(), planner.runs.begin(), planner.runs.end());
+                    ++experimentsOf[static_cast<std::size_t>(it - pooled.begin())];
+                }
+            std::ostringstream md;
+            md << "\n## All " << experiments.size() << " experiments\n\n"
+               << "| Planner | experiments | NumSolns | FirstSolnIters | FirstSolnCost | FinalSolnCost | median time to "
+                  "first solution (s) | median iterations to first solution | informed collision fraction | random "
+                  "collision fraction |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+            for (std::size_t p = 0; p < pooled.size(); ++p)
+            {
+                const Summary s = summarise(pooled[p]);
+                md << "| " << markdownText(pooled[p].name) << " | " << experimentsOf[p] << " | " << s.solved << "/"
+                   << s.runs << " | " << fixed(s.firstIterations, 0) << " | " << fixed(s.firstCost, 2) << " | "
+                   << fixed(s.finalCost, 2) << " | " << significant(s.medianFirstTime) << " | "
+                   << fixed(s.medianFirstIterations, 0) << " | " << fixed(collisionFraction(pooled[p], kEdgeKinds[0]), 3)
+                   << " | " << fixed(collisionFraction(pooled[p], kEdgeKinds[1]), 3) << " |\n";
+            }
+            md << "\nEvery planner's runs of all experiments together: NumSolns of all runs; FirstSolnIters, "
+                  "FirstSolnCost and FinalSolnCost means over the solved runs (of different worlds, so they weigh "
+                  "the worlds each planner solved); the medians over all runs, an unsolved run counting as ∞; the "
+                  "collision fractions of the informed and the random candidate edges, as in the maneuver outcomes "
+                  "below (N/A when none was tried).\n";
+            return md.str();
+        }
     }  // namespace
 
     std::string markdownFor(const std::vector<Experiment> &experiments, const std::vector<PlotFiles> &plots)
     {
         std::ostringstream md;
         md << "# DIRT benchmark report\n";
+        if (experiments.size() > 1)
+            md << suiteTable(experiments);
         for (std::size_t e = 0; e < experiments.size(); ++e)
         {
             const Experiment &experiment = experiments[e];

@@ -50,6 +50,11 @@ if [ "$(grep -c "Merged from the logs of 2 shards" bench/report.md)" -ne 2 ] ||
     [ "$(grep -c "Merged from the logs of 1 shard " bench/report.md)" -ne 1 ]; then
     fail "bench/report.md does not say which experiments it merged from 2 shards and which from 1"
 fi
+# The suite table pools each planner's runs of the 3 worlds.
+grep -q "^## All 3 experiments$" bench/report.md || fail "bench/report.md has no suite table"
+for planner in DIRT-Random DIRT-FC-Exploit SST; do
+    grep -Eq "^\| $planner \| 3 \| [0-6]/6 \|" bench/report.md || fail "the suite table has no row of 6 runs for $planner"
+done
 ls bench/plots/greedy_best_cost.svg bench/plots/explore_best_cost.svg bench/plots/random_2_0_best_cost.svg > /dev/null
 
 echo "== the comparison sees a difference (another seed)"
