@@ -236,16 +236,18 @@ namespace
         ->Unit(benchmark::kMicrosecond);
 
     /// What DIRT pays for one learned set on Greedy: local maps + forward + controls. range(0) = 0 FC / 1 Conv,
-    /// range(1) = 0 Exploit / 1 All; N = 16.
+    /// range(1) = 0 Exploit / 1 All, range(2) = 1 with the collision screen; N = 16.
     void BM_LearnedSet(benchmark::State &bm)
     {
         TreadedVehicleProblem problem(defaultWorld("Greedy"));
         ModelConfig config;
         config.architecture = bm.range(0) == 0 ? NetworkArchitecture::FC : NetworkArchitecture::Conv;
+        LearnedSamplerOptions options;
+        options.screenSteps = bm.range(2) == 0 ? 0 : kScreenSteps;  // the collision screen's roll-outs
         LearnedManeuverSampler sampler(problem.spaceInformation().get(), problem.world(),
                                        std::make_shared<const ManeuverNetworkModel>(randomModel(config, 1)),
                                        bm.range(1) == 0 ? LearnedMode::Exploit : LearnedMode::All,
-                                       maxPlanarSpeed(problem.options().vehicle));
+                                       maxPlanarSpeed(problem.options().vehicle), options);
         const auto &si = problem.spaceInformation();
         std::vector<ompl::control::Control *> controls;
         std::vector<Maneuver> slots;
@@ -268,7 +270,7 @@ namespace
             si->freeControl(c);
         si->freeState(state);
     }
-    BENCHMARK(BM_LearnedSet)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMicrosecond);
+    BENCHMARK(BM_LearnedSet)->ArgsProduct({{0, 1}, {0, 1}, {0, 1}})->Unit(benchmark::kMicrosecond);
     /// 20,000 DIRT-Random iterations on a world, with the planar grid index (range(1) = 0) or OMPL's GNAT under
     /// the same planar metric (range(1) = 1): what node removal on pruning costs in each.
     void BM_DirtIterations(benchmark::State &bm)

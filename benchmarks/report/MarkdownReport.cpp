@@ -276,17 +276,18 @@ namespace ompl_dirt::report
                 }
             std::ostringstream md;
             md << "\n## All " << experiments.size() << " experiments\n\n"
-               << "| Planner | experiments | NumSolns | FirstSolnIters | FirstSolnCost | FinalSolnCost | median time to "
-                  "first solution (s) | median iterations to first solution | informed collision fraction | random "
-                  "collision fraction |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+               << "| Planner | experiments | NumSolns | FirstSolnIters | FirstSolnCost | FinalSolnCost | median time "
+                  "to first solution (s) | median iterations to first solution | informed collision fraction | "
+                  "random collision fraction |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
             for (std::size_t p = 0; p < pooled.size(); ++p)
             {
                 const Summary s = summarise(pooled[p]);
                 md << "| " << markdownText(pooled[p].name) << " | " << experimentsOf[p] << " | " << s.solved << "/"
                    << s.runs << " | " << fixed(s.firstIterations, 0) << " | " << fixed(s.firstCost, 2) << " | "
                    << fixed(s.finalCost, 2) << " | " << significant(s.medianFirstTime) << " | "
-                   << fixed(s.medianFirstIterations, 0) << " | " << fixed(collisionFraction(pooled[p], kEdgeKinds[0]), 3)
-                   << " | " << fixed(collisionFraction(pooled[p], kEdgeKinds[1]), 3) << " |\n";
+                   << fixed(s.medianFirstIterations, 0) << " | "
+                   << fixed(collisionFraction(pooled[p], kEdgeKinds[0]), 3) << " | "
+                   << fixed(collisionFraction(pooled[p], kEdgeKinds[1]), 3) << " |\n";
             }
             md << "\nEvery planner's runs of all experiments together: NumSolns of all runs; FirstSolnIters, "
                   "FirstSolnCost and FinalSolnCost means over the solved runs (of different worlds, so they weigh "

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 namespace ob = ompl::base;
 namespace oc = ompl::control;
@@ -111,7 +112,11 @@ namespace ompl_dirt
                                                    std::shared_ptr<const LocalMapExtractor> maps,
                                                    std::shared_ptr<const ManeuverNetworkModel> model,
                                                    LearnedMode mode, const LearnedSamplerOptions &options)
-      : ManeuverSampler(si), mode_(mode), maps_(std::move(maps)), network_(nonNull(model))
+      : ManeuverSampler(si)
+      , mode_(mode)
+      , maps_(std::move(maps))
+      , network_(nonNull(model))
+      , screenSteps_(options.screenSteps)
     {
         if (!maps_)
             throw ompl::Exception("LearnedManeuverSampler: needs a local map extractor");
@@ -124,11 +129,52 @@ namespace ompl_dirt
         occupancy_.assign(c.mapCells(), 0.0f);
         heuristic_.assign(c.mapCells(), 0.0f);
         predicted_.assign(3 * c.setSize, 0.0f);
+        if (screenSteps_ > 0)
+            for (ob::State *&state : rollout_) state = si_->allocState();
+    }
+
+    LearnedManeuverSampler::~LearnedManeuverSampler()
+    {
+        for (ob::State *state : rollout_)
+            if (state != nullptr) si_->freeState(state);
     }
 
     std::string LearnedManeuverSampler::name() const
     {
-        return learnedSamplerLabel(network_.config().architecture, mode_);
+        return learnedSamplerLabel(network_.config().architecture, mode_, screenSteps_ > 0);
+    }
+
+    bool LearnedManeuverSampler::hitsOccupiedCell(const ob::State *state, const TreadedState &start,
+                                                  const Maneuver &maneuver)
+    {
+        const LocalMapParameters &maps = maps_->parameters();
+        const int size = static_cast<int>(maps.size);
+        const double half = 0.5 * maps.size, cosine = std::cos(start.theta), sine = std::sin(start.theta);
+        const ompl::control::StatePropagator &propagator = *si_->getStatePropagator();
+        const double step = si_->getPropagationStepSize();
+        si_->copyState(rollout_[0], state);
+        for (unsigned int k = 0; k < std::min(maneuver.steps, screenSteps_); ++k)
+        {
+            propagator.propagate(rollout_[0], maneuver.control, step, rollout_[1]);
+            std::swap(rollout_[0], rollout_[1]);
+            const TreadedState p = TreadedStateSpace::read(rollout_[0]);
+            if (!std::isfinite(p.x) || !std::isfinite(p.y)) return true;
+            const double dx = p.x - start.x, dy = p.y - start.y;
+            const double forward = maps.robotFrame ? cosine * dx + sine * dy : dx;
+            const double left = maps.robotFrame ? -sine * dx + cosine * dy : dy;
+            const double row = std::floor(forward / maps.resolution + half);
+            const double column = std::floor(left / maps.resolution + half);
+            if (row < 0 || column < 0 || row >= size || column >= size)
+                return false;  // beyond the window o_local knows nothing
+            // The cell and its 8 neighbours: the body reaches about a cell (0.25 m) beyond its centre.
+            for (int i = std::max(0, static_cast<int>(row) - 1); i <= std::min(size - 1, static_cast<int>(row) + 1);
+                 ++i)
+                for (int j = std::max(0, static_cast<int>(column) - 1);
+                     j <= std::min(size - 1, static_cast<int>(column) + 1); ++j)
+                    if (occupancy_[static_cast<std::size_t>(i) * maps.size + static_cast<std::size_t>(j)] > 0.5f)
+                        return true;
+        }
+        return false;
     }
 
     std::size_t LearnedManeuverSampler::doSampleManeuverSet(const ob::State *state, std::vector<Maneuver> &maneuvers)
@@ -142,6 +188,7 @@ namespace ompl_dirt
         network_.forward(features_.data(), occupancy_.data(), heuristic_.data(), predicted_.data(), fromNetwork);
 
         const ManeuverScale scale{c.maxAcceleration, c.minSteps, c.maxSteps};
+        lastInformed_ = 0;
         for (std::size_t i = 0; i < fromNetwork; ++i)
         {
             const TreadManeuver m = decodeTrainingTarget(predicted_.data() + 3 * i, scale);
@@ -149,27 +196,34 @@ namespace ompl_dirt
             u[0] = std::min(std::max(m.leftAcceleration, controlLow_[0]), controlHigh_[0]);
             u[1] = std::min(std::max(m.rightAcceleration, controlLow_[1]), controlHigh_[1]);
             maneuvers[i].steps = m.steps;
+            if (screenSteps_ > 0 && hitsOccupiedCell(state, s, maneuvers[i]))
+            {
+                sampleRandom(maneuvers[i]);  // a random member now: behind the informed ones
+                ++screenedOut_;
+                continue;
+            }
+            std::swap(maneuvers[lastInformed_++], maneuvers[i]);  // the slots keep their controls, in a new order
         }
         for (std::size_t i = fromNetwork; i < maneuvers.size(); ++i)
             sampleRandom(maneuvers[i]);
         return maneuvers.size();
     }
 
-    std::string learnedSamplerLabel(NetworkArchitecture architecture, LearnedMode mode)
+    std::string learnedSamplerLabel(NetworkArchitecture architecture, LearnedMode mode, bool screened)
     {
-        return architectureName(architecture) + "-" + learnedModeName(mode);
+        return architectureName(architecture) + "-" + learnedModeName(mode) + (screened ? "-Screened" : "");
     }
 
     ManeuverSamplerAllocator learnedSamplerAllocator(const oc::SpaceInformation &si, const World &world,
                                                      double topSpeed, std::shared_ptr<const ManeuverNetworkModel> model,
-                                                     LearnedMode mode)
+                                                     LearnedMode mode, const LearnedSamplerOptions &options)
     {
         if (!model)
             throw ompl::Exception("learnedSamplerAllocator: no model");
         checkLearnedModel(si, *model);
         auto maps = std::make_shared<const LocalMapExtractor>(world, model->config.maps, topSpeed);
-        return [maps, model, mode](const oc::SpaceInformation *si) -> ManeuverSamplerPtr {
-            return std::make_shared<LearnedManeuverSampler>(si, maps, model, mode);
+        return [maps, model, mode, options](const oc::SpaceInformation *si) -> ManeuverSamplerPtr {
+            return std::make_shared<LearnedManeuverSampler>(si, maps, model, mode, options);
         };
     }
 }  // namespace ompl_dirt

@@ -126,22 +126,28 @@ namespace ompl_dirt
             std::function<ManeuverSamplerAllocator(const SamplerContext &)> make;
         };
 
-        CatalogEntry learnedEntry(NetworkArchitecture architecture, LearnedMode mode)
+        CatalogEntry learnedEntry(NetworkArchitecture architecture, LearnedMode mode, bool screened)
         {
-            const std::string label = learnedSamplerLabel(architecture, mode);
+            const std::string label = learnedSamplerLabel(architecture, mode, screened);
             const std::string what = architectureName(architecture) + " network's " +
                                      (mode == LearnedMode::Exploit ? "maneuver as the first of the set, the others "
                                                                      "random"
-                                                                   : "maneuvers as the whole set");
+                                                                   : "maneuvers as the whole set") +
+                                     (screened ? ", a network maneuver that runs into an occupied cell of o_local "
+                                                 "replaced by a random one"
+                                               : "");
+            LearnedSamplerOptions options;
+            options.screenSteps = screened ? kScreenSteps : 0;
             return {{ManeuverSamplerRegistry::nameOf(label), label, "the " + what, true},
-                    [architecture, mode, label](const SamplerContext &context) {
+                    [architecture, mode, label, options](const SamplerContext &context) {
                         const auto model = context.model ? context.model(architecture) : nullptr;
                         if (!model)
                             throw ompl::Exception("maneuver sampler '" + ManeuverSamplerRegistry::nameOf(label) +
                                                   "' needs a " + architectureName(architecture) + " model");
                         if (context.si == nullptr || context.world == nullptr)
                             throw ompl::Exception("a learned maneuver sampler needs a space information and a world");
-                        return learnedSamplerAllocator(*context.si, *context.world, context.topSpeed, model, mode);
+                        return learnedSamplerAllocator(*context.si, *context.world, context.topSpeed, model, mode,
+                                                       options);
                     }};
         }
 
@@ -160,9 +166,10 @@ namespace ompl_dirt
                      [](const SamplerContext &context) {
                          return curatedSamplerAllocator(context.heuristic, context.projection);
                      }});
-                for (NetworkArchitecture architecture : {NetworkArchitecture::FC, NetworkArchitecture::Conv})
-                    for (LearnedMode mode : {LearnedMode::Exploit, LearnedMode::All})
-                        list.push_back(learnedEntry(architecture, mode));
+                for (bool screened : {false, true})
+                    for (NetworkArchitecture architecture : {NetworkArchitecture::FC, NetworkArchitecture::Conv})
+                        for (LearnedMode mode : {LearnedMode::Exploit, LearnedMode::All})
+                            list.push_back(learnedEntry(architecture, mode, screened));
                 return list;
             }();
             return entries;

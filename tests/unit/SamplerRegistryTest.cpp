@@ -108,8 +108,11 @@ TEST(SamplerRegistry, BadEntriesAreRefused)
 TEST(SamplerCatalog, ListsEverySamplerOnce)
 {
     EXPECT_EQ(catalogNames(),
-              (std::vector<std::string>{"random", "curated", "fc-exploit", "fc-all", "conv-exploit", "conv-all"}));
-    EXPECT_EQ(samplerCatalogNames(), "random, curated, fc-exploit, fc-all, conv-exploit, conv-all");
+              (std::vector<std::string>{"random", "curated", "fc-exploit", "fc-all", "conv-exploit", "conv-all",
+                                        "fc-exploit-screened", "fc-all-screened", "conv-exploit-screened",
+                                        "conv-all-screened"}));
+    EXPECT_EQ(samplerCatalogNames(), "random, curated, fc-exploit, fc-all, conv-exploit, conv-all, "
+                                     "fc-exploit-screened, fc-all-screened, conv-exploit-screened, conv-all-screened");
     for (const SamplerDescription &sampler : samplerCatalog())
     {
         EXPECT_EQ(ManeuverSamplerRegistry::nameOf(sampler.label), sampler.name);

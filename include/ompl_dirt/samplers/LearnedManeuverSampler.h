@@ -30,7 +30,16 @@ namespace ompl_dirt
         std::optional<LocalMapParameters> requiredMaps;
         /// Cell size (m) of the world raster the local maps are read from.
         double rasterResolution = 0.05;
+        /// The collision screen: 0 (the default) is off. Otherwise each network maneuver is rolled out for its
+        /// first min(steps, screenSteps) propagation steps with the problem's state propagator, until its position
+        /// leaves the window of o_local; one whose position after a step lies in an occupied cell of o_local or
+        /// next to one (the body reaches about a cell beyond its centre) is replaced by a uniform random maneuver
+        /// before the planner sees it. The replaced ones count as random members (informedMembers()).
+        unsigned int screenSteps = 0;
     };
+
+    /// The screened learned samplers' screenSteps: the whole maneuver (at most 50 steps) while it is in o_local.
+    constexpr unsigned int kScreenSteps = 50;
 
     /// @anchor LearnedManeuverSampler
     /// @par Short description
@@ -69,13 +78,22 @@ namespace ompl_dirt
         {
             return true;
         }
-        /// Exploit mode: only u^0 comes from the network.
+        ~LearnedManeuverSampler() override;
+
+        /// The network's members of the last set that passed the collision screen, which come first in it
+        /// (Exploit mode: at most u^0; without the screen every network member).
         std::size_t informedMembers(std::size_t count) const override
         {
-            return mode_ == LearnedMode::Exploit ? std::min<std::size_t>(count, 1) : count;
+            return std::min(count, lastInformed_);
         }
-        /// "FC-Exploit", "FC-All", "Conv-Exploit" or "Conv-All".
+        /// "FC-Exploit", "FC-All", "Conv-Exploit" or "Conv-All", with "-Screened" when the screen is on.
         std::string name() const override;
+
+        /// Network maneuvers the collision screen replaced, over all sets so far.
+        unsigned long long screenedOut() const
+        {
+            return screenedOut_;
+        }
 
         LearnedMode mode() const
         {
@@ -94,10 +112,18 @@ namespace ompl_dirt
         std::size_t doSampleManeuverSet(const ompl::base::State *state, std::vector<Maneuver> &maneuvers) override;
 
     private:
+        /// Whether the first screenSteps steps of `maneuver` from `state` (read as `start`) end in an occupied cell
+        /// of the last o_local, or in a state that is not finite.
+        bool hitsOccupiedCell(const ompl::base::State *state, const TreadedState &start, const Maneuver &maneuver);
+
         LearnedMode mode_;
         std::shared_ptr<const LocalMapExtractor> maps_;
         ManeuverNetwork network_;
+        unsigned int screenSteps_;
         std::vector<float> features_, occupancy_, heuristic_, predicted_;
+        ompl::base::State *rollout_[2] = {nullptr, nullptr};  ///< the screen's states, allocated once
+        std::size_t lastInformed_ = 0;
+        unsigned long long screenedOut_ = 0;
     };
 
     /// Throws ompl::Exception (one line, naming the mismatch) unless `model` fits the space information: the
@@ -106,13 +132,14 @@ namespace ompl_dirt
     void checkLearnedModel(const ompl::control::SpaceInformation &si, const ManeuverNetworkModel &model,
                            const LearnedSamplerOptions &options = {});
 
-    /// "FC-Exploit", "Conv-All", ...: the sampler's name() and its label in planner names.
-    std::string learnedSamplerLabel(NetworkArchitecture architecture, LearnedMode mode);
+    /// "FC-Exploit", "Conv-All", ... ("FC-All-Screened" with the collision screen): the sampler's name() and its
+    /// label in planner names.
+    std::string learnedSamplerLabel(NetworkArchitecture architecture, LearnedMode mode, bool screened = false);
 
     /// An allocator for DIRT: `model` and one LocalMapExtractor of `world` with the time heuristic at `topSpeed`,
     /// made here (so no planner pays for rasterising the world inside solve()), are shared by every sampler it
     /// makes. Checks the model against `si` at once (checkLearnedModel). `world` need not outlive the allocator.
     ManeuverSamplerAllocator learnedSamplerAllocator(const ompl::control::SpaceInformation &si, const World &world,
                                                      double topSpeed, std::shared_ptr<const ManeuverNetworkModel> model,
-                                                     LearnedMode mode);
+                                                     LearnedMode mode, const LearnedSamplerOptions &options = {});
 }  // namespace ompl_dirt
