@@ -16,6 +16,19 @@ namespace ompl_dirt
     {
         constexpr std::size_t kMaxCells = 16u * 1000u * 1000u;
 
+        /// Cells of `resolution` along a side of `extent`, counted in doubles before any conversion so that no
+        /// extent overflows an int. Throws std::invalid_argument for a side that is not > 0 or has more cells than
+        /// the whole grid may.
+        int cellCount(double extent, double resolution)
+        {
+            const double cells = std::ceil(extent / resolution);
+            if (!(extent > 0) || !std::isfinite(cells))
+                throw std::invalid_argument("checkPassage: the world's bounds must have a width and height > 0");
+            if (cells > static_cast<double>(kMaxCells))
+                throw std::invalid_argument("checkPassage: a grid of more than 16 million cells");
+            return static_cast<int>(cells);
+        }
+
         /// The grid of the world's bounds, with a cell blocked when its centre is nearer than `margin` to a box or
         /// to the bounds.
         class InflatedGrid
@@ -25,8 +38,8 @@ namespace ompl_dirt
                 : x0_(world.xMin),
                   y0_(world.yMin),
                   cell_(resolution),
-                  nx_(static_cast<int>(std::ceil(world.width() / resolution))),
-                  ny_(static_cast<int>(std::ceil(world.height() / resolution)))
+                  nx_(cellCount(world.width(), resolution)),
+                  ny_(cellCount(world.height(), resolution))
             {
                 if (static_cast<double>(nx_) * ny_ > static_cast<double>(kMaxCells))
                     throw std::invalid_argument("checkPassage: a grid of more than 16 million cells");

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -87,15 +88,16 @@ namespace ompl_dirt
         /// The Hard family's structures on the way from start to goal: a U-shaped trap of 0.5 m walls (inner width
         /// 3-5 m, depth 2.5-4 m) a third to a half of the way, its mouth facing the start, so that driving straight
         /// at the goal ends in it; and a wall across the whole workspace two thirds to four fifths of the way with
-        /// one gap of 1.5-2 m, within 8 m of the straight line.
+        /// one gap of 1.5-2 m, within 8 m of the straight line and inside the bounds. None when no place on the
+        /// wall's line inside the bounds fits the gap.
         struct HardStructures
         {
             std::vector<OrientedBox> boxes;
             Point2 gap;  ///< the centre of the wall's gap, which the scattered boxes keep clear of
         };
 
-        HardStructures hardStructures(PortableRng &rng, const Point2 &start, const Point2 &goal,
-                                      const RandomWorldOptions &o)
+        std::optional<HardStructures> hardStructures(PortableRng &rng, const Point2 &start, const Point2 &goal,
+                                                     const RandomWorldOptions &o)
         {
             const double length = distance(start, goal);
             const Point2 u{(goal.x - start.x) / length, (goal.y - start.y) / length}, n{-u.y, u.x};
@@ -113,12 +115,30 @@ namespace ompl_dirt
                 boxes.push_back(wall(along(back - depth / 2, side * (width + kThickness) / 2), depth, kThickness, yaw));
 
             const double across = rng.uniform(0.65, 0.8) * length, gap = rng.uniform(1.5, 2.0);
-            const double offset = rng.uniform(-8.0, 8.0);
-            const double reach = 2 * std::hypot(o.xMax - o.xMin, o.yMax - o.yMin);  // past the bounds both ways
-            const double lower = offset - gap / 2 + reach, upper = reach - offset - gap / 2;  // the two pieces
-            boxes.push_back(wall(along(across, offset - gap / 2 - lower / 2), lower, kThickness, yaw + M_PI_2));
-            boxes.push_back(wall(along(across, offset + gap / 2 + upper / 2), upper, kThickness, yaw + M_PI_2));
-            return {boxes, along(across, offset)};
+            // The gap within 8 m of the straight line, on the part of the wall's line inside the bounds, its edges at
+            // least a metre from them; no such part: the attempt fails.
+            double lowest = -8.0, highest = 8.0;
+            const Point2 foot = along(across, 0);
+            const auto keepInside = [&](double p, double d, double lo, double hi) {
+                const double margin = gap / 2 + 1.0;
+                if (std::abs(d) < 1e-12)
+                {
+                    if (p < lo + margin || p > hi - margin) highest = lowest - 1;  // parallel and outside
+                    return;
+                }
+                const double t0 = (lo + margin - p) / d, t1 = (hi - margin - p) / d;
+                lowest = std::max(lowest, std::min(t0, t1));
+                highest = std::min(highest, std::max(t0, t1));
+            };
+            keepInside(foot.x, n.x, o.xMin, o.xMax);
+            keepInside(foot.y, n.y, o.yMin, o.yMax);
+            if (!(lowest < highest)) return std::nullopt;
+            const double offset = rng.uniform(lowest, highest);
+            // Each piece runs from the gap to a diagonal of the bounds beyond it: past them, as the gap is inside.
+            const double piece = std::hypot(o.xMax - o.xMin, o.yMax - o.yMin);
+            boxes.push_back(wall(along(across, offset - (gap + piece) / 2), piece, kThickness, yaw + M_PI_2));
+            boxes.push_back(wall(along(across, offset + (gap + piece) / 2), piece, kThickness, yaw + M_PI_2));
+            return HardStructures{boxes, along(across, offset)};
         }
     }  // namespace
 
@@ -176,14 +196,15 @@ namespace ompl_dirt
             };
             if (o.family == WorldFamily::Hard)
             {
-                const HardStructures structures = hardStructures(rng, start, goal, o);
-                for (const OrientedBox &box : structures.boxes)
+                const std::optional<HardStructures> structures = hardStructures(rng, start, goal, o);
+                if (!structures) return false;
+                for (const OrientedBox &box : structures->boxes)
                 {
                     if (!clear(box)) return false;
                     world.obstacles.push_back(box);
                     raster.add(box);
                 }
-                keepClear.push_back(structures.gap);  // a narrow gap, not a closed one
+                keepClear.push_back(structures->gap);  // a narrow gap, not a closed one
             }
             int attempts = 0;
             while (raster.coverage() < o.coverage)
@@ -201,6 +222,16 @@ namespace ompl_dirt
             }
             coverage = raster.coverage();
             return true;
+        }
+
+        /// The seed of an attempt's stream: attempt 0 is `base` itself; the others hash (base, attempt), so that no
+        /// redraw's stream is an earlier one shifted by a few draws (splitmix64 seeds one increment apart are).
+        std::uint64_t attemptSeed(std::uint64_t base, int attempt)
+        {
+            if (attempt == 0) return base;
+            PortableRng hash(base ^ (static_cast<std::uint64_t>(attempt) * 0xD6E8FEB86659FD93ull));
+            hash.next();
+            return hash.next();
         }
 
         std::string familyName(WorldFamily family)
@@ -243,14 +274,17 @@ namespace ompl_dirt
         world.goalRadius = o.goalRadius;
         for (result.attempt = 0; result.attempt < o.maxWorldAttempts; ++result.attempt)
         {
-            PortableRng rng(base + static_cast<std::uint64_t>(result.attempt) * 0x9E3779B97F4A7C15ull);
+            PortableRng rng(attemptSeed(base, result.attempt));
             if (!drawWorld(rng, o, world, result.coverage)) continue;
             if (!needsWay) return result;
             result.passage = checkPassage(world, o.footprint, o.passageResolution);
             if (result.passage->passable) return result;
         }
-        throw std::runtime_error("generateRandomWorld: no world with a way through for the footprint in " +
-                                 std::to_string(o.maxWorldAttempts) + " attempts (" + world.name + ")");
+        throw std::runtime_error(std::string("generateRandomWorld: no world with a way through for the footprint") +
+                                 (o.family == WorldFamily::Hard
+                                      ? " (and the trap and the wall clear of start and goal)"
+                                      : "") +
+                                 " in " + std::to_string(o.maxWorldAttempts) + " attempts (" + world.name + ")");
     }
 
     World generateRandomWorld(std::uint64_t seed, std::uint64_t index, const RandomWorldOptions &options)

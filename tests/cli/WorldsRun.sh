@@ -27,8 +27,9 @@ for file in hard/hard_2_0.world hard/hard_2_1.world hard/hard_2_2.world scattere
     grep -q "^# coverage 0\.3[0-9]* of the workspace$" "$file" || fail "$file records no coverage"
     grep -q "^# passage check: passable: a way of" "$file" || fail "$file records no passage check"
 done
-cp -r hard again
+# Into a new directory, so that a tool that wrote nothing there cannot pass.
 "$worlds" --out again --worlds 0:3 --seed 2 --family hard --quiet > /dev/null
+[ "$(find again -name '*.world' | wc -l)" -eq 3 ] || fail "the second run did not write 3 worlds into again/"
 diff -r hard again > /dev/null || fail "the same command wrote other hard worlds"
 
 for file in hard/hard_2_1.world scattered/solvable_2_1.world; do

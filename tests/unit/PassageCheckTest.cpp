@@ -4,9 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "ompl_dirt/world/PassageCheck.h"
 #include "ompl_dirt/world/RandomWorldGenerator.h"
@@ -90,7 +92,11 @@ namespace ompl_dirt
     {
         EXPECT_THROW(checkPassage(openWorld(), {}, 0), std::invalid_argument);
         EXPECT_THROW(checkPassage(openWorld(), {}, std::nan("")), std::invalid_argument);
-        EXPECT_THROW(checkPassage(openWorld(), {}, 1e-4), std::invalid_argument);  // 4e8 x 2e8 cells
+        EXPECT_THROW(checkPassage(openWorld(), {}, 1e-4), std::invalid_argument);  // 4e5 x 2e5 cells
+        EXPECT_THROW(checkPassage(openWorld(), {}, 1e-300), std::invalid_argument);  // more cells than an int holds
+        World flat = openWorld();
+        flat.yMax = flat.yMin;
+        EXPECT_THROW(checkPassage(flat), std::invalid_argument);
     }
 
     TEST(PassableWorldsTest, EveryWorldHasAWayAndTheFirstAttemptIsTheTrainingWorld)
@@ -119,6 +125,47 @@ namespace ompl_dirt
         EXPECT_EQ(asText(generateWorld(2, 5, options).world), asText(generateWorld(2, 5, options).world));
     }
 
+    /// FNV-1a of a world file's text.
+    std::uint64_t fingerprint(const World &world)
+    {
+        std::uint64_t hash = 1469598103934665603ull;
+        for (const unsigned char c : asText(world))
+        {
+            hash ^= c;
+            hash *= 1099511628211ull;
+        }
+        return hash;
+    }
+
+    TEST(PassableWorldsTest, TheTrainingWorldsAreThoseOfEarlierReleases)
+    {
+        // Fingerprints of the world files of the generator before the passage check and the hard family came:
+        // the data and the shipped models were made from these worlds. (A change of the world file format changes
+        // them too; check the worlds themselves before updating them.)
+        EXPECT_EQ(fingerprint(generateRandomWorld(1, 0)), 0x39d6956782abc84full);
+        EXPECT_EQ(fingerprint(generateRandomWorld(2, 3)), 0x5fe36184d3f52cd0ull);
+        EXPECT_EQ(fingerprint(generateRandomWorld(7, 41)), 0x876485d793236a31ull);
+    }
+
+    TEST(PassableWorldsTest, RedrawsAreNotShiftedCopiesOfTheFirstAttempt)
+    {
+        // splitmix64 seeds one increment apart give the same stream shifted by one draw: were attempt 1 seeded so,
+        // its start x would be attempt 0's start y (both are drawn from the same range).
+        RandomWorldOptions options;
+        options.requirePassage = true;
+        int redrawn = 0;
+        for (std::uint64_t k = 0; k < 40 && redrawn < 3; ++k)
+        {
+            const GeneratedWorld made = generateWorld(2, k, options);
+            if (made.attempt == 0) continue;
+            ++redrawn;
+            const World first = generateRandomWorld(2, k);
+            EXPECT_NE(made.world.startX, first.startY) << made.world.name << ", attempt " << made.attempt;
+            EXPECT_NE(made.world.startX, first.startX) << made.world.name << ", attempt " << made.attempt;
+        }
+        EXPECT_EQ(redrawn, 3) << "seed 2 has redrawn worlds among its first 40";
+    }
+
     TEST(PassableWorldsTest, TheHardFamilyHasATrapAGapAndAWay)
     {
         RandomWorldOptions options;
@@ -142,6 +189,19 @@ namespace ompl_dirt
             for (int side : {1, 2}) EXPECT_GT(made.world.obstacles[side].distanceTo(start), 1.5);
             EXPECT_GE(made.coverage, 1.0 / 3.0);
             EXPECT_NO_THROW(validateWorld(made.world, made.world.name));
+            // The wall's two pieces leave a gap of 1.5-2 m between them, inside the bounds.
+            const OrientedBox &lower = made.world.obstacles[3], &upper = made.world.obstacles[4];
+            const double gap = distance(lower.centre, upper.centre) - (lower.sizeX + upper.sizeX) / 2;
+            EXPECT_GE(gap, 1.5 - 1e-9) << made.world.name;
+            EXPECT_LE(gap, 2.0 + 1e-9) << made.world.name;
+            const double towardsUpper = (lower.sizeX / 2 + gap / 2) / distance(lower.centre, upper.centre);
+            const Point2 gapCentre{lower.centre.x + (upper.centre.x - lower.centre.x) * towardsUpper,
+                                   lower.centre.y + (upper.centre.y - lower.centre.y) * towardsUpper};
+            EXPECT_TRUE(made.world.inBounds(gapCentre)) << made.world.name;
+            // Each piece reaches past the bounds: closing the gap leaves no way.
+            World closed = made.world;
+            closed.obstacles.push_back({gapCentre, 0.5, gap + 0.2, lower.yaw + M_PI_2});
+            EXPECT_FALSE(checkPassage(closed).passable) << made.world.name << " with its gap closed";
             // The way is longer than the straight line: the wall makes the vehicle go round to its gap.
             EXPECT_GT(made.passage->wayLength,
                       distance(Point2{made.world.startX, made.world.startY}, made.world.goalCentre) - 0.5);

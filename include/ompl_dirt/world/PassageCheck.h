@@ -2,9 +2,14 @@
 
 // Whether a world has a way through for the treaded vehicle: a search on a grid inflated by the footprint. A cell is
 // free when its centre is at least the footprint's circumscribed radius plus half a cell diagonal from every box and
-// from the bounds; the vehicle can then turn in place on a free cell centre and drive straight to a free neighbour
-// (of 8) without touching a box, so a chain of free cells from the start to the goal disc is a collision-free way.
-// The check is conservative: a world it calls blocked may still have a way through that needs less room.
+// from the bounds (exactly that far counts as free); the vehicle can then turn in place on a free cell centre and
+// drive straight to a free neighbour (of 8) without touching a box, so a chain of free cells from the start to the
+// goal disc is a collision-free way.
+//
+// What it assumes: the vehicle can turn in place (the treaded vehicle can when its instantaneous centre of rotation
+// has no longitudinal offset, icrLongitudinal = 0, as in the spec) and can stop at each cell centre (it starts at
+// rest, or slowly enough to stop before leaving its cell). The check is conservative: a world it calls blocked may
+// still have a way through that needs less room.
 
 #include <cstddef>
 #include <string>
@@ -26,8 +31,9 @@ namespace ompl_dirt
         std::string describe() const;
     };
 
-    /// Searches `world` (breadth-first over 8 neighbours, path lengths by Dijkstra on the same grid) for a way of
+    /// Searches `world` (Dijkstra over 8 neighbours, which also gives the shortest chain's length) for a way of
     /// free cells from the cell of the start position to any cell whose centre lies in the goal disc.
-    /// Throws std::invalid_argument for resolution <= 0 or a grid of more than 16 million cells.
+    /// Throws std::invalid_argument for resolution <= 0, bounds without width or height, or a grid of more than
+    /// 16 million cells.
     PassageCheck checkPassage(const World &world, const Footprint &footprint = {}, double resolution = 0.1);
 }  // namespace ompl_dirt
