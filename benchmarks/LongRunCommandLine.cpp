@@ -1,5 +1,7 @@
 #include "LongRunCommandLine.h"
 
+#include <algorithm>
+
 #include "common/CommandLineSupport.h"
 #include "common/ProblemArguments.h"
 #include "ompl_dirt/samplers/ManeuverSamplerRegistry.h"
@@ -23,7 +25,8 @@ namespace ompl_dirt::longrun_tool
              ("DIRT iterations per run, " + std::to_string(kMinIterations) + " or more (default " +
               std::to_string(CommandLine{}.iterations) + ")").c_str())
             ("sampler", po::value<std::string>()->value_name("LIST"),
-             ("comma-separated maneuver samplers, from " + ompl_dirt::samplerCatalogNames() + " (default: all)")
+             ("comma-separated maneuver samplers, from " + ompl_dirt::samplerCatalogNames() +
+              " (default: all but the collision-screened ones)")
                  .c_str())
             ("world", po::value<std::vector<std::string>>()->multitoken()->value_name("FILE_OR_NAME..."),
              "worlds: world files (docs/world-format.md) or the embedded worlds Greedy and Explore "
@@ -54,6 +57,12 @@ namespace ompl_dirt::longrun_tool
         if (const auto iterations = text("iterations"))
             line.iterations = cli::parseInteger("iterations", *iterations, kMinIterations, kMaxIterations);
         line.samplers = cli::catalogSamplerNames();
+        // The default is the six samplers of the measured long runs (docs/benchmarks.md); the screened ones on request.
+        const auto screened = [](const std::string &name) {
+            const std::string suffix = "-screened";
+            return name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
+        };
+        line.samplers.erase(std::remove_if(line.samplers.begin(), line.samplers.end(), screened), line.samplers.end());
         if (const auto samplers = text("sampler"))
             line.samplers = cli::parseNameList("sampler", *samplers, cli::catalogSamplerNames(), "sampler");
         if (vm.count("world"))

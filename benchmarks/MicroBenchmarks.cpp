@@ -243,7 +243,7 @@ namespace
         ModelConfig config;
         config.architecture = bm.range(0) == 0 ? NetworkArchitecture::FC : NetworkArchitecture::Conv;
         LearnedSamplerOptions options;
-        options.screenSteps = bm.range(2) == 0 ? 0 : kScreenSteps;  // the collision screen's roll-outs
+        options.collisionScreen = bm.range(2) != 0;  // the collision screen's roll-outs
         LearnedManeuverSampler sampler(problem.spaceInformation().get(), problem.world(),
                                        std::make_shared<const ManeuverNetworkModel>(randomModel(config, 1)),
                                        bm.range(1) == 0 ? LearnedMode::Exploit : LearnedMode::All,

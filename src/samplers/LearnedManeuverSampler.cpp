@@ -116,7 +116,7 @@ namespace ompl_dirt
       , mode_(mode)
       , maps_(std::move(maps))
       , network_(nonNull(model))
-      , screenSteps_(options.screenSteps)
+      , screen_(options.collisionScreen)
     {
         if (!maps_)
             throw ompl::Exception("LearnedManeuverSampler: needs a local map extractor");
@@ -129,8 +129,23 @@ namespace ompl_dirt
         occupancy_.assign(c.mapCells(), 0.0f);
         heuristic_.assign(c.mapCells(), 0.0f);
         predicted_.assign(3 * c.setSize, 0.0f);
-        if (screenSteps_ > 0)
+        if (screen_)
+        {
+            const Footprint &body = options.screenFootprint;
+            if (!(body.length > 0 && body.width > 0 && std::isfinite(body.length) && std::isfinite(body.width)))
+                throw ompl::Exception("LearnedManeuverSampler: the collision screen's footprint must be > 0");
+            const double cell = maps_->parameters().resolution;
+            const int along = static_cast<int>(std::ceil(body.length / cell)) + 1;
+            const int across = static_cast<int>(std::ceil(body.width / cell)) + 1;
+            for (int i = 0; i < along; ++i)
+                for (int j = 0; j < across; ++j)
+                    bodyPoints_.push_back({body.length * (static_cast<double>(i) / (along - 1) - 0.5),
+                                           body.width * (static_cast<double>(j) / (across - 1) - 0.5)});
+            bodyReach_ = static_cast<int>(std::ceil(std::hypot(body.length, body.width) / 2 / cell));
+            nearOccupied_.assign(c.mapCells(), 0);
+            rowFiltered_.assign(c.mapCells(), 0);
             for (ob::State *&state : rollout_) state = si_->allocState();
+        }
     }
 
     LearnedManeuverSampler::~LearnedManeuverSampler()
@@ -141,38 +156,73 @@ namespace ompl_dirt
 
     std::string LearnedManeuverSampler::name() const
     {
-        return learnedSamplerLabel(network_.config().architecture, mode_, screenSteps_ > 0);
+        return learnedSamplerLabel(network_.config().architecture, mode_, screen_);
+    }
+
+    bool LearnedManeuverSampler::occupiedAt(double forward, double left) const
+    {
+        const LocalMapParameters &maps = maps_->parameters();
+        const double half = 0.5 * maps.size;
+        const double row = std::floor(forward / maps.resolution + half);
+        const double column = std::floor(left / maps.resolution + half);
+        if (!(row >= 0 && column >= 0 && row < maps.size && column < maps.size)) return false;
+        return occupancy_[static_cast<std::size_t>(row) * maps.size + static_cast<std::size_t>(column)] > 0.5f;
+    }
+
+    void LearnedManeuverSampler::markNearOccupied()
+    {
+        const int n = static_cast<int>(maps_->parameters().size);
+        const auto at = [n](int i, int j) { return static_cast<std::size_t>(i) * n + j; };
+        for (int i = 0; i < n; ++i)
+            for (int j = 0; j < n; ++j)
+            {
+                unsigned char any = 0;
+                for (int k = std::max(0, j - bodyReach_); k <= std::min(n - 1, j + bodyReach_) && !any; ++k)
+                    any = occupancy_[at(i, k)] > 0.5f ? 1 : 0;
+                rowFiltered_[at(i, j)] = any;
+            }
+        for (int i = 0; i < n; ++i)
+            for (int j = 0; j < n; ++j)
+            {
+                unsigned char any = 0;
+                for (int k = std::max(0, i - bodyReach_); k <= std::min(n - 1, i + bodyReach_) && !any; ++k)
+                    any = rowFiltered_[at(k, j)];
+                nearOccupied_[at(i, j)] = any;
+            }
     }
 
     bool LearnedManeuverSampler::hitsOccupiedCell(const ob::State *state, const TreadedState &start,
                                                   const Maneuver &maneuver)
     {
         const LocalMapParameters &maps = maps_->parameters();
-        const int size = static_cast<int>(maps.size);
-        const double half = 0.5 * maps.size, cosine = std::cos(start.theta), sine = std::sin(start.theta);
+        const double halfWindow = 0.5 * maps.size * maps.resolution;
+        // Window coordinates of a world offset: along the start heading (robot frame) or world x and y.
+        const double cosine = maps.robotFrame ? std::cos(start.theta) : 1.0;
+        const double sine = maps.robotFrame ? std::sin(start.theta) : 0.0;
         const ompl::control::StatePropagator &propagator = *si_->getStatePropagator();
         const double step = si_->getPropagationStepSize();
+        const unsigned int steps = std::min(maneuver.steps, si_->getMaxControlDuration());
         si_->copyState(rollout_[0], state);
-        for (unsigned int k = 0; k < std::min(maneuver.steps, screenSteps_); ++k)
+        for (unsigned int k = 0; k < steps; ++k)
         {
             propagator.propagate(rollout_[0], maneuver.control, step, rollout_[1]);
             std::swap(rollout_[0], rollout_[1]);
             const TreadedState p = TreadedStateSpace::read(rollout_[0]);
-            if (!std::isfinite(p.x) || !std::isfinite(p.y)) return true;
+            if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.theta)) return true;
             const double dx = p.x - start.x, dy = p.y - start.y;
-            const double forward = maps.robotFrame ? cosine * dx + sine * dy : dx;
-            const double left = maps.robotFrame ? -sine * dx + cosine * dy : dy;
-            const double row = std::floor(forward / maps.resolution + half);
-            const double column = std::floor(left / maps.resolution + half);
-            if (row < 0 || column < 0 || row >= size || column >= size)
+            const double forward = cosine * dx + sine * dy, left = -sine * dx + cosine * dy;
+            if (std::abs(forward) >= halfWindow || std::abs(left) >= halfWindow)
                 return false;  // beyond the window o_local knows nothing
-            // The cell and its 8 neighbours: the body reaches about a cell (0.25 m) beyond its centre.
-            for (int i = std::max(0, static_cast<int>(row) - 1); i <= std::min(size - 1, static_cast<int>(row) + 1);
-                 ++i)
-                for (int j = std::max(0, static_cast<int>(column) - 1);
-                     j <= std::min(size - 1, static_cast<int>(column) + 1); ++j)
-                    if (occupancy_[static_cast<std::size_t>(i) * maps.size + static_cast<std::size_t>(j)] > 0.5f)
-                        return true;
+            const auto index = [&maps](double offset) {
+                const double i = std::floor(offset / maps.resolution + 0.5 * maps.size);
+                return static_cast<std::size_t>(std::min(std::max(i, 0.0), maps.size - 1.0));
+            };
+            if (nearOccupied_[index(forward) * maps.size + index(left)] == 0) continue;  // no occupied cell in reach
+            // The body's heading in the window's frame.
+            const double heading = maps.robotFrame ? p.theta - start.theta : p.theta;
+            const double c = std::cos(heading), s = std::sin(heading);
+            for (const Point2 &b : bodyPoints_)
+                if (occupiedAt(forward + c * b.x - s * b.y, left + s * b.x + c * b.y)) return true;
         }
         return false;
     }
@@ -188,6 +238,7 @@ namespace ompl_dirt
         network_.forward(features_.data(), occupancy_.data(), heuristic_.data(), predicted_.data(), fromNetwork);
 
         const ManeuverScale scale{c.maxAcceleration, c.minSteps, c.maxSteps};
+        if (screen_) markNearOccupied();
         lastInformed_ = 0;
         for (std::size_t i = 0; i < fromNetwork; ++i)
         {
@@ -196,7 +247,7 @@ namespace ompl_dirt
             u[0] = std::min(std::max(m.leftAcceleration, controlLow_[0]), controlHigh_[0]);
             u[1] = std::min(std::max(m.rightAcceleration, controlLow_[1]), controlHigh_[1]);
             maneuvers[i].steps = m.steps;
-            if (screenSteps_ > 0 && hitsOccupiedCell(state, s, maneuvers[i]))
+            if (screen_ && hitsOccupiedCell(state, s, maneuvers[i]))
             {
                 sampleRandom(maneuvers[i]);  // a random member now: behind the informed ones
                 ++screenedOut_;

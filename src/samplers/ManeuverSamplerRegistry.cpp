@@ -133,11 +133,11 @@ namespace ompl_dirt
                                      (mode == LearnedMode::Exploit ? "maneuver as the first of the set, the others "
                                                                      "random"
                                                                    : "maneuvers as the whole set") +
-                                     (screened ? ", a network maneuver that runs into an occupied cell of o_local "
-                                                 "replaced by a random one"
+                                     (screened ? ", a network maneuver whose body runs into an occupied cell of "
+                                                 "o_local replaced by a random one"
                                                : "");
             LearnedSamplerOptions options;
-            options.screenSteps = screened ? kScreenSteps : 0;
+            options.collisionScreen = screened;
             return {{ManeuverSamplerRegistry::nameOf(label), label, "the " + what, true},
                     [architecture, mode, label, options](const SamplerContext &context) {
                         const auto model = context.model ? context.model(architecture) : nullptr;

@@ -1,7 +1,7 @@
 # Tests of ompl_dirt_longrun (label: benchmark). This file has two roles:
 # - included by tests/CMakeLists.txt, it declares the tests;
 # - run as `cmake -DLONGRUN=<tool> -DWORK_DIR=<dir> -P LongRunTests.cmake`, it is the smoke test: --quick on both
-#   embedded worlds with every sampler of the catalog, expecting a table row per run with a peak resident memory, the
+#   embedded worlds with the default samplers (the catalog's but the collision-screened ones), expecting a table row per run with a peak resident memory, the
 #   node counts, a best cost and a rate at each of its three checkpoints (500, 2000 and 10000 iterations), and the
 #   machine and load lines.
 # Its usage errors are ompl_dirt_usage_test()s (UsageErrorTest.cmake).
@@ -35,6 +35,9 @@ if(CMAKE_SCRIPT_MODE_FILE)
             endif()
         endforeach()
     endforeach()
+    if(out MATCHES "-screened \\|")
+        message(FATAL_ERROR "a collision-screened sampler among the default ones\n${report}")
+    endif()
     if(NOT out MATCHES "\nmachine: [^\n]*OMPL 1\\.5\\.2[^\n]*\nbefore the runs: load average: [0-9.]+ [0-9.]+ [0-9.]+ ")
         message(FATAL_ERROR "no machine and load lines\n${report}")
     endif()

@@ -1,6 +1,6 @@
-// The learned sampler's collision screen (LearnedSamplerOptions::screenSteps): a network maneuver whose first steps
-// end in an occupied cell of o_local is replaced by a random one, which then counts as random; facing free space the
-// screened sampler gives the unscreened sampler's sets.
+// The learned sampler's collision screen (LearnedSamplerOptions::collisionScreen): a network maneuver that puts a point
+// of the body into an occupied cell of o_local is replaced by a random one, which then counts as random and comes
+// after the network's members; facing free space the screened sampler gives the unscreened sampler's sets.
 
 #include <gtest/gtest.h>
 #include <ompl/control/spaces/RealVectorControlSpace.h>
@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -42,10 +43,10 @@ namespace
             ModelConfig config;
             config.architecture = NetworkArchitecture::FC;
             model = std::make_shared<const ManeuverNetworkModel>(randomModel(config, 11));
-            for (unsigned int screen : {0u, kScreenSteps})
+            for (bool screen : {false, true})
             {
                 LearnedSamplerOptions options;
-                options.screenSteps = screen;
+                options.collisionScreen = screen;
                 samplers.push_back(
                     std::make_unique<LearnedManeuverSampler>(problem.spaceInformation().get(), problem.world(), model,
                                                              mode, maxPlanarSpeed(problem.options().vehicle), options));
@@ -75,8 +76,8 @@ namespace
             return set;
         }
 
-        /// The largest x the vehicle's position reaches in the first min(steps, kScreenSteps) steps of `maneuver`
-        /// (a_l, a_r, steps) from the last state sampled.
+        /// The largest x any point of the 0.9 m x 0.6 m body reaches (at its corners) in the steps of `maneuver`
+        /// (a_l, a_r, steps) from the last state sampled, while its position is within 2 m (the window) of the start.
         double reach(const std::array<double, 3> &maneuver)
         {
             const auto &si = problem.spaceInformation();
@@ -87,11 +88,13 @@ namespace
             u[1] = maneuver[1];
             si->copyState(a, state);
             double most = -1e9;
-            for (unsigned int i = 0; i < std::min(static_cast<unsigned int>(maneuver[2]), kScreenSteps); ++i)
+            for (unsigned int i = 0; i < static_cast<unsigned int>(maneuver[2]); ++i)
             {
                 si->getStatePropagator()->propagate(a, control, si->getPropagationStepSize(), b);
                 std::swap(a, b);
-                most = std::max(most, TreadedStateSpace::read(a).x);
+                const TreadedState p = TreadedStateSpace::read(a);
+                if (std::abs(p.x) >= 2 || std::abs(p.y) >= 2) break;
+                most = std::max(most, p.x + 0.45 * std::abs(std::cos(p.theta)) + 0.3 * std::abs(std::sin(p.theta)));
             }
             si->freeControl(control);
             si->freeState(a);
@@ -145,8 +148,8 @@ TEST(CollisionScreenTest, MembersThatRunIntoTheWallBecomeRandomAndComeLast)
     const std::size_t informed = f.samplers[1]->informedMembers(5);
     EXPECT_EQ(informed + f.samplers[1]->screenedOut(), 5u);
     EXPECT_GT(f.samplers[1]->screenedOut(), 0u) << "at 0.7 m/s some network maneuver reaches the wall";
-    // The informed members that are left stay a cell (0.25 m) short of the wall (x >= 0.5), and they are network
-    // maneuvers of the unscreened set, in its order.
+    // The informed members that are left keep the body short of the wall (x >= 0.5 m, the edge of its cells), and
+    // they are network maneuvers of the unscreened set, in its order.
     const auto end = screened.begin() + static_cast<long>(informed);
     std::size_t next = 0;
     for (std::size_t k = 0; k < informed; ++k)
@@ -156,14 +159,21 @@ TEST(CollisionScreenTest, MembersThatRunIntoTheWallBecomeRandomAndComeLast)
         ASSERT_NE(it, plain.end()) << "informed member " << k << " is not one of the network's";
         next = static_cast<std::size_t>(it - plain.begin()) + 1;
     }
-    // The network's members that were screened out came within a cell of it.
+    // The network's members that were screened out put the body into the wall's cells.
     for (const auto &member : plain)
     {
         if (std::find(screened.begin(), end, member) == end)
         {
-            EXPECT_GE(f.reach(member), 0.25) << "a screened maneuver of " << member[2] << " steps";
+            EXPECT_GE(f.reach(member), 0.5) << "a screened maneuver of " << member[2] << " steps";
         }
     }
+    // The members after the informed ones are random: none is one of the network's.
+    for (auto it = end; it != screened.end(); ++it)
+        EXPECT_EQ(std::find(plain.begin(), plain.end(), *it), plain.end()) << "member " << it - screened.begin();
+    // The slots keep their own controls, only in another order.
+    std::vector<oc::Control *> held;
+    for (const Maneuver &slot : f.slots) held.push_back(slot.control);
+    EXPECT_TRUE(std::is_permutation(held.begin(), held.end(), f.controls.begin(), f.controls.end()));
 }
 
 TEST(CollisionScreenTest, ExploitModeCountsAScreenedFirstMemberAsRandom)
@@ -176,5 +186,9 @@ TEST(CollisionScreenTest, ExploitModeCountsAScreenedFirstMemberAsRandom)
     if (informed == 1)
     {
         EXPECT_LT(f.reach(set[0]), 0.5);
+    }
+    else
+    {
+        EXPECT_GE(f.reach(f.sample(*f.samplers[0], 0)[0]), 0.5) << "the network's u^0 was screened out";
     }
 }

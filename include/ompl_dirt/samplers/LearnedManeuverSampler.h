@@ -30,16 +30,16 @@ namespace ompl_dirt
         std::optional<LocalMapParameters> requiredMaps;
         /// Cell size (m) of the world raster the local maps are read from.
         double rasterResolution = 0.05;
-        /// The collision screen: 0 (the default) is off. Otherwise each network maneuver is rolled out for its
-        /// first min(steps, screenSteps) propagation steps with the problem's state propagator, until its position
-        /// leaves the window of o_local; one whose position after a step lies in an occupied cell of o_local or
-        /// next to one (the body reaches about a cell beyond its centre) is replaced by a uniform random maneuver
-        /// before the planner sees it. The replaced ones count as random members (informedMembers()).
-        unsigned int screenSteps = 0;
+        /// The collision screen, off by default. When on, each network maneuver is rolled out step by step with the
+        /// problem's state propagator for its whole duration, until its position leaves the window of o_local; one
+        /// that puts a point of the body (`screenFootprint`, sampled on a grid at most a cell apart, corners
+        /// included) into an occupied cell of o_local, or reaches a state that is not finite, is replaced by a
+        /// uniform random maneuver before the planner sees it. The replaced ones count as random members
+        /// (informedMembers()). Body points outside the window are not checked.
+        bool collisionScreen = false;
+        /// The body the screen checks (the treaded vehicle's: 0.9 m x 0.6 m about its centre).
+        Footprint screenFootprint;
     };
-
-    /// The screened learned samplers' screenSteps: the whole maneuver (at most 50 steps) while it is in o_local.
-    constexpr unsigned int kScreenSteps = 50;
 
     /// @anchor LearnedManeuverSampler
     /// @par Short description
@@ -112,14 +112,23 @@ namespace ompl_dirt
         std::size_t doSampleManeuverSet(const ompl::base::State *state, std::vector<Maneuver> &maneuvers) override;
 
     private:
-        /// Whether the first screenSteps steps of `maneuver` from `state` (read as `start`) end in an occupied cell
-        /// of the last o_local, or in a state that is not finite.
+        /// Whether `maneuver` from `state` (read as `start`) puts a body point into an occupied cell of the last
+        /// o_local while its position is in the window, or reaches a state that is not finite.
         bool hitsOccupiedCell(const ompl::base::State *state, const TreadedState &start, const Maneuver &maneuver);
+        /// The occupied flag of the o_local cell at (`forward`, `left`) from the window's centre; false outside.
+        bool occupiedAt(double forward, double left) const;
+        /// nearOccupied_ of the last o_local: a cell is set when an occupied cell lies within bodyReach_ cells of it
+        /// along both axes (a square max filter), so that no body point of a position in a clear cell can be in an
+        /// occupied one and the screen skips its body points there.
+        void markNearOccupied();
 
         LearnedMode mode_;
         std::shared_ptr<const LocalMapExtractor> maps_;
         ManeuverNetwork network_;
-        unsigned int screenSteps_;
+        bool screen_;
+        std::vector<Point2> bodyPoints_;  ///< the screen's points of the body, in its frame (x forward, y left)
+        int bodyReach_ = 0;               ///< cells a body point can be from its position's cell, along an axis
+        std::vector<unsigned char> nearOccupied_, rowFiltered_;  ///< N*N each (markNearOccupied())
         std::vector<float> features_, occupancy_, heuristic_, predicted_;
         ompl::base::State *rollout_[2] = {nullptr, nullptr};  ///< the screen's states, allocated once
         std::size_t lastInformed_ = 0;
