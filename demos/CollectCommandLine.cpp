@@ -3,6 +3,7 @@
 #include "common/CommandLineSupport.h"
 #include "common/Shard.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <tuple>
@@ -38,6 +39,11 @@ namespace ompl_dirt::collect_tool
             ("map-resolution", po::value<std::string>()->value_name("M"),
              "local map cell size in metres (default 0.25)")
             ("world-frame", po::bool_switch(), "world-aligned local maps (default: rotated with the heading)")
+            ("map-offset", po::value<std::string>()->value_name("M"),
+             "the local maps' centre M metres ahead of the robot along its heading, 0 to half the window "
+             "(default 0)")
+            ("heuristic-cap", po::value<std::string>()->value_name("S"),
+             "the heuristic state feature saturates at S seconds, up to 1e6 (default 20)")
             ("max-samples", po::value<std::string>()->value_name("N"),
              "stop after the world in which the samples in DIR's shards of the range reach N (whole worlds only, "
              "so a shard always holds its entire world)")
@@ -76,8 +82,8 @@ namespace ompl_dirt::collect_tool
         {
             line.merge = cli::requireNonEmpty("merge", *merge, "file name");
             for (const char *flag :
-                 {"out", "worlds", "seed", "iterations", "candidates", "map-size", "map-resolution", "max-samples",
-                  "shard"})
+                 {"out", "worlds", "seed", "iterations", "candidates", "map-size", "map-resolution", "map-offset",
+                  "heuristic-cap", "max-samples", "shard"})
                 if (vm.count(flag))
                     throw UsageError(std::string("--merge takes input files, not --") + flag);
             if (vm["world-frame"].as<bool>())
@@ -111,6 +117,15 @@ namespace ompl_dirt::collect_tool
         if (const auto resolution = text("map-resolution"))
             line.collect.maps.resolution = cli::parsePositiveNumber("map-resolution", *resolution, 100.0);
         line.collect.maps.robotFrame = !vm["world-frame"].as<bool>();
+        if (const auto offset = text("map-offset"))
+        {
+            // Parsed against a hair over half the window, so that the half window as printed passes, then clamped.
+            const double halfWindow = 0.5 * line.collect.maps.size * line.collect.maps.resolution;
+            line.collect.maps.forwardOffset =
+                std::min(cli::parseNumberInRange("map-offset", *offset, 0.0, halfWindow * (1 + 1e-12)), halfWindow);
+        }
+        if (const auto cap = text("heuristic-cap"))
+            line.collect.maps.heuristicCap = cli::parsePositiveNumber("heuristic-cap", *cap, 1e6);
         if (const auto maxSamples = text("max-samples"))
             line.collect.maxSamples =
                 cli::parseInteger("max-samples", *maxSamples, 1, std::numeric_limits<long long>::max());

@@ -26,7 +26,14 @@ namespace ompl_dirt
         using namespace binary_io;
 
         constexpr char kMagic[8] = {'O', 'D', 'I', 'R', 'T', 'D', 'S', '\0'};
-        constexpr std::size_t kHeaderBytes = 72;
+        constexpr std::size_t kHeaderBytesV1 = 72;  ///< format 1: no window offset, heuristic feature cap 20 s
+        constexpr std::size_t kHeaderBytes = 88;    ///< format 2 (written): + window offset, heuristic feature cap
+
+        /// The header's size in a file of format `version` (1 or 2).
+        std::size_t headerBytesOf(std::uint32_t version)
+        {
+            return version == 1 ? kHeaderBytesV1 : kHeaderBytes;
+        }
         constexpr std::size_t kVersionEnd = 12;     ///< magic and format version: enough to reject other versions
         constexpr std::size_t kCountOffset = 64;    ///< the sample count, patched by commit()
         constexpr std::size_t kFileBuffer = 1 << 20;
@@ -52,7 +59,7 @@ namespace ompl_dirt
         void encodeHeader(const DatasetHeader &h, std::uint64_t count, unsigned char *out)
         {
             std::memcpy(out, kMagic, sizeof kMagic);
-            putU32(out + 8, h.formatVersion);
+            putU32(out + 8, DatasetHeader::kFormatVersion);  // always this build's layout
             putU32(out + 12, h.maps.size);
             putF64(out + 16, h.maps.resolution);
             putU32(out + 24, h.maps.robotFrame ? 1 : 0);
@@ -64,14 +71,16 @@ namespace ompl_dirt
             putF64(out + 48, h.propagationStep);
             putF64(out + 56, h.maxAcceleration);
             putU64(out + kCountOffset, count);
+            putF64(out + 72, h.maps.forwardOffset);
+            putF64(out + 80, h.maps.heuristicCap);
         }
 
         /// The first field of the header that makes no sense, or an empty string.
         std::string headerProblem(const DatasetHeader &h)
         {
-            if (h.formatVersion != DatasetHeader::kFormatVersion)
-                return "format version " + std::to_string(h.formatVersion) + " (this build writes and reads version " +
-                       std::to_string(DatasetHeader::kFormatVersion) + ")";
+            if (h.formatVersion != 1 && h.formatVersion != DatasetHeader::kFormatVersion)
+                return "format version " + std::to_string(h.formatVersion) + " (this build writes version " +
+                       std::to_string(DatasetHeader::kFormatVersion) + " and reads versions 1 and 2)";
             try
             {
                 h.maps.validate();
@@ -151,11 +160,13 @@ namespace ompl_dirt
                                " bytes)");
             DatasetHeader &h = opened.header;
             h.formatVersion = getU32(bytes + 8);
-            if (h.formatVersion != DatasetHeader::kFormatVersion)
-                fail(path, "data format version " + std::to_string(h.formatVersion) + ", but this build reads only version " +
+            if (h.formatVersion != 1 && h.formatVersion != DatasetHeader::kFormatVersion)
+                fail(path, "data format version " + std::to_string(h.formatVersion) +
+                               ", but this build reads only versions 1 and " +
                                std::to_string(DatasetHeader::kFormatVersion));
-            if (got < kHeaderBytes)
-                fail(path, "truncated header (" + std::to_string(got) + " of " + std::to_string(kHeaderBytes) +
+            const std::size_t headerBytes = headerBytesOf(h.formatVersion);
+            if (got < headerBytes)
+                fail(path, "truncated header (" + std::to_string(got) + " of " + std::to_string(headerBytes) +
                                " bytes)");
             h.maps.size = getU32(bytes + 12);
             h.maps.resolution = getF64(bytes + 16);
@@ -168,6 +179,12 @@ namespace ompl_dirt
             h.propagationStep = getF64(bytes + 48);
             h.maxAcceleration = getF64(bytes + 56);
             h.sampleCount = getU64(bytes + kCountOffset);
+            // Format 1 files are read as format 2 with its defaults: the window centred on the robot, the
+            // heuristic feature capped at 20 s.
+            h.maps.forwardOffset = h.formatVersion == 1 ? 0.0 : getF64(bytes + 72);
+            h.maps.heuristicCap = h.formatVersion == 1 ? 20.0 : getF64(bytes + 80);
+            if (std::fseek(opened.file.get(), static_cast<long>(headerBytes), SEEK_SET) != 0)
+                fail(path, "cannot seek to the first sample: " + systemError(errno));
             if (frame > 1)
                 fail(path, "corrupt header: map frame flag " + std::to_string(frame) + " is neither 0 nor 1");
             const std::string problem = headerProblem(h);
@@ -175,11 +192,11 @@ namespace ompl_dirt
                 fail(path, "corrupt header: " + problem);
 
             const std::uint64_t sampleBytes = bytesPerSample(h);
-            const std::uint64_t payload = static_cast<std::uint64_t>(size) - kHeaderBytes;
+            const std::uint64_t payload = static_cast<std::uint64_t>(size) - headerBytes;
             const std::string counted = std::to_string(h.sampleCount) + " samples of " + std::to_string(sampleBytes) +
                                         " bytes";
             if (h.sampleCount > payload / sampleBytes)
-                fail(path, "truncated: the header counts " + counted + " after its " + std::to_string(kHeaderBytes) +
+                fail(path, "truncated: the header counts " + counted + " after its " + std::to_string(headerBytes) +
                                " bytes, but the file has " + std::to_string(size) + " bytes");
             if (payload != h.sampleCount * sampleBytes)
             {
@@ -245,6 +262,10 @@ namespace ompl_dirt
         if (a.maps.robotFrame != b.maps.robotFrame)
             return std::string("map frame ") + (a.maps.robotFrame ? "robot" : "world") + " vs " +
                    (b.maps.robotFrame ? "robot" : "world");
+        if (a.maps.forwardOffset != b.maps.forwardOffset)
+            return "map forward offset " + text(a.maps.forwardOffset, b.maps.forwardOffset);
+        if (a.maps.heuristicCap != b.maps.heuristicCap)
+            return "heuristic feature cap " + text(a.maps.heuristicCap, b.maps.heuristicCap);
         if (a.stateFeatures != b.stateFeatures)
             return "state feature count " + text(a.stateFeatures, b.stateFeatures);
         if (a.setSize != b.setSize)

@@ -15,8 +15,8 @@ namespace ompl_dirt
         constexpr std::uint32_t kMaxMapSize = 256;
         /// A raster beyond this many cells (256 MB) is a configuration mistake, not a world.
         constexpr double kMaxRasterCells = 256.0 * 1024.0 * 1024.0;
-        /// The state feature's heuristic saturates here (s): beyond it the network only needs "far".
-        constexpr double kHeuristicFeatureCap = 20.0;
+        /// A heuristic cap beyond this (s) is a mistake: the feature would be 0 everywhere.
+        constexpr double kMaxHeuristicCap = 1e6;
     }  // namespace
 
     void LocalMapParameters::validate() const
@@ -27,6 +27,13 @@ namespace ompl_dirt
         if (!(std::isfinite(resolution) && resolution > 0.0))
             throw std::invalid_argument("LocalMapParameters: resolution must be finite and > 0, got " +
                                         std::to_string(resolution));
+        if (!(forwardOffset >= 0.0 && forwardOffset <= 0.5 * size * resolution))
+            throw std::invalid_argument("LocalMapParameters: the forward offset must be 0 to half the window (" +
+                                        std::to_string(0.5 * size * resolution) + " m), got " +
+                                        std::to_string(forwardOffset));
+        if (!(heuristicCap > 0.0 && heuristicCap <= kMaxHeuristicCap))
+            throw std::invalid_argument("LocalMapParameters: the heuristic cap must be > 0 and at most 1e6 s, got " +
+                                        std::to_string(heuristicCap));
     }
 
     std::string describeLocalMaps(const LocalMapParameters &maps)
@@ -34,6 +41,8 @@ namespace ompl_dirt
         std::ostringstream out;
         out << maps.size << "x" << maps.size << " cells of " << maps.resolution << " m, "
             << (maps.robotFrame ? "robot" : "world") << " frame";
+        if (maps.forwardOffset != 0.0) out << ", centred " << maps.forwardOffset << " m ahead";
+        if (maps.heuristicCap != 20.0) out << ", heuristic feature capped at " << maps.heuristicCap << " s";
         return out.str();
     }
 
@@ -91,10 +100,14 @@ namespace ompl_dirt
         const double s = parameters_.robotFrame ? std::sin(state.theta) : 0.0;
         const double h0 = heuristicAt(state.x, state.y);
         const double half = 0.5 * static_cast<double>(n);
+        // The window's centre: forwardOffset ahead along the heading, in either frame.
+        const double offset = parameters_.forwardOffset;
+        const double centreX = offset == 0.0 ? state.x : state.x + offset * std::cos(state.theta);
+        const double centreY = offset == 0.0 ? state.y : state.y + offset * std::sin(state.theta);
         for (std::uint32_t i = 0; i < n; ++i)
         {
             const double forward = (static_cast<double>(i) + 0.5 - half) * resolution;
-            const double rowX = state.x + c * forward, rowY = state.y + s * forward;
+            const double rowX = centreX + c * forward, rowY = centreY + s * forward;
             float *occupancyRow = occupancy + static_cast<std::size_t>(i) * n;
             float *heuristicRow = heuristic + static_cast<std::size_t>(i) * n;
             for (std::uint32_t j = 0; j < n; ++j)
@@ -123,7 +136,7 @@ namespace ompl_dirt
         features[1] = static_cast<float>(state.vRight / topSpeed_);
         features[2] = static_cast<float>(bearingCos);
         features[3] = static_cast<float>(bearingSin);
-        features[4] = static_cast<float>(std::min(heuristicAt(state.x, state.y), kHeuristicFeatureCap) /
-                                         kHeuristicFeatureCap);
+        const double cap = parameters_.heuristicCap;
+        features[4] = static_cast<float>(std::min(heuristicAt(state.x, state.y), cap) / cap);
     }
 }  // namespace ompl_dirt

@@ -72,6 +72,12 @@ namespace ompl_dirt
     {
         requireRange("map_size", maps.size, 1, 256);
         requirePositiveFinite("map_resolution", maps.resolution);
+        if (!(maps.forwardOffset >= 0.0 && maps.forwardOffset <= 0.5 * maps.size * maps.resolution))
+            throw std::invalid_argument("map_forward_offset " + shortestDecimal(maps.forwardOffset) +
+                                        " is not from 0 to half the window");
+        requirePositiveFinite("heuristic_cap", maps.heuristicCap);
+        if (maps.heuristicCap > 1e6)
+            throw std::invalid_argument("heuristic_cap is " + shortestDecimal(maps.heuristicCap) + ", must be <= 1e6");
         requireRange("state_features", stateFeatures, 1, kMaxStateFeatures);
         requireRange("set_size", setSize, 1, kMaxSetSize);
         requireRange("min_steps", minSteps, 1, std::numeric_limits<std::uint32_t>::max());
@@ -221,6 +227,8 @@ namespace ompl_dirt
         h << "map_size " << c.maps.size << '\n';
         h << "map_resolution " << shortestDecimal(c.maps.resolution) << '\n';
         h << "map_frame " << (c.maps.robotFrame ? "robot" : "world") << '\n';
+        h << "map_forward_offset " << shortestDecimal(c.maps.forwardOffset) << '\n';
+        h << "heuristic_cap " << shortestDecimal(c.maps.heuristicCap) << '\n';
         h << "min_steps " << c.minSteps << '\n';
         h << "max_steps " << c.maxSteps << '\n';
         h << "propagation_step " << shortestDecimal(c.propagationStep) << '\n';
@@ -327,15 +335,17 @@ namespace ompl_dirt
             return lines;
         }
 
-        /// The first header line must be this build's "format_version <n>".
-        void checkFormatVersion(const std::vector<std::string> &lines, const HeaderParser &p)
+        /// The first header line must be "format_version <n>" with a version this build reads (1 or 2); returns it.
+        std::uint32_t checkFormatVersion(const std::vector<std::string> &lines, const HeaderParser &p)
         {
             if (lines.empty() || lines[0].compare(0, 15, "format_version ") != 0)
                 p.fail("the second line must be 'format_version <n>'");
             const std::uint32_t version = p.unsignedValue("format_version", lines[0].substr(15));
-            if (version != ManeuverNetworkModel::kFormatVersion)
-                p.fail("unsupported model format version " + std::to_string(version) + " (this build reads version " +
-                       std::to_string(ManeuverNetworkModel::kFormatVersion) + ")");
+            if (version != 1 && version != ManeuverNetworkModel::kFormatVersion)
+                p.fail("unsupported model format version " + std::to_string(version) +
+                       " (this build reads versions 1 and " + std::to_string(ManeuverNetworkModel::kFormatVersion) +
+                       ")");
+            return version;
         }
 
         /// Sorts the lines after the version into comments, keys (each once, all before the tensor list) and
@@ -425,7 +435,9 @@ namespace ompl_dirt
         };
 
         /// The configuration keys, each checked, then the configuration as a whole (ModelConfig::validate()).
-        ModelConfig parseConfig(KeyReader keys, const HeaderParser &p)
+        /// Format 1 has no map_forward_offset and heuristic_cap keys: its window is centred on the robot and its
+        /// heuristic feature capped at 20 s (LocalMapParameters' defaults).
+        ModelConfig parseConfig(KeyReader keys, const HeaderParser &p, std::uint32_t version)
         {
             ModelConfig c;
             const std::string arch = keys.word("architecture");
@@ -443,6 +455,11 @@ namespace ompl_dirt
             if (frame != "robot" && frame != "world")
                 p.fail("map_frame '" + frame + "' is not 'robot' or 'world'");
             c.maps.robotFrame = frame == "robot";
+            if (version >= 2)
+            {
+                c.maps.forwardOffset = keys.doubleValue("map_forward_offset");
+                c.maps.heuristicCap = keys.doubleValue("heuristic_cap");
+            }
             c.minSteps = keys.unsignedValue("min_steps");
             c.maxSteps = keys.unsignedValue("max_steps");
             c.propagationStep = keys.doubleValue("propagation_step");
@@ -524,12 +541,12 @@ namespace ompl_dirt
         const HeaderParser p(source);
         std::size_t dataStart = 0;
         const std::vector<std::string> lines = headerLines(bytes, p, dataStart);
-        checkFormatVersion(lines, p);
+        const std::uint32_t version = checkFormatVersion(lines, p);
         HeaderSections header = splitHeader(lines, p);
 
         ManeuverNetworkModel model;
         model.comments = std::move(header.comments);
-        model.config = parseConfig(KeyReader(std::move(header.values), p), p);
+        model.config = parseConfig(KeyReader(std::move(header.values), p), p, version);
         const std::size_t values = checkTensorShapes(header.declared, model.config, p);
         model.tensors = readTensors(bytes, dataStart, model.config.tensorSpecs(), values, p);
         try

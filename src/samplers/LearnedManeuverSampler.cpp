@@ -30,12 +30,6 @@ namespace ompl_dirt
             return out.str();
         }
 
-        std::string mapsText(const LocalMapParameters &p)
-        {
-            return std::to_string(p.size) + "x" + std::to_string(p.size) + " cells of " + number(p.resolution) +
-                   " m, " + (p.robotFrame ? "robot" : "world") + " frame";
-        }
-
         [[noreturn]] void mismatch(const std::string &problem)
         {
             throw ompl::Exception("LearnedManeuverSampler: the model does not fit the problem: " + problem);
@@ -89,7 +83,8 @@ namespace ompl_dirt
             mismatch("it takes " + std::to_string(c.stateFeatures) + " state features, this build extracts " +
                      std::to_string(kStateFeatureCount));
         if (options.requiredMaps && *options.requiredMaps != c.maps)
-            mismatch("its local maps are " + mapsText(c.maps) + ", required are " + mapsText(*options.requiredMaps));
+            mismatch("its local maps are " + describeLocalMaps(c.maps) + ", required are " +
+                     describeLocalMaps(*options.requiredMaps));
         try
         {
             c.maps.validate();
@@ -122,8 +117,8 @@ namespace ompl_dirt
             throw ompl::Exception("LearnedManeuverSampler: needs a local map extractor");
         checkLearnedModel(*si, *model, options);
         if (maps_->parameters() != model->config.maps)
-            mismatch("its local maps are " + mapsText(model->config.maps) + ", the extractor's are " +
-                     mapsText(maps_->parameters()));
+            mismatch("its local maps are " + describeLocalMaps(model->config.maps) + ", the extractor's are " +
+                     describeLocalMaps(maps_->parameters()));
         const ModelConfig &c = network_.config();
         features_.assign(c.stateFeatures, 0.0f);
         occupancy_.assign(c.mapCells(), 0.0f);
@@ -199,6 +194,10 @@ namespace ompl_dirt
         // Window coordinates of a world offset: along the start heading (robot frame) or world x and y.
         const double cosine = maps.robotFrame ? std::cos(start.theta) : 1.0;
         const double sine = maps.robotFrame ? std::sin(start.theta) : 0.0;
+        // The window centre's offset in window coordinates: straight ahead in the robot frame, along the heading
+        // in world coordinates for a world-aligned window.
+        const double forwardShift = maps.robotFrame ? maps.forwardOffset : maps.forwardOffset * std::cos(start.theta);
+        const double leftShift = maps.robotFrame ? 0.0 : maps.forwardOffset * std::sin(start.theta);
         const ompl::control::StatePropagator &propagator = *si_->getStatePropagator();
         const double step = si_->getPropagationStepSize();
         const unsigned int steps = std::min(maneuver.steps, si_->getMaxControlDuration());
@@ -209,8 +208,9 @@ namespace ompl_dirt
             std::swap(rollout_[0], rollout_[1]);
             const TreadedState p = TreadedStateSpace::read(rollout_[0]);
             if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.theta)) return true;
+            // Offsets from the window's centre, which lies forwardOffset ahead of the start along its heading.
             const double dx = p.x - start.x, dy = p.y - start.y;
-            const double forward = cosine * dx + sine * dy, left = -sine * dx + cosine * dy;
+            const double forward = cosine * dx + sine * dy - forwardShift, left = -sine * dx + cosine * dy - leftShift;
             if (std::abs(forward) >= halfWindow || std::abs(left) >= halfWindow)
                 return false;  // beyond the window o_local knows nothing
             const auto index = [&maps](double offset) {

@@ -114,14 +114,14 @@ if(CMAKE_SCRIPT_MODE_FILE)
         if(NOT dir_hash STREQUAL list_hash)
             message(FATAL_ERROR "merging the directory and the listed files differ\n${tool_report}")
         endif()
-        # One 72-byte header; the samples of all shards.
+        # One 88-byte header; the samples of all shards.
         set(shard_bytes 0)
         foreach(world 3 4 5)
             file(SIZE "${WORK_DIR}/data/shard_2_${world}.ods" size)
-            math(EXPR shard_bytes "${shard_bytes} + ${size} - 72")
+            math(EXPR shard_bytes "${shard_bytes} + ${size} - 88")
         endforeach()
         file(SIZE "${WORK_DIR}/listed.ods" merged_size)
-        math(EXPR expected_size "${shard_bytes} + 72")
+        math(EXPR expected_size "${shard_bytes} + 88")
         if(NOT merged_size EQUAL expected_size)
             message(FATAL_ERROR "merged file has ${merged_size} bytes, the shards' samples ${expected_size}")
         endif()
@@ -135,6 +135,12 @@ if(CMAKE_SCRIPT_MODE_FILE)
         if(EXISTS "${WORK_DIR}/mixed.ods" OR EXISTS "${WORK_DIR}/mixed.ods.partial")
             message(FATAL_ERROR "a failed merge left a file\n${tool_report}")
         endif()
+        # A window centred ahead and another heuristic cap are recorded: such shards do not mix with the others.
+        run_tool(collect_ahead EXIT 0 ARGS --out ahead --worlds 3:4 --seed 2 ${tiny} --world-frame --map-size 8
+                 --map-offset 0.5 --heuristic-cap 60 --quiet)
+        run_tool(merge_ahead EXIT 2 ARGS --merge ahead.ods data/shard_2_3.ods ahead/shard_2_3.ods)
+        expect_match("${tool_error}" "^ompl_dirt_collect: error: ahead/shard_2_3\\.ods: header disagrees[^\n]*map forward offset 0 vs 0\\.5\n$"
+                     "merge across window offsets")
     elseif(MODE STREQUAL "kill")
         set(settings --worlds 0:6 --seed 4 --iterations 2000 --candidates 100 --quiet)
         set(collection --out data ${settings})
@@ -205,6 +211,14 @@ ompl_dirt_collect_usage_test(bad_candidates "--candidates: 'many'" ARGS --out da
 ompl_dirt_collect_usage_test(big_map "--map-size: '300' is not an integer from 1 to 256"
                              ARGS --out data --worlds 0:1 --map-size 300)
 ompl_dirt_collect_usage_test(bad_resolution "--map-resolution: '-0.5'" ARGS --out data --worlds 0:1 --map-resolution -0.5)
+ompl_dirt_collect_usage_test(far_map_offset "--map-offset: '2\\.5' is not a number from 0 to 2"
+                             ARGS --out data --worlds 0:1 --map-offset 2.5)
+ompl_dirt_collect_usage_test(negative_map_offset "--map-offset: '-1' is not a number from 0 to 2"
+                             ARGS --out data --worlds 0:1 --map-offset -1)
+ompl_dirt_collect_usage_test(zero_heuristic_cap "--heuristic-cap: '0' is not a number > 0"
+                             ARGS --out data --worlds 0:1 --heuristic-cap 0)
+ompl_dirt_collect_usage_test(merge_with_offset "--merge takes input files, not --map-offset"
+                             ARGS --merge out.ods in.ods --map-offset 1)
 ompl_dirt_collect_usage_test(zero_max_samples "--max-samples: '0'" ARGS --out data --worlds 0:1 --max-samples 0)
 ompl_dirt_collect_usage_test(unknown_flag "no-such-flag" ARGS --out data --worlds 0:1 --no-such-flag)
 ompl_dirt_collect_usage_test(out_is_a_file "--out: 'text\\.ods' exists and is not a directory" SETUP text_file

@@ -25,23 +25,29 @@ using namespace ompl_dirt;
 namespace
 {
     /// The start (0, 0) facing +x at 0.7 m/s, and a wall from x = 0.5 to 1.0 m, y from -2 to 2 m: at that speed
-    /// the vehicle is in the wall within a second whatever it does (accelerations of at most 0.2 m/s^2).
-    World wallAhead()
+    /// the vehicle is in the wall within a second whatever it does (accelerations of at most 0.2 m/s^2). Turned a
+    /// quarter to the left: facing +y, the wall from y = 0.5 to 1.0 m.
+    World wallAhead(bool turned = false)
     {
         World world;
         world.name = "wall_ahead";
         world.startVLeft = world.startVRight = 0.7;
-        world.obstacles.push_back({{0.75, 0}, 0.5, 4, 0});
+        world.obstacles.push_back(turned ? OrientedBox{{0, 0.75}, 4, 0.5, 0} : OrientedBox{{0.75, 0}, 0.5, 4, 0});
         return world;
     }
 
     struct ScreenFixture
     {
-        explicit ScreenFixture(LearnedMode mode) : problem(wallAhead())
+        /// `forwardOffset`, `robotFrame`: the model's window (LocalMapParameters); `turned`: wallAhead(turned).
+        explicit ScreenFixture(LearnedMode mode, double forwardOffset = 0, bool robotFrame = true,
+                               bool turned = false)
+          : problem(wallAhead(turned)), turned(turned)
         {
             ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
             ModelConfig config;
             config.architecture = NetworkArchitecture::FC;
+            config.maps.forwardOffset = forwardOffset;
+            config.maps.robotFrame = robotFrame;
             model = std::make_shared<const ManeuverNetworkModel>(randomModel(config, 11));
             for (bool screen : {false, true})
             {
@@ -76,8 +82,8 @@ namespace
             return set;
         }
 
-        /// The largest x any point of the 0.9 m x 0.6 m body reaches (at its corners) in the steps of `maneuver`
-        /// (a_l, a_r, steps) from the last state sampled, while its position is within 2 m (the window) of the start.
+        /// The largest x (y when turned) any point of the 0.9 m x 0.6 m body reaches (at its corners) in the steps
+        /// of `maneuver` (a_l, a_r, steps) from the last state sampled, while its position is within 2 m of the start.
         double reach(const std::array<double, 3> &maneuver)
         {
             const auto &si = problem.spaceInformation();
@@ -94,7 +100,8 @@ namespace
                 std::swap(a, b);
                 const TreadedState p = TreadedStateSpace::read(a);
                 if (std::abs(p.x) >= 2 || std::abs(p.y) >= 2) break;
-                most = std::max(most, p.x + 0.45 * std::abs(std::cos(p.theta)) + 0.3 * std::abs(std::sin(p.theta)));
+                const double along = turned ? p.y : p.x, heading = turned ? p.theta - M_PI_2 : p.theta;
+                most = std::max(most, along + 0.45 * std::abs(std::cos(heading)) + 0.3 * std::abs(std::sin(heading)));
             }
             si->freeControl(control);
             si->freeState(a);
@@ -103,6 +110,7 @@ namespace
         }
 
         TreadedVehicleProblem problem;
+        bool turned;
         std::shared_ptr<const ManeuverNetworkModel> model;
         std::vector<std::unique_ptr<LearnedManeuverSampler>> samplers;  ///< unscreened, screened
         std::array<oc::Control *, 5> controls{};
@@ -110,6 +118,8 @@ namespace
         ob::State *state = nullptr;
     };
 }  // namespace
+
+void expectWallMembersScreened(double offset, bool robotFrame, bool turned);
 
 TEST(CollisionScreenTest, NamesTheScreenedSamplers)
 {
@@ -140,10 +150,22 @@ TEST(CollisionScreenTest, FacingFreeSpaceTheSetIsTheUnscreenedOne)
 
 TEST(CollisionScreenTest, MembersThatRunIntoTheWallBecomeRandomAndComeLast)
 {
-    ScreenFixture f(LearnedMode::All);
-    const auto plain = f.sample(*f.samplers[0], 0);
+    // Centred on the robot, and centred 1.5 m ahead (the wall's cells are in both windows, with an edge at 0.5 m);
+    // and a world-aligned window 1.5 m ahead of a robot facing +y, whose centre moves along y, not x.
+    expectWallMembersScreened(0.0, true, false);
+    expectWallMembersScreened(1.5, true, false);
+    expectWallMembersScreened(1.5, false, true);
+}
+
+void expectWallMembersScreened(double offset, bool robotFrame, bool turned)
+{
+    SCOPED_TRACE("window offset " + std::to_string(offset) + (robotFrame ? ", robot frame" : ", world frame") +
+                 (turned ? ", facing +y" : ", facing +x"));
+    ScreenFixture f(LearnedMode::All, offset, robotFrame, turned);
+    const double towardsWall = turned ? M_PI_2 : 0.0;
+    const auto plain = f.sample(*f.samplers[0], towardsWall);
     EXPECT_EQ(f.samplers[0]->informedMembers(5), 5u) << "without the screen every network member is informed";
-    const auto screened = f.sample(*f.samplers[1], 0);
+    const auto screened = f.sample(*f.samplers[1], towardsWall);
     ASSERT_EQ(screened.size(), 5u);
     const std::size_t informed = f.samplers[1]->informedMembers(5);
     EXPECT_EQ(informed + f.samplers[1]->screenedOut(), 5u);

@@ -160,14 +160,17 @@ TEST_F(DatasetTest, RoundTripIsExact)
 
 TEST_F(DatasetTest, ByteLayoutIsTheDocumentedOne)
 {
-    // docs/learning.md, "Data files": magic, version at 8, ..., count at 64, samples from 72, little-endian.
-    const DatasetHeader header = smallHeader();
+    // docs/learning.md, "Data files": magic, version at 8, ..., count at 64, window offset at 72, heuristic cap at
+    // 80, samples from 88, little-endian.
+    DatasetHeader header = smallHeader();
+    header.maps.forwardOffset = 0.75;
+    header.maps.heuristicCap = 60;
     auto samples = randomSamples(header, 2, 2);
     samples[0].state[0] = 1.0f;  // 0x3f800000
     writeFile(path("a.ods"), header, samples);
     const std::vector<unsigned char> bytes = readBytes(path("a.ods"));
     const std::size_t sampleBytes = 4 * (header.stateFeatures + 2 * 16 + 3 * 3);
-    ASSERT_EQ(bytes.size(), 72 + 2 * sampleBytes);
+    ASSERT_EQ(bytes.size(), 88 + 2 * sampleBytes);
     EXPECT_EQ(std::memcmp(bytes.data(), "ODIRTDS\0", 8), 0);
     const auto u32 = [&bytes](std::size_t at) {
         return bytes[at] | bytes[at + 1] << 8 | bytes[at + 2] << 16 | static_cast<std::uint32_t>(bytes[at + 3]) << 24;
@@ -180,7 +183,7 @@ TEST_F(DatasetTest, ByteLayoutIsTheDocumentedOne)
         std::memcpy(&v, &bits, 8);
         return v;
     };
-    EXPECT_EQ(u32(8), 1u);    // format version
+    EXPECT_EQ(u32(8), 2u);    // format version
     EXPECT_EQ(u32(12), 4u);   // map size
     EXPECT_EQ(f64(16), 0.5);  // map resolution
     EXPECT_EQ(u32(24), 0u);   // robot frame
@@ -193,7 +196,9 @@ TEST_F(DatasetTest, ByteLayoutIsTheDocumentedOne)
     EXPECT_EQ(f64(56), 0.3);
     EXPECT_EQ(u32(64), 2u);   // sample count, low half
     EXPECT_EQ(u32(68), 0u);
-    EXPECT_EQ(u32(72), 0x3f800000u);  // first value of the first sample
+    EXPECT_EQ(f64(72), 0.75);         // window offset
+    EXPECT_EQ(f64(80), 60.0);         // heuristic cap
+    EXPECT_EQ(u32(88), 0x3f800000u);  // first value of the first sample
 }
 
 TEST_F(DatasetTest, ReadDatasetsConcatenatesInOrder)
@@ -305,9 +310,64 @@ TEST_F(DatasetTest, OtherFormatVersionIsAnError)
     const DatasetHeader header = smallHeader();
     writeFile(path("a.ods"), header, randomSamples(header, 2, 9));
     std::vector<unsigned char> bytes = readBytes(path("a.ods"));
-    bytes[8] = 2;  // format version 2, little-endian
+    bytes[8] = 3;  // format version 3, little-endian
     writeBytes(path("a.ods"), bytes);
-    expectError({path("a.ods")}, path("a.ods"), "version 2");
+    expectError({path("a.ods")}, path("a.ods"), "version 3");
+}
+
+TEST_F(DatasetTest, TheWindowOffsetAndTheHeuristicCapAreRecorded)
+{
+    DatasetHeader header = smallHeader();
+    header.maps.forwardOffset = 0.75;
+    header.maps.heuristicCap = 60;
+    const auto samples = randomSamples(header, 3, 4);
+    writeFile(path("a.ods"), header, samples);
+    const DatasetHeader read = readDatasetHeader(path("a.ods"));
+    EXPECT_EQ(read.formatVersion, 2u);
+    EXPECT_EQ(read.maps.forwardOffset, 0.75);
+    EXPECT_EQ(read.maps.heuristicCap, 60.0);
+    const Dataset data = readDatasets({path("a.ods")});
+    for (std::size_t k = 0; k < samples.size(); ++k)
+        expectSample(data, k, samples[k]);
+
+    // Files of other offsets or caps are not read together.
+    DatasetHeader other = header;
+    other.maps.forwardOffset = 0;
+    EXPECT_EQ(datasetHeaderDifference(header, other), "map forward offset 0.75 vs 0");
+    other = header;
+    other.maps.heuristicCap = 20;
+    EXPECT_EQ(datasetHeaderDifference(header, other), "heuristic feature cap 60 vs 20");
+    writeFile(path("b.ods"), other, randomSamples(other, 2, 5));
+    expectError({path("a.ods"), path("b.ods")}, path("b.ods"), "heuristic feature cap 60 vs 20");
+}
+
+TEST_F(DatasetTest, FormatOneFilesAreReadWithTheirWindowAndCap)
+{
+    // A format 1 file: the format 2 layout without its last 16 header bytes (offset, cap), version 1.
+    const DatasetHeader header = smallHeader();
+    const auto samples = randomSamples(header, 5, 6);
+    writeFile(path("v2.ods"), header, samples);
+    std::vector<unsigned char> bytes = readBytes(path("v2.ods"));
+    bytes[8] = 1;
+    bytes.erase(bytes.begin() + 72, bytes.begin() + 88);
+    writeBytes(path("v1.ods"), bytes);
+
+    const DatasetHeader read = readDatasetHeader(path("v1.ods"));
+    EXPECT_EQ(read.formatVersion, 1u);
+    EXPECT_EQ(read.maps, header.maps) << "offset 0 and cap 20 s, format 2's defaults";
+    EXPECT_EQ(read.sampleCount, 5u);
+    const Dataset data = readDatasets({path("v1.ods"), path("v2.ods")});
+    ASSERT_EQ(data.header.sampleCount, 10u);
+    for (std::size_t k = 0; k < samples.size(); ++k)
+    {
+        expectSample(data, k, samples[k]);
+        expectSample(data, k + 5, samples[k]);
+    }
+
+    // A format 1 header cut short is truncated at its own length, 72 bytes.
+    bytes.resize(60);
+    writeBytes(path("short.ods"), bytes);
+    expectError({path("short.ods")}, path("short.ods"), "truncated header (60 of 72 bytes)");
 }
 
 TEST_F(DatasetTest, UncommittedFileIsAnError)
@@ -327,8 +387,8 @@ TEST_F(DatasetTest, NonFiniteValuesAreAnError)
     const DatasetHeader header = smallHeader();
     writeFile(path("a.ods"), header, randomSamples(header, 3, 16));
     std::vector<unsigned char> bytes = readBytes(path("a.ods"));
-    const std::size_t sampleBytes = (bytes.size() - 72) / 3;
-    const std::size_t nanAt = 72 + 2 * sampleBytes + 8;  // sample 2, its third state feature
+    const std::size_t sampleBytes = (bytes.size() - 88) / 3;
+    const std::size_t nanAt = 88 + 2 * sampleBytes + 8;  // sample 2, its third state feature
     bytes[nanAt] = 0x00, bytes[nanAt + 1] = 0x00, bytes[nanAt + 2] = 0xc0, bytes[nanAt + 3] = 0x7f;  // quiet NaN
     writeBytes(path("a.ods"), bytes);
     writeFile(path("b.ods"), header, randomSamples(header, 1, 17));

@@ -1,5 +1,6 @@
 #include "ompl_dirt/learning/LocalMaps.h"
 #include "ompl_dirt/world/RandomWorldGenerator.h"
+#include "ompl_dirt/world/TimeHeuristic.h"
 
 #include <gtest/gtest.h>
 
@@ -101,6 +102,63 @@ TEST(LocalMaps, ParametersAreValidated)
     EXPECT_THROW(LocalMapExtractor(emptyWorld(), LocalMapParameters{}, 0.0), std::invalid_argument);
     EXPECT_THROW(LocalMapExtractor(emptyWorld(), LocalMapParameters{}, kTopSpeed, 0.0), std::invalid_argument);
     EXPECT_TRUE((LocalMapParameters{16, 0.25, true} != LocalMapParameters{16, 0.25, false}));
+    // The robot stays in the window: an offset of at most half its side (2 m here), and a cap > 0.
+    EXPECT_NO_THROW((LocalMapParameters{16, 0.25, true, 2.0, 20}.validate()));
+    EXPECT_THROW((LocalMapParameters{16, 0.25, true, 2.01, 20}.validate()), std::invalid_argument);
+    EXPECT_THROW((LocalMapParameters{16, 0.25, true, -0.5, 20}.validate()), std::invalid_argument);  // ahead only
+    EXPECT_THROW((LocalMapParameters{16, 0.25, true, std::nan(""), 20}.validate()), std::invalid_argument);
+    EXPECT_THROW((LocalMapParameters{16, 0.25, true, 0, 0}.validate()), std::invalid_argument);
+    EXPECT_THROW((LocalMapParameters{16, 0.25, true, 0, std::nan("")}.validate()), std::invalid_argument);
+    EXPECT_TRUE((LocalMapParameters{16, 0.25, true, 1, 20} != LocalMapParameters{16, 0.25, true}));
+    EXPECT_TRUE((LocalMapParameters{16, 0.25, true, 0, 60} != LocalMapParameters{16, 0.25, true}));
+    EXPECT_EQ(describeLocalMaps(LocalMapParameters{}), "16x16 cells of 0.25 m, robot frame");
+    EXPECT_EQ(describeLocalMaps(LocalMapParameters{16, 0.25, true, 1.5, 60}),
+              "16x16 cells of 0.25 m, robot frame, centred 1.5 m ahead, heuristic feature capped at 60 s");
+}
+
+TEST(LocalMaps, AForwardOffsetShiftsTheWindowAlongTheHeading)
+{
+    // The occupancy of the window centred 1 m ahead is that of the centred window of the robot moved 1 m ahead,
+    // at any heading and in both frames (a world-aligned window moves along the heading too, not along x).
+    const World world = generateRandomWorld(1, 0);
+    const std::vector<std::pair<bool, double>> cases = {{true, 0.0}, {true, 0.6}, {true, -2.2}, {false, 0.0},
+                                                        {false, 0.6}, {false, -2.2}};
+    for (const auto &[robotFrame, theta] : cases)
+    {
+        const LocalMapExtractor shifted(world, {16, 0.25, robotFrame, 1.0, 20}, kTopSpeed);
+        const LocalMapExtractor centred(world, {16, 0.25, robotFrame}, kTopSpeed);
+        const TreadedState s{4.0, 6.0, theta, 0, 0};
+        const TreadedState moved{s.x + std::cos(theta), s.y + std::sin(theta), theta, 0, 0};
+        std::vector<float> o1(256), h1(256), o2(256), h2(256);
+        shifted.extract(s, o1.data(), h1.data());
+        centred.extract(moved, o2.data(), h2.data());
+        EXPECT_EQ(o1, o2) << "robot frame " << robotFrame << ", theta " << theta;
+        // h_local stays relative to the robot, not to the window's centre: the two differ by h(moved) - h(robot).
+        const auto h = [&world](const TreadedState &p) {
+            return timeToGoalDisc({p.x, p.y}, world.goalCentre, world.goalRadius, kTopSpeed);
+        };
+        for (std::size_t k = 0; k < h1.size(); ++k)
+            ASSERT_NEAR(h1[k] - h2[k], h(moved) - h(s), 1e-4) << "cell " << k;
+        EXPECT_GT(std::count(o1.begin(), o1.end(), 1.0f), 0) << "a window with obstacles in it";
+        float f1[kStateFeatureCount], f2[kStateFeatureCount];
+        shifted.stateFeatures(s, f1);
+        centred.stateFeatures(s, f2);
+        EXPECT_EQ(std::vector<float>(f1, f1 + kStateFeatureCount), std::vector<float>(f2, f2 + kStateFeatureCount))
+            << "the state features do not depend on the window";
+    }
+}
+
+TEST(LocalMaps, TheHeuristicCapScalesTheLastStateFeature)
+{
+    LocalMapParameters capped;
+    capped.heuristicCap = 60;
+    const LocalMapExtractor extractor(emptyWorld(), capped, kTopSpeed);
+    float f[kStateFeatureCount];
+    // From (0, 0) the goal disc (20, 20), radius 0.5, is (28.28 - 0.5) / 0.7 = 39.7 s away: below 60 s, no longer
+    // saturated as at 20 s.
+    extractor.stateFeatures({0, 0, 0, 0, 0}, f);
+    EXPECT_NEAR(f[4], (std::hypot(20.0, 20.0) - 0.5) / 0.7 / 60.0, 1e-6);
+    EXPECT_LT(f[4], 1.0f);
 }
 
 TEST(LocalMaps, EmptyWorldIsFreeInsideBounds)

@@ -195,6 +195,23 @@ TEST(ModelFileTest, DefaultShapesAndSizes)
     EXPECT_EQ(config(NetworkArchitecture::Conv, 9).convSide(2), 3u);
 }
 
+TEST(ModelFileTest, FormatOneFilesLoadWithTheirWindowAndCap)
+{
+    ManeuverNetworkModel model = randomModel(config(NetworkArchitecture::FC), 1);
+    const std::string v2 = serializeModel(model);
+    std::string v1 = replaced(v2, "format_version 2\n", "format_version 1\n");
+    v1 = replaced(replaced(v1, "map_forward_offset 0\n", ""), "heuristic_cap 20\n", "");
+    const ManeuverNetworkModel loaded = parseModel(v1, "format1.model");
+    EXPECT_EQ(loaded.config.maps.forwardOffset, 0.0);
+    EXPECT_EQ(loaded.config.maps.heuristicCap, 20.0);
+    EXPECT_EQ(serializeModel(loaded), v2) << "read as format 2 with format 1's window and cap";
+
+    model.config.maps.forwardOffset = 1.25;
+    model.config.maps.heuristicCap = 60;
+    const ManeuverNetworkModel ahead = parseModel(serializeModel(model), "ahead.model");
+    EXPECT_EQ(ahead.config.maps, model.config.maps);
+}
+
 TEST(ModelFileTest, MalformedFilesAreRejectedWithTheirProblem)
 {
     const ManeuverNetworkModel model = randomModel(config(NetworkArchitecture::FC), 1);
@@ -202,9 +219,20 @@ TEST(ModelFileTest, MalformedFilesAreRejectedWithTheirProblem)
     ASSERT_EQ(loadError(good, "good.model"), "");
 
     EXPECT_NE(loadError("PK\x03\x04 not a model\n", "magic.model").find("bad magic"), std::string::npos);
-    EXPECT_NE(loadError(replaced(good, "format_version 1\n", "format_version 2\n"), "version.model")
-                  .find("unsupported model format version 2 (this build reads version 1)"),
+    EXPECT_NE(loadError(replaced(good, "format_version 2\n", "format_version 3\n"), "version.model")
+                  .find("unsupported model format version 3 (this build reads versions 1 and 2)"),
               std::string::npos);
+    // Format 2 keys: the window offset at most half the window (16 cells of 0.25 m: 2 m), a cap > 0.
+    EXPECT_NE(loadError(replaced(good, "map_forward_offset 0\n", "map_forward_offset 2.5\n"), "offset.model")
+                  .find("map_forward_offset 2.5 is not from 0 to half the window"),
+              std::string::npos);
+    EXPECT_NE(loadError(replaced(good, "heuristic_cap 20\n", "heuristic_cap 0\n"), "cap.model")
+                  .find("heuristic_cap is 0, must be finite and > 0"),
+              std::string::npos);
+    // Format 1 has neither key: given one, it is an unknown key.
+    const std::string format1 =
+        replaced(replaced(good, "format_version 2\n", "format_version 1\n"), "heuristic_cap 20\n", "");
+    EXPECT_NE(loadError(format1, "format1.model").find("unknown header key 'map_forward_offset'"), std::string::npos);
     EXPECT_NE(loadError(good.substr(0, good.size() - 10), "truncated.model").find("truncated"), std::string::npos);
     EXPECT_NE(loadError(good.substr(0, 200), "header.model").find("no 'end_header' line"), std::string::npos);
     EXPECT_NE(loadError(good + "xyz", "trailing.model").find("3 unexpected bytes"), std::string::npos);

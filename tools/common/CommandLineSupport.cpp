@@ -111,21 +111,37 @@ namespace ompl_dirt::cli
         badValue(flag, value, expected);
     }
 
+    namespace
+    {
+        /// All of `value` as a number, or NaN.
+        double wholeNumber(const std::string &value)
+        {
+            try
+            {
+                std::size_t used = 0;
+                const double parsed = std::stod(value, &used);
+                if (used == value.size()) return parsed;
+            }
+            catch (const std::exception &)
+            {
+            }
+            return std::numeric_limits<double>::quiet_NaN();
+        }
+    }  // namespace
+
     double parsePositiveNumber(const std::string &flag, const std::string &value, double max, const std::string &what)
     {
-        double parsed = std::numeric_limits<double>::quiet_NaN();
-        try
-        {
-            std::size_t used = 0;
-            parsed = std::stod(value, &used);
-            if (used != value.size())
-                parsed = std::numeric_limits<double>::quiet_NaN();
-        }
-        catch (const std::exception &)
-        {
-        }
+        const double parsed = wholeNumber(value);
         if (!(std::isfinite(parsed) && parsed > 0.0 && parsed <= max))
             badValue(flag, value, what + " > 0 and <= " + formatNumber(max));
+        return parsed;
+    }
+
+    double parseNumberInRange(const std::string &flag, const std::string &value, double min, double max)
+    {
+        const double parsed = wholeNumber(value);
+        if (!(std::isfinite(parsed) && parsed >= min && parsed <= max))
+            badValue(flag, value, "a number from " + formatNumber(min) + " to " + formatNumber(max));
         return parsed;
     }
 

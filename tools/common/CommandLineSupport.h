@@ -78,6 +78,9 @@ namespace ompl_dirt::cli
     double parsePositiveNumber(const std::string &flag, const std::string &value, double max,
                                const std::string &what = "a number");
 
+    /// A number from `min` to `max` that is all of `value`; else badValue(): "a number from <min> to <max>".
+    double parseNumberInRange(const std::string &flag, const std::string &value, double min, double max);
+
     /// The comma-separated names of `text` ("a,b"), each one of `known`: UsageError "--<flag>: unknown <what>
     /// '<name>' (expected a comma-separated list of <known>)" or "--<flag>: '<name>' is listed twice".
     std::vector<std::string> parseNameList(const std::string &flag, const std::string &text,

@@ -24,7 +24,9 @@ namespace ompl_dirt
     /// What every data file records about how its samples were made; readers check it.
     struct DatasetHeader
     {
-        static constexpr std::uint32_t kFormatVersion = 1;
+        /// The format written. Version 1 files (no window offset, heuristic feature cap 20 s) are read too, with
+        /// those values; formatVersion then says 1.
+        static constexpr std::uint32_t kFormatVersion = 2;
         std::uint32_t formatVersion = kFormatVersion;
         LocalMapParameters maps;
         std::uint32_t stateFeatures = kStateFeatureCount;

@@ -15,12 +15,20 @@ namespace ompl_dirt
         std::uint32_t size = 16;   ///< N: the maps are N x N cells
         double resolution = 0.25;  ///< cell size (m); the window spans size x resolution (4 m by default)
         bool robotFrame = true;    ///< window rotated with the heading (x forward, y left), else world-aligned
+        /// The window's centre lies this far ahead of the robot along its heading (m), so that it can cover where
+        /// a maneuver goes rather than where the robot has been. From 0 to half the window's side, so that the
+        /// robot stays in it. Format 1 data and model files have 0.
+        double forwardOffset = 0.0;
+        /// State feature 4 is min(h(robot), heuristicCap) / heuristicCap (s). Format 1 files have 20 s.
+        double heuristicCap = 20.0;
 
-        /// Throws std::invalid_argument for size 0 or > 256, or a non-positive resolution.
+        /// Throws std::invalid_argument for size 0 or > 256, a non-positive resolution, a forward offset that is not
+        /// from 0 to half the window, or a heuristic cap that is not > 0 and at most 1e6 s.
         void validate() const;
         bool operator==(const LocalMapParameters &o) const
         {
-            return size == o.size && resolution == o.resolution && robotFrame == o.robotFrame;
+            return size == o.size && resolution == o.resolution && robotFrame == o.robotFrame &&
+                   forwardOffset == o.forwardOffset && heuristicCap == o.heuristicCap;
         }
         bool operator!=(const LocalMapParameters &o) const
         {
@@ -28,7 +36,8 @@ namespace ompl_dirt
         }
     };
 
-    /// "16x16 cells of 0.25 m, robot frame".
+    /// "16x16 cells of 0.25 m, robot frame", with ", centred 1.5 m ahead" and ", heuristic feature capped at 60 s"
+    /// where they differ from format 1's values.
     std::string describeLocalMaps(const LocalMapParameters &maps);
 
     /// Number of state features the networks see (see stateFeatures()).
@@ -39,7 +48,8 @@ namespace ompl_dirt
     ///
     /// Cell (i, j), i = row (0 .. N-1), j = column, sits at the window offset
     ///   forward = (i + 0.5 - N/2) * resolution, left = (j + 0.5 - N/2) * resolution
-    /// from the robot position, along the heading (robotFrame) or along world x and y (world-aligned).
+    /// from the window's centre, along the heading (robotFrame) or along world x and y (world-aligned). The centre
+    /// lies forwardOffset ahead of the robot position along its heading.
     /// Points outside the world's bounds count as occupied.
     class LocalMapExtractor
     {
@@ -62,7 +72,7 @@ namespace ompl_dirt
         void extract(const TreadedState &state, float *occupancy, float *heuristic) const;
 
         /// The state features x_c, kStateFeatureCount values: v_left / v_max, v_right / v_max, cos and sin of
-        /// the goal bearing in the robot frame, and min(h(robot), 20 s) / 20 s.
+        /// the goal bearing in the robot frame, and min(h(robot), heuristicCap) / heuristicCap.
         void stateFeatures(const TreadedState &state, float *features) const;
 
     private:

@@ -74,7 +74,8 @@ namespace ompl_dirt
     /// output.mean + output.std * (network output). Copyable and movable.
     struct ManeuverNetworkModel
     {
-        static constexpr std::uint32_t kFormatVersion = 1;
+        /// The format written; format 1 files (no map_forward_offset and heuristic_cap keys) are read too.
+        static constexpr std::uint32_t kFormatVersion = 2;
 
         ModelConfig config;
         std::vector<std::vector<float>> tensors;  ///< tensors[i] has config.tensorSpecs()[i].size() values
