@@ -290,19 +290,11 @@ namespace ompl_dirt::training
         const Dataset data = readDatasets(dataFiles);
         const DatasetHeader &h = data.header;
         char buffer[256];
-        std::snprintf(buffer, sizeof buffer,
-                      "%llu samples from %zu file(s): maps %ux%u at %g m (%s frame), sets of %u, steps %u..%u",
-                      static_cast<unsigned long long>(h.sampleCount), dataFiles.size(), h.maps.size, h.maps.size,
-                      h.maps.resolution, h.maps.robotFrame ? "robot" : "world", h.setSize, h.minSteps, h.maxSteps);
-        std::string dataLine = buffer;
-        if (h.maps.forwardOffset != 0.0 || h.maps.heuristicCap != 20.0)
-        {
-            std::snprintf(buffer, sizeof buffer, ", window centred %g m ahead, heuristic feature capped at %g s",
-                          h.maps.forwardOffset, h.maps.heuristicCap);
-            dataLine += buffer;
-        }
+        std::snprintf(buffer, sizeof buffer, "%llu samples from %zu file(s): maps %s, sets of %u, steps %u..%u",
+                      static_cast<unsigned long long>(h.sampleCount), dataFiles.size(),
+                      describeLocalMaps(h.maps).c_str(), h.setSize, h.minSteps, h.maxSteps);
         if (observer.line)
-            observer.line(dataLine);
+            observer.line(buffer);
         TrainResult result = train(data, options, observer);
         checkEigenForward(result, data, observer);
         result.model.comments.push_back("trained by: " + provenance);

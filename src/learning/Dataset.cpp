@@ -181,8 +181,8 @@ namespace ompl_dirt
             h.sampleCount = getU64(bytes + kCountOffset);
             // Format 1 files are read as format 2 with its defaults: the window centred on the robot, the
             // heuristic feature capped at 20 s.
-            h.maps.forwardOffset = h.formatVersion == 1 ? 0.0 : getF64(bytes + 72);
-            h.maps.heuristicCap = h.formatVersion == 1 ? 20.0 : getF64(bytes + 80);
+            h.maps.forwardOffset = h.formatVersion == 1 ? kFormat1ForwardOffset : getF64(bytes + 72);
+            h.maps.heuristicCap = h.formatVersion == 1 ? kFormat1HeuristicCap : getF64(bytes + 80);
             if (std::fseek(opened.file.get(), static_cast<long>(headerBytes), SEEK_SET) != 0)
                 fail(path, "cannot seek to the first sample: " + systemError(errno));
             if (frame > 1)

@@ -41,8 +41,9 @@ namespace ompl_dirt
         std::ostringstream out;
         out << maps.size << "x" << maps.size << " cells of " << maps.resolution << " m, "
             << (maps.robotFrame ? "robot" : "world") << " frame";
-        if (maps.forwardOffset != 0.0) out << ", centred " << maps.forwardOffset << " m ahead";
-        if (maps.heuristicCap != 20.0) out << ", heuristic feature capped at " << maps.heuristicCap << " s";
+        if (maps.forwardOffset != kFormat1ForwardOffset) out << ", centred " << maps.forwardOffset << " m ahead";
+        if (maps.heuristicCap != kFormat1HeuristicCap)
+            out << ", heuristic feature capped at " << maps.heuristicCap << " s";
         return out.str();
     }
 

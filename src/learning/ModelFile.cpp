@@ -455,11 +455,8 @@ namespace ompl_dirt
             if (frame != "robot" && frame != "world")
                 p.fail("map_frame '" + frame + "' is not 'robot' or 'world'");
             c.maps.robotFrame = frame == "robot";
-            if (version >= 2)
-            {
-                c.maps.forwardOffset = keys.doubleValue("map_forward_offset");
-                c.maps.heuristicCap = keys.doubleValue("heuristic_cap");
-            }
+            c.maps.forwardOffset = version >= 2 ? keys.doubleValue("map_forward_offset") : kFormat1ForwardOffset;
+            c.maps.heuristicCap = version >= 2 ? keys.doubleValue("heuristic_cap") : kFormat1HeuristicCap;
             c.minSteps = keys.unsignedValue("min_steps");
             c.maxSteps = keys.unsignedValue("max_steps");
             c.propagationStep = keys.doubleValue("propagation_step");

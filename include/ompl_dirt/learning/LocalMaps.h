@@ -9,6 +9,11 @@
 
 namespace ompl_dirt
 {
+    /// The window offset (m) and heuristic cap (s) of format 1 data and model files, which did not record them:
+    /// readers of those files set these, whatever the defaults below become.
+    constexpr double kFormat1ForwardOffset = 0.0;
+    constexpr double kFormat1HeuristicCap = 20.0;
+
     /// Geometry of the local maps o_local and h_local (recorded in data files and model files).
     struct LocalMapParameters
     {
@@ -18,9 +23,9 @@ namespace ompl_dirt
         /// The window's centre lies this far ahead of the robot along its heading (m), so that it can cover where
         /// a maneuver goes rather than where the robot has been. From 0 to half the window's side, so that the
         /// robot stays in it. Format 1 data and model files have 0.
-        double forwardOffset = 0.0;
+        double forwardOffset = kFormat1ForwardOffset;
         /// State feature 4 is min(h(robot), heuristicCap) / heuristicCap (s). Format 1 files have 20 s.
-        double heuristicCap = 20.0;
+        double heuristicCap = kFormat1HeuristicCap;
 
         /// Throws std::invalid_argument for size 0 or > 256, a non-positive resolution, a forward offset that is not
         /// from 0 to half the window, or a heuristic cap that is not > 0 and at most 1e6 s.
