@@ -93,6 +93,13 @@ namespace ompl_dirt
         return timeToGoalDisc({x, y}, world_.goalCentre, world_.goalRadius, topSpeed_);
     }
 
+    Point2 LocalMapExtractor::windowCentre(const TreadedState &state) const
+    {
+        const double offset = parameters_.forwardOffset;
+        if (offset == 0.0) return {state.x, state.y};  // exactly the position, whatever the heading
+        return {state.x + offset * std::cos(state.theta), state.y + offset * std::sin(state.theta)};
+    }
+
     void LocalMapExtractor::extract(const TreadedState &state, float *occupancy, float *heuristic) const
     {
         const std::uint32_t n = parameters_.size;
@@ -101,14 +108,11 @@ namespace ompl_dirt
         const double s = parameters_.robotFrame ? std::sin(state.theta) : 0.0;
         const double h0 = heuristicAt(state.x, state.y);
         const double half = 0.5 * static_cast<double>(n);
-        // The window's centre: forwardOffset ahead along the heading, in either frame.
-        const double offset = parameters_.forwardOffset;
-        const double centreX = offset == 0.0 ? state.x : state.x + offset * std::cos(state.theta);
-        const double centreY = offset == 0.0 ? state.y : state.y + offset * std::sin(state.theta);
+        const Point2 centre = windowCentre(state);
         for (std::uint32_t i = 0; i < n; ++i)
         {
             const double forward = (static_cast<double>(i) + 0.5 - half) * resolution;
-            const double rowX = centreX + c * forward, rowY = centreY + s * forward;
+            const double rowX = centre.x + c * forward, rowY = centre.y + s * forward;
             float *occupancyRow = occupancy + static_cast<std::size_t>(i) * n;
             float *heuristicRow = heuristic + static_cast<std::size_t>(i) * n;
             for (std::uint32_t j = 0; j < n; ++j)

@@ -154,14 +154,17 @@ namespace ompl_dirt
         return learnedSamplerLabel(network_.config().architecture, mode_, screen_);
     }
 
-    bool LearnedManeuverSampler::occupiedAt(double forward, double left) const
+    double LearnedManeuverSampler::cellCoordinate(double offset) const
     {
         const LocalMapParameters &maps = maps_->parameters();
-        const double half = 0.5 * maps.size;
-        const double row = std::floor(forward / maps.resolution + half);
-        const double column = std::floor(left / maps.resolution + half);
-        if (!(row >= 0 && column >= 0 && row < maps.size && column < maps.size)) return false;
-        return occupancy_[static_cast<std::size_t>(row) * maps.size + static_cast<std::size_t>(column)] > 0.5f;
+        return std::floor(offset / maps.resolution + 0.5 * maps.size);
+    }
+
+    bool LearnedManeuverSampler::occupiedAt(double forward, double left) const
+    {
+        const double size = maps_->parameters().size, row = cellCoordinate(forward), column = cellCoordinate(left);
+        if (!(row >= 0 && column >= 0 && row < size && column < size)) return false;
+        return occupancy_[static_cast<std::size_t>(row * size + column)] > 0.5f;
     }
 
     void LearnedManeuverSampler::markNearOccupied()
@@ -191,16 +194,18 @@ namespace ompl_dirt
     {
         const LocalMapParameters &maps = maps_->parameters();
         const double halfWindow = 0.5 * maps.size * maps.resolution;
-        // Window coordinates of a world offset: along the start heading (robot frame) or world x and y.
+        // Window coordinates of a world point: its offset from the window's centre, along the start heading (robot
+        // frame) or world x and y.
+        const Point2 centre = maps_->windowCentre(start);
         const double cosine = maps.robotFrame ? std::cos(start.theta) : 1.0;
         const double sine = maps.robotFrame ? std::sin(start.theta) : 0.0;
-        // The window centre's offset in window coordinates: straight ahead in the robot frame, along the heading
-        // in world coordinates for a world-aligned window.
-        const double forwardShift = maps.robotFrame ? maps.forwardOffset : maps.forwardOffset * std::cos(start.theta);
-        const double leftShift = maps.robotFrame ? 0.0 : maps.forwardOffset * std::sin(start.theta);
         const ompl::control::StatePropagator &propagator = *si_->getStatePropagator();
         const double step = si_->getPropagationStepSize();
         const unsigned int steps = std::min(maneuver.steps, si_->getMaxControlDuration());
+        // The cell of a coordinate inside the window, which may round onto its far edge: clamped to the last cell.
+        const auto cell = [&](double offset) {
+            return std::min(std::max(cellCoordinate(offset), 0.0), maps.size - 1.0);
+        };
         si_->copyState(rollout_[0], state);
         for (unsigned int k = 0; k < steps; ++k)
         {
@@ -208,16 +213,12 @@ namespace ompl_dirt
             std::swap(rollout_[0], rollout_[1]);
             const TreadedState p = TreadedStateSpace::read(rollout_[0]);
             if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.theta)) return true;
-            // Offsets from the window's centre, which lies forwardOffset ahead of the start along its heading.
-            const double dx = p.x - start.x, dy = p.y - start.y;
-            const double forward = cosine * dx + sine * dy - forwardShift, left = -sine * dx + cosine * dy - leftShift;
+            const double dx = p.x - centre.x, dy = p.y - centre.y;
+            const double forward = cosine * dx + sine * dy, left = -sine * dx + cosine * dy;
             if (std::abs(forward) >= halfWindow || std::abs(left) >= halfWindow)
                 return false;  // beyond the window o_local knows nothing
-            const auto index = [&maps](double offset) {
-                const double i = std::floor(offset / maps.resolution + 0.5 * maps.size);
-                return static_cast<std::size_t>(std::min(std::max(i, 0.0), maps.size - 1.0));
-            };
-            if (nearOccupied_[index(forward) * maps.size + index(left)] == 0) continue;  // no occupied cell in reach
+            if (nearOccupied_[static_cast<std::size_t>(cell(forward) * maps.size + cell(left))] == 0)
+                continue;  // no occupied cell within the body's reach
             // The body's heading in the window's frame.
             const double heading = maps.robotFrame ? p.theta - start.theta : p.theta;
             const double c = std::cos(heading), s = std::sin(heading);

@@ -71,6 +71,9 @@ namespace ompl_dirt
             return parameters_;
         }
 
+        /// The centre of `state`'s window: its position moved forwardOffset along its heading, in either frame.
+        Point2 windowCentre(const TreadedState &state) const;
+
         /// occupancy[N*N]: 1 where the cell centre lies in an obstacle or out of bounds, else 0.
         /// heuristic[N*N]: h(cell centre) - h(robot position), in seconds (the local shape of the heuristic).
         /// Row-major, cell (i, j) at index i * N + j.

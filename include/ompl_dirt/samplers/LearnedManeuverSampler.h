@@ -115,6 +115,8 @@ namespace ompl_dirt
         /// Whether `maneuver` from `state` (read as `start`) puts a body point into an occupied cell of the last
         /// o_local while its position is in the window, or reaches a state that is not finite.
         bool hitsOccupiedCell(const ompl::base::State *state, const TreadedState &start, const Maneuver &maneuver);
+        /// The row (of `forward`) or column (of `left`) of an offset from the window's centre, unbounded.
+        double cellCoordinate(double offset) const;
         /// The occupied flag of the o_local cell at (`forward`, `left`) from the window's centre; false outside.
         bool occupiedAt(double forward, double left) const;
         /// nearOccupied_ of the last o_local: a cell is set when an occupied cell lies within bodyReach_ cells of it
