@@ -44,6 +44,12 @@ namespace ompl_dirt::collect_tool
              "(default 0)")
             ("heuristic-cap", po::value<std::string>()->value_name("S"),
              "the heuristic state feature saturates at S seconds, up to 1e6 (default 20)")
+            ("learner", po::value<std::string>()->value_name("MODEL"),
+             "a data-aggregation (DAgger) round: DIRT plans with the learned sampler of MODEL (a model file, whose "
+             "maps may differ from the recorded ones) instead of the curator, and every state it asks that sampler "
+             "about is recorded with the curator's set for it; use a new --out per round")
+            ("learner-mode", po::value<std::string>()->value_name("MODE"),
+             "with --learner: all (every member from the network, default) or exploit (u^0 only)")
             ("max-samples", po::value<std::string>()->value_name("N"),
              "stop after the world in which the samples in DIR's shards of the range reach N (whole worlds only, "
              "so a shard always holds its entire world)")
@@ -83,7 +89,7 @@ namespace ompl_dirt::collect_tool
             line.merge = cli::requireNonEmpty("merge", *merge, "file name");
             for (const char *flag :
                  {"out", "worlds", "seed", "iterations", "candidates", "map-size", "map-resolution", "map-offset",
-                  "heuristic-cap", "max-samples", "shard"})
+                  "heuristic-cap", "max-samples", "shard", "learner", "learner-mode"})
                 if (vm.count(flag))
                     throw UsageError(std::string("--merge takes input files, not --") + flag);
             if (vm["world-frame"].as<bool>())
@@ -126,6 +132,20 @@ namespace ompl_dirt::collect_tool
         }
         if (const auto cap = text("heuristic-cap"))
             line.collect.maps.heuristicCap = cli::parsePositiveNumber("heuristic-cap", *cap, 1e6);
+        if (const auto learner = text("learner"))
+        {
+            line.collect.learner = CollectionLearner{cli::requireNonEmpty("learner", *learner, "model file"),
+                                                     LearnedMode::All};
+            if (const auto mode = text("learner-mode"))
+            {
+                if (*mode == "exploit")
+                    line.collect.learner->mode = LearnedMode::Exploit;
+                else if (*mode != "all")
+                    cli::badValue("learner-mode", *mode, "all or exploit");
+            }
+        }
+        else if (vm.count("learner-mode"))
+            throw UsageError("--learner-mode goes with --learner MODEL");
         if (const auto maxSamples = text("max-samples"))
             line.collect.maxSamples =
                 cli::parseInteger("max-samples", *maxSamples, 1, std::numeric_limits<long long>::max());

@@ -1,6 +1,8 @@
 // ompl_dirt_collect: training data for the learned maneuver sampler. Runs DIRT with the curated sampler on seeded
 // random training worlds and records every full maneuver set the curator gives a node, with the state features
-// and local maps at that node, into one data file (shard) per world. Also merges shards. Run with --help.
+// and local maps at that node, into one data file (shard) per world; with --learner, a data-aggregation (DAgger)
+// round: DIRT plans with a learned sampler and the curator labels the states it visits. Also merges shards.
+// Run with --help.
 //
 // The path of one sample: main() -> parseCommandLine() -> collect() -> ompl_dirt::collectData()
 // (collection/DataCollection.h): per world generateRandomWorld(S, k) -> TreadedVehicleProblem -> DIRT-Curated ->
@@ -12,6 +14,7 @@
 #include "common/Progress.h"
 #include "ompl_dirt/collection/DataCollection.h"
 #include "ompl_dirt/learning/Dataset.h"
+#include "ompl_dirt/learning/ModelFile.h"
 
 #include <ompl/util/Console.h>
 
@@ -64,6 +67,8 @@ namespace
             << "A sweep: N processes (Slurm array tasks) with --shard 1/N ... N/N and one --out DIR, then\n"
             << "--merge OUT.ods DIR (scripts/sweep.sh collect does both).\n"
             << "Worlds without a valid planning problem are skipped and counted.\n"
+            << "With --learner MODEL a data-aggregation (DAgger) round: DIRT plans with that learned sampler, and\n"
+            << "each state it asks the sampler about is recorded with the curator's set for it (docs/learning.md).\n"
             << "\n"
             << "Progress goes to stderr: a bar on a terminal, else one line per world. A summary goes to stdout.\n"
             << "\n"
@@ -234,6 +239,12 @@ namespace
                   << ompl_dirt::kCollectedSetSize << " skipped\n"
                   << "settings:     " << options.iterations << " DIRT iterations per world, M = " << options.candidates
                   << " candidates, maps " << ompl_dirt::describeLocalMaps(options.maps) << "\n"
+                  << "planner:      "
+                  << (options.learner ? "DIRT with the " + ompl_dirt::learnedModeName(options.learner->mode) +
+                                            " learned sampler of " + options.learner->modelPath +
+                                            " (DAgger round: the curator labels the states it visits)"
+                                      : std::string("DIRT-Curated"))
+                  << "\n"
                   << "time:         " << seconds << " s, "
                   << (seconds > 0 ? static_cast<double>(totals.samples) / seconds : 0.0) << " samples/s\n"
                   << "data:         " << options.directory << " (" << totals.collected + totals.present << " shards, "
@@ -265,8 +276,8 @@ namespace
 
 int main(int argc, char **argv)
 {
-    // A data file that cannot be read is the user's to fix, like a bad flag; so is an unwritable output.
-    return cli::runReportingErrors<ompl_dirt::DatasetError>(kProgram, kExitFailure, [&] {
+    // A data or model file that cannot be read is the user's to fix, like a bad flag; so is an unwritable output.
+    return cli::runReportingErrors<ompl_dirt::DatasetError, ompl_dirt::ModelFileError>(kProgram, kExitFailure, [&] {
         const CommandLine line = parseCommandLine(argc, argv);
         if (line.help)
         {

@@ -1,5 +1,6 @@
 #include "ompl_dirt/collection/DataCollection.h"
 
+#include "ompl_dirt/learning/ModelFile.h"
 #include "ompl_dirt/learning/SampleRecorder.h"
 #include "ompl_dirt/problem/PlannerFactory.h"
 #include "ompl_dirt/problem/Seeding.h"
@@ -58,9 +59,59 @@ namespace ompl_dirt
             Interrupted
         };
 
-        /// Plans world `report.world` with DIRT-Curated and writes its shard to `path` (committed only if the
-        /// world finishes); fills the report's samples, small sets and reason.
-        Planned planWorld(const CollectionOptions &options, const DatasetHeader &header, const std::string &path,
+        /// The curated sets a node's maneuvers are recorded from: `set` for DIRT-Curated; in a DAgger round the
+        /// curator's own set for the node's state, asked for here (the learner's set only drives the planner).
+        class SetLabeller
+        {
+        public:
+            SetLabeller(const TreadedVehicleProblem &problem, const CuratedSamplerOptions &curation, bool relabel)
+              : si_(problem.spaceInformation().get())
+            {
+                if (!relabel)
+                    return;
+                curator_ = curatedSamplerAllocator(problem, curation)(si_);
+                for (unsigned int i = 0; i < kCollectedSetSize; ++i)
+                    slots_.push_back({si_->allocControl(), 0});
+            }
+            ~SetLabeller()
+            {
+                for (Maneuver &slot : slots_)
+                    si_->freeControl(slot.control);
+            }
+            SetLabeller(const SetLabeller &) = delete;
+            SetLabeller &operator=(const SetLabeller &) = delete;
+
+            /// The curated set for `state` as tread accelerations and steps, given the set DIRT got there.
+            const std::vector<TreadManeuver> &label(const ob::State *state, const std::vector<Maneuver> &given)
+            {
+                const Maneuver *members = given.data();
+                std::size_t count = given.size();
+                if (curator_)
+                {
+                    count = curator_->sampleManeuverSet(state, slots_);
+                    members = slots_.data();
+                }
+                set_.clear();
+                for (std::size_t i = 0; i < count; ++i)
+                {
+                    const double *u = members[i].control->as<oc::RealVectorControlSpace::ControlType>()->values;
+                    set_.push_back({u[0], u[1], members[i].steps});
+                }
+                return set_;
+            }
+
+        private:
+            const oc::SpaceInformation *si_;
+            ManeuverSamplerPtr curator_;  ///< null for DIRT-Curated
+            std::vector<Maneuver> slots_;  ///< kCollectedSetSize preallocated controls for the curator's sets
+            std::vector<TreadManeuver> set_;
+        };
+
+        /// Plans world `report.world` with DIRT-Curated, or with DIRT and the learner when `learner` is set, and
+        /// writes its shard to `path` (committed only if the world finishes); fills the report's samples, small
+        /// sets and reason.
+        Planned planWorld(const CollectionOptions &options, const DatasetHeader &header,
+                          const std::shared_ptr<const ManeuverNetworkModel> &learner, const std::string &path,
                           unsigned long long samplesBefore, const CollectionObserver &observer,
                           const std::function<bool()> &stop, WorldReport &report)
         {
@@ -84,23 +135,33 @@ namespace ompl_dirt
             CuratedSamplerOptions curation;
             curation.candidates = options.candidates;
             curation.exploratory = kCollectedSetSize - 1;
-            dirt->setManeuverSamplerAllocator(curatedSamplerAllocator(*problem, curation));
-            dirt->setName("DIRT-Curated");
+            if (learner)
+            {
+                try
+                {
+                    dirt->setManeuverSamplerAllocator(
+                        learnedSamplerAllocator(*problem, learner, options.learner->mode));
+                }
+                catch (const ompl::Exception &e)
+                {
+                    throw ModelFileError(options.learner->modelPath + ": " + e.what());
+                }
+                dirt->setName("DIRT-" + learnedSamplerLabel(learner->config.architecture, options.learner->mode));
+            }
+            else
+            {
+                dirt->setManeuverSamplerAllocator(curatedSamplerAllocator(*problem, curation));
+                dirt->setName("DIRT-Curated");
+            }
             dirt->setBlossomNumber(kCollectedSetSize);
             dirt->setMaxIterations(options.iterations);
 
             const LocalMapExtractor extractor(world, options.maps, maxPlanarSpeed(options.problem.vehicle));
             DatasetWriter writer(path, header);
             SampleRecorder recorder(extractor, header, writer);
-            std::vector<TreadManeuver> set;
+            SetLabeller labeller(*problem, curation, learner != nullptr);
             dirt->setManeuverSetObserver([&](const ob::State *state, const std::vector<Maneuver> &maneuvers) {
-                set.clear();
-                for (const Maneuver &m : maneuvers)
-                {
-                    const double *u = m.control->as<oc::RealVectorControlSpace::ControlType>()->values;
-                    set.push_back({u[0], u[1], m.steps});
-                }
-                recorder.record(TreadedStateSpace::read(state), set);
+                recorder.record(TreadedStateSpace::read(state), labeller.label(state, maneuvers));
                 if (observer.planning)
                     observer.planning(dirt->statistics().iterations, samplesBefore + writer.count());
             });
@@ -137,6 +198,9 @@ namespace ompl_dirt
                                  const std::function<bool()> &stop)
     {
         const DatasetHeader header = collectionHeader(options);
+        std::shared_ptr<const ManeuverNetworkModel> learner;
+        if (options.learner)
+            learner = std::make_shared<const ManeuverNetworkModel>(loadModelFile(options.learner->modelPath));
         CollectionTotals totals;
         for (unsigned long long k = options.worldsBegin; k < options.worldsEnd; ++k)
         {
@@ -168,7 +232,7 @@ namespace ompl_dirt
             Planned planned;
             try
             {
-                planned = planWorld(options, header, path, samplesSoFar, observer, stop, report);
+                planned = planWorld(options, header, learner, path, samplesSoFar, observer, stop, report);
             }
             catch (const DatasetError &e)
             {

@@ -5,6 +5,8 @@
 #       a shard deleted and collected again is byte-identical (seeded); --max-samples stops after whole worlds;
 #       a shard made with other map settings is refused;
 #     MODE=merge: shards merged from the directory and from a file list give the same file with every sample;
+#     MODE=dagger: a data-aggregation round (--learner MODEL, the shipped FC model) writes its shards, says which
+#       learner planned, is seeded like a curated run, and records other states than the curated run of the world;
 #     MODE=kill: a collection killed with SIGKILL three times (while world 0, 2 and 4 are planned or just after;
 #       KillWhen.sh waits for their files), and run again each time, ends with the same files, byte for byte, as an
 #       uninterrupted one: no .partial file is left and every shard is complete;
@@ -141,6 +143,31 @@ if(CMAKE_SCRIPT_MODE_FILE)
         run_tool(merge_ahead EXIT 2 ARGS --merge ahead.ods data/shard_2_3.ods ahead/shard_2_3.ods)
         expect_match("${tool_error}" "^ompl_dirt_collect: error: ahead/shard_2_3\\.ods: header disagrees[^\n]*map forward offset 0 vs 0\\.5\n$"
                      "merge across window offsets")
+    elseif(MODE STREQUAL "dagger")
+        run_tool(curated EXIT 0 ARGS --out curated --worlds 0:2 --seed 4 ${tiny} --quiet)
+        run_tool(dagger EXIT 0 ARGS --out round1 --worlds 0:2 --seed 4 ${tiny} --learner "${MODEL}" --quiet)
+        expect_files("${WORK_DIR}/round1" shard_4_0.ods shard_4_1.ods)
+        expect_match("${tool_output}" "planner: +DIRT with the All learned sampler of [^\n]*fc\\.model \\(DAgger round"
+                     "dagger summary")
+        expect_match("${tool_output}" "samples: +[1-9][0-9]* collected" "dagger summary")
+        run_tool(dagger_again EXIT 0 ARGS --out again --worlds 0:2 --seed 4 ${tiny} --learner "${MODEL}" --quiet)
+        foreach(world 0 1)
+            file(SHA256 "${WORK_DIR}/round1/shard_4_${world}.ods" first)
+            file(SHA256 "${WORK_DIR}/again/shard_4_${world}.ods" second)
+            file(SHA256 "${WORK_DIR}/curated/shard_4_${world}.ods" curated)
+            if(NOT first STREQUAL second)
+                message(FATAL_ERROR "a DAgger round run twice with the same seed gave different shards")
+            endif()
+            if(first STREQUAL curated)
+                message(FATAL_ERROR "the DAgger round recorded the curated run's data")
+            endif()
+        endforeach()
+        # The rounds merge with the curated data (same header): the union a DAgger iteration trains on.
+        run_tool(union EXIT 0 ARGS --merge union.ods curated round1)
+        expect_match("${tool_output}" "merged: +4 files" "union of the rounds")
+        run_tool(exploit EXIT 0 ARGS --out exploit --worlds 0:1 --seed 4 ${tiny} --learner "${MODEL}"
+                 --learner-mode exploit)
+        expect_match("${tool_output}" "DIRT with the Exploit learned sampler" "exploit summary")
     elseif(MODE STREQUAL "kill")
         set(settings --worlds 0:6 --seed 4 --iterations 2000 --candidates 100 --quiet)
         set(collection --out data ${settings})
@@ -180,7 +207,7 @@ endif()
 set(ompl_dirt_collect_script ${CMAKE_CURRENT_LIST_FILE})
 
 find_program(OMPL_DIRT_BASH bash DOC "bash, to run tests/cli/KillWhen.sh")
-set(modes collect merge)
+set(modes collect merge dagger)
 if(OMPL_DIRT_BASH)
     list(APPEND modes kill)
 endif()
@@ -188,6 +215,7 @@ foreach(mode ${modes})
     add_test(NAME cli_collect_${mode}
              COMMAND ${CMAKE_COMMAND} -DMODE=${mode} -DTOOL=$<TARGET_FILE:ompl_dirt_collect>
                      -DBASH=${OMPL_DIRT_BASH} -DKILL_WHEN=${CMAKE_CURRENT_LIST_DIR}/KillWhen.sh
+                     -DMODEL=${PROJECT_SOURCE_DIR}/models/fc.model
                      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli/collect_${mode} -P ${ompl_dirt_collect_script})
     set_tests_properties(cli_collect_${mode} PROPERTIES LABELS cli TIMEOUT 60)
 endforeach()
@@ -219,6 +247,15 @@ ompl_dirt_collect_usage_test(zero_heuristic_cap "--heuristic-cap: '0' is not a n
                              ARGS --out data --worlds 0:1 --heuristic-cap 0)
 ompl_dirt_collect_usage_test(merge_with_offset "--merge takes input files, not --map-offset"
                              ARGS --merge out.ods in.ods --map-offset 1)
+ompl_dirt_collect_usage_test(learner_mode_alone "--learner-mode goes with --learner MODEL"
+                             ARGS --out data --worlds 0:1 --learner-mode all)
+ompl_dirt_collect_usage_test(bad_learner_mode "--learner-mode: 'both' is not all or exploit"
+                             ARGS --out data --worlds 0:1 --learner text.ods --learner-mode both)
+ompl_dirt_collect_usage_test(learner_missing "missing\\.model" ARGS --out data --worlds 0:1 --learner missing.model)
+ompl_dirt_collect_usage_test(learner_not_a_model "text\\.ods" SETUP text_file
+                             ARGS --out data --worlds 0:1 --learner text.ods)
+ompl_dirt_collect_usage_test(merge_with_learner "--merge takes input files, not --learner"
+                             ARGS --merge out.ods in.ods --learner m.model)
 ompl_dirt_collect_usage_test(zero_max_samples "--max-samples: '0'" ARGS --out data --worlds 0:1 --max-samples 0)
 ompl_dirt_collect_usage_test(unknown_flag "no-such-flag" ARGS --out data --worlds 0:1 --no-such-flag)
 ompl_dirt_collect_usage_test(out_is_a_file "--out: 'text\\.ods' exists and is not a directory" SETUP text_file

@@ -2,12 +2,14 @@
 
 // Training data for the learned maneuver samplers (docs/learning.md, "Collecting data"): DIRT with the curated
 // sampler on seeded random training worlds, every full maneuver set the curator gives a node recorded with the
-// state features and local maps there, one data file (shard) per world. A layer above learning/ and planner/:
-// it plans, so it may include both; nothing below includes it.
+// state features and local maps there, one data file (shard) per world. A data-aggregation (DAgger) round plans
+// with a learned sampler instead and records the curator's set for every state that sampler was asked about.
+// A layer above learning/ and planner/: it plans, so it may include both; nothing below includes it.
 
 #include "ompl_dirt/learning/Dataset.h"
 #include "ompl_dirt/learning/LocalMaps.h"
 #include "ompl_dirt/problem/TreadedVehicleProblem.h"
+#include "ompl_dirt/samplers/LearnedManeuverSampler.h"
 
 #include <cstdint>
 #include <functional>
@@ -18,6 +20,15 @@ namespace ompl_dirt
 {
     /// Maneuvers per recorded set: the paper's sets, the exploit pick and 4 dispersion picks.
     constexpr unsigned int kCollectedSetSize = 5;
+
+    /// The learner of a data-aggregation (DAgger) round: DIRT plans with this learned sampler, so the tree goes
+    /// where the learned planner goes, and the curator only labels: at every node DIRT asks the learner for a set,
+    /// the curator computes its own set for that state (M candidates) and that set is what is recorded.
+    struct CollectionLearner
+    {
+        std::string modelPath;                ///< a model file; its maps may differ from the recorded ones
+        LearnedMode mode = LearnedMode::All;  ///< how much of each set the network gives
+    };
 
     /// What to collect. Every field has its unit and default.
     struct CollectionOptions
@@ -31,6 +42,7 @@ namespace ompl_dirt
         LocalMapParameters maps;                       ///< size, resolution, frame of the recorded local maps
         std::optional<unsigned long long> maxSamples;  ///< stop after the world in which the range's samples reach it
         ProblemOptions problem;                        ///< the planning problem of every world
+        std::optional<CollectionLearner> learner;      ///< set: a DAgger round; unset: DIRT-Curated plans
     };
 
     /// The fate of one world of the range.
@@ -87,7 +99,9 @@ namespace ompl_dirt
     /// (S * 100003 + k) mod 2^32 before world k is planned, so a shard is the same bytes on every run.
     /// `stop` (may be empty) is polled while planning: when it returns true the current world is abandoned, its
     /// partial file removed, and the totals say interruptedIn.
-    /// Throws DatasetError for a present shard that cannot be read or was made with other settings, and
+    /// With a learner, its model is loaded and checked against the problem before the first world.
+    /// Throws DatasetError for a present shard that cannot be read or was made with other settings,
+    /// ModelFileError for a learner model that cannot be read or does not fit the problem, and
     /// std::runtime_error when writing a shard fails.
     CollectionTotals collectData(const CollectionOptions &options, const CollectionObserver &observer = {},
                                  const std::function<bool()> &stop = {});
