@@ -230,18 +230,26 @@ namespace
         bm.SetLabel(architectureName(config.architecture) + " N=" + std::to_string(config.maps.size));
     }
     BENCHMARK(BM_NetworkForward)
-        ->ArgsProduct({{0, 1}, {16, 32}})
+        ->ArgsProduct({{0, 1}, {16, 24, 32}})
         ->Repetitions(5)
         ->ReportAggregatesOnly(true)
         ->Unit(benchmark::kMicrosecond);
 
     /// What DIRT pays for one learned set on Greedy: local maps + forward + controls. range(0) = 0 FC / 1 Conv,
-    /// range(1) = 0 Exploit / 1 All, range(2) = 1 with the collision screen; N = 16.
+    /// range(1) = 0 Exploit / 1 All, range(2) = 1 with the collision screen, range(3) = the maps of model format 1's
+    /// shipped models (0: 16 x 16 cells of 0.25 m about the robot) or of the v2 models (1: 24 x 24 cells of 0.25 m
+    /// centred 1.5 m ahead, models/README.md).
     void BM_LearnedSet(benchmark::State &bm)
     {
         TreadedVehicleProblem problem(defaultWorld("Greedy"));
         ModelConfig config;
         config.architecture = bm.range(0) == 0 ? NetworkArchitecture::FC : NetworkArchitecture::Conv;
+        if (bm.range(3) != 0)
+        {
+            config.maps.size = 24;
+            config.maps.forwardOffset = 1.5;
+            config.maps.heuristicCap = 80;
+        }
         LearnedSamplerOptions options;
         options.collisionScreen = bm.range(2) != 0;  // the collision screen's roll-outs
         LearnedManeuverSampler sampler(problem.spaceInformation().get(), problem.world(),
@@ -265,12 +273,12 @@ namespace
             TreadedStateSpace::write({p[0], p[1], p[2], 0.3, 0.4}, state);
             benchmark::DoNotOptimize(sampler.sampleManeuverSet(state, slots));
         }
-        bm.SetLabel(sampler.name());
+        bm.SetLabel(sampler.name() + " N=" + std::to_string(config.maps.size));
         for (auto *c : controls)
             si->freeControl(c);
         si->freeState(state);
     }
-    BENCHMARK(BM_LearnedSet)->ArgsProduct({{0, 1}, {0, 1}, {0, 1}})->Unit(benchmark::kMicrosecond);
+    BENCHMARK(BM_LearnedSet)->ArgsProduct({{0, 1}, {0, 1}, {0, 1}, {0, 1}})->Unit(benchmark::kMicrosecond);
     /// 20,000 DIRT-Random iterations on a world, with the planar grid index (range(1) = 0) or OMPL's GNAT under
     /// the same planar metric (range(1) = 1): what node removal on pruning costs in each.
     void BM_DirtIterations(benchmark::State &bm)

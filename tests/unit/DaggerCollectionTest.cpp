@@ -103,7 +103,7 @@ TEST(DaggerCollection, RecordsTheCuratorsSetsAtTheLearnersStates)
 
 TEST(DaggerCollection, LearnerWithOtherMapsThanTheRecordedOnes)
 {
-    // The learner's maps are the shipped model's (16 cells about the robot); the round records 12-cell maps
+    // The learner's maps are the shipped model's (24 cells centred 1.5 m ahead); the round records 12-cell maps
     // centred 0.5 m ahead.
     const std::string dir = freshDirectory("other_maps");
     CollectionOptions options = smallRound(dir, true);

@@ -12,7 +12,7 @@ using namespace ompl_dirt;
 
 TEST(ModelFileFormat, ShippedModelsWriteBackByteForByte)
 {
-    for (const char *name : {"fc.model", "conv.model"})
+    for (const char *name : {"fc.model", "conv.model", "v1/fc.model", "v1/conv.model"})
     {
         const std::string path = std::string(OMPL_DIRT_SOURCE_DIR) + "/models/" + name;
         std::ifstream in(path, std::ios::binary);
