@@ -15,6 +15,8 @@ option(OMPL_DIRT_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(OMPL_DIRT_BUILD_DEMOS "Build the command-line tools" ON)
 option(OMPL_DIRT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(OMPL_DIRT_TSAN "Build with ThreadSanitizer (excludes OMPL_DIRT_SANITIZE)" OFF)
+option(OMPL_DIRT_PYTHON "Build the Python module ompl_dirt when pybind11 is found" ON)
+option(OMPL_DIRT_PYTHON_REQUIRED "Fail the configuration when the Python module cannot be built" OFF)
 
 # The libtorch training tool (learning/); the planning library never links torch.
 find_package(Torch QUIET)
@@ -64,6 +66,10 @@ endif()
 # learning/ holds the training tool (OMPL_DIRT_BUILD_TRAINING) and its command line, which its fuzz target links.
 if(TARGET ompl_dirt_cli AND (OMPL_DIRT_BUILD_TRAINING OR OMPL_DIRT_BUILD_TESTS OR OMPL_DIRT_FUZZ))
     add_subdirectory(learning)
+endif()
+# The Python module links the tools' cli library (one plan as ompl_dirt_plan runs it).
+if(OMPL_DIRT_PYTHON AND TARGET ompl_dirt_cli)
+    add_subdirectory(python)
 endif()
 if(OMPL_DIRT_BUILD_TESTS OR OMPL_DIRT_FUZZ)
     # After the tools' folders: the flag fuzzers link the tools' command-line libraries.

@@ -18,6 +18,8 @@ packages=(
     libtorch-dev libopenblas0
     # The Slurm test of the sweep runner (a private single-node cluster) and the local runner (GNU parallel).
     slurmctld slurmd slurm-client slurm-wlm-basic-plugins parallel
+    # The Python module (pybind11, numpy), its pytest suite, and the Python demo's plots.
+    pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
 )
 
 missing=()

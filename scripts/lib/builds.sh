@@ -10,12 +10,12 @@ configure_demo_build() {
         -DOMPL_DIRT_BUILD_DEMOS=ON -DOMPL_DIRT_BUILD_BENCHMARKS=ON -DOMPL_DIRT_SANITIZE=OFF -DOMPL_DIRT_TSAN=OFF
 }
 
-# configure_release_tests_build DIR: the Release build of the whole suite, libtorch training tests included (a
-# machine without libtorch fails here instead of skipping them).
+# configure_release_tests_build DIR: the Release build of the whole suite, libtorch training tests and the Python
+# module's tests included (a machine without libtorch or pybind11 fails here instead of skipping them).
 configure_release_tests_build() {
     cmake -S "$ompl_dirt_source_dir" -B "$1" -DCMAKE_BUILD_TYPE=Release -DOMPL_DIRT_BUILD_TESTS=ON \
         -DOMPL_DIRT_BUILD_DEMOS=ON -DOMPL_DIRT_BUILD_BENCHMARKS=ON -DOMPL_DIRT_BUILD_TRAINING=ON \
-        -DOMPL_DIRT_SANITIZE=OFF -DOMPL_DIRT_TSAN=OFF
+        -DOMPL_DIRT_PYTHON=ON -DOMPL_DIRT_PYTHON_REQUIRED=ON -DOMPL_DIRT_SANITIZE=OFF -DOMPL_DIRT_TSAN=OFF
 }
 
 # run_counted_tests DIR [CTEST ARGS...]: runs the tests of DIR that CTEST ARGS select (e.g. -LE install) and fails

@@ -1,5 +1,6 @@
 #include "common/PlanRun.h"
 
+#include "common/CommandLineSupport.h"
 #include "common/ProblemArguments.h"
 #include "ompl_dirt/problem/PlannerFactory.h"
 #include "ompl_dirt/problem/TreadedPlanners.h"
@@ -13,25 +14,45 @@ namespace ompl_dirt::cli
 {
     PlanRun runPlan(const PlanRequest &request)
     {
-        PlanRun run;
         const Footprint footprint{request.problem.vehicle.bodyLength, request.problem.vehicle.bodyWidth};
-        run.world = loadWorldByPathOrName(request.world, footprint);
+        return runPlan(loadWorldByPathOrName(request.world, footprint), request);
+    }
+
+    PlanRun runPlan(World world, const PlanRequest &request)
+    {
+        PlanRun run;
+        run.world = std::move(world);
         run.problem = std::make_unique<TreadedVehicleProblem>(run.world, request.problem);
         TreadedVehicleProblem &problem = *run.problem;
         const LearnedModels models = modelsFlag(request.models);
-        run.planner = findTreadedPlannerKind(request.planner)->make(problem, models);
+        const TreadedPlannerKind *kind = findTreadedPlannerKind(request.planner);
+        if (kind == nullptr)
+        {
+            std::string names;
+            for (const TreadedPlannerKind &known : treadedPlannerKinds())
+                names += (names.empty() ? "" : ", ") + known.name;
+            throw UsageError("unknown planner '" + request.planner + "' (expected one of: " + names + ")");
+        }
+        run.planner = kind->make(problem, models);
         // Before the planner is renamed, so that errors name it plainly ("DIRT"), and before its setup.
         run.parameters = applyPlannerParameters(*run.planner, request.planner, request.parameters, request.reserved);
-        if (auto *dirt = dynamic_cast<DIRT *>(run.planner.get()))
+        auto *dirt = dynamic_cast<DIRT *>(run.planner.get());
+        if (dirt != nullptr && request.customSampler)
+        {
+            dirt->setManeuverSamplerAllocator(request.customSampler);
+            dirt->setName("DIRT-" + request.customSamplerLabel);
+        }
+        else if (dirt != nullptr)
         {
             selectSampler(*dirt, request.sampler);
             dirt->setName("DIRT-" + dirt->maneuverSamplerRegistry().label(request.sampler));
         }
-        else if (request.sampler != ManeuverSamplerRegistry::randomSamplerName())
+        else if (request.customSampler || request.sampler != ManeuverSamplerRegistry::randomSamplerName())
         {
             // RRT's directed control sampler.
             const ManeuverSamplerAllocator sampler =
-                samplerAllocator(treadedSamplerRegistry(problem, models), request.sampler);
+                request.customSampler ? request.customSampler
+                                      : samplerAllocator(treadedSamplerRegistry(problem, models), request.sampler);
             problem.spaceInformation()->setDirectedControlSamplerAllocator(
                 [sampler](const oc::SpaceInformation *si) -> oc::DirectedControlSamplerPtr { return sampler(si); });
         }

@@ -4,6 +4,7 @@
 // its --param values and --sampler, solved to an iteration or time budget.
 
 #include "common/PlannerParameters.h"
+#include "ompl_dirt/samplers/ManeuverSampler.h"
 #include "ompl_dirt/problem/TreadedVehicleProblem.h"
 #include "ompl_dirt/world/World.h"
 
@@ -30,6 +31,10 @@ namespace ompl_dirt::cli
         double seconds = 10.0;
         std::vector<PlannerParameter> parameters;     ///< --param
         std::vector<ReservedParameter> reserved;      ///< what --param may not set
+        /// A sampler of the caller's instead of `sampler` (e.g. the Python module's): DIRT's maneuver sampler,
+        /// named "DIRT-<customSamplerLabel>", or the other planners' directed control sampler.
+        ManeuverSamplerAllocator customSampler;
+        std::string customSamplerLabel = "Custom";
     };
 
     /// What the plan gave. The problem owns the solution path and outlives `planner`.
@@ -47,6 +52,8 @@ namespace ompl_dirt::cli
 
     /// Loads the world, builds the problem and the planner (DIRT named after its sampler, "DIRT-Curated"), sets the
     /// parameters and the sampler, and solves. Seed OMPL before calling for a reproducible run. Throws UsageError for
-    /// a bad world, parameter or model, WorldFileError for a world file that does not parse.
+    /// an unknown planner, a bad world, parameter or model, WorldFileError for a world file that does not parse.
     PlanRun runPlan(const PlanRequest &request);
+    /// The same on `world` (request.world unused), e.g. a world built in memory.
+    PlanRun runPlan(World world, const PlanRequest &request);
 }  // namespace ompl_dirt::cli

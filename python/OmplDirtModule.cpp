@@ -1,0 +1,451 @@
+// The Python module ompl_dirt (docs/python.md): worlds, one plan as ompl_dirt_plan runs it, data and model files
+// as numpy arrays, and maneuver samplers written in Python. A front end like the tools: it converts arguments and
+// results and calls the library (and the tools' cli::runPlan, so a plan is the same from Python and from
+// ompl_dirt_plan); no planning logic lives here.
+
+#include "PythonManeuverSampler.h"
+
+#include "common/CommandLineSupport.h"
+#include "common/PlanOutputs.h"
+#include "common/PlanRun.h"
+#include "common/PlannerParameters.h"
+#include "common/ProblemArguments.h"
+#include "ompl_dirt/learning/Dataset.h"
+#include "ompl_dirt/learning/ModelFile.h"
+#include "ompl_dirt/planner/DIRT.h"
+#include "ompl_dirt/problem/Seeding.h"
+#include "ompl_dirt/problem/TreadedPlanners.h"
+#include "ompl_dirt/world/RandomWorldGenerator.h"
+#include "ompl_dirt/world/World.h"
+
+#include <ompl/util/Console.h>
+#include <ompl/util/Exception.h>
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace py = pybind11;
+namespace fs = std::filesystem;
+namespace ob = ompl::base;
+namespace oc = ompl::control;
+using namespace ompl_dirt;
+
+namespace
+{
+    // ---- Conversions -------------------------------------------------------------------------------------------
+
+    /// A numpy array that owns `values` (moved, not copied) with `shape`.
+    template <class T>
+    py::array_t<T> ownedArray(std::vector<T> &&values, std::vector<py::ssize_t> shape)
+    {
+        auto *owned = new std::vector<T>(std::move(values));
+        py::capsule free(owned, [](void *p) { delete static_cast<std::vector<T> *>(p); });
+        return py::array_t<T>(shape, owned->data(), free);
+    }
+
+    /// FileNotFoundError (an OSError) for a path that does not exist.
+    void requireFile(const std::string &path, const std::string &what)
+    {
+        std::error_code error;
+        if (!fs::exists(path, error))
+        {
+            PyErr_SetString(PyExc_FileNotFoundError, (path + ": no such " + what).c_str());
+            throw py::error_already_set();
+        }
+    }
+
+    py::dict localMapsDict(const LocalMapParameters &maps)
+    {
+        py::dict d;
+        d["size"] = maps.size;
+        d["resolution"] = maps.resolution;
+        d["frame"] = maps.robotFrame ? "robot" : "world";
+        d["forward_offset"] = maps.forwardOffset;
+        d["heuristic_cap"] = maps.heuristicCap;
+        return d;
+    }
+
+    py::dict edgeDict(const EdgeOutcomes &e)
+    {
+        py::dict d;
+        d["branch_and_bound"] = e.branchAndBound;
+        d["pruned"] = e.pruned;
+        d["collision"] = e.collision;
+        d["accepted"] = e.accepted;
+        d["tried"] = e.tried();
+        return d;
+    }
+
+    py::dict statisticsDict(const DirtStatistics &s)
+    {
+        py::dict d;
+        d["iterations"] = s.iterations;
+        d["first_solution_iteration"] = s.firstSolutionIteration;
+        d["first_solution_time"] = s.firstSolutionTime;
+        d["first_solution_cost"] = s.firstSolutionCost;
+        d["best_solution_iteration"] = s.bestSolutionIteration;
+        d["best_solution_time"] = s.bestSolutionTime;
+        d["best_solution_cost"] = s.bestSolutionCost;
+        d["solutions_found"] = s.solutionsFound;
+        d["planning_time"] = s.planningTime;
+        d["active_nodes"] = s.activeNodes;
+        d["inactive_nodes"] = s.inactiveNodes;
+        d["freed_nodes"] = s.freedNodes;
+        d["maneuver_sets"] = s.maneuverSets;
+        d["informed_rejections"] = s.informedRejections;
+        d["peak_resident_memory_mib"] = s.peakResidentMemory;
+        d["informed_edges"] = edgeDict(s.informedEdges);
+        d["random_edges"] = edgeDict(s.randomEdges);
+        return d;
+    }
+
+    /// The reals of `states` (each of the space's dimension) as an N x dimension array.
+    py::array_t<double> stateMatrix(const ob::StateSpacePtr &space, const std::vector<const ob::State *> &states)
+    {
+        const std::size_t dimension = space->getDimension();
+        std::vector<double> values;
+        values.reserve(states.size() * dimension);
+        std::vector<double> reals;
+        for (const ob::State *state : states)
+        {
+            space->copyToReals(reals, state);
+            values.insert(values.end(), reals.begin(), reals.end());
+        }
+        return ownedArray(std::move(values), {static_cast<py::ssize_t>(states.size()),
+                                              static_cast<py::ssize_t>(dimension)});
+    }
+
+    // ---- Results -----------------------------------------------------------------------------------------------
+
+    /// The planner's tree: node states and, per node, the index of its parent (-1 for a root).
+    struct Tree
+    {
+        py::array_t<double> states;
+        py::array_t<long long> parents;
+    };
+
+    struct PlanResult
+    {
+        bool solved = false;  ///< a path came back (exact or approximate), as OMPL's PlannerStatus converts to bool
+        bool exact = false;
+        std::string status;
+        std::string planner;
+        double cost = std::numeric_limits<double>::infinity();  ///< the path's duration (s)
+        py::array_t<double> path, controls, durations;
+        py::dict stats;
+        Tree tree;
+    };
+
+    Tree treeOf(const oc::PlannerData &data, const ob::StateSpacePtr &space)
+    {
+        const unsigned int n = data.numVertices();
+        std::vector<const ob::State *> states(n);
+        std::vector<long long> parents(n, -1);
+        std::vector<unsigned int> incoming;
+        for (unsigned int v = 0; v < n; ++v)
+        {
+            states[v] = data.getVertex(v).getState();
+            if (data.getIncomingEdges(v, incoming) > 0)
+                parents[v] = incoming.front();
+        }
+        return {stateMatrix(space, states), ownedArray(std::move(parents), {static_cast<py::ssize_t>(n)})};
+    }
+
+    PlanResult resultOf(const cli::PlanRun &run)
+    {
+        PlanResult result;
+        result.status = cli::statusName(run.status);
+        result.planner = run.planner->getName();
+        result.exact = run.status == ob::PlannerStatus::EXACT_SOLUTION;
+        result.solved = result.exact || run.status == ob::PlannerStatus::APPROXIMATE_SOLUTION;
+        const ob::StateSpacePtr &space = run.problem->spaceInformation()->getStateSpace();
+        const std::size_t controlDimension = run.problem->spaceInformation()->getControlSpace()->getDimension();
+        std::vector<const ob::State *> pathStates;
+        std::vector<double> controls, durations;
+        if (run.path != nullptr)
+        {
+            oc::PathControl &path = *run.path;
+            result.cost = path.length();
+            pathStates.assign(path.getStates().begin(), path.getStates().end());
+            std::vector<double> reals;
+            for (const oc::Control *control : path.getControls())
+                for (unsigned int i = 0; i < controlDimension; ++i)
+                    controls.push_back(*run.problem->spaceInformation()->getControlSpace()->getValueAddressAtIndex(
+                        const_cast<oc::Control *>(control), i));
+            durations = path.getControlDurations();
+        }
+        result.path = stateMatrix(space, pathStates);
+        const auto m = static_cast<py::ssize_t>(durations.size());
+        result.controls = ownedArray(std::move(controls), {m, static_cast<py::ssize_t>(controlDimension)});
+        result.durations = ownedArray(std::move(durations), {m});
+        if (const auto *dirt = dynamic_cast<const DIRT *>(run.planner.get()))
+            result.stats = statisticsDict(dirt->statistics());
+        result.tree = treeOf(*run.tree, space);
+        return result;
+    }
+
+    // ---- plan() ------------------------------------------------------------------------------------------------
+
+    /// A parameter value as the planners' text: Python's True/False as "1"/"0", numbers and strings as str().
+    std::string parameterText(const py::handle &value)
+    {
+        if (py::isinstance<py::bool_>(value))
+            return value.cast<bool>() ? "1" : "0";
+        return py::str(value).cast<std::string>();
+    }
+
+    PlanResult plan(const World &world, const std::string &planner, const py::object &sampler,
+                    std::optional<unsigned long long> iterations, std::optional<double> time, std::uint32_t seed,
+                    const py::dict &params, const std::string &integrator, const std::string &models)
+    {
+        if (iterations && time)
+            throw py::value_error("plan(): give iterations or time, not both");
+        if (iterations && *iterations == 0)
+            throw py::value_error("plan(): iterations must be at least 1");
+        if (time && !(*time > 0 && std::isfinite(*time)))
+            throw py::value_error("plan(): time must be a positive number of seconds");
+        cli::PlanRequest request;
+        request.planner = planner;
+        request.models = models;
+        request.iterations = iterations;
+        request.seconds = time.value_or(10.0);
+        if (integrator == "rk4")
+            request.problem.vehicle.integrator = Integrator::RungeKutta4;
+        else if (integrator == "euler")
+            request.problem.vehicle.integrator = Integrator::Euler;
+        else
+            throw py::value_error("plan(): integrator '" + integrator + "' is not rk4 or euler");
+        std::vector<std::string> assignments, kinds;
+        for (const auto &item : params)
+            assignments.push_back(py::str(item.first).cast<std::string>() + "=" + parameterText(item.second));
+        for (const TreadedPlannerKind &kind : treadedPlannerKinds())
+            kinds.push_back(kind.name);
+        request.parameters = cli::parsePlannerParameters(assignments, kinds, false);
+        request.reserved = {{"dirt", "maneuver_sampler", "sampler="}};
+        std::shared_ptr<python::PythonCallable> callable;
+        if (py::isinstance<py::str>(sampler))
+        {
+            request.sampler = sampler.cast<std::string>();
+            cli::requireCatalogSampler(request.sampler);
+        }
+        else if (PyCallable_Check(sampler.ptr()) != 0)
+        {
+            callable = std::make_shared<python::PythonCallable>(sampler);
+            request.customSampler = python::pythonSamplerAllocator(callable);
+            request.customSamplerLabel = python::PythonManeuverSampler::kName;
+        }
+        else
+            throw py::type_error("plan(): sampler must be a sampler name or a callable");
+
+        ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+        reseedOmpl(seed);
+        std::unique_ptr<cli::PlanRun> run;
+        {
+            py::gil_scoped_release released;
+            run = std::make_unique<cli::PlanRun>(cli::runPlan(world, request));
+        }
+        PlanResult result = resultOf(*run);
+        if (callable)
+        {
+            result.stats["python_calls"] = callable->calls();
+            result.stats["python_seconds"] = callable->seconds();
+        }
+        {
+            // The samplers (and the Python callable they hold) go with the planner; PythonCallable takes the GIL.
+            py::gil_scoped_release released;
+            run.reset();
+        }
+        return result;
+    }
+
+    // ---- Data and model files ----------------------------------------------------------------------------------
+
+    py::dict readDataset(const std::string &path)
+    {
+        requireFile(path, "data file");
+        Dataset data = readDatasets({path});
+        const DatasetHeader &h = data.header;
+        const auto k = static_cast<py::ssize_t>(h.sampleCount);
+        const auto n = static_cast<py::ssize_t>(h.maps.size);
+        py::dict header;
+        header["format_version"] = h.formatVersion;
+        header["maps"] = localMapsDict(h.maps);
+        header["state_features"] = h.stateFeatures;
+        header["set_size"] = h.setSize;
+        header["min_steps"] = h.minSteps;
+        header["max_steps"] = h.maxSteps;
+        header["propagation_step"] = h.propagationStep;
+        header["max_acceleration"] = h.maxAcceleration;
+        header["samples"] = h.sampleCount;
+        py::dict d;
+        d["header"] = header;
+        d["states"] = ownedArray(std::move(data.states), {k, static_cast<py::ssize_t>(h.stateFeatures)});
+        d["occupancy"] = ownedArray(std::move(data.occupancy), {k, n, n});
+        d["heuristic"] = ownedArray(std::move(data.heuristic), {k, n, n});
+        d["maneuvers"] = ownedArray(std::move(data.maneuvers), {k, static_cast<py::ssize_t>(h.setSize), 3});
+        return d;
+    }
+
+    py::dict readModel(const std::string &path)
+    {
+        requireFile(path, "model file");
+        ManeuverNetworkModel model = loadModelFile(path);
+        const ModelConfig &c = model.config;
+        py::dict config;
+        config["architecture"] = architectureName(c.architecture);
+        config["maps"] = localMapsDict(c.maps);
+        config["state_features"] = c.stateFeatures;
+        config["set_size"] = c.setSize;
+        config["min_steps"] = c.minSteps;
+        config["max_steps"] = c.maxSteps;
+        config["propagation_step"] = c.propagationStep;
+        config["max_acceleration"] = c.maxAcceleration;
+        config["state_encoder_width"] = c.stateEncoderWidth;
+        config["map_encoder_width"] = c.mapEncoderWidth;
+        config["head_hidden"] = c.headHidden;
+        if (c.architecture == NetworkArchitecture::Conv)
+        {
+            config["conv_channels"] = py::make_tuple(c.convChannels1, c.convChannels2);
+        }
+        config["parameters"] = c.parameterCount();
+        py::dict tensors;
+        const std::vector<TensorSpec> specs = c.tensorSpecs();
+        for (std::size_t i = 0; i < specs.size(); ++i)
+        {
+            std::vector<py::ssize_t> shape(specs[i].shape.begin(), specs[i].shape.end());
+            tensors[py::str(specs[i].name)] = ownedArray(std::move(model.tensors[i]), shape);
+        }
+        py::dict d;
+        d["config"] = config;
+        d["tensors"] = tensors;
+        return d;
+    }
+
+    // ---- Worlds ------------------------------------------------------------------------------------------------
+
+    World loadWorldArgument(const std::string &spec)
+    {
+        std::error_code error;
+        const bool isFile = fs::exists(spec, error);
+        if (!isFile && (spec.find('/') != std::string::npos || fs::path(spec).extension() == ".world"))
+            requireFile(spec, "world file");
+        return cli::loadWorldByPathOrName(spec, Footprint{});
+    }
+}  // namespace
+
+PYBIND11_MODULE(ompl_dirt, m)
+{
+    m.doc() = "ompl_dirt: DIRT and learned maneuver samplers for kinodynamic planning (docs/python.md)";
+
+    // Errors of the library's inputs are ValueErrors with the library's message.
+    py::register_exception_translator([](std::exception_ptr p) {
+        try
+        {
+            if (p)
+                std::rethrow_exception(p);
+        }
+        catch (const cli::UsageError &e)
+        {
+            PyErr_SetString(PyExc_ValueError, e.what());
+        }
+        catch (const WorldFileError &e)
+        {
+            PyErr_SetString(PyExc_ValueError, e.what());
+        }
+        catch (const DatasetError &e)
+        {
+            PyErr_SetString(PyExc_ValueError, e.what());
+        }
+        catch (const ModelFileError &e)
+        {
+            PyErr_SetString(PyExc_ValueError, e.what());
+        }
+        catch (const ompl::Exception &e)
+        {
+            PyErr_SetString(PyExc_ValueError, e.what());
+        }
+    });
+
+    py::class_<World>(m, "World", "A planar world: bounds, box obstacles, start state and goal disc (plain values)")
+        .def_readonly("name", &World::name)
+        .def_property_readonly("bounds",
+                               [](const World &w) { return py::make_tuple(w.xMin, w.yMin, w.xMax, w.yMax); },
+                               "(x_min, y_min, x_max, y_max) in m")
+        .def_property_readonly(
+            "boxes",
+            [](const World &w) {
+                py::list boxes;
+                for (const OrientedBox &b : w.obstacles)
+                    boxes.append(py::make_tuple(b.centre.x, b.centre.y, b.sizeX, b.sizeY, b.yaw));
+                return boxes;
+            },
+            "list of (centre x, centre y, size x, size y, yaw) in m and rad")
+        .def_property_readonly(
+            "start",
+            [](const World &w) {
+                return py::make_tuple(w.startX, w.startY, w.startTheta, w.startVLeft, w.startVRight);
+            },
+            "(x, y, theta, v_left, v_right)")
+        .def_property_readonly(
+            "goal", [](const World &w) { return py::make_tuple(w.goalCentre.x, w.goalCentre.y, w.goalRadius); },
+            "(centre x, centre y, radius) in m")
+        .def("__repr__", [](const World &w) {
+            return "<ompl_dirt.World '" + w.name + "', " + std::to_string(w.obstacles.size()) + " boxes>";
+        });
+
+    py::class_<Tree>(m, "Tree", "The planner's tree: node states (N x 5) and parent indices (N, -1 for a root)")
+        .def_readonly("states", &Tree::states)
+        .def_readonly("parents", &Tree::parents);
+
+    py::class_<PlanResult>(m, "PlanResult", "What plan() returns")
+        .def_readonly("solved", &PlanResult::solved, "a path came back, exact or approximate (OMPL's convention)")
+        .def_readonly("exact", &PlanResult::exact, "the path reaches the goal")
+        .def_readonly("status", &PlanResult::status, "OMPL's planner status, e.g. 'EXACT_SOLUTION'")
+        .def_readonly("planner", &PlanResult::planner, "the planner's name, e.g. 'DIRT-Random'")
+        .def_readonly("cost", &PlanResult::cost, "the path's duration in s (inf without a path)")
+        .def_readonly("path", &PlanResult::path, "the path's states, N x 5")
+        .def_readonly("controls", &PlanResult::controls, "the path's controls (tread accelerations), M x 2")
+        .def_readonly("durations", &PlanResult::durations, "each control's duration in s, M")
+        .def_readonly("stats", &PlanResult::stats, "DIRT's statistics (empty for other planners)")
+        .def_readonly("tree", &PlanResult::tree)
+        .def("__repr__", [](const PlanResult &r) {
+            return "<ompl_dirt.PlanResult " + r.planner + " " + r.status + ", cost " + std::to_string(r.cost) + ">";
+        });
+
+    m.def("load_world", &loadWorldArgument, py::arg("path_or_name"),
+          "A world file, or an embedded world by name ('Greedy', 'Explore'). OSError for a missing file, "
+          "ValueError for one that does not parse or an unknown name.");
+    m.def(
+        "random_world", [](std::uint64_t seed, std::uint64_t index) { return generateRandomWorld(seed, index); },
+        py::arg("seed"), py::arg("index"), "The random training world of that seed and index.");
+    m.def("world_names", &defaultWorldNames, "The embedded worlds' names.");
+    m.def("plan", &plan, py::arg("world"), py::arg("planner") = "dirt", py::arg("sampler") = "random",
+          py::arg("iterations") = py::none(), py::arg("time") = py::none(), py::arg("seed") = 1,
+          py::arg("params") = py::dict(), py::arg("integrator") = "rk4", py::arg("models") = "",
+          "Plans the world as ompl_dirt_plan does (same seed and settings, same result): planner 'dirt', 'rrt', "
+          "'sst' or 'sst-ompl'; sampler a name ('random', 'curated', 'fc-all', ...) or a callable(state) -> "
+          "[(control, steps), ...]; a budget of iterations or time (s, default 10); params as planner "
+          "parameters ({'blossom_number': 10} or {'dirt.blossom_number': 10}). The GIL is released while "
+          "planning.");
+    m.def("read_dataset", &readDataset, py::arg("path"),
+          "A data file of ompl_dirt_collect as numpy arrays: states (K x F), occupancy and heuristic "
+          "(K x N x N), maneuvers (K x S x 3), and its header.");
+    m.def("read_model", &readModel, py::arg("path"),
+          "A model file: its configuration and every tensor as a numpy array of its shape.");
+    m.attr("planners") = [] {
+        py::list names;
+        for (const TreadedPlannerKind &kind : treadedPlannerKinds())
+            names.append(kind.name);
+        return names;
+    }();
+    m.attr("samplers") = cli::catalogSamplerNames();
+}

@@ -1,0 +1,253 @@
+"""The Python module ompl_dirt: worlds, plan(), data and model files, Python maneuver samplers, errors."""
+import math
+import os
+import subprocess
+import threading
+
+import numpy as np
+import pytest
+
+import ompl_dirt
+
+SOURCE = os.environ.get("OMPL_DIRT_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
+BUILD = os.environ.get("OMPL_DIRT_BUILD_DIR", os.path.join(SOURCE, "build"))
+A_MAX = 0.2  # the treaded vehicle's tread acceleration bound (m/s^2)
+
+
+# ---- Worlds ------------------------------------------------------------------------------------------------------
+
+def test_embedded_worlds_as_plain_values():
+    greedy = ompl_dirt.load_world("Greedy")
+    assert greedy.name == "Greedy"
+    assert greedy.bounds == (-10.0, -10.0, 30.0, 30.0)
+    assert greedy.start == (0.0, 0.0, 0.0, 0.0, 0.0)
+    assert greedy.goal == (20.0, 20.0, 0.5)
+    assert greedy.boxes == [(10.0, 10.0, 3.0, 3.0, 0.0)]
+    assert sorted(ompl_dirt.world_names()) == ["Explore", "Greedy"]
+    assert ompl_dirt.load_world("explore").name == "Explore"  # names are case-insensitive
+
+
+def test_world_files_and_random_worlds(tmp_path):
+    world = ompl_dirt.random_world(1, 0)
+    assert world.boxes == ompl_dirt.random_world(1, 0).boxes
+    assert world.boxes != ompl_dirt.random_world(1, 1).boxes
+    path = tmp_path / "one_box.world"
+    path.write_text("format ompl_dirt_world 1\nname OneBox\nbounds -10 -10 30 30\nstart 0 0 0 0 0\n"
+                    "goal 20 20 0.5\nbox 10 10 2 2\n")
+    loaded = ompl_dirt.load_world(str(path))
+    assert loaded.name == "OneBox"
+    assert loaded.boxes == [(10.0, 10.0, 2.0, 2.0, 0.0)]
+
+
+def test_world_errors(tmp_path):
+    with pytest.raises(FileNotFoundError, match="missing.world"):
+        ompl_dirt.load_world(str(tmp_path / "missing.world"))
+    with pytest.raises(ValueError, match="Nowhere"):
+        ompl_dirt.load_world("Nowhere")
+    bad = tmp_path / "bad.world"
+    bad.write_text("format ompl_dirt_world 1\nbounds -10 -10 30\n")
+    with pytest.raises(ValueError, match="bad.world"):
+        ompl_dirt.load_world(str(bad))
+
+
+# ---- plan() ------------------------------------------------------------------------------------------------------
+
+def test_plan_greedy_returns_path_controls_tree_and_stats():
+    r = ompl_dirt.plan(ompl_dirt.load_world("Greedy"), iterations=20000, seed=1)
+    assert r.solved and r.exact and r.status == "EXACT_SOLUTION"
+    assert r.planner == "DIRT-Random"
+    assert math.isfinite(r.cost) and r.cost > 0
+    n = r.path.shape[0]
+    assert r.path.shape == (n, 5) and n >= 2
+    assert r.controls.shape == (n - 1, 2)
+    assert r.durations.shape == (n - 1,)
+    assert r.durations.sum() == pytest.approx(r.cost)
+    assert np.all(np.abs(r.controls) <= A_MAX + 1e-12)
+    assert np.allclose(r.path[0], (0, 0, 0, 0, 0))
+    assert math.hypot(r.path[-1, 0] - 20, r.path[-1, 1] - 20) <= 0.5 + 1e-9
+    assert r.stats["iterations"] == 20000
+    assert r.stats["best_solution_cost"] == pytest.approx(r.cost)
+    assert r.stats["random_edges"]["tried"] > 0
+    states, parents = r.tree.states, r.tree.parents
+    assert states.shape[1] == 5 and parents.shape == (states.shape[0],)
+    assert parents.dtype == np.int64
+    assert np.count_nonzero(parents == -1) == 1  # one root, the start
+    assert np.all(parents < states.shape[0])
+
+
+def test_plan_matches_ompl_dirt_plan(tmp_path):
+    tool = os.path.join(BUILD, "demos", "ompl_dirt_plan")
+    if not os.path.exists(tool):
+        pytest.skip("ompl_dirt_plan is not built")
+    path_file = tmp_path / "path.txt"
+    out = subprocess.run([tool, "--world", "Greedy", "--iterations", "20000", "--seed", "1", "--quiet",
+                          "--path", str(path_file)], capture_output=True, text=True, check=True).stdout
+    duration = float(next(line for line in out.splitlines() if line.startswith("duration:")).split()[1])
+    r = ompl_dirt.plan(ompl_dirt.load_world("Greedy"), iterations=20000, seed=1)
+    assert round(r.cost, 2) == duration
+    tool_path = np.loadtxt(path_file, comments="#", ndmin=2)
+    assert tool_path[:, :5] == pytest.approx(r.path, abs=1e-9)
+
+
+def test_same_seed_same_plan_other_seed_other_plan():
+    world = ompl_dirt.load_world("Explore")
+    a = ompl_dirt.plan(world, iterations=5000, seed=3)
+    b = ompl_dirt.plan(world, iterations=5000, seed=3)
+    c = ompl_dirt.plan(world, iterations=5000, seed=4)
+    assert a.cost == b.cost and np.array_equal(a.path, b.path)
+    assert np.array_equal(a.tree.states, b.tree.states)
+    assert not np.array_equal(a.tree.states, c.tree.states)
+
+
+def test_planners_samplers_parameters_and_integrators():
+    greedy = ompl_dirt.load_world("Greedy")
+    assert set(ompl_dirt.planners) >= {"dirt", "rrt", "sst"}
+    assert "fc-all" in ompl_dirt.samplers
+    r = ompl_dirt.plan(greedy, sampler="fc-all", iterations=3000, seed=1, params={"blossom_number": 5},
+                       integrator="euler")
+    assert r.planner == "DIRT-FC-All" and r.exact
+    sst = ompl_dirt.plan(greedy, planner="sst", iterations=3000, seed=1)
+    assert sst.planner == "SST" and sst.stats == {}
+    assert sst.tree.states.shape[0] > 0
+    unsolved = ompl_dirt.plan(ompl_dirt.load_world("Explore"), iterations=1, seed=1)
+    assert not unsolved.exact
+
+
+def test_plan_errors():
+    greedy = ompl_dirt.load_world("Greedy")
+    with pytest.raises(ValueError, match="iterations or time"):
+        ompl_dirt.plan(greedy, iterations=10, time=1.0)
+    with pytest.raises(ValueError, match="integrator"):
+        ompl_dirt.plan(greedy, iterations=10, integrator="leapfrog")
+    with pytest.raises(ValueError, match="planner"):
+        ompl_dirt.plan(greedy, planner="prm", iterations=10)
+    with pytest.raises(ValueError, match="sampler"):
+        ompl_dirt.plan(greedy, sampler="clever", iterations=10)
+    with pytest.raises(ValueError, match="no_such_parameter"):
+        ompl_dirt.plan(greedy, iterations=10, params={"no_such_parameter": 1})
+    with pytest.raises(ValueError, match="maneuver_sampler"):
+        ompl_dirt.plan(greedy, iterations=10, params={"maneuver_sampler": "curated"})
+    with pytest.raises(ValueError, match="blossom_number"):
+        ompl_dirt.plan(greedy, iterations=10, params={"blossom_number": "many"})
+    with pytest.raises(TypeError):
+        ompl_dirt.plan(greedy, sampler=42, iterations=10)
+    with pytest.raises(ValueError):
+        ompl_dirt.plan(greedy, iterations=0)
+
+
+def test_gil_is_released_while_planning():
+    greedy = ompl_dirt.load_world("Greedy")
+    done = threading.Event()
+
+    def planning():
+        ompl_dirt.plan(greedy, iterations=100000, seed=1)
+        done.set()
+
+    thread = threading.Thread(target=planning)
+    thread.start()
+    spins = 0
+    while not done.is_set():
+        spins += 1
+    thread.join()
+    # With the GIL held through solve(), this thread could not run until plan() returned.
+    assert spins > 1000
+
+
+# ---- Python maneuver samplers ------------------------------------------------------------------------------------
+
+class RandomManeuvers:
+    """Five uniform random maneuvers per call, from its own seeded generator."""
+
+    def __init__(self, seed):
+        self.rng = np.random.default_rng(seed)
+        self.calls = 0
+        self.states = []
+
+    def __call__(self, state):
+        self.calls += 1
+        if len(self.states) < 3:
+            self.states.append(state.copy())
+        return [((self.rng.uniform(-A_MAX, A_MAX), self.rng.uniform(-A_MAX, A_MAX)), int(self.rng.integers(1, 51)))
+                for _ in range(5)]
+
+
+def test_python_random_sampler_solves_greedy():
+    sampler = RandomManeuvers(1)
+    r = ompl_dirt.plan(ompl_dirt.load_world("Greedy"), sampler=sampler, iterations=20000, seed=1)
+    assert r.exact and r.planner == "DIRT-Python"
+    assert sampler.calls == r.stats["maneuver_sets"] > 0
+    assert r.stats["informed_edges"]["tried"] > 0
+    assert sampler.states[0].shape == (5,) and sampler.states[0].dtype == np.float64
+    assert np.allclose(sampler.states[0], (0, 0, 0, 0, 0))  # the root is expanded first
+
+
+def test_python_sampler_serves_rrt():
+    sampler = RandomManeuvers(2)
+    r = ompl_dirt.plan(ompl_dirt.load_world("Greedy"), planner="rrt", sampler=sampler, iterations=20000, seed=1)
+    assert sampler.calls > 0
+    assert r.planner == "RRT"
+    assert r.solved
+
+
+def test_python_sampler_errors():
+    greedy = ompl_dirt.load_world("Greedy")
+
+    def raising(state):
+        raise RuntimeError("sampler broke")
+
+    with pytest.raises(RuntimeError, match="sampler broke"):
+        ompl_dirt.plan(greedy, sampler=raising, iterations=100)
+    with pytest.raises(ValueError, match="outside"):
+        ompl_dirt.plan(greedy, sampler=lambda s: [((1.0, 0.0), 5)], iterations=100)
+    with pytest.raises(ValueError, match="steps"):
+        ompl_dirt.plan(greedy, sampler=lambda s: [((0.0, 0.0), 500)], iterations=100)
+    with pytest.raises(ValueError, match="control values"):
+        ompl_dirt.plan(greedy, sampler=lambda s: [((0.0,), 5)], iterations=100)
+    with pytest.raises(ValueError, match="list of"):
+        ompl_dirt.plan(greedy, sampler=lambda s: 7, iterations=100)
+    with pytest.raises(ValueError, match="pair"):
+        ompl_dirt.plan(greedy, sampler=lambda s: [(0.0, 0.0, 5)], iterations=100)
+    with pytest.raises(ValueError, match="outside"):
+        ompl_dirt.plan(greedy, sampler=lambda s: [((float("nan"), 0.0), 5)], iterations=100)
+    # Fewer maneuvers than slots, or none, are allowed: DIRT falls back on random ones.
+    r = ompl_dirt.plan(greedy, sampler=lambda s: [], iterations=2000, seed=1)
+    assert r.stats["informed_edges"]["tried"] == 0 and r.stats["random_edges"]["tried"] > 0
+
+
+# ---- Data and model files ----------------------------------------------------------------------------------------
+
+def test_read_dataset():
+    path = os.path.join(SOURCE, "tests", "fuzz", "corpus", "dataset", "tiny.ods")
+    d = ompl_dirt.read_dataset(path)
+    h = d["header"]
+    k, n = h["samples"], h["maps"]["size"]
+    assert k > 0
+    assert d["states"].shape == (k, h["state_features"])
+    assert d["occupancy"].shape == (k, n, n) and d["heuristic"].shape == (k, n, n)
+    assert d["maneuvers"].shape == (k, h["set_size"], 3)
+    assert d["states"].dtype == np.float32
+    assert np.all(np.abs(d["maneuvers"][:, :, :2]) <= 1) and np.all(d["maneuvers"][:, :, 2] >= 0)
+
+
+def test_read_model():
+    m = ompl_dirt.read_model(os.path.join(SOURCE, "models", "fc.model"))
+    c = m["config"]
+    assert c["architecture"] == "FC" and c["set_size"] == 5
+    n = c["maps"]["size"]
+    assert m["tensors"]["occupancy.weight"].shape == (c["map_encoder_width"], n * n)
+    assert m["tensors"]["state.weight"].shape == (c["state_encoder_width"], c["state_features"])
+    assert sum(t.size for name, t in m["tensors"].items() if not name.startswith(("input.", "output."))) \
+        == c["parameters"]
+
+
+def test_data_and_model_errors(tmp_path):
+    with pytest.raises(FileNotFoundError):
+        ompl_dirt.read_dataset(str(tmp_path / "missing.ods"))
+    with pytest.raises(FileNotFoundError):
+        ompl_dirt.read_model(str(tmp_path / "missing.model"))
+    junk = tmp_path / "junk.ods"
+    junk.write_bytes(b"not a data file at all")
+    with pytest.raises(ValueError, match="junk.ods"):
+        ompl_dirt.read_dataset(str(junk))
+    with pytest.raises(ValueError, match="junk.ods"):
+        ompl_dirt.read_model(str(junk))
