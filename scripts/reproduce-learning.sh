@@ -5,12 +5,19 @@
 #            worlds and the curator labels every state it visits;
 #   after each round: the FC and Conv networks trained on the union of the rounds' data so far;
 #   then every sampler benchmarked on Greedy and Explore with the last round's models.
-# Usage: scripts/reproduce-learning.sh [OUT_DIR]   (default build-reproduce; round r's data and models go to
-# OUT_DIR/round<r>, the last round's models to OUT_DIR/models: copy them to models/ to ship them).
+# Usage: scripts/reproduce-learning.sh [--quick] [OUT_DIR]   (default build-reproduce; round r's data and models go
+# to OUT_DIR/round<r>, the last round's models to OUT_DIR/models: copy them to models/ to ship them). --quick runs
+# the same steps on 4 worlds, 2 epochs and a benchmark of 2 runs x 5000 iterations: a check of the pipeline in a few
+# minutes, not models to ship.
 # Environment: ROUNDS (default 2, as for the shipped models), JOBS (shards and trainings at a time, default 2).
 # Needs the training component (libtorch-dev, scripts/install-deps.sh) and GNU parallel for JOBS > 1.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+quick=0
+if [ "${1:-}" = "--quick" ]; then
+    quick=1
+    shift
+fi
 out="${1:-build-reproduce}"
 jobs="${JOBS:-2}"
 rounds="${ROUNDS:-2}"
@@ -18,6 +25,13 @@ rounds="${ROUNDS:-2}"
 # the heuristic feature capped at 80 s (the diagonal of the 40 m workspace at 0.7 m/s).
 maps=(--map-size 24 --map-offset 1.5 --heuristic-cap 80)
 worlds=(--worlds 0:348 --seed 1)
+epochs=30
+bench=(--runs 30 --iterations 50000)
+if [ "$quick" -eq 1 ]; then
+    worlds=(--worlds 0:4 --seed 1)
+    epochs=2
+    bench=(--runs 2 --iterations 5000)
+fi
 start=$(date +%s)
 
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DOMPL_DIRT_BUILD_TRAINING=ON
@@ -41,7 +55,7 @@ for round in $(seq 0 "$rounds"); do
     pids=()
     for arch in fc conv; do
         OPENBLAS_NUM_THREADS=1 build/learning/ompl_dirt_train --data "${data[@]}" --arch "$arch" \
-            --out "$dir/$arch.model" --seed 1 --epochs 30 > "$dir/train_$arch.log" &
+            --out "$dir/$arch.model" --seed 1 --epochs "$epochs" > "$dir/train_$arch.log" &
         pids+=($!)
         [ "$jobs" -gt 1 ] || wait "${pids[-1]}"
     done
@@ -54,7 +68,7 @@ mkdir -p "$out/models"
 cp "$out/round$rounds/fc.model" "$out/round$rounds/conv.model" "$out/models/"
 
 echo "== benchmark"
-build/benchmarks/ompl_dirt_benchmark --runs 30 --iterations 50000 --seed 1 --integrator euler \
+build/benchmarks/ompl_dirt_benchmark "${bench[@]}" --seed 1 --integrator euler \
     --sampler random,curated,fc-exploit,fc-all,conv-exploit,conv-all --planners dirt \
     --models "$out/models" --log "$out/learned.log"
 ompl_benchmark_statistics -d "$out/learned.db" "$out"/learned.*.log > /dev/null
