@@ -39,7 +39,11 @@ if(site_packages STREQUAL "")
     set(site_packages lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/site-packages)
 endif()
 set(OMPL_DIRT_PYTHON_INSTALL_DIR ${site_packages} CACHE STRING
-    "where cmake --install puts the Python module, relative to CMAKE_INSTALL_PREFIX (or absolute)")
+    "where cmake --install puts the Python module, relative to CMAKE_INSTALL_PREFIX")
+if(IS_ABSOLUTE "${OMPL_DIRT_PYTHON_INSTALL_DIR}")
+    message(FATAL_ERROR "OMPL_DIRT_PYTHON_INSTALL_DIR must be relative to the install prefix, not "
+                        "${OMPL_DIRT_PYTHON_INSTALL_DIR}")
+endif()
 file(RELATIVE_PATH module_to_lib ${CMAKE_INSTALL_PREFIX}/${OMPL_DIRT_PYTHON_INSTALL_DIR}
      ${CMAKE_INSTALL_FULL_LIBDIR})
 set_target_properties(ompl_dirt_python PROPERTIES INSTALL_RPATH "$ORIGIN/${module_to_lib}")

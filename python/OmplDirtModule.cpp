@@ -29,6 +29,7 @@
 #include <filesystem>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -195,6 +196,31 @@ namespace
 
     // ---- plan() ------------------------------------------------------------------------------------------------
 
+    /// What ompl_dirt_plan's --time accepts at most; beyond it OMPL's seconds-to-chrono conversion overflows.
+    constexpr double kMaxSeconds = 1e7;
+
+    std::mutex &planningMutex()
+    {
+        static std::mutex mutex;
+        return mutex;
+    }
+
+    /// Set while this thread plans (a Python sampler calling plan() would wait for itself).
+    thread_local bool insidePlan = false;
+    struct PlanningFlag
+    {
+        PlanningFlag()
+        {
+            insidePlan = true;
+        }
+        ~PlanningFlag()
+        {
+            insidePlan = false;
+        }
+        PlanningFlag(const PlanningFlag &) = delete;
+        PlanningFlag &operator=(const PlanningFlag &) = delete;
+    };
+
     /// A parameter value as the planners' text: Python's True/False as "1"/"0", numbers and strings as str().
     std::string parameterText(const py::handle &value)
     {
@@ -211,8 +237,10 @@ namespace
             throw py::value_error("plan(): give iterations or time, not both");
         if (iterations && *iterations == 0)
             throw py::value_error("plan(): iterations must be at least 1");
-        if (time && !(*time > 0 && std::isfinite(*time)))
-            throw py::value_error("plan(): time must be a positive number of seconds");
+        if (time && !(*time > 0 && *time <= kMaxSeconds))
+            throw py::value_error("plan(): time must be a number of seconds > 0 and <= 1e7");
+        if (seed == 0)
+            throw py::value_error("plan(): seed must be at least 1");
         cli::PlanRequest request;
         request.planner = planner;
         request.models = models;
@@ -230,6 +258,7 @@ namespace
         for (const TreadedPlannerKind &kind : treadedPlannerKinds())
             kinds.push_back(kind.name);
         request.parameters = cli::parsePlannerParameters(assignments, kinds, false);
+        cli::requireRunningKinds(request.parameters, {planner}, "planner=");
         request.reserved = {{"dirt", "maneuver_sampler", "sampler="}};
         std::shared_ptr<python::PythonCallable> callable;
         if (py::isinstance<py::str>(sampler))
@@ -246,11 +275,17 @@ namespace
         else
             throw py::type_error("plan(): sampler must be a sampler name or a callable");
 
+        if (insidePlan)
+            throw std::runtime_error("plan(): called from a sampler of a running plan()");
         ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-        reseedOmpl(seed);
         std::unique_ptr<cli::PlanRun> run;
         {
             py::gil_scoped_release released;
+            // One plan at a time: OMPL's seed is process-wide and the planner's RNGs draw from it inside runPlan,
+            // so two threads planning at once would mix their seeds' streams.
+            const std::lock_guard<std::mutex> lock(planningMutex());
+            const PlanningFlag flag;
+            reseedOmpl(seed);
             run = std::make_unique<cli::PlanRun>(cli::runPlan(world, request));
         }
         PlanResult result = resultOf(*run);
@@ -415,7 +450,8 @@ PYBIND11_MODULE(ompl_dirt, m)
         .def_readonly("path", &PlanResult::path, "the path's states, N x 5")
         .def_readonly("controls", &PlanResult::controls, "the path's controls (tread accelerations), M x 2")
         .def_readonly("durations", &PlanResult::durations, "each control's duration in s, M")
-        .def_readonly("stats", &PlanResult::stats, "DIRT's statistics (empty for other planners)")
+        .def_readonly("stats", &PlanResult::stats,
+                      "DIRT's statistics, and python_calls and python_seconds with a Python sampler")
         .def_readonly("tree", &PlanResult::tree)
         .def("__repr__", [](const PlanResult &r) {
             return "<ompl_dirt.PlanResult " + r.planner + " " + r.status + ", cost " + std::to_string(r.cost) + ">";

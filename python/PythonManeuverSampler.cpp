@@ -94,9 +94,18 @@ namespace ompl_dirt::python
                 values[i] = control[i];
             }
             const py::object steps = pair[1];
-            if (!py::isinstance<py::int_>(steps) && !py::hasattr(steps, "__index__"))
+            const bool integer = py::isinstance<py::int_>(steps) || py::hasattr(steps, "__index__");
+            if (py::isinstance<py::bool_>(steps) || !integer)
                 badMember(count, "has steps that are not an integer");
-            const long long n = steps.cast<long long>();
+            long long n = 0;
+            try
+            {
+                n = steps.cast<long long>();
+            }
+            catch (const py::cast_error &)
+            {
+                badMember(count, "has steps outside " + std::to_string(minSteps_) + ".." + std::to_string(maxSteps_));
+            }
             if (n < minSteps_ || n > maxSteps_)
                 badMember(count, "has " + std::to_string(n) + " steps, outside " + std::to_string(minSteps_) + ".." +
                                      std::to_string(maxSteps_));

@@ -1,5 +1,5 @@
 # cmake -DBUILD_DIR=... -DPREFIX=... -DMODULE_DIR=... -DPYTHON=... -P InstalledModule.cmake: installs the build into
-# PREFIX and imports the installed module from PREFIX/MODULE_DIR (or MODULE_DIR when absolute) with no
+# PREFIX and imports the installed module from PREFIX/MODULE_DIR with no
 # LD_LIBRARY_PATH, so that it must find the installed library by its run path; then plans Greedy with it. It runs in
 # PREFIX: python -c puts the working directory first on sys.path, and the test's own is the build's module folder.
 file(REMOVE_RECURSE ${PREFIX})
@@ -7,11 +7,7 @@ execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${PREFI
 if(NOT rc EQUAL 0)
     message(FATAL_ERROR "cmake --install ${BUILD_DIR} --prefix ${PREFIX} failed (${rc})")
 endif()
-if(IS_ABSOLUTE "${MODULE_DIR}")
-    set(site ${MODULE_DIR})
-else()
-    set(site ${PREFIX}/${MODULE_DIR})
-endif()
+set(site ${PREFIX}/${MODULE_DIR})
 file(GLOB module ${site}/ompl_dirt*.so)
 if(NOT module)
     message(FATAL_ERROR "no ompl_dirt module installed in ${site}")

@@ -72,13 +72,14 @@ def test_plan_greedy_returns_path_controls_tree_and_stats():
     assert states.shape[1] == 5 and parents.shape == (states.shape[0],)
     assert parents.dtype == np.int64
     assert np.count_nonzero(parents == -1) == 1  # one root, the start
-    assert np.all(parents < states.shape[0])
+    assert parents[0] == -1 and np.allclose(states[0], (0, 0, 0, 0, 0))
+    children = np.arange(1, states.shape[0])
+    assert np.all(parents[1:] >= 0) and np.all(parents[1:] < states.shape[0]) and np.all(parents[1:] != children)
 
 
 def test_plan_matches_ompl_dirt_plan(tmp_path):
     tool = os.path.join(BUILD, "demos", "ompl_dirt_plan")
-    if not os.path.exists(tool):
-        pytest.skip("ompl_dirt_plan is not built")
+    assert os.path.exists(tool), f"{tool} is not built"
     path_file = tmp_path / "path.txt"
     out = subprocess.run([tool, "--world", "Greedy", "--iterations", "20000", "--seed", "1", "--quiet",
                           "--path", str(path_file)], capture_output=True, text=True, check=True).stdout
@@ -106,6 +107,12 @@ def test_planners_samplers_parameters_and_integrators():
     r = ompl_dirt.plan(greedy, sampler="fc-all", iterations=3000, seed=1, params={"blossom_number": 5},
                        integrator="euler")
     assert r.planner == "DIRT-FC-All" and r.exact
+    # Both spellings of a parameter reach the planner.
+    qualified = ompl_dirt.plan(greedy, iterations=2000, seed=1, params={"dirt.blossom_number": 2})
+    bare = ompl_dirt.plan(greedy, iterations=2000, seed=1, params={"blossom_number": 2})
+    default = ompl_dirt.plan(greedy, iterations=2000, seed=1)
+    assert qualified.cost == bare.cost and np.array_equal(qualified.tree.states, bare.tree.states)
+    assert not np.array_equal(bare.tree.states, default.tree.states)
     sst = ompl_dirt.plan(greedy, planner="sst", iterations=3000, seed=1)
     assert sst.planner == "SST" and sst.stats == {}
     assert sst.tree.states.shape[0] > 0
@@ -133,24 +140,54 @@ def test_plan_errors():
         ompl_dirt.plan(greedy, sampler=42, iterations=10)
     with pytest.raises(ValueError):
         ompl_dirt.plan(greedy, iterations=0)
+    with pytest.raises(ValueError, match="time"):
+        ompl_dirt.plan(greedy, time=1e12)
+    with pytest.raises(ValueError, match="seed"):
+        ompl_dirt.plan(greedy, iterations=10, seed=0)
+    # What a planner would ignore is refused: another planner's parameter, a sampler for SST.
+    with pytest.raises(ValueError, match="sst"):
+        ompl_dirt.plan(greedy, iterations=10, params={"sst.pruning_radius": 1.0})
+    with pytest.raises(ValueError, match="plain controls"):
+        ompl_dirt.plan(greedy, planner="sst", sampler="curated", iterations=10)
+    with pytest.raises(ValueError, match="plain controls"):
+        ompl_dirt.plan(greedy, planner="sst", sampler=lambda s: [], iterations=10)
 
 
 def test_gil_is_released_while_planning():
     greedy = ompl_dirt.load_world("Greedy")
-    done = threading.Event()
+    counter = [0]
+    during = []
 
     def planning():
+        before = counter[0]
         ompl_dirt.plan(greedy, iterations=100000, seed=1)
-        done.set()
+        during.append(counter[0] - before)
 
     thread = threading.Thread(target=planning)
     thread.start()
-    spins = 0
-    while not done.is_set():
-        spins += 1
+    while thread.is_alive():
+        counter[0] += 1
     thread.join()
-    # With the GIL held through solve(), this thread could not run until plan() returned.
-    assert spins > 1000
+    # The main thread counted while plan() ran in the other one: with the GIL held through solve(), it could not
+    # have run between the two reads of the counter.
+    assert during[0] > 1000
+
+
+def test_plans_from_threads_keep_their_seeds():
+    world = ompl_dirt.load_world("Explore")
+    alone = {seed: ompl_dirt.plan(world, iterations=3000, seed=seed).tree.states for seed in (5, 6)}
+    together = {}
+
+    def planning(seed):
+        together[seed] = ompl_dirt.plan(world, iterations=3000, seed=seed).tree.states
+
+    threads = [threading.Thread(target=planning, args=(seed,)) for seed in (5, 6)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    for seed in (5, 6):
+        assert np.array_equal(alone[seed], together[seed])
 
 
 # ---- Python maneuver samplers ------------------------------------------------------------------------------------
@@ -184,9 +221,9 @@ def test_python_random_sampler_solves_greedy():
 def test_python_sampler_serves_rrt():
     sampler = RandomManeuvers(2)
     r = ompl_dirt.plan(ompl_dirt.load_world("Greedy"), planner="rrt", sampler=sampler, iterations=20000, seed=1)
-    assert sampler.calls > 0
     assert r.planner == "RRT"
-    assert r.solved
+    assert sampler.calls == r.stats["python_calls"] > 0
+    assert r.exact
 
 
 def test_python_sampler_errors():
@@ -209,6 +246,16 @@ def test_python_sampler_errors():
         ompl_dirt.plan(greedy, sampler=lambda s: [(0.0, 0.0, 5)], iterations=100)
     with pytest.raises(ValueError, match="outside"):
         ompl_dirt.plan(greedy, sampler=lambda s: [((float("nan"), 0.0), 5)], iterations=100)
+    with pytest.raises(ValueError, match="not an integer"):
+        ompl_dirt.plan(greedy, sampler=lambda s: [((0.0, 0.0), True)], iterations=100)
+    with pytest.raises(ValueError, match="outside"):
+        ompl_dirt.plan(greedy, sampler=lambda s: [((0.0, 0.0), 2 ** 70)], iterations=100)
+
+    def recursive(state):
+        ompl_dirt.plan(greedy, iterations=10)
+
+    with pytest.raises(RuntimeError, match="called from a sampler"):
+        ompl_dirt.plan(greedy, sampler=recursive, iterations=100)
     # Fewer maneuvers than slots, or none, are allowed: DIRT falls back on random ones.
     r = ompl_dirt.plan(greedy, sampler=lambda s: [], iterations=2000, seed=1)
     assert r.stats["informed_edges"]["tried"] == 0 and r.stats["random_edges"]["tried"] > 0

@@ -39,8 +39,7 @@ def test_plan_and_plot_draws_the_tree_and_path(tmp_path):
 @pytest.fixture(scope="module")
 def database(tmp_path_factory):
     tool = os.path.join(BUILD, "benchmarks", "ompl_dirt_benchmark")
-    if not os.path.exists(tool):
-        pytest.skip("ompl_dirt_benchmark is not built")
+    assert os.path.exists(tool), f"{tool} is not built"
     work = tmp_path_factory.mktemp("benchmark")
     subprocess.run([tool, "--planners", "dirt", "--sampler", "random,fc-all", "--runs", "3", "--iterations",
                     "3000", "--seed", "1", "--log", str(work / "b.log")], check=True, capture_output=True)

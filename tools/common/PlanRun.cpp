@@ -49,6 +49,8 @@ namespace ompl_dirt::cli
         }
         else if (request.customSampler || request.sampler != ManeuverSamplerRegistry::randomSamplerName())
         {
+            if (request.planner != "rrt")
+                throw UsageError("sampler: " + request.planner + " samples plain controls; use dirt or rrt");
             // RRT's directed control sampler.
             const ManeuverSamplerAllocator sampler =
                 request.customSampler ? request.customSampler
