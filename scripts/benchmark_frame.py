@@ -13,10 +13,19 @@ as numpy arrays (NULL -> nan); summarize(frame) the table above; read_progress(d
 import argparse
 import csv
 import math
+import os
+import pathlib
 import sqlite3
 import sys
 
 import numpy as np
+
+
+def _connect(db):
+    """Read-only, so that a missing file is an error and not a new empty database."""
+    if not os.path.isfile(db):
+        raise ValueError("no such file")
+    return sqlite3.connect(pathlib.Path(db).resolve().as_uri() + "?mode=ro", uri=True)
 
 
 def _columns(connection, table):
@@ -29,7 +38,7 @@ def _numeric(values):
 
 def read_frame(db):
     """Every run: {'experiment': names, 'planner': names, <runs column>: float array, ...}, one entry per run."""
-    with sqlite3.connect(f"file:{db}?mode=ro", uri=True) as connection:
+    with _connect(db) as connection:
         tables = {row[0] for row in connection.execute("SELECT name FROM sqlite_master WHERE type='table'")}
         if not {"runs", "experiments", "plannerConfigs"} <= tables:
             raise ValueError(f"{db}: not a benchmark database (no runs, experiments and plannerConfigs tables)")
@@ -79,7 +88,7 @@ def summarize(frame):
 
 def read_progress(db):
     """{(experiment, planner): [(times, best costs) per run]} from the progress table (empty without one)."""
-    with sqlite3.connect(f"file:{db}?mode=ro", uri=True) as connection:
+    with _connect(db) as connection:
         tables = {row[0] for row in connection.execute("SELECT name FROM sqlite_master WHERE type='table'")}
         if "progress" not in tables or "best_cost" not in _columns(connection, "progress"):
             return {}
