@@ -3,11 +3,15 @@
 #include "common/CommandLineSupport.h"
 #include "common/ProblemArguments.h"
 #include "common/Shard.h"
+#include "configuration/BenchmarkConfig.h"
 #include "experiment/BenchmarkPlanners.h"
 #include "ompl_dirt/samplers/ManeuverSamplerRegistry.h"
 
+#include <algorithm>
+#include <filesystem>
 #include <limits>
 #include <string>
+#include <system_error>
 #include <vector>
 
 namespace po = boost::program_options;
@@ -59,7 +63,11 @@ namespace ompl_dirt::benchmark_tool
             ("time-budget", po::value<std::string>()->value_name("S"),
              "instead of --iterations: every planner, DIRT included, gets S seconds per run, in one experiment per "
              "world")
-            ("config", po::value<std::string>()->value_name("LIST"),
+            ("config", po::value<std::string>()->value_name("FILE.cfg"),
+             "read the benchmark from a configuration file in OMPL.app's layout ([problem], [benchmark] and "
+             "[planner] sections; docs/benchmarks.md, benchmarks/configs/); the flags given as well override it, "
+             "--planners, --sampler and --dirt-config replacing its planners and --world its problems")
+            ("dirt-config", po::value<std::string>()->value_name("LIST"),
              "comma-separated DIRT configurations, each its own planner (default: default): default; classic (the "
              "defaults with uniform selection and sampling: cheapest_selection=0, informed_sampling=0); parity (the "
              "research implementation: classic and goal_pruning_exemption=0, heuristic speed 1 m/s); a planner that "
@@ -81,6 +89,10 @@ namespace ompl_dirt::benchmark_tool
              "repeatable, e.g. dirt.blossom_number=7 or sst.selection_radius=0.5. An unknown NAME's error lists "
              "the planner's; DIRT's maneuver_sampler and max_iterations are --sampler's and --iterations'. The "
              "values are in each planner's block of the log and in the experiment property \"planner parameters\"")
+            ("mem-limit", po::value<std::string>()->value_name("MB"),
+             "the Benchmark's memory limit: a run stops when the process grows by MB megabytes (default: out of "
+             "reach; [benchmark] mem_limit)")
+            ("quiet", po::bool_switch(), "no line on stderr per finished run (planner, run, status, time, cost, ETA)")
             ("quick", po::bool_switch(),
              ("a short run for CI: " + std::to_string(kQuickRuns) + " runs, " + std::to_string(kQuickIterations) +
               " iterations, unless --runs or --iterations are given").c_str());
@@ -121,25 +133,48 @@ namespace ompl_dirt::benchmark_tool
         }
         const auto text = [&vm](const char *flag) { return cli::flagText(vm, flag); };
         bm::BenchmarkOptions &o = line.options;
+        o.models = cli::modelsFlag("");  // the shipped models, unless the file or --models name others
+        for (int i = 1; i < argc; ++i)
+            o.commandLine += (i == 1 ? "" : " ") + std::string(argv[i]);
 
-        if (vm.count("world"))
+        // The file first, then the flags over it.
+        if (const auto config = text("config"))
         {
-            o.worlds = vm["world"].as<std::vector<std::string>>();
-            for (const std::string &world : o.worlds)
-                cli::requireNonEmpty("world", world, "file name");
+            std::error_code error;
+            const auto names = configurationNames();
+            if (!std::filesystem::exists(*config, error) &&
+                std::find(names.begin(), names.end(), config->substr(0, config->find(','))) != names.end())
+                throw UsageError("--config: no configuration file '" + *config + "'; DIRT's configurations are "
+                                 "--dirt-config " + *config);
+            readBenchmarkConfig(cli::requireNonEmpty("config", *config, "file name"), o);
         }
+        const std::string plannersSource =
+            o.instances.empty() ? "--planners" : "the [planner] section of " + o.configurationFile;
+
+        if (vm.count("world") || vm.count("random-worlds"))
+            o.problems.clear();
+        if (vm.count("world"))
+            for (const std::string &world : vm["world"].as<std::vector<std::string>>())
+            {
+                bm::ProblemSpec spec;
+                spec.world = cli::requireNonEmpty("world", world, "file name");
+                o.problems.push_back(spec);
+            }
+        if (vm.count("planners") || vm.count("sampler") || vm.count("dirt-config"))
+            o.instances.clear();
         if (const auto planners = text("planners"))
             o.planners = cli::parseNameList("planners", *planners, bm::plannerKinds(), "planner");
         if (vm.count("param"))
         {
             o.parameters =
                 cli::parsePlannerParameters(vm["param"].as<std::vector<std::string>>(), bm::plannerKinds(), true);
-            cli::requireRunningKinds(o.parameters, o.planners, "--planners");
+            cli::requireRunningKinds(o.parameters, o.planners, o.instances.empty() ? "--planners" : plannersSource);
         }
         if (const auto samplers = text("sampler"))
             o.samplers = cli::parseNameList("sampler", *samplers, cli::catalogSamplerNames(), "sampler");
-        if (const auto configurations = text("config"))
-            o.configurations = cli::parseNameList("config", *configurations, configurationNames(), "configuration");
+        if (const auto configurations = text("dirt-config"))
+            o.configurations =
+                cli::parseNameList("dirt-config", *configurations, configurationNames(), "configuration");
         if (vm["quick"].as<bool>())
         {
             o.runs = kQuickRuns;
@@ -152,7 +187,10 @@ namespace ompl_dirt::benchmark_tool
                     throw UsageError(std::string("--time-budget gives every planner the same wall time: it cannot "
                                                  "be combined with --") + flag);
             o.timeBudget = cli::parsePositiveNumber("time-budget", *seconds, 1e6);
+            o.budget.reset();
         }
+        else if (vm.count("iterations") || vm.count("time-factor") || vm.count("budget"))
+            o.timeBudget.reset();  // the flags' budgets over the file's time_budget
         if (const auto runs = text("runs"))
             o.runs = static_cast<unsigned int>(cli::parseInteger("runs", *runs, 1, kMaxRuns));
         if (const auto iterations = text("iterations"))
@@ -162,8 +200,6 @@ namespace ompl_dirt::benchmark_tool
             o.seed = static_cast<std::uint32_t>(cli::parseInteger("seed", *seed, 1, kMaxSeed));
         if (const auto models = text("models"))
             o.models = cli::modelsFlag(cli::requireNonEmpty("models", *models, "directory name"));
-        else
-            o.models = cli::modelsFlag("");
         if (const auto spec = text("random-worlds"))
         {
             const auto first = spec->find(':'), second = spec->rfind(':');
@@ -186,7 +222,10 @@ namespace ompl_dirt::benchmark_tool
             o.maxTime = cli::parsePositiveNumber("max-time", *seconds, 1e6);
         if (const auto seconds = text("budget"))
             o.budget = cli::parsePositiveNumber("budget", *seconds, 1e6);
+        if (const auto megabytes = text("mem-limit"))
+            o.memoryLimit = cli::parsePositiveNumber("mem-limit", *megabytes, 1e12);
         o.resume = vm["resume"].as<bool>();
+        o.quiet = vm["quiet"].as<bool>();
         if (const auto seconds = text("progress-interval"))
             o.progressInterval = cli::parsePositiveNumber("progress-interval", *seconds, 10.0);
         if (const auto shard = text("shard"))
@@ -198,7 +237,7 @@ namespace ompl_dirt::benchmark_tool
         }
         if (!o.has("dirt") && !bm::timedPlanners(o).empty() && !o.budget && !o.timeBudget)
             throw UsageError("--planners without dirt needs --budget S or --time-budget S (the wall time of one "
-                             "SST or RRT run)");
+                             "SST or RRT run; budget or time_budget in a configuration file's [benchmark])");
 
         cli::requireParentDirectory("log", o.log);  // before benchmarking, not after an hour of it
         return line;

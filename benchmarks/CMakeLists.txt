@@ -10,12 +10,15 @@ ompl_dirt_add_tool_library(ompl_dirt_benchmarking
                            SOURCES experiment/BenchmarkLog.cpp experiment/BenchmarkPlanners.cpp
                                    experiment/BenchmarkRunner.cpp experiment/BenchmarkSummary.cpp
                                    experiment/ChildProcess.cpp experiment/Interruption.cpp experiment/LongRun.cpp
-                                   experiment/Machine.cpp experiment/ResumableExperiment.cpp experiment/RunRecorder.cpp
+                                   experiment/Machine.cpp experiment/ResumableExperiment.cpp experiment/RunProgress.cpp
+                                   experiment/RunRecorder.cpp
                            LIBRARIES ompl_dirt_cli ompl_dirt)
-target_compile_definitions(ompl_dirt_benchmarking PRIVATE OMPL_DIRT_BUILD_TYPE="$<CONFIG>")
+target_compile_definitions(ompl_dirt_benchmarking PRIVATE OMPL_DIRT_BUILD_TYPE="$<CONFIG>"
+                                                          OMPL_DIRT_VERSION="${PROJECT_VERSION}")
 # Each tool's command line (flags and their parsing) is a library of its own, which the tool and its fuzz target
 # (tests/fuzz/) link.
-ompl_dirt_add_tool_library(ompl_dirt_benchmark_command_line SOURCES BenchmarkCommandLine.cpp
+ompl_dirt_add_tool_library(ompl_dirt_benchmark_command_line
+                           SOURCES BenchmarkCommandLine.cpp configuration/BenchmarkConfig.cpp configuration/IniFile.cpp
                            LIBRARIES ompl_dirt_benchmarking)
 ompl_dirt_add_tool(ompl_dirt_benchmark ompl_dirt_benchmark.cpp LIBRARIES ompl_dirt_benchmark_command_line INSTALL)
 

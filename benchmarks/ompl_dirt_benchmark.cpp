@@ -1,7 +1,8 @@
 // ompl_dirt_benchmark: DIRT against OMPL's control SST and RRT on treaded-vehicle worlds, run by
 // ompl::tools::Benchmark, written as logs that ompl_benchmark_statistics loads. Run with --help for the flags.
 //
-// The path of one benchmark: main() -> parseCommandLine() -> checkBeforeRunning() -> runBenchmark()
+// The path of one benchmark: main() -> parseCommandLine() (the flags over a --config file, BenchmarkConfig.h) ->
+// checkBeforeRunning() -> runBenchmark()
 // (benchmarks/experiment/BenchmarkRunner.h: per world a TreadedVehicleProblem, DIRT's experiment, then SST and
 // RRT with DIRT's mean wall time per run) -> printSummary().
 //
@@ -52,6 +53,12 @@ namespace
             << "Benchmarks DIRT against OMPL's control SST and RRT on treaded-vehicle worlds with\n"
             << "ompl::tools::Benchmark, one experiment per world, and prints a summary per world.\n"
             << "\n"
+            << "Configuration files. --config FILE.cfg reads the benchmark from a file in OMPL.app's layout:\n"
+            << "  [problem]   name = greedy, world = Greedy (a world file or embedded name); one section per world\n"
+            << "  [benchmark] time_limit, mem_limit, run_count, output, iterations, seed, integrator, time_budget\n"
+            << "  [planner]   dirt =, dirt.maneuver_sampler = curated, dirt.blossom_number = 10, sst =, rrt =\n"
+            << "Flags given as well override the file. Examples: benchmarks/configs/paper.cfg, quick.cfg.\n"
+            << "\n"
             << "Budgets. DIRT runs to an iteration budget (--iterations, the paper's \"50k iterations\"); --max-time\n"
             << "only guards against a runaway run. An SST or RRT iteration is a different amount of work, so equal\n"
             << "iterations would not be fair; equal wall time on the same machine is. So DIRT's experiment runs\n"
@@ -66,6 +73,9 @@ namespace
             << "Parameters. --param KIND.NAME=VALUE sets a declared parameter of every planner of that kind, e.g.\n"
             << "--param dirt.blossom_number=7 --param sst.selection_radius=0.5; bad names and values are errors\n"
             << "before anything runs. ompl_benchmark_statistics keeps them in plannerConfigs.settings.\n"
+            << "\n"
+            << "Progress. A line per finished run on stderr (planner, run, status, time, cost) with the time left\n"
+            << "at the pace so far; --quiet drops them.\n"
             << "\n"
             << "Logs. Each run records the solution duration (s; \"inf\" without an exact solution) and, for DIRT,\n"
             << "its statistics (first and best solution iterations, time and cost; tree and edge counters); SST\n"
@@ -114,7 +124,8 @@ int main(int argc, char **argv)
     return cli::runReportingErrors(kProgram, kExitFailure, [&] {
         ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
         bm::catchInterruptions();
-        const bm::BenchmarkResult result = bm::runBenchmark(line.options, std::cout, bm::interruptRequested);
+        const bm::BenchmarkResult result = bm::runBenchmark(line.options, std::cout, bm::interruptRequested,
+                                                            line.options.quiet ? nullptr : &std::cerr);
         if (result.interruption)
         {
             bm::printInterruption(*result.interruption, kProgram, std::cerr);

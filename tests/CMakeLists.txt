@@ -9,6 +9,15 @@ target_compile_definitions(ompl_dirt_unit_tests PRIVATE OMPL_DIRT_SOURCE_DIR="${
 target_compile_options(ompl_dirt_unit_tests PRIVATE -Wall -Wextra)
 gtest_discover_tests(ompl_dirt_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
+# ompl_dirt_benchmark's configuration files and command line, against the tool's own libraries.
+if(TARGET ompl_dirt_benchmark_command_line)
+    add_executable(ompl_dirt_benchmark_tool_tests benchmark/BenchmarkConfigTest.cpp benchmark/RunProgressTest.cpp)
+    target_link_libraries(ompl_dirt_benchmark_tool_tests PRIVATE ompl_dirt_benchmark_command_line GTest::gtest
+                                                                 GTest::gtest_main)
+    target_compile_options(ompl_dirt_benchmark_tool_tests PRIVATE -Wall -Wextra)
+    gtest_discover_tests(ompl_dirt_benchmark_tool_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS benchmark)
+endif()
+
 # Command-line tools, run as a user would; every tool's usage errors are tested by ompl_dirt_usage_test().
 include(${CMAKE_CURRENT_SOURCE_DIR}/cli/UsageErrorTest.cmake)
 if(OMPL_DIRT_BUILD_DEMOS)

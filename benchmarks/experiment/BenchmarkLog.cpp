@@ -1,6 +1,7 @@
 #include "experiment/BenchmarkLog.h"
 
 #include "common/CommandLineSupport.h"
+#include "experiment/Machine.h"
 
 #include <ompl/util/Time.h>
 
@@ -179,6 +180,16 @@ namespace ompl_dirt::benchmark
             if (lines.next("'.'") != ".") lines.fail("expected '.' after the planner's progress");
         }
 
+        /// `log` with its first line "OMPL version <OMPL_VERSION>" naming the version of the OMPL macros when
+        /// OMPL_VERSION is empty (Debian's): ompl_benchmark_statistics takes the line's last word as the version.
+        std::string withOmplVersion(std::string log)
+        {
+            const std::string empty = "OMPL version \n";
+            if (log.compare(0, empty.size(), empty) == 0)
+                log.replace(0, empty.size(), "OMPL version " + omplVersion() + "\n");
+            return log;
+        }
+
         /// Holds an experiment for saveResultsToStream(), which writes the protected member exp_.
         class LogWriter : public ot::Benchmark
         {
@@ -218,8 +229,13 @@ namespace ompl_dirt::benchmark
     {
         const LogWriter writer(setup, experiment);
         const std::string temporary = path + ".tmp";
-        cli::writeOutputFile(temporary, "the log",
-                             [&writer](std::ostream &out) { return writer.saveResultsToStream(out); });
+        cli::writeOutputFile(temporary, "the log", [&writer](std::ostream &out) {
+            std::ostringstream text;
+            if (!writer.saveResultsToStream(text))
+                return false;
+            out << withOmplVersion(text.str());
+            return static_cast<bool>(out);
+        });
         std::error_code error;
         std::filesystem::rename(temporary, path, error);
         if (error)

@@ -21,11 +21,12 @@ namespace ompl_dirt::benchmark
         using std::runtime_error::runtime_error;
     };
 
-    /// Reads a log as saveResultsToStream() writes it. Writing the result again gives the same text but for the
-    /// "OMPL version" line, which this OMPL build writes anew. Throws BenchmarkLogError.
+    /// Reads a log as saveResultsToStream() writes it. Writing the result again with writeBenchmarkLog() gives the
+    /// same text but for the "OMPL version" line, which this build writes anew. Throws BenchmarkLogError.
     Experiment readBenchmarkLog(const std::string &path);
 
-    /// Writes `experiment` with saveResultsToStream() (`setup` is only what a Benchmark is made with) into
+    /// Writes `experiment` with saveResultsToStream() (`setup` is only what a Benchmark is made with), its first line
+    /// naming OMPL's version from the version macros where Debian's OMPL_VERSION leaves it empty, into
     /// "<path>.tmp" and renames that over `path`: a reader, or a process killed meanwhile, never sees half a log.
     /// Throws std::runtime_error when it cannot.
     void writeBenchmarkLog(const std::string &path, const Experiment &experiment, ompl::control::SimpleSetup &setup);

@@ -144,49 +144,123 @@ namespace ompl_dirt::benchmark
         return reserved;
     }
 
+    std::vector<PlannerInstance> plannerInstances(const BenchmarkOptions &options)
+    {
+        if (!options.instances.empty())
+            return options.instances;
+        std::vector<PlannerInstance> instances;
+        for (const std::string &kind : options.planners)
+        {
+            if (kind != "dirt")
+            {
+                instances.push_back({kind, "default", "", {}, {}, "", ""});
+                continue;
+            }
+            for (const std::string &configuration : options.configurations)
+                for (const std::string &sampler : options.samplers)
+                    instances.push_back({kind, configuration, sampler, {}, {}, "", ""});
+        }
+        return instances;
+    }
+
+    namespace
+    {
+        /// `planner` with `instance`'s own parameters and then --param set; the values it reports back. An error
+        /// about one of the planner's own parameters names its place in the configuration file.
+        std::vector<cli::PlannerParameter> applyInstanceParameters(ob::Planner &planner,
+                                                                   const PlannerInstance &instance,
+                                                                   const BenchmarkOptions &options)
+        {
+            std::vector<cli::PlannerParameter> applied;
+            for (std::size_t i = 0; i < instance.parameters.size(); ++i)
+            {
+                std::vector<cli::PlannerParameter> one;
+                try
+                {
+                    one = cli::applyPlannerParameters(planner, instance.kind, {instance.parameters[i]},
+                                                      reservedParameters());
+                }
+                catch (const cli::UsageError &e)
+                {
+                    const std::string prefix = "--param: ";
+                    std::string message = e.what();
+                    if (message.compare(0, prefix.size(), prefix) == 0)
+                        message.erase(0, prefix.size());
+                    const std::string origin =
+                        i < instance.parameterOrigins.size() ? instance.parameterOrigins[i] + ": " : "";
+                    throw cli::UsageError(origin + instance.kind + "." + instance.parameters[i].name + ": " + message);
+                }
+                applied.insert(applied.end(), one.begin(), one.end());
+            }
+            const std::vector<cli::PlannerParameter> flags =
+                cli::applyPlannerParameters(planner, instance.kind, options.parameters, reservedParameters());
+            applied.insert(applied.end(), flags.begin(), flags.end());
+            return applied;
+        }
+
+        /// Adds `planner`, named `name` (the instance's own name when it has one), to `set`, with the parameters
+        /// `applied` it was given; a cli::UsageError when `set` has a planner of that name.
+        void addPlanner(PlannerSet &set, const ob::PlannerPtr &planner, const PlannerInstance &instance,
+                        const std::string &name, const std::vector<cli::PlannerParameter> &applied)
+        {
+            planner->setName(instance.name.empty() ? name : instance.name);
+            if (std::find(set.names.begin(), set.names.end(), planner->getName()) != set.names.end())
+            {
+                if (instance.origin.empty())
+                    throw cli::UsageError("--dirt-config and --param make two DIRT configurations the same planner, " +
+                                          planner->getName());
+                throw cli::UsageError(instance.origin + ": " + instance.kind + ": the planner name " +
+                                      planner->getName() + " is taken by an earlier planner; give this one another "
+                                      "with " + instance.kind + ".name=NAME or other parameters");
+            }
+            for (const cli::PlannerParameter &parameter : applied)
+                if (std::none_of(set.parameters.begin(), set.parameters.end(), [&](const cli::PlannerParameter &p) {
+                        return p.text() == parameter.text();
+                    }))
+                    set.parameters.push_back(parameter);
+            set.planners.push_back(planner);
+            set.names.push_back(planner->getName());
+        }
+    }  // namespace
+
     void addDirtPlanners(const BenchmarkOptions &options, const TreadedVehicleProblem &problem,
                          const ManeuverSamplerRegistry &samplers, double budget, PlannerSet &set)
     {
-        for (const std::string &configurationName : options.configurations)
+        for (const PlannerInstance &instance : plannerInstances(options))
         {
-            const DirtConfiguration &configuration = *findConfiguration(configurationName);
-            for (const std::string &samplerName : options.samplers)
-            {
-                auto dirt = std::make_shared<Budgeted<DIRT>>(problem.spaceInformation(), budget);
-                configureDirt(*dirt, problem, {}, configuration.options);
-                dirt->setManeuverSamplerRegistry(samplers);
-                std::vector<cli::PlannerParameter> applied =
-                    cli::applyPlannerParameters(*dirt, "dirt", configuration.parameters, reservedParameters());
-                set.parameters = cli::applyPlannerParameters(*dirt, "dirt", options.parameters, reservedParameters());
-                applied.insert(applied.end(), set.parameters.begin(), set.parameters.end());
-                // Selected by name, so the log's "maneuver_sampler" parameter names it.
-                cli::selectSampler(*dirt, samplerName);
-                dirt->setName("DIRT-" + samplers.label(samplerName) +
-                              configurationLabel(lastPerName(applied), configuration.options));
-                dirt->setMaxIterations(options.timeBudget ? 0 : options.iterations);
-                if (std::find(set.names.begin(), set.names.end(), dirt->getName()) != set.names.end())
-                    throw cli::UsageError("--config and --param make two DIRT configurations the same planner, " +
-                                          dirt->getName());
-                set.planners.push_back(dirt);
-                set.names.push_back(dirt->getName());
-            }
+            if (instance.kind != "dirt")
+                continue;
+            const DirtConfiguration &configuration = *findConfiguration(instance.configuration);
+            auto dirt = std::make_shared<Budgeted<DIRT>>(problem.spaceInformation(), budget);
+            configureDirt(*dirt, problem, {}, configuration.options);
+            dirt->setManeuverSamplerRegistry(samplers);
+            std::vector<cli::PlannerParameter> settings =
+                cli::applyPlannerParameters(*dirt, "dirt", configuration.parameters, reservedParameters());
+            const std::vector<cli::PlannerParameter> applied = applyInstanceParameters(*dirt, instance, options);
+            settings.insert(settings.end(), applied.begin(), applied.end());
+            // Selected by name, so the log's "maneuver_sampler" parameter names it.
+            cli::selectSampler(*dirt, instance.sampler);
+            dirt->setMaxIterations(options.timeBudget ? 0 : options.iterations);
+            addPlanner(set, dirt, instance,
+                       "DIRT-" + samplers.label(instance.sampler) +
+                           configurationLabel(lastPerName(settings), configuration.options),
+                       applied);
         }
     }
 
     void addTimedPlanners(const BenchmarkOptions &options, const TreadedVehicleProblem &problem, double budget,
                           PlannerSet &set)
     {
-        for (const TimedPlannerChoice *choice : timedPlanners(options))
+        for (const PlannerInstance &instance : plannerInstances(options))
         {
+            const TimedPlannerChoice *choice = findTimedPlanner(instance.kind);
+            if (choice == nullptr)
+                continue;
             const ob::PlannerPtr planner = choice->make(problem, budget);
-            const std::vector<cli::PlannerParameter> applied =
-                cli::applyPlannerParameters(*planner, choice->name, options.parameters, reservedParameters());
-            set.parameters.insert(set.parameters.end(), applied.begin(), applied.end());
-            planner->setName(planner->getName() + configurationLabel(applied));
+            const std::vector<cli::PlannerParameter> applied = applyInstanceParameters(*planner, instance, options);
             if (choice->stopsAtFirstSolution)
                 set.stopsAtFirstSolution.insert(planner.get());
-            set.planners.push_back(planner);
-            set.names.push_back(planner->getName());
+            addPlanner(set, planner, instance, planner->getName() + configurationLabel(lastPerName(applied)), applied);
         }
     }
 }  // namespace ompl_dirt::benchmark

@@ -113,11 +113,12 @@ namespace ompl_dirt::benchmark
     /// The --planners values, also the kinds that qualify --param names: dirt and the timed ones.
     std::vector<std::string> plannerKinds();
 
-    /// A named configuration of DIRT (--config): parameters set before --param, and the heuristic. Each is its
-    /// own planner in the experiment, named with what it changes, e.g. DIRT-Random[goal_pruning_exemption=0].
+    /// A named configuration of DIRT (--dirt-config, dirt.configuration in a configuration file): parameters set
+    /// before the planner's own and --param, and the heuristic. Each is its own planner in the experiment, named
+    /// with what it changes, e.g. DIRT-Random[goal_pruning_exemption=0].
     struct DirtConfiguration
     {
-        std::string name;  ///< the --config value
+        std::string name;  ///< the --dirt-config value
         std::vector<cli::PlannerParameter> parameters;
         DirtProblemOptions options;
         std::string description;
@@ -131,7 +132,12 @@ namespace ompl_dirt::benchmark
     /// iteration budget is --iterations, which the experiment records.
     const std::vector<cli::ReservedParameter> &reservedParameters();
 
-    /// The planners of one experiment and the read-back values of --param they were given.
+    /// The planners of `options`: options.instances, or else one per kind of options.planners, DIRT one per
+    /// configuration and sampler (configurations outside, samplers inside).
+    std::vector<PlannerInstance> plannerInstances(const BenchmarkOptions &options);
+
+    /// The planners of one experiment and the read-back values of the parameters they were given (their own and
+    /// --param, each distinct value once; not those of DIRT's configurations, which their names carry).
     struct PlannerSet
     {
         std::vector<ob::PlannerPtr> planners;
@@ -140,12 +146,15 @@ namespace ompl_dirt::benchmark
         std::set<const ob::Planner *> stopsAtFirstSolution;
     };
 
-    /// Adds a DIRT per configuration and sampler of `options`, each stopping at `budget` seconds of wall time, and at
+    /// Adds the DIRTs of plannerInstances(options), each stopping at `budget` seconds of wall time, and at
     /// options.iterations unless options.timeBudget is set. The DIRTs select from `samplers` (of `problem`).
+    /// cli::UsageError for a parameter a planner refuses or a name already in `set`, prefixed by the place in the
+    /// configuration file that declared it.
     void addDirtPlanners(const BenchmarkOptions &options, const TreadedVehicleProblem &problem,
                          const ManeuverSamplerRegistry &samplers, double budget, PlannerSet &set);
 
-    /// Adds the wall-time-budgeted planners of options.planners, each with `budget` seconds per run.
+    /// Adds the wall-time-budgeted planners of plannerInstances(options), each with `budget` seconds per run, with
+    /// addDirtPlanners()' errors.
     void addTimedPlanners(const BenchmarkOptions &options, const TreadedVehicleProblem &problem, double budget,
                           PlannerSet &set);
 }  // namespace ompl_dirt::benchmark

@@ -5,16 +5,20 @@
 #include "experiment/BenchmarkPlanners.h"
 #include "experiment/Machine.h"
 #include "experiment/ResumableExperiment.h"
+#include "experiment/RunProgress.h"
 #include "experiment/RunRecorder.h"
 #include "ompl_dirt/planner/RunProperties.h"
 #include "ompl_dirt/problem/CountingStatePropagator.h"
 #include "ompl_dirt/world/RandomWorldGenerator.h"
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <map>
+#include <optional>
 #include <set>
 #include <stdexcept>
 
@@ -27,10 +31,6 @@ namespace ompl_dirt::benchmark
 
     namespace
     {
-        // ompl::tools::Benchmark stops a run when the whole process's memory grows by this much over its start; it is
-        // not a budget here, so it is set out of reach.
-        constexpr double kMemoryLimitMb = 1024.0 * 1024.0;
-
         std::string logBase(const std::string &log)
         {
             const std::string suffix = ".log";
@@ -60,18 +60,103 @@ namespace ompl_dirt::benchmark
             addProperty(properties, P::kMinSteps, std::to_string(options.problem.minControlSteps));
             addProperty(properties, P::kMaxSteps, std::to_string(options.problem.maxControlSteps));
             addProperty(properties, P::kBuildType, buildType());
-            // The log's own "OMPL version" line is empty with Debian's OMPL_VERSION.
+            // From the version macros, as the log's first line: Debian's OMPL_VERSION is empty.
             addProperty(properties, P::kOmplVersion, omplVersion());
+            addProperty(properties, P::kOmplDirtVersion, omplDirtVersion());
+            if (!options.configurationFile.empty())
+                addProperty(properties, P::kConfigurationFile, options.configurationFile);
+        }
+
+        /// The experiment name of `world`, loaded from `spec`: the [problem]'s name, else the world's own, else (a
+        /// file without a name line) the file's stem; blanks become '_', since ompl_benchmark_statistics keeps only
+        /// the last word of an experiment's name.
+        std::string experimentName(const ProblemSpec &spec, const World &world)
+        {
+            std::string name = spec.name.empty() ? world.name : spec.name;
+            if (spec.name.empty() && world.name == World{}.name && fs::is_regular_file(spec.world))
+                name = fs::path(spec.world).stem().string();
+            for (char &c : name)
+                if (std::isspace(static_cast<unsigned char>(c)))
+                    c = '_';
+            return name.empty() ? World{}.name : name;
+        }
+
+        /// The world of `spec` with its start and goal overrides, named experimentName(). An error names the
+        /// [problem] of a configuration file.
+        World loadProblem(const ProblemSpec &spec, const Footprint &footprint)
+        {
+            try
+            {
+                World world = cli::loadWorldByPathOrName(spec.world, footprint);
+                const bool overridden = spec.startX || spec.startY || spec.startTheta || spec.goalX || spec.goalY ||
+                                        spec.goalRadius;
+                world.startX = spec.startX.value_or(world.startX);
+                world.startY = spec.startY.value_or(world.startY);
+                world.startTheta = spec.startTheta.value_or(world.startTheta);
+                world.goalCentre.x = spec.goalX.value_or(world.goalCentre.x);
+                world.goalCentre.y = spec.goalY.value_or(world.goalCentre.y);
+                world.goalRadius = spec.goalRadius.value_or(world.goalRadius);
+                if (overridden)
+                    validateWorld(world, spec.world + " with the start and goal of its [problem]", footprint);
+                world.name = experimentName(spec, world);
+                return world;
+            }
+            catch (const std::exception &e)
+            {
+                if (spec.origin.empty())
+                    throw;
+                std::string message = e.what();
+                const std::string flag = "--world: ";
+                if (message.compare(0, flag.size(), flag) == 0)
+                    message.erase(0, flag.size());
+                throw cli::UsageError(spec.origin + ": " + message);
+            }
+        }
+
+        /// What every log's setup records besides the problem and the planners: the command line and the
+        /// configuration file's text ("|>>>", which would end the setup in the log, is spelled "| >>>").
+        std::string setupNotes(const BenchmarkOptions &options)
+        {
+            std::string notes;
+            if (!options.commandLine.empty())
+                notes += "ompl_dirt_benchmark " + options.commandLine + "\n";
+            if (!options.configurationFile.empty())
+            {
+                std::string text = options.configurationText;
+                for (std::size_t at = text.find("|>>>"); at != std::string::npos; at = text.find("|>>>", at))
+                    text.replace(at, 4, "| >>>");
+                if (!text.empty() && text.back() != '\n')
+                    text += '\n';
+                notes += "Configuration file " + options.configurationFile + ":\n" + text;
+            }
+            return notes;
         }
 
         ot::Benchmark::Request makeRequest(const BenchmarkOptions &options, const WorldEntry &entry, double maxTime)
         {
             const auto runs = static_cast<unsigned int>(entry.runs.size());
-            ot::Benchmark::Request request(maxTime, kMemoryLimitMb, runs, options.progressInterval);
+            // The Benchmark stops a run when the process's memory grows by options.memoryLimit over its start.
+            ot::Benchmark::Request request(maxTime, options.memoryLimit, runs, options.progressInterval);
             request.displayProgress = false;
             request.saveConsoleOutput = false;  // would write ompl_<host>_<date>.console into the working directory
             request.simplify = false;
             return request;
+        }
+
+        /// The mean "planning time" of the runs of the DIRT named `dirt` in `experiment`; NaN without one.
+        double meanPlanningTime(const Experiment &experiment, const std::string &dirt)
+        {
+            const std::vector<double> times = dirtPlanningTimes(experiment, dirt);
+            double sum = 0;
+            for (double t : times)
+                sum += t;
+            return times.empty() ? std::numeric_limits<double>::quiet_NaN() : sum / static_cast<double>(times.size());
+        }
+
+        /// The wall time of an SST or RRT run: --budget, else --time-factor x the mean DIRT planning time.
+        double timedBudget(const BenchmarkOptions &options, double meanDirtTime)
+        {
+            return options.budget ? *options.budget : options.timeFactor * meanDirtTime;
         }
 
         /// "sst-rrt": the planner kinds in a log's name.
@@ -90,14 +175,20 @@ namespace ompl_dirt::benchmark
                            const PlannerSet &set,
                            const std::vector<std::pair<ExperimentProperty, std::string>> &properties, double maxTime,
                            const std::string &log, const std::string &title, RunRecorder &recorder,
-                           const std::function<bool()> &stop, std::ostream &progress, WorldResult &result)
+                           const std::function<bool()> &stop, std::ostream &progress, RunProgress *runs,
+                           WorldResult &result, const std::vector<ExperimentProperty> &closing = {},
+                           std::function<void(Experiment &)> close = {})
         {
             ExperimentPlan plan;
             plan.name = entry.world.name;
+            plan.setupNotes = setupNotes(options);
             plan.log = log;
             plan.request = makeRequest(options, entry, maxTime);
             plan.firstRun = static_cast<unsigned int>(entry.runs.begin);
             plan.resume = options.resume;
+            for (const ExperimentProperty &property : closing)
+                plan.closingProperties.push_back(property.logName());
+            plan.close = std::move(close);
             addCommonParameters(plan.properties, options, entry);
             if (options.shard.sharded())
             {
@@ -113,7 +204,16 @@ namespace ompl_dirt::benchmark
             if (!experiment.resumedFrom().empty())
                 progress << "  resumed from " << experiment.resumedFrom() << ": " << experiment.resumedRuns() << " of "
                          << entry.runs.size() * set.planners.size() << " runs finished" << std::endl;
-            ExperimentOutcome outcome = experiment.run(recorder, stop);
+            RunFinished finished;
+            if (runs != nullptr)
+            {
+                runs->resumed(experiment.resumedRuns());
+                finished = [runs, &entry](const std::string &planner, unsigned int run,
+                                          const ot::Benchmark::RunProperties &properties) {
+                    runs->finished(entry.world.name, planner, run, properties);
+                };
+            }
+            ExperimentOutcome outcome = experiment.run(recorder, stop, finished);
             if (outcome.interrupted)
             {
                 std::error_code error;
@@ -170,12 +270,12 @@ namespace ompl_dirt::benchmark
     {
         const Footprint footprint{options.problem.vehicle.bodyLength, options.problem.vehicle.bodyWidth};
         std::vector<WorldEntry> worlds;
-        if (options.worlds.empty() && options.randomWorlds.empty())
+        if (options.problems.empty() && options.randomWorlds.empty())
             for (const std::string &name : defaultWorldNames())
                 worlds.push_back({defaultWorld(name), "embedded", "", {}});
         else
-            for (const std::string &spec : options.worlds)
-                worlds.push_back({cli::loadWorldByPathOrName(spec, footprint), spec, "", {}});
+            for (const ProblemSpec &spec : options.problems)
+                worlds.push_back({loadProblem(spec, footprint), spec.world, "", {}});
         if (!options.randomWorlds.empty())
             for (std::uint32_t k = options.randomWorlds[1]; k < options.randomWorlds[2]; ++k)
             {
@@ -183,14 +283,20 @@ namespace ompl_dirt::benchmark
                     "random " + std::to_string(options.randomWorlds[0]) + ":" + std::to_string(k);
                 worlds.push_back({generateRandomWorld(options.randomWorlds[0], k), source, "", {}});
             }
-        std::set<std::string> used;
+        // Experiment names and log names, each unique: runs of two experiments of one name would merge in a
+        // database, and two logs of one name would overwrite each other.
+        std::set<std::string> names, slugs;
         for (WorldEntry &entry : worlds)
         {
-            const std::string base = cli::slugOf(entry.world.name, "world");
-            entry.slug = base;
-            for (int i = 2; used.count(entry.slug) != 0; ++i)
-                entry.slug = base + "-" + std::to_string(i);
-            used.insert(entry.slug);
+            const std::string name = entry.world.name;
+            for (int i = 2; names.count(entry.world.name) != 0; ++i)
+                entry.world.name = name + "-" + std::to_string(i);
+            names.insert(entry.world.name);
+            const std::string slug = cli::slugOf(entry.world.name, "world");
+            entry.slug = slug;
+            for (int i = 2; slugs.count(entry.slug) != 0; ++i)
+                entry.slug = slug + "-" + std::to_string(i);
+            slugs.insert(entry.slug);
         }
         assignShardRuns(options, worlds);
         return worlds;
@@ -233,7 +339,7 @@ namespace ompl_dirt::benchmark
     }
 
     WorldResult runWorld(const BenchmarkOptions &options, const WorldEntry &entry, std::ostream &progress,
-                         const std::function<bool()> &stop)
+                         const std::function<bool()> &stop, RunProgress *runs)
     {
         WorldResult result;
         result.entry = &entry;
@@ -259,32 +365,41 @@ namespace ompl_dirt::benchmark
             runExperiment(options, entry, problem, set,
                           {{P::kTimeBudget, formatNumber(result.budget)},
                            {P::kWallTimeBudget, formatNumber(result.budget, 17)}},
-                          result.budget, logs.front(), title, recorder, stop, progress, result);
+                          result.budget, logs.front(), title, recorder, stop, progress, runs, result);
             return result;
         }
 
+        // Planner Arena shows the runs of every experiment of one name (the world's) only when all of them carry
+        // the same experiment properties, so the DIRT experiment records the budget it gives the others, and they
+        // record its iteration budget.
+        const std::string iterations = std::to_string(options.iterations);
         if (options.has("dirt"))
         {
             PlannerSet set;
             addDirtPlanners(options, problem, samplers, options.maxTime, set);
             const std::string title = entry.world.name + ": " + cli::join(set.names) + ", " +
-                                      runsText(options, entry) + " of " + std::to_string(options.iterations) +
+                                      runsText(options, entry) + " of " + iterations +
                                       " iterations each (cap " + formatNumber(options.maxTime) + " s per run)";
-            const std::string iterations = std::to_string(options.iterations);
+            const bool timed = !timedPlanners(options).empty();
+            const auto close = [&options, dirt = set.names.front()](Experiment &data) {
+                const double mean = meanPlanningTime(data, dirt);
+                data.parameters[P::kMeanDirtTime.logName()] = formatNumber(mean, 17);
+                data.parameters[P::kWallTimeBudget.logName()] = formatNumber(timedBudget(options, mean), 17);
+                data.parameters[P::kTimeFactor.logName()] = formatNumber(options.timeFactor);
+            };
             if (!runExperiment(options, entry, problem, set, {{P::kIterationBudget, iterations}}, options.maxTime,
-                               logs.front(), title, recorder, stop, progress, result))
+                               logs.front(), title, recorder, stop, progress, runs, result,
+                               timed ? std::vector<ExperimentProperty>{P::kMeanDirtTime, P::kWallTimeBudget,
+                                                                       P::kTimeFactor}
+                                     : std::vector<ExperimentProperty>{},
+                               timed ? std::function<void(Experiment &)>(close) : nullptr))
                 return result;
-            const std::vector<double> times = dirtPlanningTimes(result.experiments.back().data, set.names.front());
-            double sum = 0;
-            for (double t : times)
-                sum += t;
-            if (!times.empty())
-                result.meanDirtTime = sum / static_cast<double>(times.size());
+            result.meanDirtTime = meanPlanningTime(result.experiments.back().data, set.names.front());
         }
 
         if (!timedPlanners(options).empty())
         {
-            result.budget = options.budget ? *options.budget : options.timeFactor * result.meanDirtTime;
+            result.budget = timedBudget(options, result.meanDirtTime);
             if (!(std::isfinite(result.budget) && result.budget > 0))
                 throw std::runtime_error("no DIRT run finished on " + entry.world.name +
                                          ", so there is no wall-time budget for the other planners");
@@ -294,26 +409,35 @@ namespace ompl_dirt::benchmark
                 entry.world.name + ": " + cli::join(set.names) + ", " + runsText(options, entry) + " of " +
                 formatNumber(result.budget, 4) + " s each" +
                 (options.budget ? " (--budget)" : " (" + formatNumber(options.timeFactor) + " x mean DIRT time)");
-            runExperiment(options, entry, problem, set,
-                          {{P::kWallTimeBudget, formatNumber(result.budget, 17)},
-                           {P::kTimeFactor, formatNumber(options.timeFactor)},
-                           {P::kMeanDirtTime, formatNumber(result.meanDirtTime, 17)}},
-                          result.budget, logs.back(), title, recorder, stop, progress, result);
+            std::vector<std::pair<ExperimentProperty, std::string>> properties = {
+                {P::kWallTimeBudget, formatNumber(result.budget, 17)},
+                {P::kTimeFactor, formatNumber(options.timeFactor)},
+                {P::kMeanDirtTime, formatNumber(result.meanDirtTime, 17)}};
+            if (options.has("dirt"))
+                properties.push_back({P::kIterationBudget, iterations});
+            runExperiment(options, entry, problem, set, properties, result.budget, logs.back(), title, recorder, stop,
+                          progress, runs, result);
         }
         return result;
     }
 
     BenchmarkResult runBenchmark(const BenchmarkOptions &options, std::ostream &progress,
-                                 const std::function<bool()> &stop)
+                                 const std::function<bool()> &stop, std::ostream *runLines)
     {
         BenchmarkResult result;
         result.worlds = loadWorlds(options);
+        unsigned long long totalRuns = 0;
+        for (const WorldEntry &entry : result.worlds)
+            totalRuns += entry.runs.size() * plannerInstances(options).size();
+        std::optional<RunProgress> runs;
+        if (runLines != nullptr)
+            runs.emplace(*runLines, totalRuns);
         const auto start = std::chrono::steady_clock::now();
         for (const WorldEntry &entry : result.worlds)
         {
             if (entry.runs.size() == 0)
                 continue;  // none of its runs is in this shard
-            result.results.push_back(runWorld(options, entry, progress, stop));
+            result.results.push_back(runWorld(options, entry, progress, stop, runs ? &*runs : nullptr));
             if (result.results.back().interruption)
             {
                 result.interruption = result.results.back().interruption;

@@ -7,6 +7,7 @@
 
 #include "common/Shard.h"
 #include "experiment/BenchmarkOptions.h"
+#include "experiment/RunProgress.h"
 #include "ompl_dirt/world/World.h"
 
 #include <ompl/tools/benchmark/Benchmark.h>
@@ -28,7 +29,8 @@ namespace ompl_dirt::benchmark
         cli::ItemRange runs;  ///< the runs of this world in options.shard: all runs 0 .. options.runs - 1 unsharded
     };
 
-    /// The worlds of `options`: the files and names of options.worlds and the random worlds, or both embedded ones.
+    /// The worlds of `options`: those of options.problems and the random worlds, or both embedded ones, each with a
+    /// unique, blank-free name (a world file without a name line gets its file's stem) and a unique slug.
     /// With options.shard, each world's `runs` are its (world, run) cells of the shard: cell w * runs + k is run k of
     /// world w, and the shard holds the cells cli::shardItems() gives it (a world may have none). Throws
     /// cli::UsageError or WorldFileError for a world that does not load, cli::UsageError for more shards than cells.
@@ -72,10 +74,10 @@ namespace ompl_dirt::benchmark
     };
 
     /// Runs the experiments of one world (see ResumableExperiment.h), writes their logs and a line per experiment
-    /// on `progress`. `stop` (may be empty) is polled while planning: when it returns true the run in progress is
-    /// abandoned and the result says where.
+    /// on `progress`, and tells `runs` (may be null) of each run. `stop` (may be empty) is polled while planning:
+    /// when it returns true the run in progress is abandoned and the result says where.
     WorldResult runWorld(const BenchmarkOptions &options, const WorldEntry &entry, std::ostream &progress,
-                         const std::function<bool()> &stop = {});
+                         const std::function<bool()> &stop = {}, RunProgress *runs = nullptr);
 
     struct BenchmarkResult
     {
@@ -85,7 +87,8 @@ namespace ompl_dirt::benchmark
         std::optional<Interruption> interruption;  ///< the benchmark stopped there, the later worlds not begun
     };
 
-    /// runWorld() for every world of `options`, until `stop` interrupts one.
+    /// runWorld() for every world of `options`, until `stop` interrupts one; a line per finished run, with the
+    /// time left, on `runLines` unless it is null (RunProgress).
     BenchmarkResult runBenchmark(const BenchmarkOptions &options, std::ostream &progress,
-                                 const std::function<bool()> &stop = {});
+                                 const std::function<bool()> &stop = {}, std::ostream *runLines = nullptr);
 }  // namespace ompl_dirt::benchmark

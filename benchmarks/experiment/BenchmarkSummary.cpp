@@ -3,6 +3,7 @@
 #include "common/CommandLineSupport.h"
 #include "ompl_dirt/planner/RunProperties.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <limits>
@@ -47,7 +48,13 @@ namespace ompl_dirt::benchmark
         if (std::isfinite(result.budget))
             out << ", SST/RRT budget " << cell(result.budget, 4) << " s per run";
         out << "\n";
-        out << std::left << std::setw(20) << "planner" << std::setw(10) << "solved" << std::setw(30)
+        // The planner column fits the longest name, e.g. DIRT-Random[cheapest_selection=0,informed_sampling=0].
+        std::size_t width = 20;
+        for (const ExperimentResult &experiment : result.experiments)
+            for (const ot::Benchmark::PlannerExperiment &planner : experiment.data.planners)
+                width = std::max(width, cli::plannerLabel(planner.name).size() + 2);
+        const auto nameWidth = static_cast<int>(width);
+        out << std::left << std::setw(nameWidth) << "planner" << std::setw(10) << "solved" << std::setw(30)
             << "median first solution (s)"
             << "mean final cost (s)\n";
         for (const ExperimentResult &experiment : result.experiments)
@@ -69,7 +76,8 @@ namespace ompl_dirt::benchmark
                     }
                 }
                 const std::string solvedText = std::to_string(solved) + "/" + std::to_string(planner.runs.size());
-                out << std::left << std::setw(20) << cli::plannerLabel(planner.name) << std::setw(10) << solvedText
+                out << std::left << std::setw(nameWidth) << cli::plannerLabel(planner.name) << std::setw(10)
+                    << solvedText
                     << std::setw(30) << cell(cli::median(firstTimes), 4)
                     << cell(solved > 0 ? costSum / static_cast<double>(solved) : kInfinity, 2) << "\n";
             }

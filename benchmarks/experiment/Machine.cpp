@@ -5,6 +5,9 @@
 #include <fstream>
 #include <thread>
 
+#ifndef OMPL_DIRT_VERSION
+#define OMPL_DIRT_VERSION "unknown"
+#endif
 #ifndef OMPL_DIRT_BUILD_TYPE
 #define OMPL_DIRT_BUILD_TYPE "unknown"
 #endif
@@ -16,6 +19,11 @@ namespace ompl_dirt::benchmark
         const long version = OMPL_VERSION_VALUE;
         return std::to_string(version / 1000000) + "." + std::to_string((version / 1000) % 1000) + "." +
                std::to_string(version % 1000);
+    }
+
+    std::string omplDirtVersion()
+    {
+        return OMPL_DIRT_VERSION;
     }
 
     std::string buildType()
@@ -45,7 +53,8 @@ namespace ompl_dirt::benchmark
     {
         return "machine: " + cpuModel() + ", " + std::to_string(std::thread::hardware_concurrency()) +
                " hardware threads; OMPL " + omplVersion() + " (OMPL_VERSION_VALUE " +
-               std::to_string(OMPL_VERSION_VALUE) + "); build " + buildType() + "; planning is single-threaded";
+               std::to_string(OMPL_VERSION_VALUE) + "); ompl_dirt " + omplDirtVersion() + "; build " + buildType() +
+               "; planning is single-threaded";
     }
 
     std::string loadDescription()

@@ -6,8 +6,10 @@
 
 namespace ompl_dirt::benchmark
 {
-    /// "1.5.2": the OMPL the tools were built against (the log's own "OMPL version" line is empty with Debian's).
+    /// "1.5.2": the OMPL the tools were built against, from its version macros (Debian's OMPL_VERSION is empty).
     std::string omplVersion();
+    /// "0.1.0": this project's version (CMake's PROJECT_VERSION).
+    std::string omplDirtVersion();
     /// The CMake build type of the tools ("Release", ...).
     std::string buildType();
     /// The first "model name" of /proc/cpuinfo; "unknown CPU" without one.

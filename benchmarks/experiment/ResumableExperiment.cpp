@@ -59,7 +59,7 @@ namespace ompl_dirt::benchmark
             setup.print(info);
             info << std::endl << "Properties of benchmarked planners:" << std::endl;
             for (const ob::PlannerPtr &planner : set.planners) planner->printProperties(info);
-            header.setupInfo = info.str();
+            header.setupInfo = info.str() + plan.setupNotes;
 
             for (const ob::PlannerPtr &planner : set.planners)
             {
@@ -76,14 +76,18 @@ namespace ompl_dirt::benchmark
             return start;
         }
 
-        /// The first difference between two property maps, "'<name>' is <a>, this command's <b>", or "".
+        /// The first difference between two property maps, "'<name>' is <a>, this command's <b>", or "", leaving
+        /// out the names in `ignored`.
         std::string propertyDifference(const std::map<std::string, std::string> &found,
-                                       const std::map<std::string, std::string> &expected)
+                                       const std::map<std::string, std::string> &expected,
+                                       const std::vector<std::string> &ignored = {})
         {
             std::map<std::string, std::string> names = found;
             names.insert(expected.begin(), expected.end());
             for (const auto &name : names)
             {
+                if (std::find(ignored.begin(), ignored.end(), name.first) != ignored.end())
+                    continue;
                 const auto a = found.find(name.first), b = expected.find(name.first);
                 const std::string foundValue = a == found.end() ? "(none)" : a->second;
                 const std::string expectedValue = b == expected.end() ? "(none)" : b->second;
@@ -95,7 +99,8 @@ namespace ompl_dirt::benchmark
 
         /// How the experiment of a log differs from the one `start` begins, or "" when the log can be continued.
         std::string experimentDifference(const Experiment &found, const Experiment &expected,
-                                         const std::vector<ot::Benchmark::PlannerExperiment> &planners)
+                                         const std::vector<ot::Benchmark::PlannerExperiment> &planners,
+                                         const std::vector<std::string> &closingProperties)
         {
             if (found.name != expected.name) return "experiment " + found.name + ", this command's " + expected.name;
             if (found.runCount != expected.runCount)
@@ -103,7 +108,8 @@ namespace ompl_dirt::benchmark
                        std::to_string(expected.runCount);
             if (formatNumber(found.maxTime) != formatNumber(expected.maxTime))
                 return formatNumber(found.maxTime) + " s per run, this command's " + formatNumber(expected.maxTime);
-            if (const std::string difference = propertyDifference(found.parameters, expected.parameters);
+            if (const std::string difference =
+                    propertyDifference(found.parameters, expected.parameters, closingProperties);
                 !difference.empty())
                 return difference;
             for (std::size_t i = 0; i < found.planners.size(); ++i)
@@ -129,7 +135,8 @@ namespace ompl_dirt::benchmark
 
         /// The log at `path`, checked to be one this command can continue.
         Experiment readResumable(const std::string &path, const Experiment &expected,
-                                 const std::vector<ot::Benchmark::PlannerExperiment> &planners)
+                                 const std::vector<ot::Benchmark::PlannerExperiment> &planners,
+                                 const std::vector<std::string> &closingProperties)
         {
             Experiment found;
             try
@@ -140,7 +147,7 @@ namespace ompl_dirt::benchmark
             {
                 throw cli::UsageError(std::string("--resume: ") + e.what() + " (remove it, or run without --resume)");
             }
-            const std::string difference = experimentDifference(found, expected, planners);
+            const std::string difference = experimentDifference(found, expected, planners, closingProperties);
             if (!difference.empty())
                 throw cli::UsageError("--resume: " + path + " is of another command (" + difference +
                                       "): resume with the flags that wrote it, or run without --resume");
@@ -162,7 +169,8 @@ namespace ompl_dirt::benchmark
         /// remaining runs at once and is thrown here.
         bool runPlanner(TreadedVehicleProblem &problem, const PlannerSet &set, std::size_t i,
                         const ExperimentPlan &plan, RunRecorder &recorder, const std::function<bool()> &interrupted,
-                        ot::Benchmark::PlannerExperiment &record, const std::function<void()> &save)
+                        ot::Benchmark::PlannerExperiment &record, const std::function<void()> &save,
+                        const RunFinished &finished)
         {
             const auto first = static_cast<unsigned int>(record.runs.size());
             if (first >= plan.request.runCount) return true;
@@ -179,6 +187,7 @@ namespace ompl_dirt::benchmark
                 const ot::Benchmark::PlannerExperiment &ran = data.planners.front();
                 try
                 {
+                    const std::size_t before = taken;
                     for (; taken < ran.runs.size(); ++taken)
                     {
                         record.runs.push_back(ran.runs[taken]);
@@ -186,6 +195,10 @@ namespace ompl_dirt::benchmark
                             record.runsProgressData.push_back(ran.runsProgressData[taken]);
                     }
                     save();
+                    if (finished)
+                        for (std::size_t k = before; k < taken; ++k)
+                            finished(set.names[i], plan.firstRun + first + static_cast<unsigned int>(k),
+                                     ran.runs[k]);
                 }
                 catch (...)
                 {
@@ -233,7 +246,7 @@ namespace ompl_dirt::benchmark
         for (const std::string &path : {plan_.log, partialLogPath(plan_.log)})
             if (fs::exists(path, error))
             {
-                data_ = readResumable(path, data_, planners_);
+                data_ = readResumable(path, data_, planners_, plan_.closingProperties);
                 resumedFrom_ = path;
                 break;
             }
@@ -246,7 +259,8 @@ namespace ompl_dirt::benchmark
         return resumedFrom_.empty() ? 0 : runsIn(data_);
     }
 
-    ExperimentOutcome ResumableExperiment::run(RunRecorder &recorder, const std::function<bool()> &stop)
+    ExperimentOutcome ResumableExperiment::run(RunRecorder &recorder, const std::function<bool()> &stop,
+                                               const RunFinished &finished)
     {
         const std::string partial = partialLogPath(plan_.log);
         std::error_code error;
@@ -271,7 +285,7 @@ namespace ompl_dirt::benchmark
         {
             if (outcome.data.planners.size() == i) outcome.data.planners.push_back(planners_[i]);
             ot::Benchmark::PlannerExperiment &record = outcome.data.planners[i];
-            if (!runPlanner(problem_, set_, i, plan_, recorder, interrupted, record, savePartialLog))
+            if (!runPlanner(problem_, set_, i, plan_, recorder, interrupted, record, savePartialLog, finished))
             {
                 outcome.interrupted = true;
                 outcome.interruptedPlanner = set_.names[i];
@@ -279,6 +293,8 @@ namespace ompl_dirt::benchmark
                 return outcome;
             }
         }
+        if (plan_.close)
+            plan_.close(outcome.data);
         writeBenchmarkLog(plan_.log, outcome.data, problem_.setup());
         fs::remove(partial, error);
         return outcome;

@@ -28,9 +28,15 @@ namespace ompl_dirt::benchmark
         std::string name;                               ///< the experiment's (the world's) name
         std::string log;                                ///< the final log
         std::map<std::string, std::string> properties;  ///< experiment properties by log name, "base seed INTEGER"
+        std::string setupNotes;                         ///< appended to the setup the log records
         ompl::tools::Benchmark::Request request;        ///< time and memory per run, runs per planner, progress
         unsigned int firstRun = 0;                      ///< the index of the first run (a shard's), for its seed
         bool resume = false;                            ///< continue the log or partial log found
+        /// Experiment properties known once every run has finished (a DIRT experiment's mean planning time, which
+        /// the experiment after it records too): `close` sets them just before the final log is written, and a
+        /// log to resume is not compared on them.
+        std::vector<std::string> closingProperties;
+        std::function<void(Experiment &)> close;
     };
 
     struct ExperimentOutcome
@@ -40,6 +46,11 @@ namespace ompl_dirt::benchmark
         std::string interruptedPlanner;   ///< the planner whose run was abandoned
         unsigned int interruptedRun = 0;  ///< and that run's index
     };
+
+    /// Called for every run an experiment finishes (not for those it reads from a log): the planner's name (without
+    /// OMPL's "control_"), the run's index and what the Benchmark recorded of it.
+    using RunFinished = std::function<void(const std::string &planner, unsigned int run,
+                                           const ompl::tools::Benchmark::RunProperties &properties)>;
 
     /// "<log>.partial": where the finished runs of an experiment wait for the rest.
     std::string partialLogPath(const std::string &log);
@@ -62,9 +73,10 @@ namespace ompl_dirt::benchmark
 
         /// Runs the missing runs. Run k of a planner is seeded by `recorder` from k alone, so a resumed run is the
         /// run an uninterrupted experiment makes. `stop` (may be empty) is polled by the planners: when it returns
-        /// true the run in progress is abandoned and the outcome says interrupted. Throws std::runtime_error when a
-        /// log cannot be written.
-        ExperimentOutcome run(RunRecorder &recorder, const std::function<bool()> &stop);
+        /// true the run in progress is abandoned and the outcome says interrupted. `finished` (may be empty) hears of
+        /// each run once it is in the partial log. Throws std::runtime_error when a log cannot be written.
+        ExperimentOutcome run(RunRecorder &recorder, const std::function<bool()> &stop,
+                              const RunFinished &finished = {});
 
     private:
         TreadedVehicleProblem &problem_;

@@ -11,7 +11,7 @@
 #     MODE=parameters: a quick benchmark with --param dirt.blossom_number=7 --param sst.selection_radius=0.5 writes
 #       the values into each planner's block of the logs (and, with ompl_benchmark_statistics, into the
 #       database's plannerConfigs) and into the experiment property "planner parameters"; RRT keeps its defaults;
-#     MODE=time_budget: --time-budget gives every planner (DIRT in two --config configurations, the two SSTs, RRT)
+#     MODE=time_budget: --time-budget gives every planner (DIRT in two --dirt-config configurations, the two SSTs, RRT)
 #       the same wall time in one experiment and log: each planner's name carries its configuration, the log the
 #       budget, every run its propagation steps, and DIRT no iteration budget;
 #     MODE=report_data: ompl_dirt_report on a shipped database DB (tests/cli/data), CASE=old (no column
@@ -354,8 +354,65 @@ if(CMAKE_SCRIPT_MODE_FILE)
             expect_match("${step_output}" "^dirt\\.blossom_number=7, dirt\\.pruning=0\nsst\\.selection_radius=0\\.5\n$"
                          "experiments.plannerparameters")
         endif()
+    elseif(MODE STREQUAL "config")
+        # The shipped quick.cfg as it is: a line per run on stderr, logs named after the file.
+        run_step(quick COMMAND "${BENCHMARK}" --config "${CONFIGS}/quick.cfg")
+        expect_match("${step_report}"
+                     "--- stderr\n\\[1/12\\] Greedy DIRT-Random run 0: Exact solution, [0-9.e-]+ s, cost [0-9.]+ s; ETA [0-9]+"
+                     "the first run's progress line")
+        expect_match("${step_report}" "\n\\[12/12\\] Greedy RRT run 2: [A-Za-z ]+, [0-9.e-]+ s, cost [^\n;]+\n---"
+                     "the last run's progress line, without an ETA")
+        foreach(log quick.greedy.dirt.log quick.greedy.sst-rrt.log)
+            file(STRINGS "${WORK_DIR}/${log}" first_line LIMIT_COUNT 1)
+            if(NOT first_line STREQUAL "OMPL version 1.5.2")
+                message(FATAL_ERROR "${log} begins with '${first_line}', not 'OMPL version 1.5.2'")
+            endif()
+            file(READ "${WORK_DIR}/${log}" text)
+            expect_match("${text}" "\nompl_dirt version TEXT = [0-9]+\\.[0-9]+\\.[0-9]+\n"
+                         "${log}: ompl_dirt's version")
+            expect_match("${text}" "\nconfiguration file TEXT = [^\n]*quick\\.cfg\n" "${log}: the configuration file")
+            expect_match("${text}" "\nConfiguration file [^\n]*quick\\.cfg:\n# A short benchmark[^|]*\n\\[planner\\]\n"
+                         "${log}: the configuration's text in the setup")
+        endforeach()
+        file(READ "${WORK_DIR}/quick.greedy.dirt.log" dirt_log)
+        expect_match("${dirt_log}" "\ncontrol_DIRT-Curated\\[blossom_number=10\\]\n" "the second DIRT's name")
+        # The paper's configuration with flags over it: both worlds, every planner of the file, --quiet.
+        run_step(paper COMMAND "${BENCHMARK}" --config "${CONFIGS}/paper.cfg" --runs 1 --iterations 1000 --quiet
+                 --log paper.log)
+        expect_match("${step_report}" "--- stderr\n---" "--quiet: nothing on stderr")
+        file(READ "${WORK_DIR}/paper.explore.sst-sst-ompl-rrt.log" timed_log)
+        foreach(name SST SST-OMPL RRT)
+            expect_match("${timed_log}" "\ncontrol_${name}\n" "paper.cfg's ${name}")
+        endforeach()
+        file(READ "${WORK_DIR}/paper.greedy.dirt.log" paper_log)
+        expect_match("${paper_log}" "\niteration budget INTEGER = 1000\n" "--iterations over the file's")
+        foreach(name DIRT-Random DIRT-Curated)
+            expect_match("${paper_log}" "\ncontrol_${name}\n" "paper.cfg's ${name}")
+        endforeach()
+        # Two world files without a name line: two experiments named after the files, not one "unnamed".
+        set(world "format ompl_dirt_world 1\nbounds -10 -10 30 30\nstart 0 0 0 0 0\ngoal 20 20 0.5\nbox 10 10 3 3\n")
+        file(MAKE_DIRECTORY "${WORK_DIR}/a" "${WORK_DIR}/b")
+        file(WRITE "${WORK_DIR}/a/left.world" "${world}")
+        file(WRITE "${WORK_DIR}/b/left.world" "${world}")
+        run_step(unnamed COMMAND "${BENCHMARK}" --runs 1 --iterations 300 --planners dirt --world a/left.world
+                 b/left.world --log unnamed.log --quiet)
+        if(STATISTICS AND SQLITE3)
+            run_step(statistics COMMAND "${STATISTICS}" -d config.db quick.greedy.dirt.log quick.greedy.sst-rrt.log
+                     unnamed.left.dirt.log unnamed.left_2.dirt.log)
+            string(CONCAT query "SELECT name, version, ompl_dirtversion, configurationfile LIKE '%quick.cfg' "
+                                "FROM experiments ORDER BY id")
+            run_step(experiments COMMAND "${SQLITE3}" config.db "${query}")
+            set(version "OMPL 1\\.5\\.2\\|[0-9.]+")
+            expect_match("${step_output}" "^Greedy\\|${version}\\|1\nGreedy\\|${version}\\|1\n" "experiments of quick.cfg")
+            expect_match("${step_output}" "\nleft\\|${version}\\|\nleft-2\\|${version}\\|\n$"
+                         "experiments of two unnamed world files")
+            run_step(setup COMMAND "${SQLITE3}" config.db
+                     "SELECT count(*) FROM experiments WHERE setup LIKE '%[planner]%dirt.blossom_number = 10%'")
+            expect_match("${step_output}" "^2\n$" "the configuration's text in experiments.setup")
+        endif()
     elseif(MODE STREQUAL "time_budget")
-        run_step(benchmark COMMAND "${BENCHMARK}" --runs 2 --time-budget 0.05 --world Greedy --config default,parity
+        run_step(benchmark COMMAND "${BENCHMARK}" --runs 2 --time-budget 0.05 --world Greedy
+                 --dirt-config default,parity
                  --planners dirt,sst,sst-ompl,rrt --log tb.log)
         set(log_file "${WORK_DIR}/tb.greedy.dirt-sst-sst-ompl-rrt.log")
         if(NOT EXISTS "${log_file}")
@@ -416,7 +473,7 @@ if(CMAKE_SCRIPT_MODE_FILE)
         string(CONCAT all_seeds "^control_DIRT-Random: 1000,1001,1002\ncontrol_RRT: 1000,1001,1002\n"
                                 "control_SST: 1000,1001,1002\n$")
         # DIRT runs of about 0.3 s and SST runs as long: the moments KillWhen.sh waits for last that long.
-        set(quick --quick --iterations 20000 --world Greedy)
+        set(quick --quick --iterations 20000 --world Greedy --quiet)
         set(logs greedy.dirt.log greedy.sst-rrt.log)
 
         if(MODE STREQUAL "resume")
@@ -538,6 +595,13 @@ add_test(NAME benchmark_parameters
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/benchmark/parameters -P ${ompl_dirt_benchmark_script})
 set_tests_properties(benchmark_parameters PROPERTIES LABELS benchmark TIMEOUT 60)
 
+add_test(NAME benchmark_config
+         COMMAND ${CMAKE_COMMAND} -DMODE=config -DBENCHMARK=$<TARGET_FILE:ompl_dirt_benchmark>
+                 -DCONFIGS=${PROJECT_SOURCE_DIR}/benchmarks/configs -DSTATISTICS=${OMPL_DIRT_BENCHMARK_STATISTICS}
+                 -DSQLITE3=${OMPL_DIRT_SQLITE3} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/benchmark/config
+                 -P ${ompl_dirt_benchmark_script})
+set_tests_properties(benchmark_config PROPERTIES LABELS benchmark TIMEOUT 120)
+
 add_test(NAME benchmark_time_budget
          COMMAND ${CMAKE_COMMAND} -DMODE=time_budget -DBENCHMARK=$<TARGET_FILE:ompl_dirt_benchmark>
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/benchmark/time_budget -P ${ompl_dirt_benchmark_script})
@@ -567,11 +631,35 @@ ompl_dirt_benchmark_usage_test(time_budget_and_iterations ompl_dirt_benchmark
                                "--time-budget .* cannot be combined with --iterations"
                                ARGS --time-budget 1 --iterations 100)
 ompl_dirt_benchmark_usage_test(time_budget_not_positive ompl_dirt_benchmark "--time-budget: '0'" ARGS --time-budget 0)
-ompl_dirt_benchmark_usage_test(unknown_config ompl_dirt_benchmark "--config: unknown configuration 'fast'"
-                               ARGS --config default,fast)
+ompl_dirt_benchmark_usage_test(unknown_config ompl_dirt_benchmark "--dirt-config: unknown configuration 'fast'"
+                               ARGS --dirt-config default,fast)
 ompl_dirt_benchmark_usage_test(config_same_planner ompl_dirt_benchmark "make two DIRT configurations the same planner"
-                               ARGS --config default,classic --param dirt.cheapest_selection=0
+                               ARGS --dirt-config default,classic --param dirt.cheapest_selection=0
                                     --param dirt.informed_sampling=0)
+# Malformed configuration files (tests/cli/data/configs): one line naming the file, the line and the key.
+set(configs ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/configs)
+ompl_dirt_benchmark_usage_test(config_unknown_key ompl_dirt_benchmark
+                               "unknown_key\\.cfg:11: save_paths: unknown key in \\[benchmark\\] \\(known: time_limit"
+                               ARGS --config ${configs}/unknown_key.cfg)
+ompl_dirt_benchmark_usage_test(config_unknown_section ompl_dirt_benchmark
+                               "unknown_section\\.cfg:9: \\[plots\\]: unknown section"
+                               ARGS --config ${configs}/unknown_section.cfg)
+ompl_dirt_benchmark_usage_test(config_bad_value ompl_dirt_benchmark
+                               "bad_value\\.cfg:7: run_count: 'thirty' is not an integer from 1 to 1000"
+                               ARGS --config ${configs}/bad_value.cfg)
+ompl_dirt_benchmark_usage_test(config_bad_parameter ompl_dirt_benchmark
+                               "bad_parameter\\.cfg:9: dirt\\.blossom_number: DIRT's blossom_number: '-3' is not an"
+                               ARGS --config ${configs}/bad_parameter.cfg)
+ompl_dirt_benchmark_usage_test(config_missing_section ompl_dirt_benchmark
+                               "missing_section\\.cfg: no \\[planner\\] section"
+                               ARGS --config ${configs}/missing_section.cfg)
+ompl_dirt_benchmark_usage_test(config_duplicate_name ompl_dirt_benchmark
+                               "duplicate_name\\.cfg:10: dirt: the planner name DIRT-Curated is taken by an earlier"
+                               ARGS --config ${configs}/duplicate_name.cfg)
+ompl_dirt_benchmark_usage_test(config_missing_file ompl_dirt_benchmark "--config: no configuration file 'none\\.cfg'"
+                               ARGS --config none.cfg)
+ompl_dirt_benchmark_usage_test(config_is_dirt_config ompl_dirt_benchmark
+                               "DIRT's configurations are --dirt-config classic" ARGS --config classic)
 ompl_dirt_benchmark_usage_test(log_directory ompl_dirt_benchmark "no_such_dir" ARGS --log no_such_dir/out.log)
 ompl_dirt_benchmark_usage_test(param_unknown_planner ompl_dirt_benchmark
                                "--param: 'bogus\\.x=1' names no planner \\(expected dirt\\.NAME=VALUE"

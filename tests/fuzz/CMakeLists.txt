@@ -44,3 +44,8 @@ foreach(tool plan collect worlds benchmark report conformance train longrun)
         ompl_dirt_fuzz_target(${tool}_flags ${initial}${rest}FlagsFuzzer.cpp LIBRARIES ompl_dirt_${tool}_command_line)
     endif()
 endforeach()
+
+# ompl_dirt_benchmark's configuration files.
+if(TARGET ompl_dirt_benchmark_command_line)
+    ompl_dirt_fuzz_target(benchmark_config BenchmarkConfigFuzzer.cpp LIBRARIES ompl_dirt_benchmark_command_line)
+endif()

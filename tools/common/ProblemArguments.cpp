@@ -93,21 +93,28 @@ namespace ompl_dirt::cli
                  .c_str());
     }
 
+    Integrator parseIntegrator(const std::string &flag, const std::string &text)
+    {
+        if (text == "rk4")
+            return Integrator::RungeKutta4;
+        if (text == "euler")
+            return Integrator::Euler;
+        throw UsageError("--" + flag + ": unknown integrator '" + text + "' (expected rk4 or euler)");
+    }
+
+    unsigned int parseControlSteps(const std::string &flag, const std::string &text)
+    {
+        return static_cast<unsigned int>(parseInteger(flag, text, 1, kMaxSteps));
+    }
+
     void readProblemFlags(const po::variables_map &flags, ProblemOptions &problem)
     {
         if (const auto integrator = flagText(flags, "integrator"))
-        {
-            if (*integrator == "rk4")
-                problem.vehicle.integrator = Integrator::RungeKutta4;
-            else if (*integrator == "euler")
-                problem.vehicle.integrator = Integrator::Euler;
-            else
-                throw UsageError("--integrator: unknown integrator '" + *integrator + "' (expected rk4 or euler)");
-        }
+            problem.vehicle.integrator = parseIntegrator("integrator", *integrator);
         if (const auto steps = flagText(flags, "min-steps"))
-            problem.minControlSteps = static_cast<unsigned int>(parseInteger("min-steps", *steps, 1, kMaxSteps));
+            problem.minControlSteps = parseControlSteps("min-steps", *steps);
         if (const auto steps = flagText(flags, "max-steps"))
-            problem.maxControlSteps = static_cast<unsigned int>(parseInteger("max-steps", *steps, 1, kMaxSteps));
+            problem.maxControlSteps = parseControlSteps("max-steps", *steps);
         if (problem.minControlSteps > problem.maxControlSteps)
             throw UsageError("--min-steps (" + std::to_string(problem.minControlSteps) + ") exceeds --max-steps (" +
                              std::to_string(problem.maxControlSteps) + ")");

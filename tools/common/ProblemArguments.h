@@ -36,6 +36,12 @@ namespace ompl_dirt::cli
     /// Selects --sampler `name` in `dirt` (its "maneuver_sampler"), with samplerAllocator()'s errors.
     void selectSampler(DIRT &dirt, const std::string &name);
 
+    /// "rk4" or "euler" as an Integrator; UsageError "--<flag>: unknown integrator ..." for any other text.
+    Integrator parseIntegrator(const std::string &flag, const std::string &text);
+
+    /// A maneuver length in propagation steps, as --min-steps and --max-steps take it; UsageError naming `flag`.
+    unsigned int parseControlSteps(const std::string &flag, const std::string &text);
+
     /// Appends --integrator, --min-steps and --max-steps, with their help, to `options`.
     void addProblemFlags(boost::program_options::options_description &options);
 

@@ -190,6 +190,9 @@ namespace ompl_dirt
         inline constexpr ExperimentProperty kMaxSteps{"max steps", Type::Integer};
         inline constexpr ExperimentProperty kBuildType{"build type", Type::Text};
         inline constexpr ExperimentProperty kOmplVersion{"ompl version", Type::Text};
+        inline constexpr ExperimentProperty kOmplDirtVersion{"ompl_dirt version", Type::Text};
+        /// Only with --config: the configuration file as given (its text is in the experiment's setup).
+        inline constexpr ExperimentProperty kConfigurationFile{"configuration file", Type::Text};
         inline constexpr ExperimentProperty kPlannerParameters{"planner parameters", Type::Text};
         inline constexpr ExperimentProperty kIterationBudget{"iteration budget", Type::Integer};
         inline constexpr ExperimentProperty kTimeBudget{"time budget", Type::Real};           ///< s
