@@ -30,13 +30,6 @@ namespace ompl_dirt::benchmark_tool
             return cli::join(bm::plannerKinds());
         }
 
-        std::vector<std::string> configurationNames()
-        {
-            std::vector<std::string> names;
-            for (const bm::DirtConfiguration &configuration : bm::dirtConfigurations())
-                names.push_back(configuration.name);
-            return names;
-        }
     }  // namespace
 
     po::options_description optionsDescription()
@@ -66,7 +59,8 @@ namespace ompl_dirt::benchmark_tool
             ("config", po::value<std::string>()->value_name("FILE.cfg"),
              "read the benchmark from a configuration file in OMPL.app's layout ([problem], [benchmark] and "
              "[planner] sections; docs/benchmarks.md, benchmarks/configs/); the flags given as well override it, "
-             "--planners, --sampler and --dirt-config replacing its planners and --world its problems")
+             "--planners, --sampler and --dirt-config replacing its planners, --world and --random-worlds its "
+             "problems")
             ("dirt-config", po::value<std::string>()->value_name("LIST"),
              "comma-separated DIRT configurations, each its own planner (default: default): default; classic (the "
              "defaults with uniform selection and sampling: cheapest_selection=0, informed_sampling=0); parity (the "
@@ -141,15 +135,13 @@ namespace ompl_dirt::benchmark_tool
         if (const auto config = text("config"))
         {
             std::error_code error;
-            const auto names = configurationNames();
+            const auto names = bm::dirtConfigurationNames();
             if (!std::filesystem::exists(*config, error) &&
                 std::find(names.begin(), names.end(), config->substr(0, config->find(','))) != names.end())
                 throw UsageError("--config: no configuration file '" + *config + "'; DIRT's configurations are "
                                  "--dirt-config " + *config);
             readBenchmarkConfig(cli::requireNonEmpty("config", *config, "file name"), o);
         }
-        const std::string plannersSource =
-            o.instances.empty() ? "--planners" : "the [planner] section of " + o.configurationFile;
 
         if (vm.count("world") || vm.count("random-worlds"))
             o.problems.clear();
@@ -168,13 +160,15 @@ namespace ompl_dirt::benchmark_tool
         {
             o.parameters =
                 cli::parsePlannerParameters(vm["param"].as<std::vector<std::string>>(), bm::plannerKinds(), true);
-            cli::requireRunningKinds(o.parameters, o.planners, o.instances.empty() ? "--planners" : plannersSource);
+            cli::requireRunningKinds(o.parameters, o.planners,
+                                     o.instances.empty() ? "--planners" : "the [planner] section of " +
+                                                                              o.configurationFile);
         }
         if (const auto samplers = text("sampler"))
             o.samplers = cli::parseNameList("sampler", *samplers, cli::catalogSamplerNames(), "sampler");
         if (const auto configurations = text("dirt-config"))
             o.configurations =
-                cli::parseNameList("dirt-config", *configurations, configurationNames(), "configuration");
+                cli::parseNameList("dirt-config", *configurations, bm::dirtConfigurationNames(), "configuration");
         if (vm["quick"].as<bool>())
         {
             o.runs = kQuickRuns;
@@ -191,6 +185,8 @@ namespace ompl_dirt::benchmark_tool
         }
         else if (vm.count("iterations") || vm.count("time-factor") || vm.count("budget"))
             o.timeBudget.reset();  // the flags' budgets over the file's time_budget
+        if (vm.count("time-factor") && !vm.count("budget"))
+            o.budget.reset();  // --time-factor over the file's fixed budget
         if (const auto runs = text("runs"))
             o.runs = static_cast<unsigned int>(cli::parseInteger("runs", *runs, 1, kMaxRuns));
         if (const auto iterations = text("iterations"))
@@ -215,6 +211,11 @@ namespace ompl_dirt::benchmark_tool
         }
         if (const auto log = text("log"))
             o.log = cli::requireNonEmpty("log", *log, "file name");
+        if (!o.configurationFile.empty() && !vm.count("min-steps") && !vm.count("max-steps") &&
+            o.problem.minControlSteps > o.problem.maxControlSteps)
+            throw UsageError(o.configurationFile + ": [benchmark] min_steps (" +
+                             std::to_string(o.problem.minControlSteps) + ") exceeds max_steps (" +
+                             std::to_string(o.problem.maxControlSteps) + ")");
         cli::readProblemFlags(vm, o.problem);
         if (const auto factor = text("time-factor"))
             o.timeFactor = cli::parsePositiveNumber("time-factor", *factor, 1e6);

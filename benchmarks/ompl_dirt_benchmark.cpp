@@ -82,6 +82,8 @@ namespace
             << "reports its best solution's duration as the progress property \"best cost\". Analyse with\n"
             << "  ompl_benchmark_statistics -d OUT.db OUT.*.log\n"
             << "  ompl_dirt_report OUT.db --markdown OUT.md --plots plots\n"
+            << "  ompl_benchmark_statistics -d OUT.db -p     (box plots of every run column into OUT.pdf)\n"
+            << "or open OUT.db in Planner Arena (docs/benchmarks.md).\n"
             << "\n"
             << "Resuming. After each run the experiment's finished runs are in OUT.<world>.<planners>.log.partial,\n"
             << "a log ompl_benchmark_statistics loads; the finished experiment replaces it by its log. SIGINT or\n"

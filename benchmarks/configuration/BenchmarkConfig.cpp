@@ -145,6 +145,7 @@ namespace ompl_dirt::benchmark_tool
                     if (entry.value().empty())
                         entry.fail("empty name");
                     spec.name = entry.value();
+                    spec.nameOrigin = entry.at();
                 }
                 else if (entry.key() == "world")
                 {
@@ -231,7 +232,10 @@ namespace ompl_dirt::benchmark_tool
                     else if (key == "progress_interval")
                         o.progressInterval = entry.positive(10.0);
                     else if (key == "models")
+                    {
                         o.models = cli::modelsFlag(entry.path());
+                        o.modelsOrigin = entry.at() + ": models";
+                    }
                     else
                         unknownKey(entry, "benchmark", "time_limit, mem_limit, run_count, output, iterations, seed, "
                                                        "integrator, time_budget, time_factor, budget, min_steps, "
@@ -244,21 +248,10 @@ namespace ompl_dirt::benchmark_tool
                         throw UsageError(file.at(std::max(*line, *timeBudgetLine)) + ": time_budget gives every "
                                          "planner the same wall time: it cannot be combined with " + key +
                                          " (line " + std::to_string(std::min(*line, *timeBudgetLine)) + ")");
-            if (o.problem.minControlSteps > o.problem.maxControlSteps)
-                throw UsageError(file.path + ": min_steps (" + std::to_string(o.problem.minControlSteps) +
-                                 ") exceeds max_steps (" + std::to_string(o.problem.maxControlSteps) + ")");
             o.log = (output ? (fs::path(*output) / (stem + ".log")).string() : stem + ".log");
         }
 
         // ---- [planner] ---------------------------------------------------------------------------------------
-
-        std::vector<std::string> configurationNames()
-        {
-            std::vector<std::string> names;
-            for (const bm::DirtConfiguration &configuration : bm::dirtConfigurations())
-                names.push_back(configuration.name);
-            return names;
-        }
 
         /// One "KIND.NAME = VALUE" line for `instance`: its sampler, configuration, name or a planner parameter.
         void readPlannerSetting(const Entry &entry, const std::string &name, bm::PlannerInstance &instance)
@@ -269,6 +262,7 @@ namespace ompl_dirt::benchmark_tool
                 if (entry.value().empty())
                     entry.fail("empty name");
                 instance.name = entry.value();
+                instance.nameOrigin = entry.at();
             }
             else if (dirt && name == "maneuver_sampler")
             {
@@ -282,7 +276,7 @@ namespace ompl_dirt::benchmark_tool
             {
                 if (bm::findConfiguration(entry.value()) == nullptr)
                     entry.fail("unknown configuration '" + entry.value() + "' (expected one of: " +
-                               cli::join(configurationNames()) + ")");
+                               cli::join(bm::dirtConfigurationNames()) + ")");
                 instance.configuration = entry.value();
             }
             else if (dirt && name == "max_iterations")
@@ -345,7 +339,7 @@ namespace ompl_dirt::benchmark_tool
                 {
                     const auto [earlier, inserted] = named.emplace(instance.name, instance.origin);
                     if (!inserted)
-                        throw UsageError(instance.origin + ": " + instance.kind + ".name: the planner name " +
+                        throw UsageError(instance.nameOrigin + ": " + instance.kind + ".name: the planner name " +
                                          instance.name + " is also that of the planner of " + earlier->second);
                 }
             o.instances = instances;
@@ -380,8 +374,18 @@ namespace ompl_dirt::benchmark_tool
             throw UsageError(file.path + ": no [planner] section: add one with a line per planner, e.g. 'dirt ='");
 
         options.problems.clear();
+        std::map<std::string, std::string> names;  // an experiment name given twice would merge two worlds' runs
         for (const IniSection *section : problems)
+        {
             options.problems.push_back(readProblem(file, *section));
+            const bm::ProblemSpec &spec = options.problems.back();
+            if (spec.name.empty())
+                continue;
+            const auto [earlier, inserted] = names.emplace(spec.name, spec.nameOrigin);
+            if (!inserted)
+                throw UsageError(spec.nameOrigin + ": name: the experiment name " + spec.name +
+                                 " is also that of the [problem] of " + earlier->second);
+        }
         readBenchmark(file, sectionsNamed(file, "benchmark"), options);
         readPlanners(file, planners, options);
         options.configurationFile = file.path;

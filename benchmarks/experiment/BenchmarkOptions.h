@@ -27,7 +27,8 @@ namespace ompl_dirt::benchmark
         std::string name;   ///< the experiment's name; empty: the world's, else the file's stem
         std::optional<double> startX, startY, startTheta;  ///< overrides of the world's start pose (m, m, rad)
         std::optional<double> goalX, goalY, goalRadius;    ///< and of its goal disc (m)
-        std::string origin;  ///< "FILE.cfg:LINE" of its [problem], prefixed to its errors; empty for --world
+        std::string origin;  ///< "FILE.cfg:LINE: world" of its [problem], prefixed to its errors; empty for --world
+        std::string nameOrigin;  ///< "FILE.cfg:LINE" of its name
     };
 
     /// One planner of the benchmark, as a [planner] section of a configuration file declares it ("dirt=" and the
@@ -42,6 +43,7 @@ namespace ompl_dirt::benchmark
         std::vector<std::string> parameterOrigins;     ///< "FILE.cfg:LINE" of each parameter
         std::string name;    ///< the planner's name in the log; empty: made of its kind, sampler and settings
         std::string origin;  ///< "FILE.cfg:LINE" of its "KIND=" line; empty from flags
+        std::string nameOrigin;  ///< "FILE.cfg:LINE" of its "KIND.name=" line
     };
 
     struct BenchmarkOptions
@@ -60,6 +62,7 @@ namespace ompl_dirt::benchmark
         std::string log = "ompl_dirt_benchmark.log";    ///< base of the log file names
         double memoryLimit = 1024.0 * 1024.0;            ///< MB a run may grow the process by (out of reach)
         LearnedModels models;                           ///< read when a learned sampler is first used
+        std::string modelsOrigin;  ///< "FILE.cfg:LINE: models" when a configuration file named them
         std::vector<std::uint32_t> randomWorlds;        ///< --random-worlds S:A:B as S, A, B
         double timeFactor = 1.0;                        ///< SST/RRT budget = factor x mean DIRT time
         double maxTime = 60.0;                          ///< safety cap of a DIRT run (s)

@@ -137,6 +137,14 @@ namespace ompl_dirt::benchmark
         return findNamed(dirtConfigurations(), name);
     }
 
+    std::vector<std::string> dirtConfigurationNames()
+    {
+        std::vector<std::string> names;
+        for (const DirtConfiguration &configuration : dirtConfigurations())
+            names.push_back(configuration.name);
+        return names;
+    }
+
     const std::vector<cli::ReservedParameter> &reservedParameters()
     {
         static const std::vector<cli::ReservedParameter> reserved = {{"dirt", "maneuver_sampler", "--sampler"},
@@ -151,14 +159,20 @@ namespace ompl_dirt::benchmark
         std::vector<PlannerInstance> instances;
         for (const std::string &kind : options.planners)
         {
+            PlannerInstance instance;
+            instance.kind = kind;
             if (kind != "dirt")
             {
-                instances.push_back({kind, "default", "", {}, {}, "", ""});
+                instances.push_back(instance);
                 continue;
             }
             for (const std::string &configuration : options.configurations)
                 for (const std::string &sampler : options.samplers)
-                    instances.push_back({kind, configuration, sampler, {}, {}, "", ""});
+                {
+                    instance.configuration = configuration;
+                    instance.sampler = sampler;
+                    instances.push_back(instance);
+                }
         }
         return instances;
     }
@@ -209,11 +223,14 @@ namespace ompl_dirt::benchmark
                 if (instance.origin.empty())
                     throw cli::UsageError("--dirt-config and --param make two DIRT configurations the same planner, " +
                                           planner->getName());
+                if (!instance.name.empty())
+                    throw cli::UsageError(instance.nameOrigin + ": " + instance.kind + ".name: the planner name " +
+                                          planner->getName() + " is taken by an earlier planner");
                 throw cli::UsageError(instance.origin + ": " + instance.kind + ": the planner name " +
                                       planner->getName() + " is taken by an earlier planner; give this one another "
                                       "with " + instance.kind + ".name=NAME or other parameters");
             }
-            for (const cli::PlannerParameter &parameter : applied)
+            for (const cli::PlannerParameter &parameter : lastPerName(applied))
                 if (std::none_of(set.parameters.begin(), set.parameters.end(), [&](const cli::PlannerParameter &p) {
                         return p.text() == parameter.text();
                     }))
@@ -239,7 +256,18 @@ namespace ompl_dirt::benchmark
             const std::vector<cli::PlannerParameter> applied = applyInstanceParameters(*dirt, instance, options);
             settings.insert(settings.end(), applied.begin(), applied.end());
             // Selected by name, so the log's "maneuver_sampler" parameter names it.
-            cli::selectSampler(*dirt, instance.sampler);
+            try
+            {
+                cli::selectSampler(*dirt, instance.sampler);
+            }
+            catch (const cli::UsageError &e)
+            {
+                const std::string flag = "--models: ";
+                std::string message = e.what();
+                if (options.modelsOrigin.empty() || message.compare(0, flag.size(), flag) != 0)
+                    throw;
+                throw cli::UsageError(options.modelsOrigin + ": " + message.substr(flag.size()));
+            }
             dirt->setMaxIterations(options.timeBudget ? 0 : options.iterations);
             addPlanner(set, dirt, instance,
                        "DIRT-" + samplers.label(instance.sampler) +

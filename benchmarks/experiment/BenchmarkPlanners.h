@@ -127,6 +127,8 @@ namespace ompl_dirt::benchmark
     /// default, classic (no anytime mechanisms) and parity (the research implementation).
     const std::vector<DirtConfiguration> &dirtConfigurations();
     const DirtConfiguration *findConfiguration(const std::string &name);
+    /// The names of dirtConfigurations(), in order.
+    std::vector<std::string> dirtConfigurationNames();
 
     /// What --param may not set: DIRT's sampler is each configuration's own (--sampler, which names it), and its
     /// iteration budget is --iterations, which the experiment records.

@@ -292,7 +292,7 @@ namespace ompl_dirt::benchmark
             for (int i = 2; names.count(entry.world.name) != 0; ++i)
                 entry.world.name = name + "-" + std::to_string(i);
             names.insert(entry.world.name);
-            const std::string slug = cli::slugOf(entry.world.name, "world");
+            const std::string slug = cli::slugOf(name, "world");
             entry.slug = slug;
             for (int i = 2; slugs.count(entry.slug) != 0; ++i)
                 entry.slug = slug + "-" + std::to_string(i);

@@ -282,7 +282,11 @@ TEST(BenchmarkConfigTest, DuplicatePlannerNamesAreRefused)
 {
     // Given names: found while reading.
     EXPECT_EQ(errorOf(withPlanners("[planner]\ndirt =\ndirt.name = A\nsst =\nsst.name = A\n")),
-              "dir/test.cfg:6: sst.name: the planner name A is also that of the planner of dir/test.cfg:4");
+              "dir/test.cfg:7: sst.name: the planner name A is also that of the planner of dir/test.cfg:4");
+    EXPECT_EQ(checkErrorOf(withPlanners("[planner]\nsst =\nrrt =\nrrt.name = SST\n")),
+              "dir/test.cfg:6: rrt.name: the planner name SST is taken by an earlier planner");
+    EXPECT_EQ(errorOf("[problem]\nname = a\nworld = Greedy\n[problem]\nworld = Explore\nname = a\n[planner]\ndirt =\n"),
+              "dir/test.cfg:6: name: the experiment name a is also that of the [problem] of dir/test.cfg:2");
     // Names made of the settings: found when the planners are built, before anything runs.
     EXPECT_EQ(checkErrorOf(withPlanners("[planner]\ndirt =\ndirt =\n")),
               "dir/test.cfg:5: dirt: the planner name DIRT-Random is taken by an earlier planner; give this one "
@@ -319,7 +323,7 @@ TEST(BenchmarkConfigTest, WorldsAreFilesNextToTheConfigurationOrEmbeddedOnes)
     EXPECT_EQ(worlds[2].world.name, "open-3");
     EXPECT_EQ(worlds[2].world.goalCentre.x, 15.0);
     EXPECT_EQ(worlds[3].world.name, "my_world");  // ompl_benchmark_statistics keeps an experiment name's last word
-    EXPECT_EQ(worlds[1].slug, "open_2");
+    EXPECT_EQ(worlds[1].slug, "open-2");
     EXPECT_NE(worlds[0].slug, worlds[1].slug);
 
     writeFile(directory / "bad.cfg", "[problem]\nworld = open.world\ngoal.x = 500\n[planner]\ndirt =\n");
@@ -352,8 +356,13 @@ TEST(BenchmarkConfigTest, FlagsOverrideTheFile)
     ASSERT_EQ(o.problems.size(), 1u);
     EXPECT_EQ(o.problems[0].world, "Explore");
     EXPECT_EQ(o.log, (directory / "x.log").string());
-    EXPECT_EQ(o.instances.size(), 4u);  // --param goes over every DIRT of the file
-    EXPECT_EQ(o.parameters[0].text(), "dirt.blossom_number=3");
+    // --param goes over every DIRT of the file, after the file's own parameters.
+    ompl_dirt::TreadedVehicleProblem problem(bm::loadWorlds(o).front().world, o.problem);
+    bm::PlannerSet set;
+    bm::addDirtPlanners(o, problem, ompl_dirt::treadedSamplerRegistry(problem, o.models), 1.0, set);
+    EXPECT_EQ(set.names, (std::vector<std::string>{"DIRT-Curated[blossom_number=3]",
+                                                   "DIRT-Random[blossom_number=3]"}));
+    EXPECT_EQ(ompl_dirt::cli::describePlannerParameters(set.parameters), "dirt.blossom_number=3");
     EXPECT_EQ(o.memoryLimit, 64.0);
     EXPECT_TRUE(o.quiet);
 
@@ -367,6 +376,17 @@ TEST(BenchmarkConfigTest, FlagsOverrideTheFile)
     writeFile(directory / "t.cfg", "[problem]\nworld = Greedy\n[benchmark]\ntime_budget = 2\n[planner]\ndirt =\n");
     EXPECT_TRUE(parse({"--config", (directory / "t.cfg").string()}).options.timeBudget.has_value());
     EXPECT_FALSE(parse({"--config", (directory / "t.cfg").string(), "--iterations", "10"}).options.timeBudget);
+
+    // --time-factor over the file's fixed budget; the flags' maneuver lengths over the file's.
+    writeFile(directory / "b.cfg", "[problem]\nworld = Greedy\n[benchmark]\nbudget = 5\nmin_steps = 60\n"
+                                   "[planner]\ndirt =\nsst =\n");
+    const std::string b = (directory / "b.cfg").string();
+    const bm::BenchmarkOptions factor = parse({"--config", b, "--time-factor", "2", "--max-steps", "100"}).options;
+    EXPECT_FALSE(factor.budget.has_value());
+    EXPECT_EQ(factor.timeFactor, 2.0);
+    EXPECT_EQ(factor.problem.minControlSteps, 60u);
+    EXPECT_EQ(factor.problem.maxControlSteps, 100u);
+    EXPECT_EQ(usageErrorOf([&] { parse({"--config", b}); }), b + ": [benchmark] min_steps (60) exceeds max_steps (50)");
 
     // --param for a planner the file does not run.
     const std::string t = (directory / "t.cfg").string();

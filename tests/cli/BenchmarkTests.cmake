@@ -376,6 +376,26 @@ if(CMAKE_SCRIPT_MODE_FILE)
         endforeach()
         file(READ "${WORK_DIR}/quick.greedy.dirt.log" dirt_log)
         expect_match("${dirt_log}" "\ncontrol_DIRT-Curated\\[blossom_number=10\\]\n" "the second DIRT's name")
+        # Both experiments of the world carry the same experiment properties, so that Planner Arena, which filters on
+        # each property with one value, shows the runs of both; only the planners' parameters differ.
+        set(property_line "^[a-z_ ]+ (TEXT|REAL|INTEGER) = ")
+        file(STRINGS "${WORK_DIR}/quick.greedy.dirt.log" properties_dirt REGEX "${property_line}")
+        file(STRINGS "${WORK_DIR}/quick.greedy.sst-rrt.log" properties_timed REGEX "${property_line}")
+        list(FILTER properties_dirt EXCLUDE REGEX "^planner parameters ")
+        list(FILTER properties_timed EXCLUDE REGEX "^planner parameters ")
+        if(NOT properties_dirt STREQUAL properties_timed)
+            message(FATAL_ERROR "the experiments of Greedy differ in their properties:\n${properties_dirt}\n"
+                                "${properties_timed}")
+        endif()
+        expect_match("${properties_dirt}" "mean dirt time REAL = [0-9.e-]+;" "the DIRT experiment's mean time")
+        # --resume over a finished benchmark of a configuration file reads its logs and writes the same ones.
+        file(READ "${WORK_DIR}/quick.greedy.sst-rrt.log" timed_before)
+        run_step(resume COMMAND "${BENCHMARK}" --config "${CONFIGS}/quick.cfg" --resume --quiet)
+        expect_match("${step_output}" "resumed from quick\\.greedy\\.dirt\\.log: 6 of 6 runs finished" "the resume")
+        file(READ "${WORK_DIR}/quick.greedy.sst-rrt.log" timed_after)
+        if(NOT timed_before STREQUAL timed_after)
+            message(FATAL_ERROR "--resume rewrote the finished quick.greedy.sst-rrt.log")
+        endif()
         # The paper's configuration with flags over it: both worlds, every planner of the file, --quiet.
         run_step(paper COMMAND "${BENCHMARK}" --config "${CONFIGS}/paper.cfg" --runs 1 --iterations 1000 --quiet
                  --log paper.log)
@@ -398,7 +418,7 @@ if(CMAKE_SCRIPT_MODE_FILE)
                  b/left.world --log unnamed.log --quiet)
         if(STATISTICS AND SQLITE3)
             run_step(statistics COMMAND "${STATISTICS}" -d config.db quick.greedy.dirt.log quick.greedy.sst-rrt.log
-                     unnamed.left.dirt.log unnamed.left_2.dirt.log)
+                     unnamed.left.dirt.log unnamed.left-2.dirt.log)
             string(CONCAT query "SELECT name, version, ompl_dirtversion, configurationfile LIKE '%quick.cfg' "
                                 "FROM experiments ORDER BY id")
             run_step(experiments COMMAND "${SQLITE3}" config.db "${query}")
