@@ -92,9 +92,17 @@ namespace
         if (line.seed)
             ompl_dirt::reseedOmpl(*line.seed);
 
-        const cli::PlanRun run = cli::runPlan({line.world, line.problem, line.planner, line.sampler, line.models,
-                                               line.iterations, line.seconds.value_or(kDefaultSeconds),
-                                               line.parameters, kReservedParameters});
+        cli::PlanRequest request;
+        request.world = line.world;
+        request.problem = line.problem;
+        request.planner = line.planner;
+        request.sampler = line.sampler;
+        request.models = line.models;
+        request.iterations = line.iterations;
+        request.seconds = line.seconds.value_or(kDefaultSeconds);
+        request.parameters = line.parameters;
+        request.reserved = kReservedParameters;
+        const cli::PlanRun run = cli::runPlan(request);
         const ompl_dirt::World &world = run.world;
         oc::SimpleSetup &setup = run.problem->setup();
         const oc::PlannerData &tree = *run.tree;

@@ -59,11 +59,7 @@ namespace ompl_dirt::benchmark_tool
                 }
                 catch (const UsageError &e)
                 {
-                    std::string message = e.what();
-                    const std::string flag = "--" + entry_.key + ": ";
-                    if (message.compare(0, flag.size(), flag) == 0)
-                        message.erase(0, flag.size());
-                    fail(message);
+                    fail(cli::withoutFlag(e.what(), entry_.key));
                 }
             }
 

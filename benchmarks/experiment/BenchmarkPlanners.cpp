@@ -196,13 +196,10 @@ namespace ompl_dirt::benchmark
                 }
                 catch (const cli::UsageError &e)
                 {
-                    const std::string prefix = "--param: ";
-                    std::string message = e.what();
-                    if (message.compare(0, prefix.size(), prefix) == 0)
-                        message.erase(0, prefix.size());
                     const std::string origin =
                         i < instance.parameterOrigins.size() ? instance.parameterOrigins[i] + ": " : "";
-                    throw cli::UsageError(origin + instance.kind + "." + instance.parameters[i].name + ": " + message);
+                    throw cli::UsageError(origin + instance.kind + "." + instance.parameters[i].name + ": " +
+                                          cli::withoutFlag(e.what(), "param"));
                 }
                 applied.insert(applied.end(), one.begin(), one.end());
             }
@@ -262,11 +259,10 @@ namespace ompl_dirt::benchmark
             }
             catch (const cli::UsageError &e)
             {
-                const std::string flag = "--models: ";
-                std::string message = e.what();
-                if (options.modelsOrigin.empty() || message.compare(0, flag.size(), flag) != 0)
-                    throw;
-                throw cli::UsageError(options.modelsOrigin + ": " + message.substr(flag.size()));
+                const std::string message = cli::withoutFlag(e.what(), "models");
+                if (options.modelsOrigin.empty() || message == e.what())
+                    throw;  // not about the models the configuration file named
+                throw cli::UsageError(options.modelsOrigin + ": " + message);
             }
             dirt->setMaxIterations(options.timeBudget ? 0 : options.iterations);
             addPlanner(set, dirt, instance,

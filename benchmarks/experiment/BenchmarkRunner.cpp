@@ -105,11 +105,7 @@ namespace ompl_dirt::benchmark
             {
                 if (spec.origin.empty())
                     throw;
-                std::string message = e.what();
-                const std::string flag = "--world: ";
-                if (message.compare(0, flag.size(), flag) == 0)
-                    message.erase(0, flag.size());
-                throw cli::UsageError(spec.origin + ": " + message);
+                throw cli::UsageError(spec.origin + ": " + cli::withoutFlag(e.what(), "world"));
             }
         }
 
@@ -426,9 +422,10 @@ namespace ompl_dirt::benchmark
     {
         BenchmarkResult result;
         result.worlds = loadWorlds(options);
+        const std::size_t planners = plannerInstances(options).size();
         unsigned long long totalRuns = 0;
         for (const WorldEntry &entry : result.worlds)
-            totalRuns += entry.runs.size() * plannerInstances(options).size();
+            totalRuns += entry.runs.size() * planners;
         std::optional<RunProgress> runs;
         if (runLines != nullptr)
             runs.emplace(*runLines, totalRuns);

@@ -78,6 +78,12 @@ namespace ompl_dirt::cli
         throw UsageError("--" + flag + ": '" + value + "' is not " + expected);
     }
 
+    std::string withoutFlag(const std::string &message, const std::string &flag)
+    {
+        const std::string prefix = "--" + flag + ": ";
+        return message.compare(0, prefix.size(), prefix) == 0 ? message.substr(prefix.size()) : message;
+    }
+
     std::pair<unsigned long long, unsigned long long> parseWorldRange(const std::string &flag, const std::string &value)
     {
         const std::size_t colon = value.find(':');

@@ -67,6 +67,10 @@ namespace ompl_dirt::cli
     /// Throws UsageError "--<flag>: '<value>' is not <expected>".
     [[noreturn]] void badValue(const std::string &flag, const std::string &value, const std::string &expected);
 
+    /// `message` without its leading "--<flag>: " (the form of the flag checks' errors), unchanged without one: for
+    /// an error about a value that came from elsewhere, e.g. a line of a configuration file, which names its place.
+    std::string withoutFlag(const std::string &message, const std::string &flag);
+
     /// Digits only (no sign, no blanks), from `min` to `max`; else badValue(): "an integer from <min> to <max>".
     unsigned long long parseInteger(const std::string &flag, const std::string &value, unsigned long long min,
                                     unsigned long long max);
