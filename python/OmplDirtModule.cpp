@@ -103,6 +103,10 @@ namespace
         d["freed_nodes"] = s.freedNodes;
         d["maneuver_sets"] = s.maneuverSets;
         d["informed_rejections"] = s.informedRejections;
+        d["refinement_moves"] = s.refinementMoves;
+        d["refinement_improvements"] = s.refinementImprovements;
+        d["refinement_edges"] = s.refinementEdges;
+        d["bound_cut_candidates"] = s.boundCutCandidates;
         d["peak_resident_memory_mib"] = s.peakResidentMemory;
         d["informed_edges"] = edgeDict(s.informedEdges);
         d["random_edges"] = edgeDict(s.randomEdges);

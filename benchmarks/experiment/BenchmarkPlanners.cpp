@@ -112,20 +112,28 @@ namespace ompl_dirt::benchmark
     {
         static const std::vector<DirtConfiguration> configurations = {
             {"default", {}, {}, "this project's defaults"},
-            // The defaults without the anytime mechanisms: uniform selection among containing regions, uniform
-            // selection targets (the published algorithm's selection).
+            // The published algorithm: uniform selection among containing regions and uniform selection targets,
+            // candidates tested at their end states only, and the paper's heuristic (planar distance over the top
+            // speed). The mechanisms that are off by default (refinement_share, bounded_candidates,
+            // f_ordered_blossoms) stay off.
             {"classic",
-             {{"dirt", "cheapest_selection", "0"}, {"dirt", "informed_sampling", "0"}},
+             {{"dirt", "cheapest_selection", "0"},
+              {"dirt", "informed_sampling", "0"},
+              {"dirt", "goal_truncation", "0"},
+              {"dirt", "wavefront_heuristic", "0"},
+              {"dirt", "acceleration_heuristic", "0"}},
              {},
-             "the defaults with uniform selection and sampling"},
+             "the published algorithm: uniform selection and sampling, maneuvers tested at their ends, the paper's "
+             "heuristic"},
             // What the research implementation does where the paper allows: uniform selection and sampling, no
             // pruning exemption for edges that improve the solution, and a weaker heuristic (the distance to the goal
             // disc at 1 m/s instead of over the top speed, 0.7 m/s).
             {"parity",
              {{"dirt", "cheapest_selection", "0"},
               {"dirt", "informed_sampling", "0"},
+              {"dirt", "goal_truncation", "0"},
               {"dirt", "goal_pruning_exemption", "0"}},
-             {1.0},
+             {1.0, {}},
              "the research implementation: uniform selection and sampling, goal_pruning_exemption=0, heuristic speed "
              "1 m/s"},
         };

@@ -70,6 +70,13 @@ namespace ompl_dirt
         declareParam<double>("cheapest_selection", this, &DIRT::setCheapestSelection, &DIRT::getCheapestSelection,
                              "0.:.1:1.");
         declareParam<bool>("informed_sampling", this, &DIRT::setInformedSampling, &DIRT::getInformedSampling, "0,1");
+        declareParam<double>("refinement_share", this, &DIRT::setRefinementShare, &DIRT::getRefinementShare,
+                             "0.:.05:1.");
+        declareParam<bool>("bounded_candidates", this, &DIRT::setBoundedCandidates, &DIRT::getBoundedCandidates,
+                           "0,1");
+        declareParam<bool>("goal_truncation", this, &DIRT::setGoalTruncation, &DIRT::getGoalTruncation, "0,1");
+        declareParam<bool>("f_ordered_blossoms", this, &DIRT::setFOrderedBlossoms, &DIRT::getFOrderedBlossoms,
+                           "0,1");
         declareParam<bool>("optimize_objective", this, &DIRT::setOptimizeObjective, &DIRT::getOptimizeObjective,
                            "0,1");
         durationCost_ = std::make_shared<ControlDurationObjective>(si);
@@ -94,10 +101,19 @@ namespace ompl_dirt
         if (!(bias >= 0.0 && bias <= 1.0))
             throw ompl::Exception(getName(), "goal_bias must be in [0, 1]");
         goalBias_ = bias;
+        goalBiasChosen_ = true;
+    }
+
+    void DIRT::setRefinementShare(double share)
+    {
+        if (!(share >= 0.0 && share <= 1.0))
+            throw ompl::Exception(getName(), "refinement_share must be in [0, 1]");
+        refinementShare_ = share;
     }
 
     void DIRT::setOptimizeObjective(bool optimize)
     {
+        optimizeObjectiveChosen_ = true;
         if (optimize != optimizeObjective_)
         {
             optimizeObjective_ = optimize;
@@ -190,7 +206,9 @@ namespace ompl_dirt
             refuse("the control duration range must satisfy 1 <= min <= max steps");
         if (!siC_->getStatePropagator())
             refuse("the space information has no state propagator");
-        if (optimizeObjective_ && pdef_ && pdef_->hasOptimizationObjective())
+        // An objective DIRT cannot optimise is an error when the user asked for it, and the default's fallback to
+        // duration (with a warning) otherwise.
+        if (optimizeObjective_ && optimizeObjectiveChosen_ && pdef_ && pdef_->hasOptimizationObjective())
             if (const std::string why = objectiveRefusal(*pdef_->getOptimizationObjective()); !why.empty())
                 refuse(why);
         if (!heuristic_)
@@ -210,10 +228,17 @@ namespace ompl_dirt
         if (optimizeObjective_)
         {
             if (!pdef_->hasOptimizationObjective())
-                OMPL_WARN("%s: optimize_objective is set but the problem has no objective; optimising duration",
-                          getName().c_str());
+            {
+                if (optimizeObjectiveChosen_)
+                    OMPL_WARN("%s: optimize_objective is set but the problem has no objective; optimising duration",
+                              getName().c_str());
+            }
             else if (const std::string why = objectiveRefusal(*pdef_->getOptimizationObjective()); !why.empty())
-                throw ompl::Exception(getName(), why);  // the objective was set after setup()
+            {
+                if (optimizeObjectiveChosen_)
+                    throw ompl::Exception(getName(), why);  // the objective was set after setup()
+                OMPL_WARN("%s: %s; optimising duration instead", getName().c_str(), why.c_str());
+            }
             else
             {
                 objective_ = pdef_->getOptimizationObjective();
@@ -295,19 +320,24 @@ namespace ompl_dirt
             candidate.usable = usable(candidate.end);
             if (candidate.usable)
                 cost = objective_->combineCosts(cost, objective_->motionCost(from, candidate.end));
-            for (unsigned int i = 1; candidate.usable && i < candidate.steps; ++i)
+            for (unsigned int i = 1; candidate.usable && i < candidate.steps && !endsInGoal(i, candidate.end); ++i)
             {
                 si_->copyState(costScratch_, candidate.end);
                 propagator->propagate(costScratch_, candidate.control, dt, candidate.end);
                 candidate.usable = usable(candidate.end);
                 if (candidate.usable)
                     cost = objective_->combineCosts(cost, objective_->motionCost(costScratch_, candidate.end));
+                if (candidate.usable && endsInGoal(i + 1, candidate.end))
+                    candidate.steps = i + 1;
             }
             candidate.cost = cost.value();
         }
         else
         {
-            siC_->propagate(from, candidate.control, static_cast<int>(candidate.steps), candidate.end);
+            if (goalTruncation_)
+                propagateToGoal(from, candidate);
+            else
+                siC_->propagate(from, candidate.control, static_cast<int>(candidate.steps), candidate.end);
             // Nothing else sees an end state before it is known to be finite and within bounds: a space's distance
             // may assert on it (SO(2) does), a heuristic or goal test may not expect it.
             candidate.usable = usable(candidate.end);
@@ -326,6 +356,30 @@ namespace ompl_dirt
             // A NaN would break the best-first order; such a state is as unusable as an out-of-bounds one.
             candidate.usable = false;
             candidate.h = candidate.guide = kInfinity;
+        }
+    }
+
+    bool DIRT::endsInGoal(unsigned int step, const ob::State *state) const
+    {
+        // The caller knows `state` is usable.
+        return goalTruncation_ && step >= siC_->getMinControlDuration() && pdef_->getGoal()->isSatisfied(state);
+    }
+
+    void DIRT::propagateToGoal(const ob::State *from, Candidate &candidate)
+    {
+        // SpaceInformation::propagate's sequence of states (in place after the first step), ending at the first
+        // step in the goal: a maneuver that passes through a small goal counts as reaching it.
+        const oc::StatePropagatorPtr &propagator = siC_->getStatePropagator();
+        const double dt = siC_->getPropagationStepSize();
+        propagator->propagate(from, candidate.control, dt, candidate.end);
+        for (unsigned int k = 1; k < candidate.steps; ++k)
+        {
+            if (usable(candidate.end) && endsInGoal(k, candidate.end))
+            {
+                candidate.steps = k;
+                return;
+            }
+            propagator->propagate(candidate.end, candidate.control, dt, candidate.end);
         }
     }
 
@@ -397,7 +451,8 @@ namespace ompl_dirt
     void DIRT::sampleTarget(ob::State *target)
     {
         auto *goal = dynamic_cast<ob::GoalSampleableRegion *>(pdef_->getGoal().get());
-        if (goal != nullptr && goalBias_ > 0 && goal->canSample() && rng_.uniform01() < goalBias_)
+        const double goalBias = getGoalBias();
+        if (goal != nullptr && goalBias > 0 && goal->canSample() && rng_.uniform01() < goalBias)
         {
             goal->sampleGoal(target);
             if (usable(target))  // a goal may hold states outside the bounds (an unwrapped angle)
@@ -449,9 +504,15 @@ namespace ompl_dirt
                 storage_->give(c);
             }
         }
-        // Best guide last, so that pop_back() takes it; ties keep the sampler's order.
-        std::stable_sort(node->pending.begin(), node->pending.end(),
-                         [](const Candidate &a, const Candidate &b) { return a.guide > b.guide; });
+        // Best first last, so that pop_back() takes it; ties keep the sampler's order. Once a solution exists the
+        // order can be f, the bound through the candidate, rather than the guide of its end state alone.
+        if (fOrderedBlossoms_ && bestGoalNode_ != nullptr)
+            std::stable_sort(node->pending.begin(), node->pending.end(), [](const Candidate &a, const Candidate &b) {
+                return a.cost + a.h > b.cost + b.h;
+            });
+        else
+            std::stable_sort(node->pending.begin(), node->pending.end(),
+                             [](const Candidate &a, const Candidate &b) { return a.guide > b.guide; });
     }
 
     bool DIRT::expand(Node *node)
@@ -475,7 +536,13 @@ namespace ompl_dirt
         c.end = storage_->takeState();
         Maneuver m{c.control, 0};
         maneuverSampler_->sampleRandom(m);
-        c.steps = m.steps;
+        c.steps = boundedSteps(node, m.steps);
+        if (c.steps == 0)
+        {
+            ++stats_.randomEdges.branchAndBound;  // no maneuver from this node fits under the bound
+            storage_->give(c);
+            return false;
+        }
         propagateCandidate(node->state, c);
         if (tryCandidate(node, c))
             return true;
@@ -491,20 +558,20 @@ namespace ompl_dirt
             ++outcome.collision;  // outside the bounds or not finite: invalid, like a collision
             return false;
         }
+        // a. branch and bound, with the child's heuristic; a candidate over the bound may keep a prefix within it
+        if (bestGoalNode_ != nullptr && node->g + candidate.cost + candidate.h > bestCost_)
+        {
+            if (!boundedCandidates_ || !cutToBound(node, candidate))
+            {
+                ++outcome.branchAndBound;
+                return false;
+            }
+            ++stats_.boundCutCandidates;
+        }
         const double g = node->g + candidate.cost;
         const double f = g + candidate.h;
-        // a. branch and bound, with the child's heuristic
-        if (bestGoalNode_ != nullptr && f > bestCost_)
-        {
-            ++outcome.branchAndBound;
-            return false;
-        }
         // b. radius: shrunk by every neighbour that dominates the new node
-        double radius = metric(candidate.end, node->state);
-        collectNeighbours(candidate.end, std::max(radius, maxRadius_));
-        for (const auto &[n, d] : neighbours_)
-            if (n->f() < f)
-                radius = std::min(radius, d);
+        const double radius = dominatedRadius(node, candidate, f);
         // c. pruning: a dominating region swallows the new one. An edge that would improve the best solution
         // is exempt: its end state is in the goal, so no region can offer a better way to finish there.
         const bool improvesSolution =
@@ -530,6 +597,73 @@ namespace ompl_dirt
             greedyNext_ = child;
         onGoalReached(child);
         return true;
+    }
+
+    bool DIRT::cutToBound(const Node *node, Candidate &candidate)
+    {
+        // The maneuver again, step by step: the longest prefix whose every step keeps g + h within the bound. The
+        // states are exactly those the validity check propagates again (propagateWhileValid's sequence).
+        const unsigned int minSteps = siC_->getMinControlDuration();
+        if (candidate.steps <= minSteps)
+            return false;
+        const oc::StatePropagatorPtr &propagator = siC_->getStatePropagator();
+        const double dt = siC_->getPropagationStepSize();
+        ob::Cost cost = objective_ ? objective_->identityCost() : ob::Cost(0.0);
+        unsigned int kept = 0;
+        double keptCost = 0.0, keptH = 0.0;
+        const ob::State *previous = node->state;
+        for (unsigned int k = 1; k < candidate.steps; ++k)
+        {
+            propagator->propagate(previous, candidate.control, dt, scratch_);
+            if (!usable(scratch_))
+                break;
+            if (objective_)
+                cost = objective_->combineCosts(cost, objective_->motionCost(previous, scratch_));
+            const double edgeCost = objective_ ? cost.value() : k * dt;
+            const double h = bound_(scratch_);
+            if (!(std::isfinite(edgeCost) && node->g + edgeCost + h <= bestCost_))
+                break;
+            si_->copyState(candidate.end, scratch_);
+            previous = candidate.end;
+            kept = k;
+            keptCost = edgeCost;
+            keptH = h;
+        }
+        if (kept < minSteps)
+            return false;
+        candidate.steps = kept;
+        candidate.cost = keptCost;
+        candidate.h = keptH;
+        candidate.guide = guide_ ? guide_(candidate.end) : keptH;
+        return !std::isnan(candidate.guide);
+    }
+
+    unsigned int DIRT::boundedSteps(const Node *node, unsigned int steps)
+    {
+        // With duration as the cost, an edge from `node` costs steps * dt and the bound is admissible (>= 0), so no
+        // edge longer than c* - g(node) can lead to a better solution: redraw such a duration within the room left.
+        if (!boundedCandidates_ || bestGoalNode_ == nullptr || objective_)
+            return steps;
+        const double dt = siC_->getPropagationStepSize();
+        const unsigned int minSteps = siC_->getMinControlDuration();
+        const double room = std::floor((bestCost_ - node->g) / dt + 1e-9);
+        if (!(room >= minSteps))
+            return 0;
+        if (steps <= room)
+            return steps;
+        return minSteps + static_cast<unsigned int>(rng_.uniformInt(0, static_cast<int>(room) - static_cast<int>(minSteps)));
+    }
+
+    double DIRT::dominatedRadius(const Node *parent, const Candidate &candidate, double f)
+    {
+        // Leaves neighbours_ holding the active nodes within max(radius, max_radius) of the end state: every node
+        // whose region could contain it (shrinkDominated and the pruning check use them).
+        double radius = metric(candidate.end, parent->state);
+        collectNeighbours(candidate.end, std::max(radius, maxRadius_));
+        for (const auto &[n, d] : neighbours_)
+            if (n->f() < f)
+                radius = std::min(radius, d);
+        return radius;
     }
 
     DIRT::Node *DIRT::addChild(Node *parent, Candidate &candidate, double radius)
@@ -717,7 +851,10 @@ namespace ompl_dirt
         {
             if (bestGoalNode_ != nullptr && objective_ && objective_->isSatisfied(ob::Cost(bestCost_)))
                 break;
-            expand(selectNode());
+            if (bestGoalNode_ != nullptr && refinementShare_ > 0.0 && rng_.uniform01() < refinementShare_)
+                refineIncumbent();
+            else
+                expand(selectNode());
             ++stats_.iterations;
             if (stats_.iterations % kRadiusBoundRefreshPeriod == 0)
                 refreshMaxRadius();
@@ -812,6 +949,10 @@ namespace ompl_dirt
         put(properties::kFreedNodes, s.freedNodes);
         put(properties::kManeuverSets, s.maneuverSets);
         put(properties::kInformedRejections, s.informedRejections);
+        put(properties::kRefinementMoves, s.refinementMoves);
+        put(properties::kRefinementImprovements, s.refinementImprovements);
+        put(properties::kRefinementEdges, s.refinementEdges);
+        put(properties::kBoundCutCandidates, s.boundCutCandidates);
         if (s.peakResidentMemory > 0.0)
             put(properties::kPeakResidentMemory, s.peakResidentMemory);
         for (const auto &[names, e] : {std::pair{&properties::kInformedEdges, s.informedEdges},

@@ -21,6 +21,9 @@ namespace ompl_dirt
                                        std::pair<const char *, EdgeOutcomes>{"random", randomEdges}})
             out << label << " edges: " << e.accepted << " accepted, " << e.collision << " collision, " << e.pruned
                 << " pruned, " << e.branchAndBound << " branch-and-bound\n";
+        if (refinementMoves > 0 || boundCutCandidates > 0)
+            out << "refinement: " << refinementMoves << " moves, " << refinementImprovements << " improvements; "
+                << boundCutCandidates << " candidates cut to the bound\n";
         return out.str();
     }
 }  // namespace ompl_dirt

@@ -1,5 +1,7 @@
 #include "ompl_dirt/problem/PlannerFactory.h"
 
+#include "ompl_dirt/problem/TreadedTimeBounds.h"
+
 #include <ompl/util/Exception.h>
 
 #include <algorithm>
@@ -79,36 +81,65 @@ namespace ompl_dirt
         return makeSamplerRegistry(context);
     }
 
+    namespace
+    {
+        /// DIRT's heuristic and cost-to-come from the treaded vehicle's time bounds.
+        void installTimeBounds(DIRT &dirt, const TreadedVehicleProblem &problem, const TimeBoundOptions &options)
+        {
+            auto bounds = std::make_shared<const TreadedTimeBounds>(problem, options);
+            dirt.setHeuristic([bounds](const ompl::base::State *s) { return bounds->costToGo(s); });
+            // Admissible cost-to-come for informed sampling, from the nearest start state.
+            dirt.setCostToComeHeuristic([&problem, bounds](const ompl::base::State *s) {
+                const ompl::base::ProblemDefinitionPtr &pdef = problem.setupPtr()->getProblemDefinition();
+                double least = std::numeric_limits<double>::infinity();
+                for (unsigned int i = 0; i < pdef->getStartStateCount(); ++i)
+                    least = std::min(least, bounds->costToCome(s, pdef->getStartState(i)));
+                return std::isfinite(least) ? least : 0.0;
+            });
+        }
+    }  // namespace
+
     void configureDirt(DIRT &dirt, const TreadedVehicleProblem &problem, const LearnedModels &models,
                        const DirtProblemOptions &options)
     {
         const double topSpeed = maxPlanarSpeed(problem.options().vehicle);
-        if (options.heuristicSpeed == 0.0)
-            dirt.setHeuristic([&problem](const ompl::base::State *s) { return problem.heuristic(s); });
-        else
+        dirt.setPlanarRegionMetric(treadedPosition);
+        // The problem's objective (MinimumDurationObjective) is only a lower bound of the duration it reports.
+        dirt.setOptimizeObjective(false);
+        if (options.heuristicSpeed != 0.0)
         {
+            // The research implementation's weaker heuristic: the planar distance to the goal at a chosen speed.
             if (!(options.heuristicSpeed >= topSpeed && std::isfinite(options.heuristicSpeed)))
                 throw ompl::Exception("heuristic speed " + std::to_string(options.heuristicSpeed) +
                                       " m/s is below the vehicle's top planar speed " + std::to_string(topSpeed) +
                                       " m/s: the heuristic would not be admissible");
+            installTimeBounds(dirt, problem, TimeBoundOptions{false, false});
             dirt.setHeuristic([&problem, speed = options.heuristicSpeed](const ompl::base::State *s) {
                 return problem.heuristic(s, speed);
             });
         }
-        dirt.setPlanarRegionMetric(treadedPosition);
-        // Admissible cost-to-come for informed sampling: no path covers the planar distance from the nearest start
-        // state faster than at the top planar speed.
-        dirt.setCostToComeHeuristic([&problem, topSpeed](const ompl::base::State *s) {
-            const ompl::base::ProblemDefinitionPtr &pdef = problem.setupPtr()->getProblemDefinition();
-            const auto p = treadedPosition(s);
-            double closest = std::numeric_limits<double>::infinity();
-            for (unsigned int i = 0; i < pdef->getStartStateCount(); ++i)
-            {
-                const auto q = treadedPosition(pdef->getStartState(i));
-                closest = std::min(closest, std::hypot(p[0] - q[0], p[1] - q[1]));
-            }
-            return std::isfinite(closest) ? closest / topSpeed : 0.0;
-        });
+        else
+        {
+            // The bounds, and the DIRT parameters that switch them (so --param and configuration files reach them).
+            auto chosen = std::make_shared<TimeBoundOptions>(options.timeBounds);
+            installTimeBounds(dirt, problem, *chosen);
+            dirt.params().declareParam<bool>(
+                "wavefront_heuristic",
+                [&dirt, &problem, chosen](bool on) {
+                    chosen->wavefront = on;
+                    installTimeBounds(dirt, problem, *chosen);
+                },
+                [chosen] { return chosen->wavefront; });
+            dirt.params().declareParam<bool>(
+                "acceleration_heuristic",
+                [&dirt, &problem, chosen](bool on) {
+                    chosen->acceleration = on;
+                    installTimeBounds(dirt, problem, *chosen);
+                },
+                [chosen] { return chosen->acceleration; });
+            for (const char *name : {"wavefront_heuristic", "acceleration_heuristic"})
+                dirt.params()[name].setRangeSuggestion("0,1");
+        }
         dirt.setManeuverSamplerRegistry(treadedSamplerRegistry(problem, models));
     }
 

@@ -156,6 +156,14 @@ namespace ompl_dirt
         return timeToGoalDisc(planarPosition(state), goal_->centre(), goal_->radius(), speed);
     }
 
+    std::shared_ptr<const WavefrontDistance> TreadedVehicleProblem::goalWavefront() const
+    {
+        std::lock_guard<std::mutex> lock(wavefrontMutex_);
+        if (!wavefront_)
+            wavefront_ = std::make_shared<const WavefrontDistance>(world_, goal_->centre(), goal_->radius());
+        return wavefront_;
+    }
+
     double TreadedVehicleProblem::planarDistance(const ob::State *a, const ob::State *b)
     {
         return distance(planarPosition(a), planarPosition(b));

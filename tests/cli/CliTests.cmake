@@ -123,9 +123,11 @@ ompl_dirt_cli_test(param_sst EXIT 1
                         --seed 1 --quiet
                    OUTPUT "planner: +SST\nparameters: +selection_radius=0.5, pruning_radius=0.05\n")
 # Bad --param values: exit 2 and one line naming the parameter; an unknown name lists the planner's names.
-# The names DIRT declares, in ParamSet order, without maneuver_sampler (--sampler's); others may come.
-string(CONCAT dirt_parameters "blossom_number, cheapest_selection, goal_bias, goal_pruning_exemption, "
-                              "informed_sampling, max_iterations, ([a-z_]+, )*pruning")
+# The names DIRT declares, in ParamSet (alphabetical) order, without maneuver_sampler (--sampler's); others may
+# come between them.
+string(CONCAT dirt_parameters "([a-z_]+, )*blossom_number, ([a-z_]+, )*cheapest_selection, ([a-z_]+, )*goal_bias, "
+                              "goal_pruning_exemption, ([a-z_]+, )*informed_sampling, max_iterations, "
+                              "([a-z_]+, )*pruning(, [a-z_]+)*")
 ompl_dirt_cli_test(param_unknown_name EXIT 2 ARGS --param nosuch=1
                    ERROR "--param: unknown parameter 'nosuch' for DIRT \\(valid: ${dirt_parameters}\\)\n")
 ompl_dirt_cli_test(param_unknown_name_rrt EXIT 2 ARGS --planner rrt --param selection_radius=1

@@ -376,17 +376,51 @@ TEST(ConformanceContract, StartAddedBetweenSolvesStartsClean)
 
 // ---- Costs in the problem's terms -----------------------------------------------------------------------------
 
-TEST(ConformanceObjective, DurationByDefaultWhateverTheObjective)
+TEST(ConformanceObjective, DurationWithoutAnObjectiveOrWhenAskedFor)
 {
     ompl_dirt::reseedOmpl(10);
     const OmplStyleProblem p = doubleIntegrator2D();
-    p.setup->setOptimizationObjective(
-        std::make_shared<ob::PathLengthOptimizationObjective>(p.setup->getSpaceInformation()));
     auto dirt = dirtOn(*p.setup);
+    EXPECT_TRUE(dirt->getOptimizeObjective());
     ASSERT_EQ(p.setup->solve(ob::IterationTerminationCondition(kSolveBudget)), ob::PlannerStatus::EXACT_SOLUTION);
-    EXPECT_EQ(dirt->costDescription(), "duration");
+    EXPECT_EQ(dirt->costDescription(), "duration") << "no objective: control duration, the paper's cost";
     EXPECT_NEAR(dirt->statistics().bestSolutionCost, p.setup->getSolutionPath().length(), 1e-9);
     expectSolutionsCarryCosts(*p.setup);
+
+    ompl_dirt::reseedOmpl(10);
+    const OmplStyleProblem q = doubleIntegrator2D();
+    q.setup->setOptimizationObjective(
+        std::make_shared<ob::PathLengthOptimizationObjective>(q.setup->getSpaceInformation()));
+    auto durationDirt = dirtOn(*q.setup);
+    durationDirt->setOptimizeObjective(false);
+    ASSERT_EQ(q.setup->solve(ob::IterationTerminationCondition(kSolveBudget)), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(durationDirt->costDescription(), "duration");
+    EXPECT_NEAR(durationDirt->statistics().bestSolutionCost, q.setup->getSolutionPath().length(), 1e-9);
+}
+
+TEST(ConformanceObjective, TheProblemsObjectiveByDefaultEndingAtItsThreshold)
+{
+    // As OMPL's SST: the objective of the problem definition, and solve() returns once its threshold is met.
+    ompl_dirt::reseedOmpl(15);
+    const OmplStyleProblem p = doubleIntegrator2D();
+    auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(p.setup->getSpaceInformation());
+    objective->setCostThreshold(ob::Cost(1e6));  // any solution meets it
+    p.setup->setOptimizationObjective(objective);
+    auto dirt = dirtOn(*p.setup);
+    ASSERT_EQ(p.setup->solve(ob::IterationTerminationCondition(kSolveBudget)), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(dirt->costDescription(), objective->getDescription());
+    EXPECT_EQ(dirt->statistics().solutionsFound, 1u);
+    EXPECT_EQ(dirt->statistics().iterations, dirt->statistics().firstSolutionIteration)
+        << "the first solution met the threshold: solve() returned at once";
+    EXPECT_TRUE(p.setup->getProblemDefinition()->hasOptimizedSolution());
+
+    // An objective DIRT cannot optimise, left at the default: duration with a warning, not an error.
+    const OmplStyleProblem q = doubleIntegrator2D();
+    q.setup->setOptimizationObjective(
+        std::make_shared<ob::MaximizeMinClearanceObjective>(q.setup->getSpaceInformation()));
+    auto fallback = dirtOn(*q.setup);
+    ASSERT_EQ(q.setup->solve(ob::IterationTerminationCondition(kSolveBudget)), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(fallback->costDescription(), "duration");
 }
 
 TEST(ConformanceObjective, OptimisesTheProblemsPathLength)

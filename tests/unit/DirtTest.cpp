@@ -153,8 +153,9 @@ TEST_F(DirtTest, PruningDeactivatesAndFreesNodes)
     EXPECT_GT(p.inactiveNodes + p.freedNodes, 0u);
     EXPECT_GT(p.randomEdges.pruned, 0u);
     EXPECT_EQ(pruned.dirt->treeSize(), p.activeNodes + p.inactiveNodes) << "inactive nodes stay in the tree";
-    EXPECT_EQ(p.activeNodes + p.inactiveNodes + p.freedNodes, p.randomEdges.accepted + p.informedEdges.accepted + 1)
-        << "every accepted edge made exactly one node, plus the root";
+    EXPECT_EQ(p.activeNodes + p.inactiveNodes + p.freedNodes,
+              p.randomEdges.accepted + p.informedEdges.accepted + p.refinementEdges + 1)
+        << "every accepted or spliced edge made exactly one node, plus the root";
 
     ob::PlannerData data(pruned.problem->spaceInformation());
     pruned.dirt->getPlannerData(data);

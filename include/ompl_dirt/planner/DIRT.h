@@ -85,9 +85,16 @@ namespace ompl_dirt
         }
         /// Probability of sampling the selection target in the goal (needs a GoalSampleableRegion).
         void setGoalBias(double bias);
+        /// The bias in use: the one set, else the default: 0 with a heuristic (the paper), and
+        /// uninformedGoalBias() without one, where sampling the goal is what brings the tree into a small goal.
         double getGoalBias() const
         {
-            return goalBias_;
+            return goalBiasChosen_ ? goalBias_ : (heuristic_ ? 0.0 : uninformedGoalBias());
+        }
+        /// OMPL's control planners' goal bias (RRT, SST).
+        static constexpr double uninformedGoalBias()
+        {
+            return 0.05;
         }
         /// Iterations per solve() call; 0 = no limit (the termination condition alone decides).
         void setMaxIterations(unsigned int n)
@@ -120,6 +127,50 @@ namespace ompl_dirt
         {
             return cheapestSelection_;
         }
+        /// Anytime: once a solution exists, the share of iterations that refine the best path instead of expanding a
+        /// selected node (incumbent refinement). Each such iteration changes one edge of the best path (shortens it,
+        /// removes it, or replaces its maneuver by a random one no longer than it), re-propagates the rest of the
+        /// path's maneuvers from there, ends the path at the first propagation step in the goal, and splices the
+        /// result into the tree as ordinary nodes when it is valid and cheaper. In [0, 1]; 0 disables it. Below 1
+        /// the tree keeps its share of iterations, so asymptotic optimality is kept. See docs/dirt.md.
+        void setRefinementShare(double share);
+        double getRefinementShare() const
+        {
+            return refinementShare_;
+        }
+        /// Anytime: once a solution of cost c* exists, a candidate whose end lies over the bound (g + c + h' > c*) is
+        /// cut to its longest prefix whose every step stays within it (at least the minimum control duration)
+        /// instead of being dropped, and the random tail draws no maneuver longer than c* - g(node). The cut
+        /// candidate goes through the other checks as any other. See docs/dirt.md.
+        void setBoundedCandidates(bool bounded)
+        {
+            boundedCandidates_ = bounded;
+        }
+        bool getBoundedCandidates() const
+        {
+            return boundedCandidates_;
+        }
+        /// Anytime: once a solution exists, a node's first maneuver set is tried in order of f = g + c + h' (the
+        /// cheapest bound first) instead of the heuristic of the end states alone. See docs/dirt.md.
+        void setFOrderedBlossoms(bool fOrdered)
+        {
+            fOrderedBlossoms_ = fOrdered;
+        }
+        bool getFOrderedBlossoms() const
+        {
+            return fOrderedBlossoms_;
+        }
+        /// A maneuver that enters the goal before its end ends there: the candidate is cut at its first propagation
+        /// step (after the minimum control duration) that satisfies the goal. Without it only end states are tested,
+        /// and a small goal is reached only by maneuvers that happen to stop inside it. See docs/dirt.md.
+        void setGoalTruncation(bool truncate)
+        {
+            goalTruncation_ = truncate;
+        }
+        bool getGoalTruncation() const
+        {
+            return goalTruncation_;
+        }
         static constexpr unsigned int informedSamplingAttempts()
         {
             return 100;
@@ -134,10 +185,13 @@ namespace ompl_dirt
         /// Whether `state` is in the current informed set (always true before the first solution).
         bool inInformedSet(const ompl::base::State *state) const;
 
-        /// What DIRT minimises. false (default, the paper): control duration. true: the problem definition's
-        /// optimization objective, when one is set, summed stepwise along each edge (objective->motionCost between
-        /// consecutive propagation steps); the objective must be additive and minimising (setup() checks). Clears
-        /// the planner.
+        /// What DIRT minimises, as OMPL's optimising planners do: true (default) the problem definition's
+        /// optimization objective when it has one, summed stepwise along each edge (objective->motionCost between
+        /// consecutive propagation steps), and solve() returns once a solution meets the objective's cost threshold;
+        /// control duration (the paper's cost) when it has none. false: control duration always. The objective must
+        /// be additive and minimising: when it is not, setup() throws if true was set explicitly, and the default
+        /// falls back to duration with a warning. Clears the planner. configureDirt() sets false for the treaded
+        /// vehicle, whose objective is only a lower bound of the duration.
         void setOptimizeObjective(bool optimize);
         bool getOptimizeObjective() const
         {
@@ -221,6 +275,13 @@ namespace ompl_dirt
         void giveManeuverSet(Node *node);
         bool expand(Node *node);
         bool tryCandidate(Node *node, Candidate &candidate);
+        bool cutToBound(const Node *node, Candidate &candidate);
+        unsigned int boundedSteps(const Node *node, unsigned int steps);
+        double dominatedRadius(const Node *parent, const Candidate &candidate, double f);
+        bool refineIncumbent();
+        bool rollOutBestPath(std::size_t edge, unsigned int kind);
+        void spliceRollout(Node *from);
+        void dropRollout();
         Node *addChild(Node *parent, Candidate &candidate, double radius);
         void shrinkDominated(Node *child);
         void refreshMaxRadius();
@@ -233,6 +294,8 @@ namespace ompl_dirt
         void collectNeighbours(const ompl::base::State *state, double radius);
         double metric(const ompl::base::State *a, const ompl::base::State *b) const;
         void propagateCandidate(const ompl::base::State *from, Candidate &candidate);
+        void propagateToGoal(const ompl::base::State *from, Candidate &candidate);
+        bool endsInGoal(unsigned int step, const ompl::base::State *state) const;
         bool usable(const ompl::base::State *state) const;
         void startTree(const ompl::base::State *start);
         void resolveCost();
@@ -243,10 +306,16 @@ namespace ompl_dirt
         bool pruning_ = true;
         bool goalPruningExemption_ = true;
         double goalBias_ = 0.0;
+        bool goalBiasChosen_ = false;  ///< set by setGoalBias (else getGoalBias() gives the default)
         unsigned int maxIterations_ = 0;
-        bool optimizeObjective_ = false;
+        bool optimizeObjective_ = true;
+        bool optimizeObjectiveChosen_ = false;  ///< set by setOptimizeObjective (else the default applies)
         bool informedSampling_ = true;
         double cheapestSelection_ = 0.5;
+        double refinementShare_ = 0.0;
+        bool boundedCandidates_ = false;
+        bool fOrderedBlossoms_ = false;
+        bool goalTruncation_ = true;
         HeuristicFn costToCome_;  ///< admissible cost-to-come bound for informed sampling; empty: 0
         HeuristicFn heuristic_;  ///< the user's; empty: the defaults resolved when a tree starts
         HeuristicFn bound_;      ///< admissible: f-values, branch and bound, dominance
@@ -284,5 +353,15 @@ namespace ompl_dirt
         std::atomic<unsigned long long> progressIterations_{0};
         std::vector<std::pair<Node *, double>> neighbours_;  ///< scratch: last neighbourhood query
         std::vector<Maneuver> setSlots_;                     ///< scratch: slots given to the sampler
+        /// One edge of a refinement roll-out: its own control, steps, propagated end state and cost.
+        struct RolloutEdge
+        {
+            ompl::control::Control *control;
+            unsigned int steps;
+            ompl::base::State *end;
+            double cost;
+        };
+        std::vector<Node *> bestPath_;      ///< scratch: the best path's nodes, root first
+        std::vector<RolloutEdge> rollout_;  ///< scratch: the edges of the current refinement roll-out
     };
 }  // namespace ompl_dirt

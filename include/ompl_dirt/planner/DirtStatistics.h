@@ -37,6 +37,10 @@ namespace ompl_dirt
         unsigned long long freedNodes = 0;     ///< removed from the tree (pruned leaves, branch and bound)
         unsigned long long maneuverSets = 0;   ///< maneuver sets asked of the sampler
         unsigned long long informedRejections = 0;  ///< selection targets drawn outside the informed set, redrawn
+        unsigned long long refinementMoves = 0;         ///< iterations that refined the best path
+        unsigned long long refinementImprovements = 0;  ///< of those, the ones that found a cheaper path
+        unsigned long long refinementEdges = 0;         ///< edges those spliced into the tree (one node each)
+        unsigned long long boundCutCandidates = 0;      ///< candidates over the bound cut to a prefix within it
         /// The process's peak resident memory (MiB, peakResidentMemoryMiB()) at the end of each solve(), the
         /// largest; 0 where the system does not report it.
         double peakResidentMemory = 0.0;

@@ -151,6 +151,10 @@ namespace ompl_dirt
         // ---- DIRT (DirtStatistics)
         inline constexpr RunProperty kManeuverSets{"maneuver sets", Type::Integer};
         inline constexpr RunProperty kInformedRejections{"informed rejections", Type::Integer};
+        inline constexpr RunProperty kRefinementMoves{"refinement moves", Type::Integer};
+        inline constexpr RunProperty kRefinementImprovements{"refinement improvements", Type::Integer};
+        inline constexpr RunProperty kRefinementEdges{"refinement edges", Type::Integer};
+        inline constexpr RunProperty kBoundCutCandidates{"bound cut candidates", Type::Integer};
         /// MiB: the process's peak resident memory (VmHWM) at the end of the solve, the largest over the solve()
         /// calls of the tree; ompl_dirt_benchmark resets the peak before every run, so there it is the run's own.
         inline constexpr RunProperty kPeakResidentMemory{"peak resident memory", Type::Real};

@@ -2,6 +2,7 @@
 
 #include "ompl_dirt/planner/DIRT.h"
 #include "ompl_dirt/planner/DurationSST.h"
+#include "ompl_dirt/problem/TreadedTimeBounds.h"
 #include "ompl_dirt/problem/TreadedVehicleProblem.h"
 #include "ompl_dirt/samplers/CuratedManeuverSampler.h"
 #include "ompl_dirt/samplers/LearnedManeuverSampler.h"
@@ -43,6 +44,9 @@ namespace ompl_dirt
         /// Speed (m/s) of the time heuristic: planar distance to the goal disc over this speed. 0 (default): the
         /// vehicle's top planar speed, the strongest admissible choice; a larger speed gives a weaker heuristic.
         double heuristicSpeed = 0.0;
+        /// The bounds of the heuristic and of the informed set when heuristicSpeed is 0 (TreadedTimeBounds): by
+        /// default the obstacle-aware distance and the acceleration limit; both off gives the paper's heuristic.
+        TimeBoundOptions timeBounds;
     };
 
     /// The maneuver samplers of samplerCatalog() for a treaded-vehicle problem: the problem's time heuristic and
@@ -51,7 +55,8 @@ namespace ompl_dirt
     ManeuverSamplerRegistry treadedSamplerRegistry(const TreadedVehicleProblem &problem,
                                                    const LearnedModels &models = {});
 
-    /// Sets up `dirt` for a treaded-vehicle problem: the time heuristic, the planar (x, y) region metric, and
+    /// Sets up `dirt` for a treaded-vehicle problem: the time bounds of `options` as heuristic and cost-to-come
+    /// (TreadedTimeBounds; building the wavefront on the problem's first use), the planar (x, y) region metric, and
     /// treadedSamplerRegistry(problem, models) for the "maneuver_sampler" parameter. The problem must outlive the
     /// planner.
     /// Throws ompl::Exception for a heuristic speed below the vehicle's top speed (inadmissible).

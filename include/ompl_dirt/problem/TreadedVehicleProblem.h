@@ -2,6 +2,7 @@
 
 #include "ompl_dirt/collision/WorldValidityChecker.h"
 #include "ompl_dirt/vehicle/TreadedVehicle.h"
+#include "ompl_dirt/world/WavefrontDistance.h"
 #include "ompl_dirt/world/World.h"
 
 #include <ompl/base/goals/GoalSampleableRegion.h>
@@ -118,6 +119,9 @@ namespace ompl_dirt
         double heuristic(const ompl::base::State *state) const;
         /// The same at another speed (m/s): a larger one gives a weaker admissible heuristic.
         double heuristic(const ompl::base::State *state, double speed) const;
+        /// The obstacle-aware distance to the goal disc (WavefrontDistance over the world), built on the first call
+        /// (thread-safe) and kept.
+        std::shared_ptr<const WavefrontDistance> goalWavefront() const;
         /// Planar Euclidean distance between the two states' (x, y) (m): DIRT's region metric here.
         static double planarDistance(const ompl::base::State *a, const ompl::base::State *b);
 
@@ -128,5 +132,7 @@ namespace ompl_dirt
         ompl::control::SimpleSetupPtr setup_;
         std::shared_ptr<WorldValidityChecker> validity_;
         std::shared_ptr<GoalDisc> goal_;
+        mutable std::mutex wavefrontMutex_;
+        mutable std::shared_ptr<const WavefrontDistance> wavefront_;
     };
 }  // namespace ompl_dirt

@@ -29,6 +29,21 @@ namespace ompl_dirt
         return std::max(0.0, planarDistanceToGoal) * (1.0 / speed);
     }
 
+    /// The least time (s) to cover `distance` (m) starting at planar speed `speed` (m/s, its magnitude counts) when the
+    /// speed never exceeds `topSpeed` (m/s) and changes at most `acceleration` (m/s^2): accelerate to the top speed,
+    /// then hold it. Not more than the time of any motion under those limits, so admissible; with a start at rest it
+    /// exceeds distance / topSpeed by topSpeed / (2 acceleration) once the distance allows the top speed.
+    inline double timeToCover(double distance, double speed, double topSpeed, double acceleration)
+    {
+        distance = std::max(0.0, distance);
+        speed = std::min(std::fabs(speed), topSpeed);
+        const double rampTime = (topSpeed - speed) / acceleration;
+        const double rampDistance = 0.5 * (speed + topSpeed) * rampTime;
+        if (distance >= rampDistance)
+            return rampTime + (distance - rampDistance) / topSpeed;
+        return (std::sqrt(speed * speed + 2.0 * acceleration * distance) - speed) / acceleration;
+    }
+
     /// timeHeuristic() of the goal disc (centre, radius) from p.
     inline double timeToGoalDisc(const Point2 &p, const Point2 &centre, double radius, double speed)
     {

@@ -68,7 +68,8 @@ int main()
 
     ss.setup();
     // The demo plans for 10 s; here the budget is iterations, so that the run is the same on a loaded machine, and
-    // it ends at the first exact solution (seed 1: iteration 65,967, 13 s on a 2-core VM).
+    // it ends at the first exact solution (seed 1: iteration 5,836, 0.13 s on a 2-core VM; 65,967 iterations and
+    // 13 s before uninformed DIRT sampled the goal and cut maneuvers at it).
     ob::PlannerStatus solved = ss.solve(
         ob::plannerOrTerminationCondition(ob::IterationTerminationCondition(200000),
                                           ob::exactSolnPlannerTerminationCondition(ss.getProblemDefinition())));

@@ -1,0 +1,56 @@
+#pragma once
+
+#include "ompl_dirt/world/WavefrontDistance.h"
+
+#include <ompl/base/State.h>
+
+#include <memory>
+
+namespace ompl_dirt
+{
+    class TreadedVehicleProblem;
+
+    /// Which admissible bounds of the remaining and elapsed duration DIRT plans with on a treaded-vehicle problem.
+    struct TimeBoundOptions
+    {
+        /// The distance to the goal around the obstacles (WavefrontDistance) instead of the straight-line one.
+        bool wavefront = true;
+        /// The least time to cover the distance from the state's forward speed under the tread acceleration limit
+        /// (timeToCover), instead of the distance over the top speed. Applies when the vehicle has no side slip
+        /// (x_v = 0), where the forward speed is the planar speed; ignored otherwise.
+        bool acceleration = true;
+    };
+
+    /**
+       Admissible lower bounds of the duration of the treaded vehicle's motions, for DIRT's heuristic (cost-to-go)
+       and its informed set (cost-to-come). With both options off they equal the time heuristic of the paper (planar
+       distance over the top speed). With the acceleration option, the distance is first lowered by half a propagation
+       step at the top speed, a margin for the integrator's pose error within a step. Immutable; safe to share between threads; the problem must
+       outlive it.
+    */
+    class TreadedTimeBounds
+    {
+    public:
+        TreadedTimeBounds(const TreadedVehicleProblem &problem, const TimeBoundOptions &options);
+
+        /// Lower bound (s) of the time from `state` to the goal disc.
+        double costToGo(const ompl::base::State *state) const;
+        /// Lower bound (s) of the time from `start` to `state`.
+        double costToCome(const ompl::base::State *state, const ompl::base::State *start) const;
+        /// The wavefront in use; nullptr without the wavefront option.
+        const std::shared_ptr<const WavefrontDistance> &wavefront() const
+        {
+            return wavefront_;
+        }
+
+    private:
+        double timeFor(double distance, double speed) const;
+        double goalDistance(const ompl::base::State *state) const;
+        double forwardSpeed(const ompl::base::State *state) const;
+
+        const TreadedVehicleProblem &problem_;
+        std::shared_ptr<const WavefrontDistance> wavefront_;
+        bool acceleration_;
+        double topSpeed_, maxAcceleration_, margin_;
+    };
+}  // namespace ompl_dirt

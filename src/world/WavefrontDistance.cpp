@@ -1,0 +1,118 @@
+#include "ompl_dirt/world/WavefrontDistance.h"
+
+#include "ompl_dirt/world/TimeHeuristic.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <queue>
+#include <stdexcept>
+#include <utility>
+
+namespace ompl_dirt
+{
+    namespace
+    {
+        constexpr float kUnreached = std::numeric_limits<float>::infinity();
+
+        double chooseResolution(const World &world, double requested)
+        {
+            if (!(requested >= 0.0 && std::isfinite(requested)))
+                throw std::invalid_argument("wavefront: the resolution must be finite and >= 0");
+            if (requested > 0.0)
+                return requested;
+            // The finest cells that keep the grid within kMaxCells.
+            const double area = std::max(world.width(), 0.0) * std::max(world.height(), 0.0);
+            return std::max(WavefrontDistance::kFinestResolution,
+                            std::sqrt(area / static_cast<double>(WavefrontDistance::kMaxCells)) * 1.01);
+        }
+    }  // namespace
+
+    WavefrontDistance::WavefrontDistance(const World &world, const Point2 &centre, double radius, double resolution)
+      : xMin_(world.xMin), yMin_(world.yMin), resolution_(chooseResolution(world, resolution)), centre_(centre),
+        radius_(radius)
+    {
+        const auto started = std::chrono::steady_clock::now();
+        if (!(std::isfinite(centre.x) && std::isfinite(centre.y)) || !(radius >= 0.0 && std::isfinite(radius)))
+            throw std::invalid_argument("wavefront: the target disc needs a finite centre and a radius >= 0");
+        const double nxCells = std::ceil(world.width() / resolution_), nyCells = std::ceil(world.height() / resolution_);
+        if (!(nxCells >= 1 && nyCells >= 1) || nxCells * nyCells > 4.0 * static_cast<double>(kMaxCells))
+            throw std::invalid_argument("wavefront: the world's bounds give no grid of a usable size");
+        nx_ = static_cast<int>(nxCells);
+        ny_ = static_cast<int>(nyCells);
+        distances_.assign(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_), kUnreached);
+        std::vector<char> blocked(distances_.size(), 0);
+        for (const OrientedBox &box : world.obstacles)
+            forEachCellCentreInside(box, xMin_, yMin_, resolution_, nx_, ny_, [&](int i, int j) {
+                blocked[static_cast<std::size_t>(j) * nx_ + i] = 1;
+            });
+        blocked_ = static_cast<std::size_t>(std::count(blocked.begin(), blocked.end(), 1));
+
+        // Seeds: the free cells whose centre is in the disc, and the cell holding the centre (a disc smaller than a
+        // cell has no centre of a cell inside it).
+        using Entry = std::pair<float, std::size_t>;
+        std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+        const auto seed = [&](int i, int j) {
+            const std::size_t c = static_cast<std::size_t>(j) * nx_ + i;
+            if (!blocked[c] && distances_[c] != 0.0f)
+            {
+                distances_[c] = 0.0f;
+                open.push({0.0f, c});
+            }
+        };
+        const OrientedBox discBox{centre, 2 * radius, 2 * radius, 0.0};
+        const AxisAlignedBounds b = discBox.boundingBox();
+        const int i0 = clampedCellIndex(b.xMin, xMin_, resolution_, nx_), i1 = clampedCellIndex(b.xMax, xMin_, resolution_, nx_);
+        const int j0 = clampedCellIndex(b.yMin, yMin_, resolution_, ny_), j1 = clampedCellIndex(b.yMax, yMin_, resolution_, ny_);
+        for (int j = j0; j <= j1; ++j)
+            for (int i = i0; i <= i1; ++i)
+                if (std::hypot(xMin_ + (i + 0.5) * resolution_ - centre.x, yMin_ + (j + 0.5) * resolution_ - centre.y) <=
+                    radius)
+                    seed(i, j);
+        if (world.inBounds(centre))
+            seed(clampedCellIndex(centre.x, xMin_, resolution_, nx_), clampedCellIndex(centre.y, yMin_, resolution_, ny_));
+
+        // Dijkstra over the 8-connected grid; a diagonal step may cut a blocked corner (a shorter grid path only
+        // keeps the bound lower).
+        const float straight = static_cast<float>(resolution_), diagonal = static_cast<float>(resolution_ * std::sqrt(2.0));
+        while (!open.empty())
+        {
+            const auto [d, c] = open.top();
+            open.pop();
+            if (d > distances_[c])
+                continue;
+            ++reached_;
+            const int i = static_cast<int>(c % nx_), j = static_cast<int>(c / nx_);
+            for (int dj = -1; dj <= 1; ++dj)
+                for (int di = -1; di <= 1; ++di)
+                {
+                    const int ni = i + di, nj = j + dj;
+                    if ((di == 0 && dj == 0) || ni < 0 || nj < 0 || ni >= nx_ || nj >= ny_)
+                        continue;
+                    const std::size_t n = static_cast<std::size_t>(nj) * nx_ + ni;
+                    const float next = d + (di != 0 && dj != 0 ? diagonal : straight);
+                    if (!blocked[n] && next < distances_[n])
+                    {
+                        distances_[n] = next;
+                        open.push({next, n});
+                    }
+                }
+        }
+        buildSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    }
+
+    double WavefrontDistance::distance(double x, double y) const
+    {
+        const double euclidean = distanceToDisc({x, y}, centre_, radius_);
+        if (!(x >= xMin_ && y >= yMin_ && x < xMin_ + nx_ * resolution_ && y < yMin_ + ny_ * resolution_))
+            return euclidean;  // off the grid (or NaN): the plain bound
+        const std::size_t c = static_cast<std::size_t>(clampedCellIndex(y, yMin_, resolution_, ny_)) * nx_ +
+                              static_cast<std::size_t>(clampedCellIndex(x, xMin_, resolution_, nx_));
+        const float grid = distances_[c];
+        if (!std::isfinite(grid))
+            return euclidean;
+        return std::max(euclidean, grid / kOctileStretch - kCellSlack * resolution_);
+    }
+}  // namespace ompl_dirt

@@ -1,0 +1,183 @@
+// The treaded vehicle's admissible time bounds: the obstacle-aware wavefront distance, the acceleration-limited
+// time to cover a distance, and their admissibility along paths DIRT found on worlds they were not tuned for.
+
+#include "ompl_dirt/problem/PlannerFactory.h"
+#include "ompl_dirt/problem/Seeding.h"
+#include "ompl_dirt/problem/TreadedTimeBounds.h"
+#include "ompl_dirt/problem/TreadedVehicleProblem.h"
+#include "ompl_dirt/world/RandomWorldGenerator.h"
+#include "ompl_dirt/world/TimeHeuristic.h"
+#include "ompl_dirt/world/WavefrontDistance.h"
+
+#include <gtest/gtest.h>
+#include <ompl/base/terminationconditions/IterationTerminationCondition.h>
+#include <ompl/control/PathControl.h>
+#include <ompl/util/Console.h>
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace ob = ompl::base;
+namespace oc = ompl::control;
+using namespace ompl_dirt;
+
+namespace
+{
+    World openWorld()
+    {
+        World w;
+        w.name = "open";
+        w.xMin = 0;
+        w.yMin = 0;
+        w.xMax = 20;
+        w.yMax = 10;
+        w.startX = 2;
+        w.startY = 5;
+        w.goalCentre = {18, 5};
+        w.goalRadius = 0.5;
+        return w;
+    }
+
+    /// The open world with a wall between start and goal, open at the top and bottom ends 1 m wide.
+    World walledWorld()
+    {
+        World w = openWorld();
+        w.name = "walled";
+        w.obstacles.push_back({{10, 5}, 0.5, 8.0, 0.0});
+        return w;
+    }
+}  // namespace
+
+TEST(TimeToCover, AcceleratesToTheTopSpeedThenHoldsIt)
+{
+    // From rest: 3.5 s to reach 0.7 m/s over 1.225 m, then the rest at 0.7 m/s.
+    EXPECT_NEAR(timeToCover(10.0, 0.0, 0.7, 0.2), 3.5 + (10.0 - 1.225) / 0.7, 1e-12);
+    EXPECT_NEAR(timeToCover(10.0, 0.0, 0.7, 0.2) - 10.0 / 0.7, 0.7 / (2 * 0.2), 1e-12);
+    // Shorter than the ramp: d = a t^2 / 2.
+    EXPECT_NEAR(timeToCover(0.4, 0.0, 0.7, 0.2), 2.0, 1e-12);
+    // At the top speed, or reversing at it, the plain bound.
+    EXPECT_NEAR(timeToCover(7.0, 0.7, 0.7, 0.2), 10.0, 1e-12);
+    EXPECT_NEAR(timeToCover(7.0, -0.7, 0.7, 0.2), 10.0, 1e-12);
+    EXPECT_EQ(timeToCover(-1.0, 0.3, 0.7, 0.2), 0.0);
+    // Faster now, sooner there; never below distance / top speed.
+    double previous = std::numeric_limits<double>::infinity();
+    for (double v = 0.0; v <= 0.7; v += 0.05)
+    {
+        const double t = timeToCover(5.0, v, 0.7, 0.2);
+        EXPECT_LE(t, previous);
+        EXPECT_GE(t, 5.0 / 0.7 - 1e-12);
+        previous = t;
+    }
+}
+
+TEST(WavefrontDistance, EqualsTheStraightLineInOpenSpace)
+{
+    const World w = openWorld();
+    const WavefrontDistance wave(w, w.goalCentre, w.goalRadius);
+    EXPECT_EQ(wave.blockedCells(), 0u);
+    EXPECT_EQ(wave.reachedCells(), wave.cells());
+    for (double x = 0.5; x < 20; x += 1.7)
+        for (double y = 0.5; y < 10; y += 1.3)
+            EXPECT_DOUBLE_EQ(wave.distance(x, y), distanceToDisc({x, y}, w.goalCentre, w.goalRadius));
+}
+
+TEST(WavefrontDistance, GoesAroundAWallAndStaysBelowTheWayAround)
+{
+    const World w = walledWorld();
+    const WavefrontDistance wave(w, w.goalCentre, w.goalRadius);
+    EXPECT_GT(wave.blockedCells(), 0u);
+    const double straight = distanceToDisc({2, 5}, w.goalCentre, w.goalRadius);
+    // The way around the wall's end: start to the end (10, 9.0), then to the goal disc.
+    const double around = std::hypot(8.0, 4.0) + std::hypot(8.0, 4.0) - w.goalRadius;
+    const double d = wave.distance(2, 5);
+    EXPECT_GT(d, straight + 1.0) << "the wall should lengthen the bound";
+    EXPECT_LE(d, around);
+    // Off the grid, and NaN, fall back to the straight line; nothing is infinite.
+    EXPECT_DOUBLE_EQ(wave.distance(-5, 5), distanceToDisc({-5, 5}, w.goalCentre, w.goalRadius));
+    EXPECT_TRUE(std::isinf(wave.distance(std::nan(""), 5)));
+    EXPECT_TRUE(std::isfinite(wave.distance(10, 5))) << "a point inside the wall gets the straight-line bound";
+}
+
+TEST(WavefrontDistance, RefusesBadTargetsAndResolutions)
+{
+    const World w = openWorld();
+    EXPECT_THROW(WavefrontDistance(w, {std::nan(""), 1}, 0.5), std::invalid_argument);
+    EXPECT_THROW(WavefrontDistance(w, {1, 1}, -0.5), std::invalid_argument);
+    EXPECT_THROW(WavefrontDistance(w, {1, 1}, 0.5, -0.1), std::invalid_argument);
+    EXPECT_THROW(WavefrontDistance(w, {1, 1}, 0.5, std::numeric_limits<double>::infinity()), std::invalid_argument);
+    // A world far larger than the finest grid allows gets coarser cells, within the cell limit.
+    World big = openWorld();
+    big.xMax = 300;
+    big.yMax = 300;
+    const WavefrontDistance coarse(big, {150, 150}, 0.5);
+    EXPECT_GT(coarse.resolution(), WavefrontDistance::kFinestResolution);
+    EXPECT_LE(coarse.cells(), WavefrontDistance::kMaxCells);
+}
+
+class TimeBoundsAdmissibility : public ::testing::TestWithParam<int>
+{
+};
+
+TEST_P(TimeBoundsAdmissibility, NeverExceedTheRemainingOrElapsedTimeAlongFoundPaths)
+{
+    // Random worlds of the training family with a way through, solved by DIRT with the paper's heuristic (so the bounds under test do
+    // not shape the paths they are checked on): along every path found, at every state, the cost-to-go bound is at
+    // most the time left and the cost-to-come bound at most the time elapsed, for every combination of the options.
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    RandomWorldOptions solvable;
+    solvable.requirePassage = true;
+    const World world = generateRandomWorld(77, static_cast<std::uint64_t>(GetParam()), solvable);
+    ProblemOptions problemOptions;  // both integrators: odd worlds explicit Euler, even ones RK4
+    if (GetParam() % 2 == 1)
+        problemOptions.vehicle.integrator = Integrator::Euler;
+    TreadedVehicleProblem problem(world, problemOptions);
+    DirtProblemOptions paper;
+    paper.timeBounds = {false, false};
+    reseedOmpl(100 + static_cast<std::uint32_t>(GetParam()));
+    auto dirt = makeDirt(problem, {}, paper);
+    dirt->setMaxIterations(20000);
+    problem.setup().setPlanner(dirt);
+    problem.setup().setup();
+    problem.setup().solve(ob::plannerNonTerminatingCondition());
+    ASSERT_TRUE(problem.setup().haveExactSolutionPath()) << world.name;
+    oc::PathControl path = problem.setup().getSolutionPath();
+    ASSERT_TRUE(path.check());
+    path.interpolate();  // every propagation step
+    const double dt = problem.spaceInformation()->getPropagationStepSize();
+    const std::size_t n = path.getStateCount();
+    for (const TimeBoundOptions options : {TimeBoundOptions{false, false}, TimeBoundOptions{true, false},
+                                           TimeBoundOptions{false, true}, TimeBoundOptions{true, true}})
+    {
+        const TreadedTimeBounds bounds(problem, options);
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const double elapsed = static_cast<double>(i) * dt, left = static_cast<double>(n - 1 - i) * dt;
+            ASSERT_LE(bounds.costToGo(path.getState(i)), left + 1e-9)
+                << world.name << " state " << i << " wavefront " << options.wavefront << " acceleration "
+                << options.acceleration;
+            ASSERT_LE(bounds.costToCome(path.getState(i), path.getState(0)), elapsed + 1e-9)
+                << world.name << " state " << i << " wavefront " << options.wavefront << " acceleration "
+                << options.acceleration;
+        }
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(RandomWorlds, TimeBoundsAdmissibility, ::testing::Range(0, 8));
+
+TEST(TimeBounds, AreDirtParametersOfTheTreadedProblem)
+{
+    TreadedVehicleProblem problem(walledWorld());
+    auto dirt = makeDirt(problem);
+    ASSERT_TRUE(dirt->params().hasParam("wavefront_heuristic"));
+    ASSERT_TRUE(dirt->params().hasParam("acceleration_heuristic"));
+    EXPECT_EQ(dirt->params()["wavefront_heuristic"].getValue(), "1");
+    EXPECT_TRUE(dirt->params().setParam("wavefront_heuristic", "0"));
+    EXPECT_EQ(dirt->params()["wavefront_heuristic"].getValue(), "0");
+    EXPECT_TRUE(dirt->params().setParam("acceleration_heuristic", "false"));
+    EXPECT_EQ(dirt->params()["acceleration_heuristic"].getValue(), "0");
+    // The research implementation's heuristic speed replaces the bounds: no switches then.
+    DirtProblemOptions parity;
+    parity.heuristicSpeed = 1.0;
+    EXPECT_FALSE(makeDirt(problem, {}, parity)->params().hasParam("wavefront_heuristic"));
+}
