@@ -12,7 +12,10 @@ namespace ompl_dirt::conformance_tool
         options.add_options()("runs", po::value<std::string>()->value_name("N"),
                               "seeded runs per planner and problem (default 20)")(
             "iterations", po::value<std::string>()->value_name("N"), "iteration budget per run (default 20000)")(
-            "quick", po::bool_switch(), "3 runs of 5000 iterations, for CI")("help", "print this help and exit");
+            "objective-time", po::value<std::string>()->value_name("S"),
+            "seconds per run of the second table, DIRT against OMPL's SST with each problem's path-length "
+            "objective (default 1)")("quick", po::bool_switch(), "3 runs of 5000 iterations and 0.1 s, for CI")(
+            "help", "print this help and exit");
         return options;
     }
 
@@ -34,6 +37,10 @@ namespace ompl_dirt::conformance_tool
         line.iterations = iterationsText ? cli::parseInteger("iterations", *iterationsText, 1, 100000000)
                           : quick        ? 5000
                                          : 20000;
+        const auto objectiveText = cli::flagText(flags, "objective-time");
+        line.objectiveSeconds = objectiveText ? cli::parsePositiveNumber("objective-time", *objectiveText, 3600.0)
+                                : quick       ? 0.1
+                                              : 1.0;
         return line;
     }
 }  // namespace ompl_dirt::conformance_tool

@@ -5,6 +5,7 @@
 #include "ompl_dirt/learning/ManeuverNetwork.h"
 #include "ompl_dirt/problem/PlannerFactory.h"
 #include "ompl_dirt/problem/Seeding.h"
+#include "ompl_dirt/problem/TreadedTimeBounds.h"
 #include "ompl_dirt/problem/TreadedVehicleProblem.h"
 #include "ompl_dirt/samplers/CuratedManeuverSampler.h"
 #include "ompl_dirt/samplers/LearnedManeuverSampler.h"
@@ -306,6 +307,46 @@ namespace
         bm.SetLabel(std::string(worldLabel(static_cast<int>(bm.range(0)))) + (gnat ? " GNAT" : " planar grid"));
     }
     BENCHMARK(BM_DirtIterations)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMillisecond)->Iterations(3);
+
+    /// The wavefront of the treaded vehicle's heuristic: built once per problem, before planning.
+    void BM_WavefrontDistance(benchmark::State &bm)
+    {
+        const World world = worldByIndex(static_cast<int>(bm.range(0)));
+        std::size_t cells = 0;
+        for (auto _ : bm)
+        {
+            const WavefrontDistance wave(world, world.goalCentre, world.goalRadius);
+            cells = wave.cells();
+            benchmark::DoNotOptimize(wave.distance(world.startX, world.startY));
+        }
+        bm.counters["cells"] = static_cast<double>(cells);
+        bm.SetLabel(worldLabel(static_cast<int>(bm.range(0))));
+    }
+    BENCHMARK(BM_WavefrontDistance)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+
+    /// One evaluation of DIRT's heuristic on the treaded vehicle: the paper's, and the wavefront and acceleration
+    /// bounds, at random states of the world.
+    void BM_TimeBoundsCostToGo(benchmark::State &bm)
+    {
+        const World world = worldByIndex(1);
+        TreadedVehicleProblem problem(world);
+        const TreadedTimeBounds bounds(problem, {bm.range(0) != 0, bm.range(1) != 0});
+        auto sampler = problem.spaceInformation()->allocStateSampler();
+        std::vector<ompl::base::State *> states(256);
+        reseedOmpl(3);
+        for (auto &s : states)
+        {
+            s = problem.spaceInformation()->allocState();
+            sampler->sampleUniform(s);
+        }
+        std::size_t i = 0;
+        for (auto _ : bm)
+            benchmark::DoNotOptimize(bounds.costToGo(states[i++ & 255]));
+        for (auto *s : states)
+            problem.spaceInformation()->freeState(s);
+        bm.SetLabel(std::string(bm.range(0) ? "wavefront" : "straight line") + (bm.range(1) ? " + acceleration" : ""));
+    }
+    BENCHMARK(BM_TimeBoundsCostToGo)->ArgsProduct({{0, 1}, {0, 1}});
 }  // namespace
 
 int main(int argc, char **argv)

@@ -5,9 +5,11 @@
 
 #include <ompl/control/planners/kpiece/KPIECE1.h>
 #include <ompl/control/planners/rrt/RRT.h>
+#include <ompl/control/planners/sst/SST.h>
 #include <ompl/util/Console.h>
 
 #include <boost/program_options.hpp>
+#include <algorithm>
 #include <iostream>
 #include <thread>
 
@@ -41,6 +43,44 @@ namespace
             {"KPIECE1", [](const oc::SpaceInformationPtr &si) { return std::make_shared<oc::KPIECE1>(si); }},
         };
         return entries;
+    }
+
+    /// DIRT (which optimises the problem's objective by default) against OMPL's SST, both with their defaults, on
+    /// each problem with a path-length objective, for the same wall time per run.
+    void printPathLengthTable(const conformance_tool::CommandLine &line)
+    {
+        const std::vector<PlannerEntry> optimising = {
+            {"DIRT", [](const oc::SpaceInformationPtr &si) { return std::make_shared<ompl_dirt::DIRT>(si); }},
+            {"SST", [](const oc::SpaceInformationPtr &si) { return std::make_shared<oc::SST>(si); }},
+        };
+        std::cout << "\nwith each problem's path-length objective: " << cli::formatFixed(line.objectiveSeconds, 2)
+                  << " s per run, " << line.runs << " runs per planner (path length re-propagated at every step)\n\n"
+                  << "| problem | planner | exact | mean path length | min | max |\n|---|---|---:|---:|---:|---:|\n";
+        for (const auto &make : conformanceProblems())
+            for (const PlannerEntry &planner : optimising)
+            {
+                std::vector<double> lengths;
+                unsigned int invalid = 0;
+                for (std::uint32_t k = 0; k < line.runs; ++k)
+                {
+                    const RunOutcome outcome = runWithPathLength(make, planner.make, line.objectiveSeconds, k + 1);
+                    if (!outcome.exact)
+                        continue;
+                    invalid += !outcome.pathValid;
+                    lengths.push_back(outcome.cost);
+                }
+                double mean = 0.0;
+                for (double l : lengths)
+                    mean += l / static_cast<double>(lengths.size());
+                const auto text = [&lengths](double v) {
+                    return lengths.empty() ? std::string("-") : cli::formatFixed(v, 3);
+                };
+                std::cout << "| " << make().name << " | " << planner.name << " | " << lengths.size() << "/" << line.runs
+                          << (invalid > 0 ? " (" + std::to_string(invalid) + " FAILED check)" : "") << " | "
+                          << text(mean) << " | " << text(lengths.empty() ? 0 : *std::min_element(lengths.begin(), lengths.end()))
+                          << " | " << text(lengths.empty() ? 0 : *std::max_element(lengths.begin(), lengths.end()))
+                          << " |\n";
+            }
     }
 
     int run(int argc, char **argv)
@@ -86,6 +126,7 @@ namespace
                           << medianText(durations, 2) << " |\n";
             }
         }
+        printPathLengthTable(line);
         return cli::kExitOk;
     }
 }  // namespace

@@ -2,6 +2,7 @@
 // the seeded run to a first solution (see OmplStyleProblems.h); the planar problems are in PlanarProblems.cpp.
 #include "OmplStyleProblems.h"
 
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE3StateSpace.h>
 
@@ -158,6 +159,29 @@ namespace ompl_dirt::ompl_style
         {
             outcome.pathValid = ss.getSolutionPath().check();
             outcome.cost = ss.getSolutionPath().length();
+        }
+        return outcome;
+    }
+
+    RunOutcome runWithPathLength(const std::function<OmplStyleProblem()> &makeProblem, const PlannerAllocator &planner,
+                                 double seconds, std::uint32_t seed)
+    {
+        ompl_dirt::reseedOmpl(seed);
+        const OmplStyleProblem problem = makeProblem();
+        oc::SimpleSetup &ss = *problem.setup;
+        auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(ss.getSpaceInformation());
+        ss.setOptimizationObjective(objective);
+        ss.setPlanner(planner(ss.getSpaceInformation()));
+        ss.setup();
+        RunOutcome outcome;
+        outcome.status = ss.solve(seconds);
+        outcome.exact = outcome.status == ob::PlannerStatus::EXACT_SOLUTION;
+        if (outcome.exact)
+        {
+            oc::PathControl path = ss.getSolutionPath();
+            outcome.pathValid = path.check();
+            path.interpolate();
+            outcome.cost = path.asGeometric().cost(objective).value();
         }
         return outcome;
     }

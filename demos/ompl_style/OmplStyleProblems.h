@@ -70,4 +70,12 @@ namespace ompl_dirt::ompl_style
     /// first exact solution (exactSolnPlannerTerminationCondition).
     RunOutcome runToFirstSolution(const std::function<OmplStyleProblem()> &makeProblem, const PlannerAllocator &planner,
                                   unsigned long long iterationBudget, std::uint32_t seed);
+
+    /// Seeds OMPL with `seed`, builds `makeProblem()` with a PathLengthOptimizationObjective, adds the planner and
+    /// solves for `seconds` of wall time. `cost` is the path length of the solution re-propagated at every
+    /// propagation step (PathControl::interpolate, then the objective's cost of the geometric path): one measure
+    /// for every planner, whatever the planner itself sums. `seconds` in the outcome is the planning time to the
+    /// first exact solution as the planner reports it, 0 when it does not.
+    RunOutcome runWithPathLength(const std::function<OmplStyleProblem()> &makeProblem, const PlannerAllocator &planner,
+                                 double seconds, std::uint32_t seed);
 }  // namespace ompl_dirt::ompl_style

@@ -1,6 +1,6 @@
 #include "ompl_dirt/planner/DIRT.h"
 
-#include "DirtNodePool.h"
+#include "dirt/DirtTree.h"
 #include "Infinity.h"
 #include "ompl_dirt/control/Propagation.h"
 #include "ompl_dirt/control/StateChecks.h"
@@ -69,6 +69,8 @@ namespace ompl_dirt
                                    "0:1000:1000000");
         declareParam<double>("cheapest_selection", this, &DIRT::setCheapestSelection, &DIRT::getCheapestSelection,
                              "0.:.1:1.");
+        declareParam<double>("state_cost_selection", this, &DIRT::setStateCostSelection,
+                             &DIRT::getStateCostSelection, "0.:.1:1.");
         declareParam<bool>("informed_sampling", this, &DIRT::setInformedSampling, &DIRT::getInformedSampling, "0,1");
         declareParam<double>("refinement_share", this, &DIRT::setRefinementShare, &DIRT::getRefinementShare,
                              "0.:.05:1.");
@@ -126,7 +128,7 @@ namespace ompl_dirt
     {
         const bool changed = pdef != pdef_;
         ob::Planner::setProblemDefinition(pdef);
-        if (changed && !roots_.empty())
+        if (changed && tree_ && !tree_->roots().empty())
             clear();
     }
 
@@ -217,7 +219,7 @@ namespace ompl_dirt
         if (!regionMetric_)
             regionMetric_ = [si = si_.get()](const ob::State *a, const ob::State *b) { return si->distance(a, b); };
         valueLocations_ = si_->getStateSpace()->getValueLocations();
-        if (!storage_ || !index_)
+        if (!tree_)
             clear();
     }
 
@@ -273,26 +275,29 @@ namespace ompl_dirt
     void DIRT::clear()
     {
         ob::Planner::clear();
-        index_.reset();
-        storage_ = std::make_unique<Storage>(siC_);
-        index_ = makeStateIndex<Node>(projection_,
-                                      regionMetric_ ? regionMetric_ : [si = si_.get()](const ob::State *a,
-                                                                                       const ob::State *b) {
-                                          return si->distance(a, b);
-                                      },
-                                      cellSize_, si_->getStateSpace());
-        scratch_ = storage_->takeState();
-        costScratch_ = storage_->takeState();
+        tree_.reset();
+        tree_ = std::make_unique<dirt::Tree>(
+            siC_, makeStateIndex<Node>(projection_,
+                                       regionMetric_ ? regionMetric_ : [si = si_.get()](const ob::State *a,
+                                                                                        const ob::State *b) {
+                                           return si->distance(a, b);
+                                       },
+                                       cellSize_, si_->getStateSpace()));
+        // A freed node is no longer a greedy-descent target.
+        tree_->setFreeObserver([this](const Node *freed) {
+            if (greedyNext_ == freed)
+                greedyNext_ = nullptr;
+        });
+        scratch_ = tree_->pool().takeState();
+        costScratch_ = tree_->pool().takeState();
         stateSampler_.reset();
         maneuverSampler_.reset();
-        roots_.clear();
-        greedyNext_ = bestGoalNode_ = nullptr;
+        greedyNext_ = nullptr;
         bound_ = guide_ = nullptr;  // resolved again, against the problem as it is then, when the next tree starts
         objective_.reset();
         bestCost_ = kInfinity;
         progressBestCost_.store(kInfinity);
         progressIterations_.store(0);
-        maxRadius_ = 0.0;
         stats_ = DirtStatistics();
     }
 
@@ -304,7 +309,7 @@ namespace ompl_dirt
     void DIRT::collectNeighbours(const ob::State *state, double radius)
     {
         neighbours_.clear();
-        index_->within(state, radius, neighbours_);
+        tree_->index().within(state, radius, neighbours_);
     }
 
     void DIRT::propagateCandidate(const ob::State *from, Candidate &candidate)
@@ -392,36 +397,43 @@ namespace ompl_dirt
             if (next->alive && !next->inactive)
                 return next;
         }
-        ob::State *target = storage_->takeState();
+        ob::State *target = tree_->pool().takeState();
         sampleTarget(target);
 
         // The nearest node n* is the closest of the nodes within max_radius when there are any, so the index's
         // nearest query (which can scan far) is needed only when none is that close.
-        collectNeighbours(target, maxRadius_);
+        collectNeighbours(target, tree_->maxRadius());
         Node *nearest = closestOf(neighbours_);
         if (nearest == nullptr)
-            nearest = index_->nearest(target);
+            nearest = tree_->index().nearest(target);
         if (nearest == nullptr)
         {
-            storage_->give(target);
-            return roots_.front();  // nothing active (cannot happen after a child was added): expand a root
+            tree_->pool().give(target);
+            return tree_->roots().front();  // nothing active (cannot happen after a child was added): expand a root
+        }
+        if (tree_->bestGoal() != nullptr && stateCostSelection_ > 0.0 && !neighbours_.empty() &&
+            rng_.uniform01() < stateCostSelection_)
+        {
+            Node *chosen = selectByStateAndCost(target);
+            tree_->pool().give(target);
+            return chosen;
         }
         auto containing = std::remove_if(neighbours_.begin(), neighbours_.end(),
                                          [](const auto &nd) { return nd.second > nd.first->radius; });
         neighbours_.erase(containing, neighbours_.end());
         if (neighbours_.empty())
         {
-            collectNeighbours(nearest->state, maxRadius_);
+            collectNeighbours(nearest->state, tree_->maxRadius());
             containing = std::remove_if(neighbours_.begin(), neighbours_.end(),
                                         [](const auto &nd) { return nd.second > nd.first->radius; });
             neighbours_.erase(containing, neighbours_.end());
         }
-        storage_->give(target);
+        tree_->pool().give(target);
         if (neighbours_.empty())
             return nearest;
         // Refinement: once a solution exists, sometimes take the node that reaches the target's neighbourhood
         // soonest (as SST's selection does); the uniform pick the rest of the time keeps every node selectable.
-        if (bestGoalNode_ != nullptr && cheapestSelection_ > 0.0 && rng_.uniform01() < cheapestSelection_)
+        if (tree_->bestGoal() != nullptr && cheapestSelection_ > 0.0 && rng_.uniform01() < cheapestSelection_)
         {
             Node *cheapest = neighbours_.front().first;
             for (const auto &[n, d] : neighbours_)
@@ -430,6 +442,36 @@ namespace ompl_dirt
             return cheapest;
         }
         return neighbours_[rng_.uniformInt(0, static_cast<int>(neighbours_.size()) - 1)].first;
+    }
+
+    DIRT::Node *DIRT::selectByStateAndCost(const ob::State *target)
+    {
+        // AO-x's selection in state x cost space: a cost level drawn between the least cost-to-come of the target and
+        // the most a path through it may cost, and the node within max_radius nearest to (target, level) in the
+        // metric d(x, x_n) + max(0, g(n) - level): a node that reaches the target's neighbourhood too late counts as
+        // far away by the excess.
+        const double come = costToCome_ ? std::max(0.0, costToCome_(target)) : 0.0;
+        const double most = std::max(come, bestCost_ - std::max(0.0, bound_(target)));
+        const double level = std::isfinite(most) ? come + rng_.uniform01() * (most - come) : come;
+        Node *chosen = neighbours_.front().first;
+        double best = kInfinity;
+        for (const auto &[n, d] : neighbours_)
+        {
+            const double augmented = d + std::max(0.0, n->g - level);
+            if (augmented < best)
+            {
+                best = augmented;
+                chosen = n;
+            }
+        }
+        return chosen;
+    }
+
+    void DIRT::setStateCostSelection(double probability)
+    {
+        if (!(probability >= 0.0 && probability <= 1.0))
+            throw ompl::Exception(getName(), "state_cost_selection must be in [0, 1]");
+        stateCostSelection_ = probability;
     }
 
     void DIRT::setCheapestSelection(double probability)
@@ -441,7 +483,7 @@ namespace ompl_dirt
 
     bool DIRT::inInformedSet(const ob::State *state) const
     {
-        if (bestGoalNode_ == nullptr || !bound_)
+        if (!tree_ || tree_->bestGoal() == nullptr || !bound_)
             return true;
         const double come = costToCome_ ? costToCome_(state) : 0.0;
         const double lower = come + bound_(state);
@@ -458,7 +500,7 @@ namespace ompl_dirt
             if (usable(target))  // a goal may hold states outside the bounds (an unwrapped angle)
                 return;
         }
-        const bool informed = informedSampling_ && bestGoalNode_ != nullptr;
+        const bool informed = informedSampling_ && tree_->bestGoal() != nullptr;
         for (unsigned int attempt = 0; attempt < informedSamplingAttempts(); ++attempt)
         {
             stateSampler_->sampleUniform(target);
@@ -474,7 +516,7 @@ namespace ompl_dirt
         ++stats_.maneuverSets;
         setSlots_.resize(blossomNumber_);
         for (Maneuver &slot : setSlots_)
-            slot = {storage_->takeControl(), 0};
+            slot = {tree_->pool().takeControl(), 0};
         const std::size_t count = maneuverSampler_->sampleManeuverSet(node->state, setSlots_);
         if (observer_)
         {
@@ -486,13 +528,13 @@ namespace ompl_dirt
         {
             if (i >= count)
             {
-                storage_->give(setSlots_[i].control);
+                tree_->pool().give(setSlots_[i].control);
                 continue;
             }
             Candidate c;
             c.control = setSlots_[i].control;
             c.steps = setSlots_[i].steps;
-            c.end = storage_->takeState();
+            c.end = tree_->pool().takeState();
             c.informed = i < informed;
             propagateCandidate(node->state, c);
             if (c.usable)
@@ -501,12 +543,12 @@ namespace ompl_dirt
             {
                 // Outside the bounds or not finite: never acceptable, so not kept pending.
                 ++(c.informed ? stats_.informedEdges : stats_.randomEdges).collision;
-                storage_->give(c);
+                tree_->pool().give(c);
             }
         }
         // Best first last, so that pop_back() takes it; ties keep the sampler's order. Once a solution exists the
         // order can be f, the bound through the candidate, rather than the guide of its end state alone.
-        if (fOrderedBlossoms_ && bestGoalNode_ != nullptr)
+        if (fOrderedBlossoms_ && tree_->bestGoal() != nullptr)
             std::stable_sort(node->pending.begin(), node->pending.end(), [](const Candidate &a, const Candidate &b) {
                 return a.cost + a.h > b.cost + b.h;
             });
@@ -527,26 +569,26 @@ namespace ompl_dirt
                 node->pending.pop_back();
                 if (tryCandidate(node, c))
                     return true;
-                storage_->give(c);  // a rejected candidate leaves the tree unchanged: try the next one
+                tree_->pool().give(c);  // a rejected candidate leaves the tree unchanged: try the next one
             }
             return false;
         }
         Candidate c;
-        c.control = storage_->takeControl();
-        c.end = storage_->takeState();
+        c.control = tree_->pool().takeControl();
+        c.end = tree_->pool().takeState();
         Maneuver m{c.control, 0};
         maneuverSampler_->sampleRandom(m);
         c.steps = boundedSteps(node, m.steps);
         if (c.steps == 0)
         {
             ++stats_.randomEdges.branchAndBound;  // no maneuver from this node fits under the bound
-            storage_->give(c);
+            tree_->pool().give(c);
             return false;
         }
         propagateCandidate(node->state, c);
         if (tryCandidate(node, c))
             return true;
-        storage_->give(c);
+        tree_->pool().give(c);
         return false;
     }
 
@@ -559,7 +601,7 @@ namespace ompl_dirt
             return false;
         }
         // a. branch and bound, with the child's heuristic; a candidate over the bound may keep a prefix within it
-        if (bestGoalNode_ != nullptr && node->g + candidate.cost + candidate.h > bestCost_)
+        if (tree_->bestGoal() != nullptr && node->g + candidate.cost + candidate.h > bestCost_)
         {
             if (!boundedCandidates_ || !cutToBound(node, candidate))
             {
@@ -642,7 +684,7 @@ namespace ompl_dirt
     {
         // With duration as the cost, an edge from `node` costs steps * dt and the bound is admissible (>= 0), so no
         // edge longer than c* - g(node) can lead to a better solution: redraw such a duration within the room left.
-        if (!boundedCandidates_ || bestGoalNode_ == nullptr || objective_)
+        if (!boundedCandidates_ || tree_->bestGoal() == nullptr || objective_)
             return steps;
         const double dt = siC_->getPropagationStepSize();
         const unsigned int minSteps = siC_->getMinControlDuration();
@@ -659,7 +701,7 @@ namespace ompl_dirt
         // Leaves neighbours_ holding the active nodes within max(radius, max_radius) of the end state: every node
         // whose region could contain it (shrinkDominated and the pruning check use them).
         double radius = metric(candidate.end, parent->state);
-        collectNeighbours(candidate.end, std::max(radius, maxRadius_));
+        collectNeighbours(candidate.end, std::max(radius, tree_->maxRadius()));
         for (const auto &[n, d] : neighbours_)
             if (n->f() < f)
                 radius = std::min(radius, d);
@@ -668,91 +710,8 @@ namespace ompl_dirt
 
     DIRT::Node *DIRT::addChild(Node *parent, Candidate &candidate, double radius)
     {
-        Node *child = storage_->takeNode();
-        child->state = candidate.end;
-        child->control = candidate.control;
-        candidate.end = nullptr;
-        candidate.control = nullptr;
-        child->steps = candidate.steps;
-        child->g = parent->g + candidate.cost;
-        child->h = candidate.h;
-        child->guide = candidate.guide;
-        child->radius = radius;
-        child->parent = parent;
-        child->informedEdge = candidate.informed;
-        parent->children.push_back(child);
-        maxRadius_ = std::max(maxRadius_, radius);
-        shrinkDominated(child);
-        index_->add(child);
-        return child;
-    }
-
-    void DIRT::refreshMaxRadius()
-    {
-        // Every query that uses max_radius looks for regions that could contain a point, so the largest radius of
-        // the active nodes answers the same as the largest ever assigned; regions only shrink, and a new node
-        // raises the bound in addChild(), so between two refreshes it stays an upper bound. Smaller queries,
-        // same answers.
-        double largest = 0.0;
-        for (const Node &n : storage_->nodes)
-            if (n.alive && !n.inactive)
-                largest = std::max(largest, n.radius);
-        maxRadius_ = largest;
-    }
-
-    void DIRT::shrinkDominated(Node *child)
-    {
-        // neighbours_ holds the active nodes within max(radius, max_radius) of the child: every node whose
-        // region could contain the child.
-        const double f = child->f();
-        for (const auto &[n, d] : neighbours_)
-        {
-            if (!n->alive || n->inactive || !(f < n->f()))
-                continue;
-            n->radius = std::min(n->radius, d);
-            if (pruning_ && n->radius + d < child->radius)
-                deactivate(n);
-        }
-    }
-
-    void DIRT::deactivate(Node *node)
-    {
-        node->inactive = true;
-        index_->remove(node);
-        freeUpwards(node);
-    }
-
-    void DIRT::freeUpwards(Node *node)
-    {
-        while (node != nullptr && node->parent != nullptr && node->inactive && node->children.empty() &&
-               !node->onBestPath)
-        {
-            Node *parent = node->parent;
-            auto &siblings = parent->children;
-            siblings.erase(std::find(siblings.begin(), siblings.end(), node));
-            if (greedyNext_ == node)
-                greedyNext_ = nullptr;
-            storage_->release(node);
-            ++stats_.freedNodes;
-            node = parent;
-        }
-    }
-
-    void DIRT::freeSubtree(Node *top)
-    {
-        std::vector<Node *> stack{top};
-        while (!stack.empty())
-        {
-            Node *n = stack.back();
-            stack.pop_back();
-            stack.insert(stack.end(), n->children.begin(), n->children.end());
-            if (!n->inactive)
-                index_->remove(n);
-            if (greedyNext_ == n)
-                greedyNext_ = nullptr;
-            storage_->release(n);
-            ++stats_.freedNodes;
-        }
+        // neighbours_ holds the active nodes within max(radius, max_radius) of the child (dominatedRadius()).
+        return tree_->addChild(parent, candidate, radius, neighbours_, pruning_);
     }
 
     void DIRT::onGoalReached(Node *node)
@@ -760,53 +719,14 @@ namespace ompl_dirt
         double distance = kInfinity;
         if (!pdef_->getGoal()->isSatisfied(node->state, &distance) || !(node->g < bestCost_))
             return;
-
-        Node *previous = bestGoalNode_;
-        for (Node *n = previous; n != nullptr; n = n->parent)
-            n->onBestPath = false;
-        for (Node *n = node; n != nullptr; n = n->parent)
-            n->onBestPath = true;
-        bestGoalNode_ = node;
+        tree_->setBestPath(node);
         bestCost_ = node->g;
         progressBestCost_.store(bestCost_, std::memory_order_relaxed);
-        if (previous != nullptr)
-            freeUpwards(previous);
 
         const double now = stats_.planningTime + ompl::time::seconds(ompl::time::now() - solveStart_);
         stats_.recordSolution(stats_.iterations + 1, now, bestCost_);
         publishPath(node, false, 0.0);
-        branchAndBound();
-    }
-
-    void DIRT::branchAndBound()
-    {
-        std::vector<Node *> overBound;
-        for (Node &n : storage_->nodes)
-            if (n.alive && !n.onBestPath && n.f() > bestCost_ && (n.parent == nullptr || n.parent->f() <= bestCost_ ||
-                                                                  n.parent->onBestPath))
-                overBound.push_back(&n);
-        for (Node *n : overBound)
-        {
-            Node *parent = n->parent;
-            if (parent == nullptr)
-            {
-                // A root is never removed, but one over the bound (another root holds the best path) can lead to
-                // nothing better: its subtree goes and it stops being selectable.
-                for (Node *child : n->children)
-                    freeSubtree(child);
-                n->children.clear();
-                if (!n->inactive)
-                {
-                    n->inactive = true;
-                    index_->remove(n);
-                }
-                continue;
-            }
-            auto &siblings = parent->children;
-            siblings.erase(std::find(siblings.begin(), siblings.end(), n));
-            freeSubtree(n);
-            freeUpwards(parent);
-        }
+        tree_->branchAndBound(bestCost_);
     }
 
     void DIRT::publishPath(Node *node, bool approximate, double goalDistance)
@@ -817,15 +737,16 @@ namespace ompl_dirt
 
     void DIRT::updateNodeCounts()
     {
-        stats_.activeNodes = index_->size();
-        stats_.inactiveNodes = storage_->alive - index_->size();
+        stats_.activeNodes = tree_->activeCount();
+        stats_.inactiveNodes = tree_->aliveCount() - tree_->activeCount();
+        stats_.freedNodes = tree_->freedCount();
     }
 
     ob::PlannerStatus DIRT::solve(const ob::PlannerTerminationCondition &ptc)
     {
         checkValidity();
         solveStart_ = ompl::time::now();
-        if (roots_.empty())
+        if (tree_->roots().empty())
         {
             // Fresh random streams for a fresh tree: a run depends only on the global seed at its start.
             resolveCost();
@@ -840,7 +761,7 @@ namespace ompl_dirt
         // pick up starts added since.
         while (const ob::State *start = pis_.nextStart())
             startTree(start);
-        if (roots_.empty())
+        if (tree_->roots().empty())
         {
             OMPL_ERROR("%s: there is no valid start state", getName().c_str());
             return ob::PlannerStatus::INVALID_START;
@@ -849,15 +770,15 @@ namespace ompl_dirt
         unsigned long long iterationsThisCall = 0;
         while (!ptc && (maxIterations_ == 0 || iterationsThisCall < maxIterations_))
         {
-            if (bestGoalNode_ != nullptr && objective_ && objective_->isSatisfied(ob::Cost(bestCost_)))
+            if (tree_->bestGoal() != nullptr && objective_ && objective_->isSatisfied(ob::Cost(bestCost_)))
                 break;
-            if (bestGoalNode_ != nullptr && refinementShare_ > 0.0 && rng_.uniform01() < refinementShare_)
+            if (tree_->bestGoal() != nullptr && refinementShare_ > 0.0 && rng_.uniform01() < refinementShare_)
                 refineIncumbent();
             else
                 expand(selectNode());
             ++stats_.iterations;
             if (stats_.iterations % kRadiusBoundRefreshPeriod == 0)
-                refreshMaxRadius();
+                tree_->refreshMaxRadius();
             ++iterationsThisCall;
             progressIterations_.store(stats_.iterations, std::memory_order_relaxed);
         }
@@ -865,13 +786,13 @@ namespace ompl_dirt
         updateNodeCounts();
         stats_.peakResidentMemory = std::max(stats_.peakResidentMemory, peakResidentMemoryMiB().value_or(0.0));
 
-        if (bestGoalNode_ != nullptr)
+        if (tree_->bestGoal() != nullptr)
             return ob::PlannerStatus::EXACT_SOLUTION;
         // No exact solution: the node of the tree nearest to the goal, found once here rather than tracked
         // through every pruning step.
         Node *closest = nullptr;
         double closestDistance = kInfinity;
-        for (Node &n : storage_->nodes)
+        for (Node &n : tree_->pool().nodes())
         {
             double d = kInfinity;
             if (n.alive && n.parent != nullptr)
@@ -897,56 +818,39 @@ namespace ompl_dirt
             OMPL_WARN("%s: skipping a start state with a non-finite value", getName().c_str());
             return;
         }
-        Node *root = storage_->takeNode();
-        root->state = storage_->takeState();
-        si_->copyState(root->state, start);
-        root->h = bound_(root->state);
-        root->guide = guide_ ? guide_(root->state) : root->h;
-        roots_.push_back(root);
-        index_->add(root);
+        ob::State *state = tree_->pool().takeState();
+        si_->copyState(state, start);
+        const double h = bound_(state);
+        Node *root = tree_->addRoot(state, h, guide_ ? guide_(state) : h);
         onGoalReached(root);
     }
 
     std::size_t DIRT::treeSize() const
     {
-        std::size_t count = 0;
-        std::vector<const Node *> stack(roots_.begin(), roots_.end());
-        while (!stack.empty())
-        {
-            const Node *n = stack.back();
-            stack.pop_back();
-            ++count;
-            stack.insert(stack.end(), n->children.begin(), n->children.end());
-        }
-        return count;
+        return tree_ ? tree_->reachableSize() : 0;
     }
 
     bool DIRT::bestPathIntact() const
     {
-        if (bestGoalNode_ == nullptr)
-            return true;
-        for (const Node *n = bestGoalNode_; n != nullptr; n = n->parent)
-            if (!n->alive || !n->onBestPath ||
-                (n->parent == nullptr && std::find(roots_.begin(), roots_.end(), n) == roots_.end()))
-                return false;
-        return true;
+        return !tree_ || tree_->bestPathIntact();
     }
 
     void DIRT::getPlannerData(ob::PlannerData &data) const
     {
         ob::Planner::getPlannerData(data);
-        if (roots_.empty())
+        if (!tree_ || tree_->roots().empty())
             return;
-        addTreeToPlannerData(data, *siC_, roots_, bestGoalNode_, [](const Node *n) { return n->inactive; });
+        addTreeToPlannerData(data, *siC_, tree_->roots(), tree_->bestGoal(),
+                             [](const Node *n) { return n->inactive; });
 
         const DirtStatistics &s = stats_;
         s.writeProperties(data.properties);
         const auto put = [&data](const RunProperty &property, const auto &value) {
             setProperty(data.properties, property, value);
         };
-        put(properties::kActiveNodes, index_->size());
-        put(properties::kInactiveNodes, storage_->alive - index_->size());
-        put(properties::kFreedNodes, s.freedNodes);
+        put(properties::kActiveNodes, tree_->activeCount());
+        put(properties::kInactiveNodes, tree_->aliveCount() - tree_->activeCount());
+        put(properties::kFreedNodes, tree_->freedCount());
         put(properties::kManeuverSets, s.maneuverSets);
         put(properties::kInformedRejections, s.informedRejections);
         put(properties::kRefinementMoves, s.refinementMoves);

@@ -1,7 +1,7 @@
 // DIRT's incumbent refinement: iterations after a first solution that change one edge of the best path, re-propagate
 // the rest of its maneuvers and splice a cheaper result into the tree (docs/dirt.md, "Anytime").
 
-#include "DirtNodePool.h"
+#include "dirt/DirtTree.h"
 #include "Infinity.h"
 #include "ompl_dirt/control/StateChecks.h"
 #include "ompl_dirt/planner/DIRT.h"
@@ -35,7 +35,7 @@ namespace ompl_dirt
     {
         ++stats_.refinementMoves;
         bestPath_.clear();
-        for (Node *n = bestGoalNode_; n != nullptr; n = n->parent)
+        for (Node *n = tree_->bestGoal(); n != nullptr; n = n->parent)
             bestPath_.push_back(n);
         std::reverse(bestPath_.begin(), bestPath_.end());
         const std::size_t edges = bestPath_.size() - 1;
@@ -68,7 +68,7 @@ namespace ompl_dirt
             const auto *vectorControls = dynamic_cast<const oc::RealVectorControlSpace *>(siC_->getControlSpace().get());
             if (move == kSaturate && vectorControls == nullptr)
                 return false;
-            RolloutEdge first{storage_->takeControl(), 0, nullptr, 0.0};
+            RolloutEdge first{tree_->pool().takeControl(), 0, nullptr, 0.0};
             rollout_.push_back(first);
             if (move == kShorten)
             {
@@ -104,7 +104,7 @@ namespace ompl_dirt
             return false;  // removing the last edge leaves the path where it was before the goal
         for (std::size_t e = edge + 1; e < bestPath_.size(); ++e)
         {
-            RolloutEdge next{storage_->takeControl(), bestPath_[e]->steps, nullptr, 0.0};
+            RolloutEdge next{tree_->pool().takeControl(), bestPath_[e]->steps, nullptr, 0.0};
             siC_->copyControl(next.control, bestPath_[e]->control);
             rollout_.push_back(next);
         }
@@ -124,7 +124,7 @@ namespace ompl_dirt
         for (std::size_t i = 0; i < rollout_.size(); ++i)
         {
             RolloutEdge &r = rollout_[i];
-            r.end = storage_->takeState();
+            r.end = tree_->pool().takeState();
             // The changed edge keeps its steps; the path's own edges re-join the node they led to.
             const ob::State *target = i < changedEdges ? nullptr : bestPath_[edge + 1 + i - changedEdges]->state;
             const unsigned int limit = target == nullptr ? r.steps : std::max(minSteps, std::min(maxSteps, 2 * r.steps));
@@ -169,7 +169,7 @@ namespace ompl_dirt
             {
                 // The rest of the path is not needed: give its controls back now.
                 for (std::size_t j = i + 1; j < rollout_.size(); ++j)
-                    storage_->give(rollout_[j].control);
+                    tree_->pool().give(rollout_[j].control);
                 rollout_.resize(i + 1);
                 return g < bestCost_;
             }
@@ -207,8 +207,8 @@ namespace ompl_dirt
     {
         for (RolloutEdge &r : rollout_)
         {
-            storage_->give(r.control);
-            storage_->give(r.end);
+            tree_->pool().give(r.control);
+            tree_->pool().give(r.end);
         }
         rollout_.clear();
     }

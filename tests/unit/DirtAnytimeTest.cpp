@@ -26,6 +26,7 @@ namespace
         double refinementShare = 0.0;
         bool boundedCandidates = false;
         bool fOrderedBlossoms = false;
+        double stateCostSelection = 0.0;
     };
 
     /// A treaded problem with DIRT, seeded, with the given anytime mechanisms, after `calls` solve() calls of
@@ -43,6 +44,7 @@ namespace
             dirt->setRefinementShare(settings.refinementShare);
             dirt->setBoundedCandidates(settings.boundedCandidates);
             dirt->setFOrderedBlossoms(settings.fOrderedBlossoms);
+            dirt->setStateCostSelection(settings.stateCostSelection);
             problem->setup().setPlanner(dirt);
             problem->setup().setup();
             for (int call = 0; call < calls; ++call)
@@ -143,6 +145,18 @@ TEST(DirtAnytime, FOrderedBlossomsKeepTheFirstSolution)
     expectConsistentSolution(ordered);
 }
 
+TEST(DirtAnytime, StateCostSelectionKeepsTheFirstSolutionAndTheBestPath)
+{
+    AnytimeRun stateCost("Explore", 8, {0.0, false, false, 0.5}, 3000, 3);
+    AnytimeRun regions("Explore", 8, {0.0, false, false, 0.0}, 3000, 3);
+    EXPECT_EQ(stateCost.stats().firstSolutionIteration, regions.stats().firstSolutionIteration);
+    EXPECT_EQ(stateCost.stats().firstSolutionCost, regions.stats().firstSolutionCost);
+    EXPECT_NE(stateCost.stats().randomEdges.accepted, regions.stats().randomEdges.accepted)
+        << "the selection changed nothing";
+    expectConsistentSolution(stateCost);
+    expectConsistentTree(stateCost);
+}
+
 TEST(DirtAnytime, ParametersAreDeclaredAndChecked)
 {
     TreadedVehicleProblem problem(defaultWorld("Greedy"));
@@ -156,4 +170,7 @@ TEST(DirtAnytime, ParametersAreDeclaredAndChecked)
     EXPECT_THROW(dirt->setRefinementShare(1.5), ompl::Exception);
     EXPECT_THROW(dirt->setRefinementShare(std::nan("")), ompl::Exception);
     EXPECT_THROW(dirt->params().setParam("refinement_share", "-0.1"), ompl::Exception);
+    EXPECT_TRUE(dirt->params().setParam("state_cost_selection", "0.3"));
+    EXPECT_DOUBLE_EQ(dirt->getStateCostSelection(), 0.3);
+    EXPECT_THROW(dirt->setStateCostSelection(2.0), ompl::Exception);
 }

@@ -23,6 +23,13 @@
 
 namespace ompl_dirt
 {
+    namespace dirt
+    {
+        struct Node;
+        struct Candidate;
+        class Tree;
+    }  // namespace dirt
+
     /// Called for every node DIRT gives a maneuver set: its state, and the set (controls and steps).
     /// The pointers are valid during the call only.
     using ManeuverSetObserver = std::function<void(const ompl::base::State *, const std::vector<Maneuver> &)>;
@@ -171,6 +178,15 @@ namespace ompl_dirt
         {
             return goalTruncation_;
         }
+        /// Anytime: once a solution exists, the probability that a selection is made in state x cost space (AO-x):
+        /// a cost level is drawn between the target's least cost-to-come and c* - h(target), and the node within
+        /// max_radius of the target with the least d + max(0, g - level) is expanded (regions play no part in it).
+        /// In [0, 1]; default 0. Below 1 the region selection keeps its share. Tried before cheapest_selection.
+        void setStateCostSelection(double probability);
+        double getStateCostSelection() const
+        {
+            return stateCostSelection_;
+        }
         static constexpr unsigned int informedSamplingAttempts()
         {
             return 100;
@@ -266,11 +282,11 @@ namespace ompl_dirt
         }
 
     private:
-        struct Node;
-        struct Candidate;
-        struct Storage;
+        using Node = dirt::Node;
+        using Candidate = dirt::Candidate;
 
         Node *selectNode();
+        Node *selectByStateAndCost(const ompl::base::State *target);
         void sampleTarget(ompl::base::State *target);
         void giveManeuverSet(Node *node);
         bool expand(Node *node);
@@ -283,13 +299,7 @@ namespace ompl_dirt
         void spliceRollout(Node *from);
         void dropRollout();
         Node *addChild(Node *parent, Candidate &candidate, double radius);
-        void shrinkDominated(Node *child);
-        void refreshMaxRadius();
-        void deactivate(Node *node);
-        void freeUpwards(Node *node);
-        void freeSubtree(Node *node);
         void onGoalReached(Node *node);
-        void branchAndBound();
         void publishPath(Node *node, bool approximate, double goalDistance);
         void collectNeighbours(const ompl::base::State *state, double radius);
         double metric(const ompl::base::State *a, const ompl::base::State *b) const;
@@ -313,6 +323,7 @@ namespace ompl_dirt
         bool informedSampling_ = true;
         double cheapestSelection_ = 0.5;
         double refinementShare_ = 0.0;
+        double stateCostSelection_ = 0.0;
         bool boundedCandidates_ = false;
         bool fOrderedBlossoms_ = false;
         bool goalTruncation_ = true;
@@ -333,18 +344,14 @@ namespace ompl_dirt
         ManeuverSamplerPtr maneuverSampler_;
         ManeuverSetObserver observer_;
 
-        std::unique_ptr<Storage> storage_;
-        std::unique_ptr<StateIndex<Node>> index_;
+        std::unique_ptr<dirt::Tree> tree_;  ///< nodes, pool, index, best path (planner/dirt/DirtTree.h)
         ompl::base::StateSamplerPtr stateSampler_;
         ompl::RNG rng_;
 
-        ompl::base::State *scratch_ = nullptr;  ///< work state of the collision check (owned by storage_)
-        ompl::base::State *costScratch_ = nullptr;  ///< work state of stepwise objective costs (owned by storage_)
-        std::vector<Node *> roots_;  ///< one per start state
+        ompl::base::State *scratch_ = nullptr;  ///< work state of the collision check (owned by tree_'s pool)
+        ompl::base::State *costScratch_ = nullptr;  ///< work state of stepwise objective costs (owned by tree_'s pool)
         Node *greedyNext_ = nullptr;
-        Node *bestGoalNode_ = nullptr;
         double bestCost_;
-        double maxRadius_ = 0.0;  ///< at least the largest region radius of the active nodes
         ompl::time::point solveStart_;
         DirtStatistics stats_;
         /// Copies of the best cost and the iteration count for progress properties, which OMPL's benchmark reads
