@@ -1,7 +1,8 @@
 // ompl_dirt_conformance: DIRT, added with nothing but ss.setPlanner(make_shared<DIRT>(si)), against OMPL's control
 // RRT and KPIECE1 on the control problems of demos/ompl_style, written like OMPL's demos. Each planner gets the
 // same iteration budget per run and stops at its first exact solution; the table gives how many runs found one, and
-// the median iterations and planning time to it. Run with --help for the flags.
+// the median iterations and planning time to it. A second table gives DIRT against OMPL's SST, both optimising each
+// problem's path-length objective for the same wall time. Run with --help for the flags.
 
 #include <ompl/control/planners/kpiece/KPIECE1.h>
 #include <ompl/control/planners/rrt/RRT.h>
@@ -90,7 +91,8 @@ namespace
         {
             std::cout << "Usage: " << kProgram << " [options]\n\n"
                       << "Runs DIRT (defaults only), OMPL's RRT and KPIECE1 on the OMPL-style control problems to\n"
-                      << "their first exact solution within an iteration budget; run k is seeded with k + 1.\n\n"
+                      << "their first exact solution within an iteration budget, then DIRT and OMPL's SST for the\n"
+                      << "same wall time with each problem's path-length objective; run k is seeded with k + 1.\n\n"
                       << conformance_tool::optionsDescription();
             return cli::kExitOk;
         }

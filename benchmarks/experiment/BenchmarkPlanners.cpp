@@ -117,7 +117,7 @@ namespace ompl_dirt::benchmark
             // speed). The mechanisms that are off by default (refinement_share, bounded_candidates,
             // f_ordered_blossoms) stay off.
             {"classic",
-             {{"dirt", "cheapest_selection", "0"},
+             {{"dirt", "state_cost_selection", "0"},
               {"dirt", "informed_sampling", "0"},
               {"dirt", "goal_truncation", "0"},
               {"dirt", "wavefront_heuristic", "0"},
@@ -129,7 +129,7 @@ namespace ompl_dirt::benchmark
             // pruning exemption for edges that improve the solution, and a weaker heuristic (the distance to the goal
             // disc at 1 m/s instead of over the top speed, 0.7 m/s).
             {"parity",
-             {{"dirt", "cheapest_selection", "0"},
+             {{"dirt", "state_cost_selection", "0"},
               {"dirt", "informed_sampling", "0"},
               {"dirt", "goal_truncation", "0"},
               {"dirt", "goal_pruning_exemption", "0"}},

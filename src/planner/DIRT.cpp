@@ -138,6 +138,12 @@ namespace ompl_dirt
         clear();
     }
 
+    void DIRT::setDominanceClass(DominanceClassFn dominanceClass)
+    {
+        dominanceClass_ = std::move(dominanceClass);
+        clear();
+    }
+
     void DIRT::setRegionMetric(RegionMetricFn metric)
     {
         regionMetric_ = std::move(metric);
@@ -612,7 +618,8 @@ namespace ompl_dirt
         }
         const double g = node->g + candidate.cost;
         const double f = g + candidate.h;
-        // b. radius: shrunk by every neighbour that dominates the new node
+        // b. radius: shrunk by every neighbour of its dominance class that dominates the new node
+        candidate.dominanceClass = dominanceClass_ ? dominanceClass_(candidate.end) : 0;
         const double radius = dominatedRadius(node, candidate, f);
         // c. pruning: a dominating region swallows the new one. An edge that would improve the best solution
         // is exempt: its end state is in the goal, so no region can offer a better way to finish there.
@@ -620,7 +627,7 @@ namespace ompl_dirt
             goalPruningExemption_ && g < bestCost_ && pdef_->getGoal()->isSatisfied(candidate.end);
         if (pruning_ && !improvesSolution)
             for (const auto &[n, d] : neighbours_)
-                if (n->f() < f && radius + d < n->radius)
+                if (n->dominanceClass == candidate.dominanceClass && n->f() < f && radius + d < n->radius)
                 {
                     ++outcome.pruned;
                     return false;
@@ -703,7 +710,7 @@ namespace ompl_dirt
         double radius = metric(candidate.end, parent->state);
         collectNeighbours(candidate.end, std::max(radius, tree_->maxRadius()));
         for (const auto &[n, d] : neighbours_)
-            if (n->f() < f)
+            if (n->dominanceClass == candidate.dominanceClass && n->f() < f)
                 radius = std::min(radius, d);
         return radius;
     }
@@ -821,7 +828,8 @@ namespace ompl_dirt
         ob::State *state = tree_->pool().takeState();
         si_->copyState(state, start);
         const double h = bound_(state);
-        Node *root = tree_->addRoot(state, h, guide_ ? guide_(state) : h);
+        Node *root =
+            tree_->addRoot(state, h, guide_ ? guide_(state) : h, dominanceClass_ ? dominanceClass_(state) : 0);
         onGoalReached(root);
     }
 

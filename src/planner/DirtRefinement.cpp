@@ -195,6 +195,7 @@ namespace ompl_dirt
             c.h = bound_(r.end);
             c.guide = guide_ ? guide_(r.end) : c.h;
             c.usable = true;
+            c.dominanceClass = dominanceClass_ ? dominanceClass_(r.end) : 0;
             const double radius = dominatedRadius(parent, c, parent->g + c.cost + c.h);
             parent = addChild(parent, c, radius);
             ++stats_.refinementEdges;

@@ -97,6 +97,62 @@ namespace ompl_dirt
                 return std::isfinite(least) ? least : 0.0;
             });
         }
+
+        /// Dominance within sectors of the direction the vehicle moves in (its heading, turned by pi when the forward
+        /// speed is negative); 0 sectors: one class.
+        void installMotionSectors(DIRT &dirt, const TreadedVehicleProblem &problem, unsigned int sectors)
+        {
+            if (sectors == 0)
+            {
+                dirt.setDominanceClass(nullptr);
+                return;
+            }
+            const TreadedVehicleParameters vehicle = problem.options().vehicle;
+            dirt.setDominanceClass([vehicle, sectors](const ompl::base::State *s) {
+                const TreadedState t = TreadedStateSpace::read(s);
+                const double forward =
+                    (t.vRight * vehicle.icrLeft - t.vLeft * vehicle.icrRight) / (vehicle.icrLeft - vehicle.icrRight);
+                const double twoPi = 2.0 * M_PI;
+                double direction = std::fmod(t.theta + (forward < 0.0 ? M_PI : 0.0), twoPi);
+                if (direction < 0.0)
+                    direction += twoPi;
+                if (!std::isfinite(direction))
+                    return 0;
+                return static_cast<int>(std::min<double>(sectors - 1, std::floor(direction / (twoPi / sectors))));
+            });
+        }
+
+        /// The time bounds of `timeBounds` as DIRT's heuristic, and the parameters of the treaded vehicle's DIRT that
+        /// switch them and the motion sectors (so that --param and configuration files reach them).
+        void installTreadedParameters(DIRT &dirt, const TreadedVehicleProblem &problem,
+                                      const TimeBoundOptions &timeBounds)
+        {
+            auto chosen = std::make_shared<TimeBoundOptions>(timeBounds);
+            installTimeBounds(dirt, problem, *chosen);
+            const auto declareSwitch = [&dirt, &problem, chosen](const char *name, bool TimeBoundOptions::*field) {
+                dirt.params().declareParam<bool>(
+                    name,
+                    [&dirt, &problem, chosen, field](bool on) {
+                        (*chosen).*field = on;
+                        installTimeBounds(dirt, problem, *chosen);
+                    },
+                    [chosen, field] { return (*chosen).*field; });
+                dirt.params()[name].setRangeSuggestion("0,1");
+            };
+            declareSwitch("wavefront_heuristic", &TimeBoundOptions::wavefront);
+            declareSwitch("acceleration_heuristic", &TimeBoundOptions::acceleration);
+            auto sectors = std::make_shared<unsigned int>(0);
+            dirt.params().declareParam<unsigned int>(
+                "motion_sectors",
+                [&dirt, &problem, sectors](unsigned int n) {
+                    if (n > 64)
+                        throw ompl::Exception("motion_sectors must be at most 64");
+                    *sectors = n;
+                    installMotionSectors(dirt, problem, n);
+                },
+                [sectors] { return *sectors; });
+            dirt.params()["motion_sectors"].setRangeSuggestion("0:1:16");
+        }
     }  // namespace
 
     void configureDirt(DIRT &dirt, const TreadedVehicleProblem &problem, const LearnedModels &models,
@@ -119,27 +175,7 @@ namespace ompl_dirt
             });
         }
         else
-        {
-            // The bounds, and the DIRT parameters that switch them (so --param and configuration files reach them).
-            auto chosen = std::make_shared<TimeBoundOptions>(options.timeBounds);
-            installTimeBounds(dirt, problem, *chosen);
-            dirt.params().declareParam<bool>(
-                "wavefront_heuristic",
-                [&dirt, &problem, chosen](bool on) {
-                    chosen->wavefront = on;
-                    installTimeBounds(dirt, problem, *chosen);
-                },
-                [chosen] { return chosen->wavefront; });
-            dirt.params().declareParam<bool>(
-                "acceleration_heuristic",
-                [&dirt, &problem, chosen](bool on) {
-                    chosen->acceleration = on;
-                    installTimeBounds(dirt, problem, *chosen);
-                },
-                [chosen] { return chosen->acceleration; });
-            for (const char *name : {"wavefront_heuristic", "acceleration_heuristic"})
-                dirt.params()[name].setRangeSuggestion("0,1");
-        }
+            installTreadedParameters(dirt, problem, options.timeBounds);
         dirt.setManeuverSamplerRegistry(treadedSamplerRegistry(problem, models));
     }
 

@@ -439,7 +439,7 @@ if(CMAKE_SCRIPT_MODE_FILE)
             message(FATAL_ERROR "no single log ${log_file}\n${step_report}")
         endif()
         file(READ "${log_file}" log)
-        string(CONCAT parity "DIRT-Random\\[cheapest_selection=0,informed_sampling=0,goal_truncation=0,"
+        string(CONCAT parity "DIRT-Random\\[state_cost_selection=0,informed_sampling=0,goal_truncation=0,"
                              "goal_pruning_exemption=0,heuristic_speed=1\\]")
         foreach(name "DIRT-Random" "${parity}" "SST" "SST-OMPL" "RRT")
             expect_match("${log}" "\ncontrol_${name}\n[0-9]+ common properties\n" "planner ${name}")
@@ -654,7 +654,7 @@ ompl_dirt_benchmark_usage_test(time_budget_not_positive ompl_dirt_benchmark "--t
 ompl_dirt_benchmark_usage_test(unknown_config ompl_dirt_benchmark "--dirt-config: unknown configuration 'fast'"
                                ARGS --dirt-config default,fast)
 ompl_dirt_benchmark_usage_test(config_same_planner ompl_dirt_benchmark "make two DIRT configurations the same planner"
-                               ARGS --dirt-config default,classic --param dirt.cheapest_selection=0
+                               ARGS --dirt-config default,classic --param dirt.state_cost_selection=0
                                     --param dirt.informed_sampling=0 --param dirt.goal_truncation=0
                                     --param dirt.wavefront_heuristic=0 --param dirt.acceleration_heuristic=0)
 # Malformed configuration files (tests/cli/data/configs): one line naming the file, the line and the key.

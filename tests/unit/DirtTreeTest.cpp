@@ -43,9 +43,11 @@ namespace
 
         /// A child of `parent` at (x, y) with edge cost `cost`, heuristic `h` and region `radius`, added as DIRT adds
         /// one: with the active nodes within max(radius, max_radius) of it as neighbours.
-        Node *child(Node *parent, double x, double y, double cost, double h, double radius, bool pruning = true)
+        Node *child(Node *parent, double x, double y, double cost, double h, double radius, bool pruning = true,
+                    int dominanceClass = 0)
         {
             Candidate c;
+            c.dominanceClass = dominanceClass;
             c.end = at(x, y);
             c.control = tree_->pool().takeControl();
             c.steps = 1;
@@ -89,6 +91,21 @@ TEST_F(DirtTreeTest, AChildShrinksTheRegionsItDominatesAndSwallowedLeavesAreFree
     EXPECT_EQ(tree_->activeCount(), 3u);  // a is inactive
     EXPECT_EQ(tree_->reachableSize(), 4u);
     EXPECT_EQ(root->children.size(), 2u);
+}
+
+TEST_F(DirtTreeTest, NodesDominateOnlyTheirOwnDominanceClass)
+{
+    Node *root = tree_->addRoot(at(0, 0), 10.0, 10.0);
+    Node *a = child(root, 2, 0, 2.0, 8.0, 2.0, true, 1);
+    // b would swallow a, but it is of another class: a keeps its region and stays active.
+    Node *b = child(a, 2.5, 0, 1.0, 3.0, 1.5, true, 2);
+    EXPECT_EQ(b->dominanceClass, 2);
+    EXPECT_DOUBLE_EQ(a->radius, 2.0);
+    EXPECT_FALSE(a->inactive);
+    // c, of a's class, does.
+    child(a, 2.4, 0, 1.0, 3.0, 1.5, true, 1);
+    EXPECT_DOUBLE_EQ(a->radius, 0.4);
+    EXPECT_TRUE(a->inactive);
 }
 
 TEST_F(DirtTreeTest, WithoutPruningRegionsShrinkButNothingIsDeactivated)

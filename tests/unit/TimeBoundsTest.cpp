@@ -176,6 +176,11 @@ TEST(TimeBounds, AreDirtParametersOfTheTreadedProblem)
     EXPECT_EQ(dirt->params()["wavefront_heuristic"].getValue(), "0");
     EXPECT_TRUE(dirt->params().setParam("acceleration_heuristic", "false"));
     EXPECT_EQ(dirt->params()["acceleration_heuristic"].getValue(), "0");
+    // Dominance by the direction of motion, in sectors (0: off).
+    EXPECT_EQ(dirt->params()["motion_sectors"].getValue(), "0");
+    EXPECT_TRUE(dirt->params().setParam("motion_sectors", "8"));
+    EXPECT_EQ(dirt->params()["motion_sectors"].getValue(), "8");
+    EXPECT_THROW(dirt->params().setParam("motion_sectors", "100"), ompl::Exception);
     // The research implementation's heuristic speed replaces the bounds: no switches then.
     DirtProblemOptions parity;
     parity.heuristicSpeed = 1.0;

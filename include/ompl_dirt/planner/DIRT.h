@@ -30,6 +30,9 @@ namespace ompl_dirt
         class Tree;
     }  // namespace dirt
 
+    /// A class of states (an integer): DIRT's nodes dominate only nodes of their own class.
+    using DominanceClassFn = std::function<int(const ompl::base::State *)>;
+
     /// Called for every node DIRT gives a maneuver set: its state, and the set (controls and steps).
     /// The pointers are valid during the call only.
     using ManeuverSetObserver = std::function<void(const ompl::base::State *, const std::vector<Maneuver> &)>;
@@ -127,8 +130,9 @@ namespace ompl_dirt
         }
         /// Anytime: once a solution exists, the probability that a selection takes, among the nodes whose regions
         /// contain x_rand, the one with the least cost-to-come instead of a uniformly random one (SST's "best
-        /// near" rule applied to DIRT's regions). In [0, 1]; default 0.5. Below 1, every node that a uniform
-        /// pick could select keeps a positive probability, so asymptotic optimality is kept. See docs/dirt.md.
+        /// near" rule applied to DIRT's regions). In [0, 1]; default 0 (state_cost_selection took its place). Below
+        /// 1, every node that a uniform pick could select keeps a positive probability, so asymptotic optimality is
+        /// kept. See docs/dirt.md.
         void setCheapestSelection(double probability);
         double getCheapestSelection() const
         {
@@ -181,7 +185,7 @@ namespace ompl_dirt
         /// Anytime: once a solution exists, the probability that a selection is made in state x cost space (AO-x):
         /// a cost level is drawn between the target's least cost-to-come and c* - h(target), and the node within
         /// max_radius of the target with the least d + max(0, g - level) is expanded (regions play no part in it).
-        /// In [0, 1]; default 0. Below 1 the region selection keeps its share. Tried before cheapest_selection.
+        /// In [0, 1]; default 0.5. Below 1 the region selection keeps its share. Tried before cheapest_selection.
         void setStateCostSelection(double probability);
         double getStateCostSelection() const
         {
@@ -224,6 +228,11 @@ namespace ompl_dirt
         /// A state whose estimate is NaN is unusable and never enters the tree; +infinity orders a state last, and
         /// once a solution exists branch and bound removes it.
         void setHeuristic(HeuristicFn heuristic);
+        /// Dominance only within a class of states (e.g. the direction the vehicle moves in, in sectors): a node's
+        /// region is shrunk, and the node deactivated or a candidate pruned, only by nodes of the same class, so that
+        /// a branch cannot shadow another that leaves the same place in another direction. Selection is unchanged.
+        /// Fewer dominance relations keep asymptotic optimality. Empty (default): one class. Clears the planner.
+        void setDominanceClass(DominanceClassFn dominanceClass);
         /// Region metric on states. Default: the state space distance, indexed by OMPL's GNAT.
         void setRegionMetric(RegionMetricFn metric);
         /// Region metric = Euclidean distance of a planar projection, indexed by a grid with cells of
@@ -321,9 +330,9 @@ namespace ompl_dirt
         bool optimizeObjective_ = true;
         bool optimizeObjectiveChosen_ = false;  ///< set by setOptimizeObjective (else the default applies)
         bool informedSampling_ = true;
-        double cheapestSelection_ = 0.5;
+        double cheapestSelection_ = 0.0;
         double refinementShare_ = 0.0;
-        double stateCostSelection_ = 0.0;
+        double stateCostSelection_ = 0.5;
         bool boundedCandidates_ = false;
         bool fOrderedBlossoms_ = false;
         bool goalTruncation_ = true;
@@ -336,6 +345,7 @@ namespace ompl_dirt
         std::string costDescription_ = "duration";
         std::vector<ompl::base::StateSpace::ValueLocation> valueLocations_;  ///< every real of a state
         RegionMetricFn regionMetric_;
+        DominanceClassFn dominanceClass_;
         PlanarProjectionFn projection_;
         double cellSize_ = 2.0;
         ManeuverSamplerAllocator samplerAllocator_;

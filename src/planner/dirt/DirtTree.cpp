@@ -79,6 +79,7 @@ namespace ompl_dirt::dirt
         n->control = nullptr;
         n->steps = 0;
         n->g = n->h = n->guide = n->radius = n->px = n->py = 0;
+        n->dominanceClass = 0;
         n->parent = nullptr;
         n->blossomUsed = n->inactive = n->onBestPath = n->informedEdge = false;
         n->alive = true;
@@ -107,10 +108,11 @@ namespace ompl_dirt::dirt
     {
     }
 
-    Node *Tree::addRoot(ob::State *state, double h, double guide)
+    Node *Tree::addRoot(ob::State *state, double h, double guide, int dominanceClass)
     {
         Node *root = pool_.takeNode();
         root->state = state;
+        root->dominanceClass = dominanceClass;
         root->h = h;
         root->guide = guide;
         roots_.push_back(root);
@@ -132,13 +134,14 @@ namespace ompl_dirt::dirt
         child->radius = radius;
         child->parent = parent;
         child->informedEdge = candidate.informed;
+        child->dominanceClass = candidate.dominanceClass;
         parent->children.push_back(child);
         maxRadius_ = std::max(maxRadius_, radius);
         // `neighbours` holds every active node whose region could contain the child.
         const double f = child->f();
         for (const auto &[n, d] : neighbours)
         {
-            if (!n->alive || n->inactive || !(f < n->f()))
+            if (!n->alive || n->inactive || n->dominanceClass != child->dominanceClass || !(f < n->f()))
                 continue;
             n->radius = std::min(n->radius, d);
             if (pruning && n->radius + d < child->radius)

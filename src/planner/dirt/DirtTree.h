@@ -31,6 +31,7 @@ namespace ompl_dirt::dirt
         double guide = 0;     ///< ordering heuristic of the end state (infinite when not usable)
         bool usable = false;  ///< end state finite and within the space's bounds
         bool informed = false;
+        int dominanceClass = 0;  ///< nodes dominate only nodes of their own class
     };
 
     struct Node
@@ -40,6 +41,7 @@ namespace ompl_dirt::dirt
         unsigned int steps = 0;
         double g = 0, h = 0, guide = 0, radius = 0;
         double px = 0, py = 0;  ///< planar projection, when the planar index is used
+        int dominanceClass = 0;  ///< dominates, and is dominated by, only nodes of the same class
         Node *parent = nullptr;
         std::vector<Node *> children;
         std::vector<Candidate> pending;  ///< untried maneuvers, best first last
@@ -141,11 +143,12 @@ namespace ompl_dirt::dirt
         }
 
         /// A new root at `state` (taken from the pool; the tree keeps it), active.
-        Node *addRoot(ompl::base::State *state, double h, double guide);
+        Node *addRoot(ompl::base::State *state, double h, double guide, int dominanceClass = 0);
         /// Adds `candidate` (its state and control move into the node) as a child of `parent` with region `radius`.
         /// `neighbours` holds the active nodes within max(radius, maxRadius()) of its end state, with their
-        /// distances: every one the child dominates shrinks its region to that distance, and with `pruning` becomes
-        /// inactive when the child's region swallows it (freed when it is an inactive leaf off the best path).
+        /// distances: every one of its dominance class that the child dominates shrinks its region to that distance,
+        /// and with `pruning` becomes inactive when the child's region swallows it (freed when it is an inactive leaf
+        /// off the best path).
         Node *addChild(Node *parent, Candidate &candidate, double radius, const Neighbours &neighbours, bool pruning);
         /// Makes the path from the root to `goal` the best path, and frees what of the previous one is no longer held.
         void setBestPath(Node *goal);
