@@ -331,15 +331,18 @@ namespace ompl_dirt
             candidate.usable = usable(candidate.end);
             if (candidate.usable)
                 cost = objective_->combineCosts(cost, objective_->motionCost(from, candidate.end));
-            for (unsigned int i = 1; candidate.usable && i < candidate.steps && !endsInGoal(i, candidate.end); ++i)
+            for (unsigned int i = 1; candidate.usable && i < candidate.steps; ++i)
             {
+                if (endsInGoal(i, candidate.end))
+                {
+                    candidate.steps = i;  // the maneuver entered the goal after i steps: it ends there
+                    break;
+                }
                 si_->copyState(costScratch_, candidate.end);
                 propagator->propagate(costScratch_, candidate.control, dt, candidate.end);
                 candidate.usable = usable(candidate.end);
                 if (candidate.usable)
                     cost = objective_->combineCosts(cost, objective_->motionCost(costScratch_, candidate.end));
-                if (candidate.usable && endsInGoal(i + 1, candidate.end))
-                    candidate.steps = i + 1;
             }
             candidate.cost = cost.value();
         }
@@ -368,6 +371,11 @@ namespace ompl_dirt
             candidate.usable = false;
             candidate.h = candidate.guide = kInfinity;
         }
+    }
+
+    int DIRT::dominanceClassOf(const ob::State *state) const
+    {
+        return dominanceClass_ ? dominanceClass_(state) : 0;
     }
 
     bool DIRT::endsInGoal(unsigned int step, const ob::State *state) const
@@ -619,7 +627,7 @@ namespace ompl_dirt
         const double g = node->g + candidate.cost;
         const double f = g + candidate.h;
         // b. radius: shrunk by every neighbour of its dominance class that dominates the new node
-        candidate.dominanceClass = dominanceClass_ ? dominanceClass_(candidate.end) : 0;
+        candidate.dominanceClass = dominanceClassOf(candidate.end);
         const double radius = dominatedRadius(node, candidate, f);
         // c. pruning: a dominating region swallows the new one. An edge that would improve the best solution
         // is exempt: its end state is in the goal, so no region can offer a better way to finish there.
@@ -700,7 +708,8 @@ namespace ompl_dirt
             return 0;
         if (steps <= room)
             return steps;
-        return minSteps + static_cast<unsigned int>(rng_.uniformInt(0, static_cast<int>(room) - static_cast<int>(minSteps)));
+        return minSteps +
+               static_cast<unsigned int>(rng_.uniformInt(0, static_cast<int>(room) - static_cast<int>(minSteps)));
     }
 
     double DIRT::dominatedRadius(const Node *parent, const Candidate &candidate, double f)
@@ -828,8 +837,7 @@ namespace ompl_dirt
         ob::State *state = tree_->pool().takeState();
         si_->copyState(state, start);
         const double h = bound_(state);
-        Node *root =
-            tree_->addRoot(state, h, guide_ ? guide_(state) : h, dominanceClass_ ? dominanceClass_(state) : 0);
+        Node *root = tree_->addRoot(state, h, guide_ ? guide_(state) : h, dominanceClassOf(state));
         onGoalReached(root);
     }
 

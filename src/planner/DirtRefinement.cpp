@@ -127,7 +127,8 @@ namespace ompl_dirt
             r.end = tree_->pool().takeState();
             // The changed edge keeps its steps; the path's own edges re-join the node they led to.
             const ob::State *target = i < changedEdges ? nullptr : bestPath_[edge + 1 + i - changedEdges]->state;
-            const unsigned int limit = target == nullptr ? r.steps : std::max(minSteps, std::min(maxSteps, 2 * r.steps));
+            const unsigned int limit =
+                target == nullptr ? r.steps : std::max(minSteps, std::min(maxSteps, 2 * r.steps));
             ob::Cost cost = objective_ ? objective_->identityCost() : ob::Cost(0.0), endCost = cost;
             double nearest = kInfinity;
             unsigned int endStep = 0;
@@ -195,7 +196,7 @@ namespace ompl_dirt
             c.h = bound_(r.end);
             c.guide = guide_ ? guide_(r.end) : c.h;
             c.usable = true;
-            c.dominanceClass = dominanceClass_ ? dominanceClass_(r.end) : 0;
+            c.dominanceClass = dominanceClassOf(r.end);
             const double radius = dominatedRadius(parent, c, parent->g + c.cost + c.h);
             parent = addChild(parent, c, radius);
             ++stats_.refinementEdges;

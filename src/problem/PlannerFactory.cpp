@@ -110,8 +110,7 @@ namespace ompl_dirt
             const TreadedVehicleParameters vehicle = problem.options().vehicle;
             dirt.setDominanceClass([vehicle, sectors](const ompl::base::State *s) {
                 const TreadedState t = TreadedStateSpace::read(s);
-                const double forward =
-                    (t.vRight * vehicle.icrLeft - t.vLeft * vehicle.icrRight) / (vehicle.icrLeft - vehicle.icrRight);
+                const double forward = bodyVelocity(vehicle, t.vLeft, t.vRight).forward;
                 const double twoPi = 2.0 * M_PI;
                 double direction = std::fmod(t.theta + (forward < 0.0 ? M_PI : 0.0), twoPi);
                 if (direction < 0.0)

@@ -25,8 +25,7 @@ namespace ompl_dirt
         // v_x = (v_r y_l - v_l y_r) / (y_l - y_r): a convex combination of the tread speeds (y_l > 0 > y_r), so it
         // changes at most as fast as the treads do.
         const TreadedState t = TreadedStateSpace::read(state);
-        const TreadedVehicleParameters &v = problem_.options().vehicle;
-        return (t.vRight * v.icrLeft - t.vLeft * v.icrRight) / (v.icrLeft - v.icrRight);
+        return bodyVelocity(problem_.options().vehicle, t.vLeft, t.vRight).forward;
     }
 
     double TreadedTimeBounds::timeFor(double distance, double speed) const

@@ -315,6 +315,7 @@ namespace ompl_dirt
         void propagateCandidate(const ompl::base::State *from, Candidate &candidate);
         void propagateToGoal(const ompl::base::State *from, Candidate &candidate);
         bool endsInGoal(unsigned int step, const ompl::base::State *state) const;
+        int dominanceClassOf(const ompl::base::State *state) const;
         bool usable(const ompl::base::State *state) const;
         void startTree(const ompl::base::State *start);
         void resolveCost();
