@@ -17,7 +17,7 @@
 #include "ConformanceCommandLine.h"
 #include "OmplStyleProblems.h"
 #include "common/CommandLineSupport.h"
-#include "ompl_dirt/planner/DIRT.h"
+#include "ompl_dirt/planner/dirt/DIRT.h"
 
 namespace ob = ompl::base;
 namespace oc = ompl::control;

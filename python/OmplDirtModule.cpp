@@ -12,7 +12,7 @@
 #include "common/ProblemArguments.h"
 #include "ompl_dirt/learning/Dataset.h"
 #include "ompl_dirt/learning/ModelFile.h"
-#include "ompl_dirt/planner/DIRT.h"
+#include "ompl_dirt/planner/dirt/DIRT.h"
 #include "ompl_dirt/problem/Seeding.h"
 #include "ompl_dirt/problem/TreadedPlanners.h"
 #include "ompl_dirt/world/RandomWorldGenerator.h"

@@ -2,8 +2,8 @@
 
 #include "common/CommandLineSupport.h"
 #include "common/ProblemArguments.h"
-#include "ompl_dirt/planner/DurationSST.h"
-#include "ompl_dirt/planner/SSTWithProgress.h"
+#include "ompl_dirt/planner/sst/DurationSST.h"
+#include "ompl_dirt/planner/sst/SSTWithProgress.h"
 
 #include <ompl/control/planners/rrt/RRT.h>
 

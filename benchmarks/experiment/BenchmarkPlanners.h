@@ -6,7 +6,7 @@
 
 #include "common/PlannerParameters.h"
 #include "experiment/BenchmarkOptions.h"
-#include "ompl_dirt/planner/DIRT.h"
+#include "ompl_dirt/planner/dirt/DIRT.h"
 #include "ompl_dirt/problem/CountingStatePropagator.h"
 #include "ompl_dirt/problem/PlannerFactory.h"
 #include "ompl_dirt/problem/TreadedVehicleProblem.h"

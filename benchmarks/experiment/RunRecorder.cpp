@@ -2,7 +2,7 @@
 
 #include "common/CommandLineSupport.h"
 #include "experiment/BenchmarkPlanners.h"
-#include "ompl_dirt/planner/DIRT.h"
+#include "ompl_dirt/planner/dirt/DIRT.h"
 #include "ompl_dirt/planner/ProcessMemory.h"
 #include "ompl_dirt/planner/RunProperties.h"
 #include "ompl_dirt/problem/Seeding.h"

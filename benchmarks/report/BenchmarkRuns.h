@@ -2,7 +2,7 @@
 
 // What ompl_dirt_report knows of a benchmark database: per experiment name (world) the runs of each planner.
 
-#include "ompl_dirt/planner/DirtStatistics.h"
+#include "ompl_dirt/planner/dirt/DirtStatistics.h"
 #include "ompl_dirt/planner/RunProperties.h"
 
 #include <limits>

@@ -1,7 +1,7 @@
 #include "ompl_dirt/problem/TreadedPlanners.h"
 
-#include "ompl_dirt/planner/DurationSST.h"
-#include "ompl_dirt/planner/SSTWithProgress.h"
+#include "ompl_dirt/planner/sst/DurationSST.h"
+#include "ompl_dirt/planner/sst/SSTWithProgress.h"
 
 #include <ompl/control/planners/rrt/RRT.h>
 

@@ -21,7 +21,7 @@
 #include <thread>
 
 #include "OmplStyleProblems.h"
-#include "ompl_dirt/planner/DIRT.h"
+#include "ompl_dirt/planner/dirt/DIRT.h"
 #include "ompl_dirt/problem/Seeding.h"
 
 namespace ob = ompl::base;

@@ -10,7 +10,7 @@
 #include <thread>
 
 #include "OmplStyleProblems.h"
-#include "ompl_dirt/planner/DIRT.h"
+#include "ompl_dirt/planner/dirt/DIRT.h"
 #include "ompl_dirt/problem/PlannerFactory.h"
 #include "ompl_dirt/problem/Seeding.h"
 #include "ompl_dirt/problem/TreadedVehicleProblem.h"

@@ -1,6 +1,6 @@
 # Fails when the include graph between the folders of a source tree has a cycle, and prints the cycle.
-# A file's folder is the first directory under include/ompl_dirt/ or src/ (include/ompl_dirt/planner/DIRT.h and
-# src/planner/DIRT.cpp are both in "planner"); each `#include "ompl_dirt/<folder>/..."` line of a file is an edge
+# A file's folder is the first directory under include/ompl_dirt/ or src/ (include/ompl_dirt/planner/dirt/DIRT.h and
+# src/planner/dirt/DIRT.cpp are both in "planner"); each `#include "ompl_dirt/<folder>/..."` line of a file is an edge
 # from the file's folder to <folder>. Usage: cmake -DROOT=<tree with include/ and src/> -P CheckIncludeCycles.cmake
 if(NOT ROOT)
     message(FATAL_ERROR "CheckIncludeCycles.cmake: pass -DROOT=<source tree>")

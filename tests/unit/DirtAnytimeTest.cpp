@@ -1,7 +1,7 @@
 // DIRT's mechanisms after a first solution: incumbent refinement, candidates cut to the bound, f-ordered maneuver
 // sets. Each is seeded and bounded by iterations; each checks what the mechanism promises structurally.
 
-#include "ompl_dirt/planner/DIRT.h"
+#include "ompl_dirt/planner/dirt/DIRT.h"
 #include "ompl_dirt/problem/PlannerFactory.h"
 #include "ompl_dirt/problem/Seeding.h"
 #include "ompl_dirt/problem/TreadedVehicleProblem.h"

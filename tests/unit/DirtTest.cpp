@@ -1,4 +1,4 @@
-#include "ompl_dirt/planner/DIRT.h"
+#include "ompl_dirt/planner/dirt/DIRT.h"
 #include "ompl_dirt/planner/ProcessMemory.h"
 #include "ompl_dirt/problem/PlannerFactory.h"
 #include "ompl_dirt/problem/Seeding.h"

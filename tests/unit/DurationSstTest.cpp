@@ -12,7 +12,7 @@
 #include <limits>
 #include <memory>
 
-#include "ompl_dirt/planner/DurationSST.h"
+#include "ompl_dirt/planner/sst/DurationSST.h"
 #include "ompl_dirt/problem/CountingStatePropagator.h"
 #include "ompl_dirt/problem/PlannerFactory.h"
 #include "ompl_dirt/problem/Seeding.h"

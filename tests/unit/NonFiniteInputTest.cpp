@@ -2,7 +2,7 @@
 // its heuristic, and every sampler of the catalog. Each gives an OMPL error or its documented result; the sanitizer
 // stage of the test command runs this file under UBSan, which fails on any undefined conversion or overflow.
 
-#include "ompl_dirt/planner/DIRT.h"
+#include "ompl_dirt/planner/dirt/DIRT.h"
 #include "ompl_dirt/problem/PlannerFactory.h"
 #include "ompl_dirt/problem/Seeding.h"
 #include "ompl_dirt/problem/TreadedVehicleProblem.h"

@@ -1,4 +1,4 @@
-#include "ompl_dirt/planner/PlanarGrid.h"
+#include "ompl_dirt/datastructures/PlanarGrid.h"
 
 #include <gtest/gtest.h>
 

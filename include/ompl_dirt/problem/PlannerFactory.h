@@ -1,7 +1,7 @@
 #pragma once
 
-#include "ompl_dirt/planner/DIRT.h"
-#include "ompl_dirt/planner/DurationSST.h"
+#include "ompl_dirt/planner/dirt/DIRT.h"
+#include "ompl_dirt/planner/sst/DurationSST.h"
 #include "ompl_dirt/problem/TreadedTimeBounds.h"
 #include "ompl_dirt/problem/TreadedVehicleProblem.h"
 #include "ompl_dirt/samplers/CuratedManeuverSampler.h"

@@ -5,7 +5,7 @@
 // dominates and deactivates the ones it swallows), freeing inactive leaves, the best path, branch and bound.
 // Private to the library (src/planner); DIRT.cpp keeps the parameters, the selection, the expansion and solve().
 
-#include "ompl_dirt/planner/StateIndex.h"
+#include "ompl_dirt/datastructures/StateIndex.h"
 
 #include <ompl/base/State.h>
 #include <ompl/control/Control.h>

@@ -8,7 +8,7 @@
 #include <ompl/control/SimpleSetup.h>
 #include <ompl/control/spaces/RealVectorControlSpace.h>
 #include <ompl/util/RandomNumbers.h>
-#include <ompl_dirt/planner/DIRT.h>
+#include <ompl_dirt/planner/dirt/DIRT.h>
 
 #include <cmath>
 #include <iostream>

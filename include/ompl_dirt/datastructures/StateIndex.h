@@ -1,6 +1,6 @@
 #pragma once
 
-#include "ompl_dirt/planner/PlanarGrid.h"
+#include "ompl_dirt/datastructures/PlanarGrid.h"
 
 #include <ompl/base/StateSpace.h>
 // GNAT uses std::cout without including <iostream> in OMPL 1.5.2.

@@ -1,4 +1,4 @@
-#include "ompl_dirt/planner/DirtStatistics.h"
+#include "ompl_dirt/planner/dirt/DirtStatistics.h"
 
 #include <sstream>
 #include <utility>

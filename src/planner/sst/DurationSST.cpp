@@ -1,6 +1,6 @@
-#include "ompl_dirt/planner/DurationSST.h"
+#include "ompl_dirt/planner/sst/DurationSST.h"
 
-#include "Infinity.h"
+#include "../Infinity.h"
 #include "ompl_dirt/planner/ControlDurationObjective.h"
 #include "ompl_dirt/planner/RunProperties.h"
 #include "ompl_dirt/control/StateChecks.h"

@@ -1,8 +1,8 @@
 #pragma once
 
 #include "ompl_dirt/control/Heuristic.h"
-#include "ompl_dirt/planner/DirtStatistics.h"
-#include "ompl_dirt/planner/StateIndex.h"
+#include "ompl_dirt/planner/dirt/DirtStatistics.h"
+#include "ompl_dirt/datastructures/StateIndex.h"
 #include "ompl_dirt/samplers/ManeuverSampler.h"
 #include "ompl_dirt/samplers/ManeuverSamplerRegistry.h"
 

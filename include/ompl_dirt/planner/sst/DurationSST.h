@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "ompl_dirt/planner/SolutionStatistics.h"
-#include "ompl_dirt/planner/StateIndex.h"
+#include "ompl_dirt/datastructures/StateIndex.h"
 
 namespace ompl_dirt
 {

@@ -1,10 +1,10 @@
 // DIRT's incumbent refinement: iterations after a first solution that change one edge of the best path, re-propagate
 // the rest of its maneuvers and splice a cheaper result into the tree (docs/dirt.md, "Anytime").
 
-#include "dirt/DirtTree.h"
-#include "Infinity.h"
+#include "DirtTree.h"
+#include "../Infinity.h"
 #include "ompl_dirt/control/StateChecks.h"
-#include "ompl_dirt/planner/DIRT.h"
+#include "ompl_dirt/planner/dirt/DIRT.h"
 
 #include <ompl/base/Goal.h>
 #include <ompl/control/spaces/RealVectorControlSpace.h>

@@ -1,7 +1,7 @@
-#include "ompl_dirt/planner/DIRT.h"
+#include "ompl_dirt/planner/dirt/DIRT.h"
 
-#include "dirt/DirtTree.h"
-#include "Infinity.h"
+#include "DirtTree.h"
+#include "../Infinity.h"
 #include "ompl_dirt/control/Propagation.h"
 #include "ompl_dirt/control/StateChecks.h"
 #include "ompl_dirt/planner/ControlDurationObjective.h"

@@ -1,4 +1,4 @@
-#include "ompl_dirt/planner/SSTWithProgress.h"
+#include "ompl_dirt/planner/sst/SSTWithProgress.h"
 
 #include "ompl_dirt/planner/RunProperties.h"
 
