@@ -6,6 +6,7 @@
 #include "configuration/BenchmarkConfig.h"
 #include "experiment/BenchmarkPlanners.h"
 #include "ompl_dirt/samplers/ManeuverSamplerRegistry.h"
+#include "ompl_dirt/session/PlanSession.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -27,7 +28,7 @@ namespace ompl_dirt::benchmark_tool
 
         std::string plannerNames()
         {
-            return cli::join(bm::plannerKinds());
+            return cli::join(plannerKindNames());
         }
 
     }  // namespace
@@ -127,7 +128,7 @@ namespace ompl_dirt::benchmark_tool
         }
         const auto text = [&vm](const char *flag) { return cli::flagText(vm, flag); };
         bm::BenchmarkOptions &o = line.options;
-        o.models = cli::modelsFlag("");  // the shipped models, unless the file or --models name others
+        o.models = learnedModels("");  // the shipped models, unless the file or --models name others
         for (int i = 1; i < argc; ++i)
             o.commandLine += (i == 1 ? "" : " ") + std::string(argv[i]);
 
@@ -135,7 +136,7 @@ namespace ompl_dirt::benchmark_tool
         if (const auto config = text("config"))
         {
             std::error_code error;
-            const auto names = bm::dirtConfigurationNames();
+            const auto names = dirtConfigurationNames();
             if (!std::filesystem::exists(*config, error) &&
                 std::find(names.begin(), names.end(), config->substr(0, config->find(','))) != names.end())
                 throw UsageError("--config: no configuration file '" + *config + "'; DIRT's configurations are "
@@ -155,20 +156,22 @@ namespace ompl_dirt::benchmark_tool
         if (vm.count("planners") || vm.count("sampler") || vm.count("dirt-config"))
             o.instances.clear();
         if (const auto planners = text("planners"))
-            o.planners = cli::parseNameList("planners", *planners, bm::plannerKinds(), "planner");
+            o.planners = cli::parseNameList("planners", *planners, plannerKindNames(), "planner");
         if (vm.count("param"))
         {
-            o.parameters =
-                cli::parsePlannerParameters(vm["param"].as<std::vector<std::string>>(), bm::plannerKinds(), true);
-            cli::requireRunningKinds(o.parameters, o.planners,
-                                     o.instances.empty() ? "--planners" : "the [planner] section of " +
-                                                                              o.configurationFile);
+            cli::flagChecked([&] {
+                o.parameters =
+                    parsePlannerParameters(vm["param"].as<std::vector<std::string>>(), plannerKindNames(), true);
+                requireRunningKinds(o.parameters, o.planners,
+                                    o.instances.empty() ? "--planners"
+                                                        : "the [planner] section of " + o.configurationFile);
+            });
         }
         if (const auto samplers = text("sampler"))
             o.samplers = cli::parseNameList("sampler", *samplers, cli::catalogSamplerNames(), "sampler");
         if (const auto configurations = text("dirt-config"))
             o.configurations =
-                cli::parseNameList("dirt-config", *configurations, bm::dirtConfigurationNames(), "configuration");
+                cli::parseNameList("dirt-config", *configurations, dirtConfigurationNames(), "configuration");
         if (vm["quick"].as<bool>())
         {
             o.runs = kQuickRuns;
@@ -195,7 +198,7 @@ namespace ompl_dirt::benchmark_tool
         if (const auto seed = text("seed"))
             o.seed = static_cast<std::uint32_t>(cli::parseInteger("seed", *seed, 1, kMaxSeed));
         if (const auto models = text("models"))
-            o.models = cli::modelsFlag(cli::requireNonEmpty("models", *models, "directory name"));
+            o.models = learnedModels(cli::requireNonEmpty("models", *models, "directory name"));
         if (const auto spec = text("random-worlds"))
         {
             const auto first = spec->find(':'), second = spec->rfind(':');

@@ -15,7 +15,7 @@
 
 #include "BenchmarkCommandLine.h"
 #include "common/CommandLineSupport.h"
-#include "common/PlannerParameters.h"
+#include "ompl_dirt/session/PlannerParameters.h"
 #include "common/ProblemArguments.h"
 #include "experiment/BenchmarkOptions.h"
 #include "experiment/BenchmarkPlanners.h"

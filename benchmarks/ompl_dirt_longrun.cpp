@@ -11,6 +11,7 @@
 #include "experiment/LongRun.h"
 #include "experiment/Machine.h"
 #include "ompl_dirt/samplers/ManeuverSamplerRegistry.h"
+#include "ompl_dirt/session/PlanSession.h"
 
 #include <ompl/util/Console.h>
 
@@ -56,8 +57,8 @@ int main(int argc, char **argv)
         {
             // Before the first run, not after an hour of runs.
             for (const std::string &world : line.worlds)
-                cli::loadWorldByPathOrName(world, {});
-            models = cli::modelsFlag(line.models);
+                ompl_dirt::loadWorldByPathOrName(world, {});
+            models = ompl_dirt::learnedModels(line.models);
             bm::requireSamplerModels(line.samplers, models);
         }
         return kExitOk;

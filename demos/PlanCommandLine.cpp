@@ -2,7 +2,8 @@
 
 #include "common/CommandLineSupport.h"
 #include "common/ProblemArguments.h"
-#include "ompl_dirt/problem/TreadedPlanners.h"
+#include "ompl_dirt/session/PlanSession.h"
+#include "ompl_dirt/session/PlannerTable.h"
 
 #include <limits>
 
@@ -19,17 +20,9 @@ namespace ompl_dirt::plan_tool
         std::string plannerSummaries()
         {
             std::string text;
-            for (const TreadedPlannerKind &kind : treadedPlannerKinds())
+            for (const PlannerKind &kind : plannerKinds())
                 text += "; " + kind.name + ": " + kind.summary;
             return text;
-        }
-
-        std::vector<std::string> plannerKinds()
-        {
-            std::vector<std::string> kinds;
-            for (const TreadedPlannerKind &kind : treadedPlannerKinds())
-                kinds.push_back(kind.name);
-            return kinds;
         }
     }  // namespace
 
@@ -43,7 +36,7 @@ namespace ompl_dirt::plan_tool
              "world file (format: docs/world-format.md). When no file FILE exists, FILE may name an embedded "
              "world instead: Greedy or Explore (case-insensitive). Default: Greedy.")
             ("planner", po::value<std::string>()->value_name("NAME"),
-             ("control planner, one of " + cli::join(plannerKinds()) + " (default " + kDefaultPlanner + ")" +
+             ("control planner, one of " + cli::join(plannerKindNames()) + " (default " + kDefaultPlanner + ")" +
               plannerSummaries())
                  .c_str())
             ("seed", po::value<std::string>()->value_name("N"),
@@ -99,12 +92,7 @@ namespace ompl_dirt::plan_tool
         if (const auto world = text("world"))
             line.world = cli::requireNonEmpty("world", *world, "file name");
         if (const auto planner = text("planner"))
-        {
-            if (findTreadedPlannerKind(*planner) == nullptr)
-                throw UsageError("--planner: unknown planner '" + *planner + "' (expected one of: " +
-                                 cli::join(plannerKinds()) + ")");
-            line.planner = *planner;
-        }
+            line.planner = cli::flagChecked([&] { return plannerKind(*planner).name; });
         if (const auto seed = text("seed"))
             line.seed = static_cast<std::uint32_t>(cli::parseInteger("seed", *seed, 1, 4294967295ULL));
         if (vm.count("time") && vm.count("iterations"))
@@ -118,7 +106,7 @@ namespace ompl_dirt::plan_tool
         line.quiet = vm["quiet"].as<bool>();
         if (const auto sampler = text("sampler"))
         {
-            cli::requireCatalogSampler(*sampler);
+            cli::flagChecked([&] { requireCatalogSampler(*sampler); });
             if (line.planner != "dirt" && line.planner != "rrt")
                 throw UsageError("--sampler: " + line.planner + " samples plain controls; use dirt or rrt");
             line.sampler = *sampler;
@@ -128,9 +116,11 @@ namespace ompl_dirt::plan_tool
         cli::readProblemFlags(vm, line.problem);
         if (vm.count("param"))
         {
-            line.parameters =
-                cli::parsePlannerParameters(vm["param"].as<std::vector<std::string>>(), plannerKinds(), false);
-            cli::requireRunningKinds(line.parameters, {line.planner}, "--planner");
+            cli::flagChecked([&] {
+                line.parameters =
+                    parsePlannerParameters(vm["param"].as<std::vector<std::string>>(), plannerKindNames(), false);
+                requireRunningKinds(line.parameters, {line.planner}, "--planner");
+            });
         }
         if (const auto path = text("path"))
             line.path = cli::requireNonEmpty("path", *path, "file name");

@@ -3,7 +3,7 @@
 // The command line of ompl_dirt_plan: its flags and what they parse into. A library of its own
 // (ompl_dirt_plan_command_line), linked by the tool and by its fuzz target (tests/fuzz/PlanFlagsFuzzer.cpp).
 
-#include "common/PlannerParameters.h"
+#include "ompl_dirt/session/PlannerParameters.h"
 #include "ompl_dirt/problem/TreadedVehicleProblem.h"
 #include "ompl_dirt/samplers/ManeuverSamplerRegistry.h"
 
@@ -25,7 +25,7 @@ namespace ompl_dirt::plan_tool
     {
         bool help = false;
         std::string world = kDefaultWorld;             ///< a world file, or the name of an embedded world
-        std::string planner = kDefaultPlanner;         ///< a treadedPlannerKinds() name
+        std::string planner = kDefaultPlanner;         ///< a plannerKinds() name
         std::string sampler = ManeuverSamplerRegistry::randomSamplerName();  ///< DIRT's or RRT's
         std::string models;                            ///< model directory; empty: the shipped models
         std::optional<std::uint32_t> seed;             ///< unseeded when empty
@@ -34,7 +34,7 @@ namespace ompl_dirt::plan_tool
         std::string svg;                               ///< output picture; none when empty
         std::string path;                              ///< output solution path table; none when empty
         std::string tree;                              ///< output planner data GraphML; none when empty
-        std::vector<cli::PlannerParameter> parameters; ///< --param, bare or qualified with --planner's kind
+        std::vector<PlannerParameter> parameters; ///< --param, bare or qualified with --planner's kind
         bool quiet = false;                            ///< OMPL log level warn
         ProblemOptions problem;                        ///< integrator and maneuver step range
     };

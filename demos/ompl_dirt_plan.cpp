@@ -1,24 +1,18 @@
 // ompl_dirt_plan: plans one treaded-vehicle problem with an OMPL control planner, prints the outcome and
 // optionally draws it as SVG. Run with --help for the flags.
 //
-// The path of one plan through this file: main() -> parseCommandLine() -> loadWorldByPathOrName() (in
-// tools/common/ProblemArguments.cpp) -> TreadedVehicleProblem (state/control spaces, propagator, validity checker,
-// goal) -> TreadedPlannerKind::make() (ompl_dirt/problem/TreadedPlanners.h) -> applyPlannerParameters() (--param,
-// tools/common/PlannerParameters.cpp) ->
-// SimpleSetup::solve(terminationCondition()) -> the report -> SvgWriter, writePathMatrix() (--path,
-// tools/common/PlanOutputs.cpp) and PlannerData::printGraphML() (--tree).
+// The path of one plan through this file: main() -> parseCommandLine() -> runPlan() (the library's plan session,
+// ompl_dirt/session/PlanSession.h: loadWorldByPathOrName(), TreadedVehicleProblem, PlannerKind::make() of the planner
+// table, applyPlannerParameters() for --param, SimpleSetup::solve()) -> the report -> SvgWriter, writePathMatrix()
+// (--path, tools/common/PlanOutputs.cpp) and PlannerData::printGraphML() (--tree).
 
 #include "PlanCommandLine.h"
 #include "common/CommandLineSupport.h"
 #include "common/PlanOutputs.h"
-#include "common/PlanRun.h"
-#include "common/PlannerParameters.h"
-#include "common/ProblemArguments.h"
 #include "ompl_dirt/io/SvgWriter.h"
-#include "ompl_dirt/problem/PlannerFactory.h"
 #include "ompl_dirt/problem/Seeding.h"
-#include "ompl_dirt/problem/TreadedPlanners.h"
 #include "ompl_dirt/problem/TreadedVehicleProblem.h"
+#include "ompl_dirt/session/PlanSession.h"
 #include "ompl_dirt/world/World.h"
 
 #include <ompl/base/PlannerTerminationCondition.h>
@@ -49,13 +43,12 @@ namespace
 {
     constexpr const char *kProgram = "ompl_dirt_plan";
     constexpr int kExitExact = 0, kExitNoExactSolution = 1;
+    using ompl_dirt::PlannerParameter, ompl_dirt::PlanRequest, ompl_dirt::PlanResult, ompl_dirt::runPlan,
+        ompl_dirt::statusName;
     using ompl_dirt::plan_tool::CommandLine, ompl_dirt::plan_tool::optionsDescription,
         ompl_dirt::plan_tool::parseCommandLine;
     using ompl_dirt::plan_tool::kDefaultPlanner, ompl_dirt::plan_tool::kDefaultSeconds,
         ompl_dirt::plan_tool::kDefaultWorld, ompl_dirt::plan_tool::kNoArgumentSvg;
-
-    /// DIRT's maneuver sampler is --sampler's: the planner's name and the models to load follow from it.
-    const std::vector<cli::ReservedParameter> kReservedParameters = {{"dirt", "maneuver_sampler", "--sampler"}};
 
     void printHelp(std::ostream &out)
     {
@@ -92,7 +85,7 @@ namespace
         if (line.seed)
             ompl_dirt::reseedOmpl(*line.seed);
 
-        cli::PlanRequest request;
+        PlanRequest request;
         request.world = line.world;
         request.problem = line.problem;
         request.planner = line.planner;
@@ -101,14 +94,13 @@ namespace
         request.iterations = line.iterations;
         request.seconds = line.seconds.value_or(kDefaultSeconds);
         request.parameters = line.parameters;
-        request.reserved = kReservedParameters;
-        const cli::PlanRun run = cli::runPlan(request);
+        const PlanResult run = runPlan(request);
         const ompl_dirt::World &world = run.world;
         oc::SimpleSetup &setup = run.problem->setup();
         const oc::PlannerData &tree = *run.tree;
         const oc::PathControl *path = run.path;
         const bool pathValid = run.pathValid;
-        const std::vector<cli::PlannerParameter> &parameters = run.parameters;
+        const std::vector<PlannerParameter> &parameters = run.parameters;
         const ob::PlannerStatus::StatusType statusType = run.status;
 
         std::ostringstream duration;
@@ -124,13 +116,13 @@ namespace
         if (!parameters.empty())
         {
             std::vector<std::string> assignments;
-            for (const cli::PlannerParameter &parameter : parameters)
+            for (const PlannerParameter &parameter : parameters)
                 assignments.push_back(parameter.name + "=" + parameter.value);
             std::cout << "parameters:     " << cli::join(assignments) << "\n";
         }
         std::cout << "seed:           " << (line.seed ? std::to_string(*line.seed) : std::string("none")) << "\n"
                   << "budget:         " << budgetText(line) << "\n"
-                  << "status:         " << cli::statusName(statusType) << "\n"
+                  << "status:         " << statusName(statusType) << "\n"
                   << "duration:       " << duration.str() << "\n";
         if (statusType == ob::PlannerStatus::APPROXIMATE_SOLUTION)
             std::cout << "goal distance:  " << std::setprecision(3)
@@ -147,7 +139,7 @@ namespace
             std::ostringstream title;
             title << std::fixed << std::setprecision(1) << world.name << ": " << setup.getPlanner()->getName()
                   << ", seed " << (line.seed ? std::to_string(*line.seed) : std::string("none")) << ", "
-                  << budgetText(line) << " -> " << cli::statusName(statusType) << ", duration " << duration.str()
+                  << budgetText(line) << " -> " << statusName(statusType) << ", duration " << duration.str()
                   << ", tree " << tree.numVertices() << " vertices";
             svg.setTitle(title.str());
             svg.addTree(tree);

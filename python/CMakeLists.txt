@@ -22,7 +22,7 @@ if(NOT Python3_FOUND OR NOT pybind11_FOUND)
 endif()
 
 pybind11_add_module(ompl_dirt_python OmplDirtModule.cpp PythonManeuverSampler.cpp)
-target_link_libraries(ompl_dirt_python PRIVATE ompl_dirt_cli)
+target_link_libraries(ompl_dirt_python PRIVATE ompl_dirt)
 target_compile_options(ompl_dirt_python PRIVATE -Wall -Wextra)
 set(OMPL_DIRT_PYTHON_DIR ${CMAKE_BINARY_DIR}/python CACHE INTERNAL "where the Python module is built")
 set_target_properties(ompl_dirt_python PROPERTIES OUTPUT_NAME ompl_dirt

@@ -1,20 +1,18 @@
 // The Python module ompl_dirt (docs/python.md): worlds, one plan as ompl_dirt_plan runs it, data and model files
 // as numpy arrays, and maneuver samplers written in Python. A front end like the tools: it converts arguments and
-// results and calls the library (and the tools' cli::runPlan, so a plan is the same from Python and from
+// results and calls the library (its plan session, runPlan(), so a plan is the same from Python and from
 // ompl_dirt_plan); no planning logic lives here.
 
 #include "PythonManeuverSampler.h"
 
-#include "common/CommandLineSupport.h"
-#include "common/PlanOutputs.h"
-#include "common/PlanRun.h"
-#include "common/PlannerParameters.h"
-#include "common/ProblemArguments.h"
 #include "ompl_dirt/learning/Dataset.h"
 #include "ompl_dirt/learning/ModelFile.h"
 #include "ompl_dirt/planner/dirt/DIRT.h"
 #include "ompl_dirt/problem/Seeding.h"
-#include "ompl_dirt/problem/TreadedPlanners.h"
+#include "ompl_dirt/session/PlanError.h"
+#include "ompl_dirt/session/PlanSession.h"
+#include "ompl_dirt/session/PlannerParameters.h"
+#include "ompl_dirt/session/PlannerTable.h"
 #include "ompl_dirt/world/RandomWorldGenerator.h"
 #include "ompl_dirt/world/World.h"
 
@@ -75,41 +73,22 @@ namespace
         return d;
     }
 
-    py::dict edgeDict(const EdgeOutcomes &e)
+    /// DIRT's statistics from its planner data, through dirtStatisticsSchema(): keyed by the properties' columns,
+    /// the names of the benchmark database, integers as int and reals as float.
+    py::dict statisticsDict(const ob::PlannerData &data)
     {
         py::dict d;
-        d["branch_and_bound"] = e.branchAndBound;
-        d["pruned"] = e.pruned;
-        d["collision"] = e.collision;
-        d["accepted"] = e.accepted;
-        d["tried"] = e.tried();
-        return d;
-    }
-
-    py::dict statisticsDict(const DirtStatistics &s)
-    {
-        py::dict d;
-        d["iterations"] = s.iterations;
-        d["first_solution_iteration"] = s.firstSolutionIteration;
-        d["first_solution_time"] = s.firstSolutionTime;
-        d["first_solution_cost"] = s.firstSolutionCost;
-        d["best_solution_iteration"] = s.bestSolutionIteration;
-        d["best_solution_time"] = s.bestSolutionTime;
-        d["best_solution_cost"] = s.bestSolutionCost;
-        d["solutions_found"] = s.solutionsFound;
-        d["planning_time"] = s.planningTime;
-        d["active_nodes"] = s.activeNodes;
-        d["inactive_nodes"] = s.inactiveNodes;
-        d["freed_nodes"] = s.freedNodes;
-        d["maneuver_sets"] = s.maneuverSets;
-        d["informed_rejections"] = s.informedRejections;
-        d["refinement_moves"] = s.refinementMoves;
-        d["refinement_improvements"] = s.refinementImprovements;
-        d["refinement_edges"] = s.refinementEdges;
-        d["bound_cut_candidates"] = s.boundCutCandidates;
-        d["peak_resident_memory_mib"] = s.peakResidentMemory;
-        d["informed_edges"] = edgeDict(s.informedEdges);
-        d["random_edges"] = edgeDict(s.randomEdges);
+        for (const DirtStatisticsField &field : dirtStatisticsSchema())
+        {
+            const auto found = data.properties.find(field.property.logName());
+            if (found == data.properties.end())
+                continue;
+            const std::string key = field.property.column();
+            if (field.property.type() == PropertyType::Integer)
+                d[key.c_str()] = std::stoull(found->second);
+            else
+                d[key.c_str()] = std::stod(found->second);
+        }
         return d;
     }
 
@@ -138,7 +117,7 @@ namespace
         py::array_t<long long> parents;
     };
 
-    struct PlanResult
+    struct PythonPlanResult
     {
         bool solved = false;  ///< a path came back (exact or approximate), as OMPL's PlannerStatus converts to bool
         bool exact = false;
@@ -165,10 +144,10 @@ namespace
         return {stateMatrix(space, states), ownedArray(std::move(parents), {static_cast<py::ssize_t>(n)})};
     }
 
-    PlanResult resultOf(const cli::PlanRun &run)
+    PythonPlanResult resultOf(const PlanResult &run)
     {
-        PlanResult result;
-        result.status = cli::statusName(run.status);
+        PythonPlanResult result;
+        result.status = statusName(run.status);
         result.planner = run.planner->getName();
         result.exact = run.status == ob::PlannerStatus::EXACT_SOLUTION;
         result.solved = result.exact || run.status == ob::PlannerStatus::APPROXIMATE_SOLUTION;
@@ -192,8 +171,8 @@ namespace
         const auto m = static_cast<py::ssize_t>(durations.size());
         result.controls = ownedArray(std::move(controls), {m, static_cast<py::ssize_t>(controlDimension)});
         result.durations = ownedArray(std::move(durations), {m});
-        if (const auto *dirt = dynamic_cast<const DIRT *>(run.planner.get()))
-            result.stats = statisticsDict(dirt->statistics());
+        if (dynamic_cast<const DIRT *>(run.planner.get()) != nullptr)
+            result.stats = statisticsDict(*run.tree);
         result.tree = treeOf(*run.tree, space);
         return result;
     }
@@ -233,7 +212,7 @@ namespace
         return py::str(value).cast<std::string>();
     }
 
-    PlanResult plan(const World &world, const std::string &planner, const py::object &sampler,
+    PythonPlanResult plan(const World &world, const std::string &planner, const py::object &sampler,
                     std::optional<unsigned long long> iterations, std::optional<double> time, std::uint32_t seed,
                     const py::dict &params, const std::string &integrator, const std::string &models)
     {
@@ -245,7 +224,7 @@ namespace
             throw py::value_error("plan(): time must be a number of seconds > 0 and <= 1e7");
         if (seed == 0)
             throw py::value_error("plan(): seed must be at least 1");
-        cli::PlanRequest request;
+        PlanRequest request;
         request.planner = planner;
         request.models = models;
         request.iterations = iterations;
@@ -256,19 +235,16 @@ namespace
             request.problem.vehicle.integrator = Integrator::Euler;
         else
             throw py::value_error("plan(): integrator '" + integrator + "' is not rk4 or euler");
-        std::vector<std::string> assignments, kinds;
+        std::vector<std::string> assignments;
         for (const auto &item : params)
             assignments.push_back(py::str(item.first).cast<std::string>() + "=" + parameterText(item.second));
-        for (const TreadedPlannerKind &kind : treadedPlannerKinds())
-            kinds.push_back(kind.name);
-        request.parameters = cli::parsePlannerParameters(assignments, kinds, false);
-        cli::requireRunningKinds(request.parameters, {planner}, "planner=");
-        request.reserved = {{"dirt", "maneuver_sampler", "sampler="}};
+        request.parameters = parsePlannerParameters(assignments, plannerKindNames(), false);
+        requireRunningKinds(request.parameters, {planner}, "planner=");
         std::shared_ptr<python::PythonCallable> callable;
         if (py::isinstance<py::str>(sampler))
         {
             request.sampler = sampler.cast<std::string>();
-            cli::requireCatalogSampler(request.sampler);
+            requireCatalogSampler(request.sampler);
         }
         else if (PyCallable_Check(sampler.ptr()) != 0)
         {
@@ -282,7 +258,7 @@ namespace
         if (insidePlan)
             throw std::runtime_error("plan(): called from a sampler of a running plan()");
         ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-        std::unique_ptr<cli::PlanRun> run;
+        std::unique_ptr<PlanResult> run;
         {
             py::gil_scoped_release released;
             // One plan at a time: OMPL's seed is process-wide and the planner's RNGs draw from it inside runPlan,
@@ -290,9 +266,9 @@ namespace
             const std::lock_guard<std::mutex> lock(planningMutex());
             const PlanningFlag flag;
             reseedOmpl(seed);
-            run = std::make_unique<cli::PlanRun>(cli::runPlan(world, request));
+            run = std::make_unique<PlanResult>(runPlan(world, request));
         }
-        PlanResult result = resultOf(*run);
+        PythonPlanResult result = resultOf(*run);
         if (callable)
         {
             result.stats["python_calls"] = callable->calls();
@@ -377,7 +353,7 @@ namespace
         const bool isFile = fs::exists(spec, error);
         if (!isFile && (spec.find('/') != std::string::npos || fs::path(spec).extension() == ".world"))
             requireFile(spec, "world file");
-        return cli::loadWorldByPathOrName(spec, Footprint{});
+        return loadWorldByPathOrName(spec, Footprint{});
     }
 }  // namespace
 
@@ -392,7 +368,7 @@ PYBIND11_MODULE(ompl_dirt, m)
             if (p)
                 std::rethrow_exception(p);
         }
-        catch (const cli::UsageError &e)
+        catch (const PlanError &e)
         {
             PyErr_SetString(PyExc_ValueError, e.what());
         }
@@ -445,19 +421,19 @@ PYBIND11_MODULE(ompl_dirt, m)
         .def_readonly("states", &Tree::states)
         .def_readonly("parents", &Tree::parents);
 
-    py::class_<PlanResult>(m, "PlanResult", "What plan() returns")
-        .def_readonly("solved", &PlanResult::solved, "a path came back, exact or approximate (OMPL's convention)")
-        .def_readonly("exact", &PlanResult::exact, "the path reaches the goal")
-        .def_readonly("status", &PlanResult::status, "OMPL's planner status, e.g. 'EXACT_SOLUTION'")
-        .def_readonly("planner", &PlanResult::planner, "the planner's name, e.g. 'DIRT-Random'")
-        .def_readonly("cost", &PlanResult::cost, "the path's duration in s (inf without a path)")
-        .def_readonly("path", &PlanResult::path, "the path's states, N x 5")
-        .def_readonly("controls", &PlanResult::controls, "the path's controls (tread accelerations), M x 2")
-        .def_readonly("durations", &PlanResult::durations, "each control's duration in s, M")
-        .def_readonly("stats", &PlanResult::stats,
+    py::class_<PythonPlanResult>(m, "PlanResult", "What plan() returns")
+        .def_readonly("solved", &PythonPlanResult::solved, "a path came back, exact or approximate (OMPL's convention)")
+        .def_readonly("exact", &PythonPlanResult::exact, "the path reaches the goal")
+        .def_readonly("status", &PythonPlanResult::status, "OMPL's planner status, e.g. 'EXACT_SOLUTION'")
+        .def_readonly("planner", &PythonPlanResult::planner, "the planner's name, e.g. 'DIRT-Random'")
+        .def_readonly("cost", &PythonPlanResult::cost, "the path's duration in s (inf without a path)")
+        .def_readonly("path", &PythonPlanResult::path, "the path's states, N x 5")
+        .def_readonly("controls", &PythonPlanResult::controls, "the path's controls (tread accelerations), M x 2")
+        .def_readonly("durations", &PythonPlanResult::durations, "each control's duration in s, M")
+        .def_readonly("stats", &PythonPlanResult::stats,
                       "DIRT's statistics, and python_calls and python_seconds with a Python sampler")
-        .def_readonly("tree", &PlanResult::tree)
-        .def("__repr__", [](const PlanResult &r) {
+        .def_readonly("tree", &PythonPlanResult::tree)
+        .def("__repr__", [](const PythonPlanResult &r) {
             return "<ompl_dirt.PlanResult " + r.planner + " " + r.status + ", cost " + std::to_string(r.cost) + ">";
         });
 
@@ -481,11 +457,11 @@ PYBIND11_MODULE(ompl_dirt, m)
           "(K x N x N), maneuvers (K x S x 3), and its header.");
     m.def("read_model", &readModel, py::arg("path"),
           "A model file: its configuration and every tensor as a numpy array of its shape.");
-    m.attr("planners") = [] {
+    m.attr("planners") = plannerKindNames();
+    m.attr("samplers") = [] {
         py::list names;
-        for (const TreadedPlannerKind &kind : treadedPlannerKinds())
-            names.append(kind.name);
+        for (const SamplerDescription &sampler : samplerCatalog())
+            names.append(sampler.name);
         return names;
     }();
-    m.attr("samplers") = cli::catalogSamplerNames();
 }

@@ -13,7 +13,8 @@ gtest_discover_tests(ompl_dirt_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS
 
 # ompl_dirt_benchmark's configuration files and command line, against the tool's own libraries.
 if(TARGET ompl_dirt_benchmark_command_line)
-    add_executable(ompl_dirt_benchmark_tool_tests benchmark/BenchmarkConfigTest.cpp benchmark/RunProgressTest.cpp)
+    add_executable(ompl_dirt_benchmark_tool_tests benchmark/BenchmarkConfigTest.cpp benchmark/ExperimentPropertiesTest.cpp
+                                                  benchmark/RunProgressTest.cpp)
     target_link_libraries(ompl_dirt_benchmark_tool_tests PRIVATE ompl_dirt_benchmark_command_line GTest::gtest
                                                                  GTest::gtest_main)
     target_compile_options(ompl_dirt_benchmark_tool_tests PRIVATE -Wall -Wextra)

@@ -3,6 +3,7 @@
 #include "common/CommandLineSupport.h"
 #include "common/ProblemArguments.h"
 #include "experiment/BenchmarkPlanners.h"
+#include "ompl_dirt/session/PlanSession.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -229,7 +230,7 @@ namespace ompl_dirt::benchmark_tool
                         o.progressInterval = entry.positive(10.0);
                     else if (key == "models")
                     {
-                        o.models = cli::modelsFlag(entry.path());
+                        o.models = learnedModels(entry.path());
                         o.modelsOrigin = entry.at() + ": models";
                     }
                     else
@@ -270,9 +271,9 @@ namespace ompl_dirt::benchmark_tool
             }
             else if (dirt && name == "configuration")
             {
-                if (bm::findConfiguration(entry.value()) == nullptr)
+                if (findDirtConfiguration(entry.value()) == nullptr)
                     entry.fail("unknown configuration '" + entry.value() + "' (expected one of: " +
-                               cli::join(bm::dirtConfigurationNames()) + ")");
+                               cli::join(dirtConfigurationNames()) + ")");
                 instance.configuration = entry.value();
             }
             else if (dirt && name == "max_iterations")
@@ -287,7 +288,7 @@ namespace ompl_dirt::benchmark_tool
         void readPlanners(const IniFile &file, const std::vector<const IniSection *> &sections,
                           bm::BenchmarkOptions &o)
         {
-            const std::vector<std::string> kinds = bm::plannerKinds();
+            const std::vector<std::string> kinds = plannerKindNames();
             std::vector<bm::PlannerInstance> instances;
             std::map<std::string, std::map<std::string, unsigned int>> settingLines;  // per instance: key -> line
             for (const IniSection *section : sections)

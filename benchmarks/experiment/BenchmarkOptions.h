@@ -2,7 +2,7 @@
 
 // What one ompl_dirt_benchmark run is asked to do: the command line as data.
 
-#include "common/PlannerParameters.h"
+#include "ompl_dirt/session/PlannerParameters.h"
 #include "common/Shard.h"
 #include "ompl_dirt/problem/PlannerFactory.h"
 #include "ompl_dirt/problem/TreadedVehicleProblem.h"
@@ -39,7 +39,7 @@ namespace ompl_dirt::benchmark
         std::string kind;                          ///< a --planners value: dirt, sst, sst-ompl, rrt
         std::string configuration = "default";     ///< DIRT's (dirtConfigurations())
         std::string sampler = ManeuverSamplerRegistry::randomSamplerName();  ///< DIRT's (samplerCatalog())
-        std::vector<cli::PlannerParameter> parameters;  ///< set after the configuration's, before --param
+        std::vector<PlannerParameter> parameters;  ///< set after the configuration's, before --param
         std::vector<std::string> parameterOrigins;     ///< "FILE.cfg:LINE" of each parameter
         std::string name;    ///< the planner's name in the log; empty: made of its kind, sampler and settings
         std::string origin;  ///< "FILE.cfg:LINE" of its "KIND=" line; empty from flags
@@ -69,7 +69,7 @@ namespace ompl_dirt::benchmark
         std::optional<double> budget;                   ///< fixed SST/RRT budget instead (s)
         double progressInterval = 0.01;                 ///< progress property sampling period (s)
         ProblemOptions problem;                         ///< integrator and maneuver step range
-        std::vector<cli::PlannerParameter> parameters;  ///< --param, each qualified with a planner kind
+        std::vector<PlannerParameter> parameters;  ///< --param, each qualified with a planner kind
         bool resume = false;                            ///< continue the logs and partial logs of these options
         cli::Shard shard;  ///< run only this part of the (world, run) grid (BenchmarkRunner.h), into logs of its own
         bool quiet = false;  ///< no line per finished run on the progress stream

@@ -1,35 +1,27 @@
 #include "experiment/BenchmarkPlanners.h"
 
 #include "common/CommandLineSupport.h"
-#include "common/ProblemArguments.h"
-#include "ompl_dirt/planner/sst/DurationSST.h"
-#include "ompl_dirt/planner/sst/SSTWithProgress.h"
+#include "ompl_dirt/planner/dirt/DIRT.h"
+#include "ompl_dirt/problem/CountingStatePropagator.h"
+#include "ompl_dirt/session/PlanError.h"
+#include "ompl_dirt/session/PlanSession.h"
 
-#include <ompl/control/planners/rrt/RRT.h>
+#include <ompl/control/SpaceInformation.h>
 
 #include <algorithm>
+#include <chrono>
 #include <memory>
 
 namespace ompl_dirt::benchmark
 {
     namespace
     {
-        /// The entry of `choices` (a table of structs with a `name`) named `name`; nullptr when none is.
-        template <class Choice>
-        const Choice *findNamed(const std::vector<Choice> &choices, const std::string &name)
-        {
-            for (const Choice &choice : choices)
-                if (choice.name == name)
-                    return &choice;
-            return nullptr;
-        }
-
         /// "" for no change from the defaults, else "[name=value,...]": appended to a planner's name in the log.
-        std::string configurationLabel(const std::vector<cli::PlannerParameter> &parameters,
+        std::string configurationLabel(const std::vector<PlannerParameter> &parameters,
                                        const DirtProblemOptions &options = {})
         {
             std::vector<std::string> changes;
-            for (const cli::PlannerParameter &parameter : parameters)
+            for (const PlannerParameter &parameter : parameters)
                 changes.push_back(parameter.name + "=" + parameter.value);
             if (options.heuristicSpeed != 0.0)
                 changes.push_back("heuristic_speed=" + cli::formatNumber(options.heuristicSpeed));
@@ -42,12 +34,12 @@ namespace ompl_dirt::benchmark
         }
 
         /// The parameters in `applied` with one entry per name, the last one set.
-        std::vector<cli::PlannerParameter> lastPerName(const std::vector<cli::PlannerParameter> &applied)
+        std::vector<PlannerParameter> lastPerName(const std::vector<PlannerParameter> &applied)
         {
-            std::vector<cli::PlannerParameter> result;
-            for (const cli::PlannerParameter &parameter : applied)
+            std::vector<PlannerParameter> result;
+            for (const PlannerParameter &parameter : applied)
             {
-                const auto same = std::find_if(result.begin(), result.end(), [&](const cli::PlannerParameter &p) {
+                const auto same = std::find_if(result.begin(), result.end(), [&](const PlannerParameter &p) {
                     return p.name == parameter.name;
                 });
                 if (same != result.end())
@@ -59,105 +51,86 @@ namespace ompl_dirt::benchmark
 
     }  // namespace
 
-    const std::vector<TimedPlannerChoice> &timedPlannerChoices()
+    BudgetedPlanner::BudgetedPlanner(ob::PlannerPtr planner, double budgetSeconds)
+      : ob::Planner(planner->getSpaceInformation(), planner->getName()), planner_(std::move(planner)),
+        budget_(budgetSeconds)
     {
-        static const std::vector<TimedPlannerChoice> choices = {
-            // SST as its authors run it: exact control durations, radii on the planar distance (DurationSST).
-            {"sst", false,
-             [](const TreadedVehicleProblem &problem, double budget) {
-                 auto sst = std::make_shared<Budgeted<DurationSST>>(problem.spaceInformation(), budget);
-                 configureDurationSst(*sst);
-                 sst->setName("SST");
-                 return sst;
-             }},
-            // OMPL 1.5.2's SST with its defaults: it ranks by the objective's motionCost, a lower bound of the
-            // duration here, and so optimises that bound rather than the duration it reports.
-            {"sst-ompl", false,
-             [](const TreadedVehicleProblem &problem, double budget) {
-                 auto sst = std::make_shared<Budgeted<SSTWithProgress>>(problem.spaceInformation(), budget);
-                 sst->setName("SST-OMPL");
-                 return sst;
-             }},
-            {"rrt", true,
-             [](const TreadedVehicleProblem &problem, double budget) {
-                 return std::make_shared<Budgeted<oc::RRT>>(problem.spaceInformation(), budget);
-             }},
-        };
-        return choices;
+        specs_ = planner_->getSpecs();
+        params_ = planner_->params();  // the same parameters: a ParamSet shares them
+        plannerProgressProperties_ = planner_->getPlannerProgressProperties();
     }
 
-    const TimedPlannerChoice *findTimedPlanner(const std::string &name)
+    ob::PlannerStatus BudgetedPlanner::solve(const ob::PlannerTerminationCondition &ptc)
     {
-        return findNamed(timedPlannerChoices(), name);
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(budget_);
+        const ob::PlannerTerminationCondition bounded([this, &ptc, deadline] {
+            if (ptc || std::chrono::steady_clock::now() >= deadline || (stop_ && stop_()))
+                return true;
+            ++iterations_;
+            return false;
+        });
+        const ob::PlannerStatus status = planner_->solve(bounded);
+        const auto *si = dynamic_cast<const ompl::control::SpaceInformation *>(si_.get());
+        const auto *counter =
+            si == nullptr ? nullptr : dynamic_cast<const CountingStatePropagator *>(si->getStatePropagator().get());
+        propagations_ = counter == nullptr ? 0 : counter->count();
+        return status;
     }
 
-    std::vector<const TimedPlannerChoice *> timedPlanners(const BenchmarkOptions &options)
+    void BudgetedPlanner::clear()
     {
-        std::vector<const TimedPlannerChoice *> timed;
+        planner_->clear();
+        ob::Planner::clear();
+        iterations_ = 0;
+        propagations_ = 0;
+    }
+
+    void BudgetedPlanner::clearQuery()
+    {
+        planner_->clearQuery();
+        ob::Planner::clearQuery();
+    }
+
+    void BudgetedPlanner::setProblemDefinition(const ob::ProblemDefinitionPtr &pdef)
+    {
+        planner_->setProblemDefinition(pdef);
+        ob::Planner::setProblemDefinition(pdef);
+    }
+
+    void BudgetedPlanner::setup()
+    {
+        if (!planner_->isSetup())
+            planner_->setup();
+        ob::Planner::setup();
+    }
+
+    void BudgetedPlanner::checkValidity()
+    {
+        planner_->checkValidity();
+    }
+
+    void BudgetedPlanner::getPlannerData(ob::PlannerData &data) const
+    {
+        planner_->getPlannerData(data);
+    }
+
+    void BudgetedPlanner::printProperties(std::ostream &out) const
+    {
+        planner_->printProperties(out);
+    }
+
+    void BudgetedPlanner::printSettings(std::ostream &out) const
+    {
+        planner_->printSettings(out);
+    }
+
+    std::vector<const PlannerKind *> timedPlanners(const BenchmarkOptions &options)
+    {
+        std::vector<const PlannerKind *> timed;
         for (const std::string &name : options.planners)
-            if (const TimedPlannerChoice *choice = findTimedPlanner(name))
-                timed.push_back(choice);
+            if (const PlannerKind *kind = findPlannerKind(name); kind != nullptr && kind->name != "dirt")
+                timed.push_back(kind);
         return timed;
-    }
-
-    std::vector<std::string> plannerKinds()
-    {
-        std::vector<std::string> kinds = {"dirt"};
-        for (const TimedPlannerChoice &choice : timedPlannerChoices())
-            kinds.push_back(choice.name);
-        return kinds;
-    }
-
-    const std::vector<DirtConfiguration> &dirtConfigurations()
-    {
-        static const std::vector<DirtConfiguration> configurations = {
-            {"default", {}, {}, "this project's defaults"},
-            // The published algorithm: uniform selection among containing regions and uniform selection targets,
-            // candidates tested at their end states only, and the paper's heuristic (planar distance over the top
-            // speed). The mechanisms that are off by default (refinement_share, bounded_candidates,
-            // f_ordered_blossoms) stay off.
-            {"classic",
-             {{"dirt", "state_cost_selection", "0"},
-              {"dirt", "informed_sampling", "0"},
-              {"dirt", "goal_truncation", "0"},
-              {"dirt", "wavefront_heuristic", "0"},
-              {"dirt", "acceleration_heuristic", "0"}},
-             {},
-             "the published algorithm: uniform selection and sampling, maneuvers tested at their ends, the paper's "
-             "heuristic"},
-            // What the research implementation does where the paper allows: uniform selection and sampling, no
-            // pruning exemption for edges that improve the solution, and a weaker heuristic (the distance to the goal
-            // disc at 1 m/s instead of over the top speed, 0.7 m/s).
-            {"parity",
-             {{"dirt", "state_cost_selection", "0"},
-              {"dirt", "informed_sampling", "0"},
-              {"dirt", "goal_truncation", "0"},
-              {"dirt", "goal_pruning_exemption", "0"}},
-             {1.0, {}},
-             "the research implementation: uniform selection and sampling, goal_pruning_exemption=0, heuristic speed "
-             "1 m/s"},
-        };
-        return configurations;
-    }
-
-    const DirtConfiguration *findConfiguration(const std::string &name)
-    {
-        return findNamed(dirtConfigurations(), name);
-    }
-
-    std::vector<std::string> dirtConfigurationNames()
-    {
-        std::vector<std::string> names;
-        for (const DirtConfiguration &configuration : dirtConfigurations())
-            names.push_back(configuration.name);
-        return names;
-    }
-
-    const std::vector<cli::ReservedParameter> &reservedParameters()
-    {
-        static const std::vector<cli::ReservedParameter> reserved = {{"dirt", "maneuver_sampler", "--sampler"},
-                                                                     {"dirt", "max_iterations", "--iterations"}};
-        return reserved;
     }
 
     std::vector<PlannerInstance> plannerInstances(const BenchmarkOptions &options)
@@ -189,38 +162,38 @@ namespace ompl_dirt::benchmark
     {
         /// `planner` with `instance`'s own parameters and then --param set; the values it reports back. An error
         /// about one of the planner's own parameters names its place in the configuration file.
-        std::vector<cli::PlannerParameter> applyInstanceParameters(ob::Planner &planner,
+        std::vector<PlannerParameter> applyInstanceParameters(ob::Planner &planner,
                                                                    const PlannerInstance &instance,
                                                                    const BenchmarkOptions &options)
         {
-            std::vector<cli::PlannerParameter> applied;
+            std::vector<PlannerParameter> applied;
             for (std::size_t i = 0; i < instance.parameters.size(); ++i)
             {
-                std::vector<cli::PlannerParameter> one;
+                std::vector<PlannerParameter> one;
                 try
                 {
-                    one = cli::applyPlannerParameters(planner, instance.kind, {instance.parameters[i]},
-                                                      reservedParameters());
+                    one = applyPlannerParameters(planner, instance.kind, {instance.parameters[i]},
+                                                 reservedParameters());
                 }
-                catch (const cli::UsageError &e)
+                catch (const PlanError &e)
                 {
                     const std::string origin =
                         i < instance.parameterOrigins.size() ? instance.parameterOrigins[i] + ": " : "";
                     throw cli::UsageError(origin + instance.kind + "." + instance.parameters[i].name + ": " +
-                                          cli::withoutFlag(e.what(), "param"));
+                                          e.detail());
                 }
                 applied.insert(applied.end(), one.begin(), one.end());
             }
-            const std::vector<cli::PlannerParameter> flags =
-                cli::applyPlannerParameters(planner, instance.kind, options.parameters, reservedParameters());
+            const std::vector<PlannerParameter> flags =
+                applyPlannerParameters(planner, instance.kind, options.parameters, reservedParameters());
             applied.insert(applied.end(), flags.begin(), flags.end());
             return applied;
         }
 
-        /// Adds `planner`, named `name` (the instance's own name when it has one), to `set`, with the parameters
-        /// `applied` it was given; a cli::UsageError when `set` has a planner of that name.
-        void addPlanner(PlannerSet &set, const ob::PlannerPtr &planner, const PlannerInstance &instance,
-                        const std::string &name, const std::vector<cli::PlannerParameter> &applied)
+        /// Adds `planner`, named `name` (the instance's own name when it has one) and with `budget` s per run, to
+        /// `set`, with the parameters `applied` it was given; a cli::UsageError when `set` has a planner of that name.
+        void addPlanner(PlannerSet &set, const ob::PlannerPtr &planner, double budget, const PlannerInstance &instance,
+                        const std::string &name, const std::vector<PlannerParameter> &applied)
         {
             planner->setName(instance.name.empty() ? name : instance.name);
             if (std::find(set.names.begin(), set.names.end(), planner->getName()) != set.names.end())
@@ -235,13 +208,16 @@ namespace ompl_dirt::benchmark
                                       planner->getName() + " is taken by an earlier planner; give this one another "
                                       "with " + instance.kind + ".name=NAME or other parameters");
             }
-            for (const cli::PlannerParameter &parameter : lastPerName(applied))
-                if (std::none_of(set.parameters.begin(), set.parameters.end(), [&](const cli::PlannerParameter &p) {
+            for (const PlannerParameter &parameter : lastPerName(applied))
+                if (std::none_of(set.parameters.begin(), set.parameters.end(), [&](const PlannerParameter &p) {
                         return p.text() == parameter.text();
                     }))
                     set.parameters.push_back(parameter);
-            set.planners.push_back(planner);
-            set.names.push_back(planner->getName());
+            const auto budgeted = std::make_shared<BudgetedPlanner>(planner, budget);
+            if (plannerKind(instance.kind).stopsAtFirstSolution)
+                set.stopsAtFirstSolution.insert(budgeted.get());
+            set.planners.push_back(budgeted);
+            set.names.push_back(budgeted->getName());
         }
     }  // namespace
 
@@ -252,28 +228,26 @@ namespace ompl_dirt::benchmark
         {
             if (instance.kind != "dirt")
                 continue;
-            const DirtConfiguration &configuration = *findConfiguration(instance.configuration);
-            auto dirt = std::make_shared<Budgeted<DIRT>>(problem.spaceInformation(), budget);
-            configureDirt(*dirt, problem, {}, configuration.options);
+            const DirtConfiguration &configuration = *findDirtConfiguration(instance.configuration);
+            const auto dirt =
+                std::static_pointer_cast<DIRT>(plannerKind("dirt").make(problem, LearnedModels{}, configuration));
             dirt->setManeuverSamplerRegistry(samplers);
-            std::vector<cli::PlannerParameter> settings =
-                cli::applyPlannerParameters(*dirt, "dirt", configuration.parameters, reservedParameters());
-            const std::vector<cli::PlannerParameter> applied = applyInstanceParameters(*dirt, instance, options);
+            std::vector<PlannerParameter> settings = configuration.parameters;
+            const std::vector<PlannerParameter> applied = applyInstanceParameters(*dirt, instance, options);
             settings.insert(settings.end(), applied.begin(), applied.end());
             // Selected by name, so the log's "maneuver_sampler" parameter names it.
             try
             {
-                cli::selectSampler(*dirt, instance.sampler);
+                selectSampler(*dirt, instance.sampler);
             }
-            catch (const cli::UsageError &e)
+            catch (const PlanError &e)
             {
-                const std::string message = cli::withoutFlag(e.what(), "models");
-                if (options.modelsOrigin.empty() || message == e.what())
+                if (options.modelsOrigin.empty() || e.option() != "models")
                     throw;  // not about the models the configuration file named
-                throw cli::UsageError(options.modelsOrigin + ": " + message);
+                throw cli::UsageError(options.modelsOrigin + ": " + e.detail());
             }
             dirt->setMaxIterations(options.timeBudget ? 0 : options.iterations);
-            addPlanner(set, dirt, instance,
+            addPlanner(set, dirt, budget, instance,
                        "DIRT-" + samplers.label(instance.sampler) +
                            configurationLabel(lastPerName(settings), configuration.options),
                        applied);
@@ -285,14 +259,13 @@ namespace ompl_dirt::benchmark
     {
         for (const PlannerInstance &instance : plannerInstances(options))
         {
-            const TimedPlannerChoice *choice = findTimedPlanner(instance.kind);
-            if (choice == nullptr)
+            if (instance.kind == "dirt")
                 continue;
-            const ob::PlannerPtr planner = choice->make(problem, budget);
-            const std::vector<cli::PlannerParameter> applied = applyInstanceParameters(*planner, instance, options);
-            if (choice->stopsAtFirstSolution)
-                set.stopsAtFirstSolution.insert(planner.get());
-            addPlanner(set, planner, instance, planner->getName() + configurationLabel(lastPerName(applied)), applied);
+            const ob::PlannerPtr planner =
+                plannerKind(instance.kind).make(problem, LearnedModels{}, *findDirtConfiguration("default"));
+            const std::vector<PlannerParameter> applied = applyInstanceParameters(*planner, instance, options);
+            addPlanner(set, planner, budget, instance, planner->getName() + configurationLabel(lastPerName(applied)),
+                       applied);
         }
     }
 }  // namespace ompl_dirt::benchmark

@@ -7,8 +7,9 @@
 #include "experiment/ResumableExperiment.h"
 #include "experiment/RunProgress.h"
 #include "experiment/RunRecorder.h"
-#include "ompl_dirt/planner/RunProperties.h"
+#include "experiment/ExperimentProperties.h"
 #include "ompl_dirt/problem/CountingStatePropagator.h"
+#include "ompl_dirt/session/PlanSession.h"
 #include "ompl_dirt/world/RandomWorldGenerator.h"
 
 #include <algorithm>
@@ -51,22 +52,6 @@ namespace ompl_dirt::benchmark
             properties[property.logName()] = value;
         }
 
-        void addCommonParameters(Properties &properties, const BenchmarkOptions &options, const WorldEntry &entry)
-        {
-            addProperty(properties, P::kBaseSeed, std::to_string(options.seed));
-            addProperty(properties, P::kWorldSource, entry.source);
-            addProperty(properties, P::kIntegrator, integratorName(options.problem.vehicle.integrator));
-            addProperty(properties, P::kPropagationStep, formatNumber(options.problem.propagationStep));
-            addProperty(properties, P::kMinSteps, std::to_string(options.problem.minControlSteps));
-            addProperty(properties, P::kMaxSteps, std::to_string(options.problem.maxControlSteps));
-            addProperty(properties, P::kBuildType, buildType());
-            // From the version macros, as the log's first line: Debian's OMPL_VERSION is empty.
-            addProperty(properties, P::kOmplVersion, omplVersion());
-            addProperty(properties, P::kOmplDirtVersion, omplDirtVersion());
-            if (!options.configurationFile.empty())
-                addProperty(properties, P::kConfigurationFile, options.configurationFile);
-        }
-
         /// The experiment name of `world`, loaded from `spec`: the [problem]'s name, else the world's own, else (a
         /// file without a name line) the file's stem; blanks become '_', since ompl_benchmark_statistics keeps only
         /// the last word of an experiment's name.
@@ -87,7 +72,7 @@ namespace ompl_dirt::benchmark
         {
             try
             {
-                World world = cli::loadWorldByPathOrName(spec.world, footprint);
+                World world = loadWorldByPathOrName(spec.world, footprint);
                 const bool overridden = spec.startX || spec.startY || spec.startTheta || spec.goalX || spec.goalY ||
                                         spec.goalRadius;
                 world.startX = spec.startX.value_or(world.startX);
@@ -100,6 +85,12 @@ namespace ompl_dirt::benchmark
                     validateWorld(world, spec.world + " with the start and goal of its [problem]", footprint);
                 world.name = experimentName(spec, world);
                 return world;
+            }
+            catch (const PlanError &e)
+            {
+                if (spec.origin.empty())
+                    throw;
+                throw cli::UsageError(spec.origin + ": " + e.detail());
             }
             catch (const std::exception &e)
             {
@@ -164,61 +155,175 @@ namespace ompl_dirt::benchmark
             return label;
         }
 
-        /// Runs the planners of `set` on `problem` as one experiment whose log is `log` (ResumableExperiment.h) and
-        /// adds it to `result`; false, with result.interruption set, when `stop` interrupted it. `title` goes to
-        /// `progress` once the log to resume, if any, has been found to fit.
-        bool runExperiment(const BenchmarkOptions &options, const WorldEntry &entry, TreadedVehicleProblem &problem,
-                           const PlannerSet &set,
-                           const std::vector<std::pair<ExperimentProperty, std::string>> &properties, double maxTime,
-                           const std::string &log, const std::string &title, RunRecorder &recorder,
-                           const std::function<bool()> &stop, std::ostream &progress, RunProgress *runs,
-                           WorldResult &result, const std::vector<ExperimentProperty> &closing = {},
-                           std::function<void(Experiment &)> close = {})
+        /// "30 runs", or a shard's "runs 15 to 29 (shard 2/4)".
+        std::string runsText(const BenchmarkOptions &options, const WorldEntry &entry)
         {
+            if (!options.shard.sharded())
+                return std::to_string(entry.runs.size()) + " runs";
+            const std::string shard = " (shard " + options.shard.text() + ")";
+            if (entry.runs.size() == 1)
+                return "run " + std::to_string(entry.runs.begin) + shard;
+            return "runs " + std::to_string(entry.runs.begin) + " to " + std::to_string(entry.runs.end - 1) + shard;
+        }
+
+        /// How the runs of an experiment are budgeted.
+        enum class Budget
+        {
+            EqualTime,   ///< --time-budget: every planner, DIRT included, the same wall time per run
+            Iterations,  ///< DIRT's runs: the iteration budget (and the safety cap options.maxTime)
+            WallTime     ///< SST's and RRT's runs: --budget, or --time-factor x the mean DIRT time
+        };
+
+        /// One experiment of a world: its planners, its budget and its log.
+        struct ExperimentSpec
+        {
+            Budget budget = Budget::Iterations;
+            PlannerSet set;
+            double wallTime = 0.0;      ///< EqualTime and WallTime: the wall time of one run (s)
+            double meanDirtTime = 0.0;  ///< WallTime: the mean DIRT planning time it came from (NaN without one)
+            std::string log;
+        };
+
+        /// The properties of the wall-time budget that SST and RRT get from DIRT's mean planning time `mean`.
+        void addWallTimeBudget(Properties &properties, const BenchmarkOptions &options, double mean)
+        {
+            addProperty(properties, P::kWallTimeBudget, formatNumber(timedBudget(options, mean), 17));
+            addProperty(properties, P::kTimeFactor, formatNumber(options.timeFactor));
+            addProperty(properties, P::kMeanDirtTime, formatNumber(mean, 17));
+        }
+
+        /// Every experiment property of `spec`'s experiment, the one place they are assembled. Planner Arena shows
+        /// the runs of every experiment of one name (the world's) only when all of them carry the same experiment
+        /// properties, so a DIRT experiment followed by SST or RRT records the budget it gives them (once its runs
+        /// are done: closeDirtExperiment()), and theirs records DIRT's iteration budget.
+        Properties experimentProperties(const BenchmarkOptions &options, const WorldEntry &entry,
+                                        const ExperimentSpec &spec)
+        {
+            Properties properties;
+            addProperty(properties, P::kBaseSeed, std::to_string(options.seed));
+            addProperty(properties, P::kWorldSource, entry.source);
+            addProperty(properties, P::kIntegrator, integratorName(options.problem.vehicle.integrator));
+            addProperty(properties, P::kPropagationStep, formatNumber(options.problem.propagationStep));
+            addProperty(properties, P::kMinSteps, std::to_string(options.problem.minControlSteps));
+            addProperty(properties, P::kMaxSteps, std::to_string(options.problem.maxControlSteps));
+            addProperty(properties, P::kBuildType, buildType());
+            // From the version macros, as the log's first line: Debian's OMPL_VERSION is empty.
+            addProperty(properties, P::kOmplVersion, omplVersion());
+            addProperty(properties, P::kOmplDirtVersion, omplDirtVersion());
+            if (!options.configurationFile.empty())
+                addProperty(properties, P::kConfigurationFile, options.configurationFile);
+            if (options.shard.sharded())
+            {
+                addProperty(properties, P::kShard, options.shard.text());
+                addProperty(properties, P::kShardFirstRun, std::to_string(entry.runs.begin));
+            }
+            const std::string iterations = std::to_string(options.iterations);
+            switch (spec.budget)
+            {
+                case Budget::EqualTime:
+                    addProperty(properties, P::kTimeBudget, formatNumber(spec.wallTime));
+                    addProperty(properties, P::kWallTimeBudget, formatNumber(spec.wallTime, 17));
+                    break;
+                case Budget::Iterations:
+                    addProperty(properties, P::kIterationBudget, iterations);
+                    break;
+                case Budget::WallTime:
+                    addWallTimeBudget(properties, options, spec.meanDirtTime);
+                    if (options.has("dirt"))
+                        addProperty(properties, P::kIterationBudget, iterations);
+                    break;
+            }
+            addProperty(properties, P::kPlannerParameters, describePlannerParameters(spec.set.parameters));
+            return properties;
+        }
+
+        /// "Greedy: DIRT-Random, 30 runs of 50000 iterations each (cap 60 s per run)": the experiment's line on the
+        /// progress stream.
+        std::string experimentTitle(const BenchmarkOptions &options, const WorldEntry &entry,
+                                    const ExperimentSpec &spec)
+        {
+            const std::string head = entry.world.name + ": " + cli::join(spec.set.names) + ", " +
+                                     runsText(options, entry) + " of ";
+            switch (spec.budget)
+            {
+                case Budget::EqualTime:
+                    return head + formatNumber(spec.wallTime, 4) + " s each (--time-budget)";
+                case Budget::Iterations:
+                    return head + std::to_string(options.iterations) + " iterations each (cap " +
+                           formatNumber(options.maxTime) + " s per run)";
+                case Budget::WallTime:
+                    return head + formatNumber(spec.wallTime, 4) + " s each" +
+                           (options.budget ? " (--budget)"
+                                           : " (" + formatNumber(options.timeFactor) + " x mean DIRT time)");
+            }
+            return head;
+        }
+
+        /// What the experiments of one world share: the options, the world, its problem and the progress outputs.
+        struct WorldRun
+        {
+            const BenchmarkOptions &options;
+            const WorldEntry &entry;
+            TreadedVehicleProblem &problem;
+            RunRecorder &recorder;
+            const std::function<bool()> &stop;
+            std::ostream &progress;
+            RunProgress *runs;
+            WorldResult &result;
+        };
+
+        /// Runs `spec`'s planners as one experiment (ResumableExperiment.h) and adds it to the world's result;
+        /// false, with the result's interruption set, when `stop` interrupted it.
+        bool runExperiment(WorldRun &world, const ExperimentSpec &spec)
+        {
+            const BenchmarkOptions &options = world.options;
+            const WorldEntry &entry = world.entry;
             ExperimentPlan plan;
             plan.name = entry.world.name;
             plan.setupNotes = setupNotes(options);
-            plan.log = log;
-            plan.request = makeRequest(options, entry, maxTime);
+            plan.log = spec.log;
+            plan.request =
+                makeRequest(options, entry, spec.budget == Budget::Iterations ? options.maxTime : spec.wallTime);
             plan.firstRun = static_cast<unsigned int>(entry.runs.begin);
             plan.resume = options.resume;
-            for (const ExperimentProperty &property : closing)
-                plan.closingProperties.push_back(property.logName());
-            plan.close = std::move(close);
-            addCommonParameters(plan.properties, options, entry);
-            if (options.shard.sharded())
+            plan.properties = experimentProperties(options, entry, spec);
+            if (spec.budget == Budget::Iterations && !timedPlanners(options).empty())
             {
-                addProperty(plan.properties, P::kShard, options.shard.text());
-                addProperty(plan.properties, P::kShardFirstRun, std::to_string(entry.runs.begin));
+                // The budget DIRT's runs give SST and RRT, known once they are done.
+                for (const ExperimentProperty &property : {P::kMeanDirtTime, P::kWallTimeBudget, P::kTimeFactor})
+                    plan.closingProperties.push_back(property.logName());
+                plan.close = [&options, dirt = spec.set.names.front()](Experiment &data) {
+                    addWallTimeBudget(data.parameters, options, meanPlanningTime(data, dirt));
+                };
             }
-            for (const auto &[property, value] : properties)
-                addProperty(plan.properties, property, value);
-            addProperty(plan.properties, P::kPlannerParameters, cli::describePlannerParameters(set.parameters));
-            problem.setup().setPlanner(set.planners.front());  // else SimpleSetup::setup() would allocate a default one
-            ResumableExperiment experiment(problem, set, plan);
-            progress << title << std::endl;
+            // Else SimpleSetup::setup() would allocate a default planner.
+            world.problem.setup().setPlanner(spec.set.planners.front());
+            ResumableExperiment experiment(world.problem, spec.set, plan);
+            world.progress << experimentTitle(options, entry, spec) << std::endl;
             if (!experiment.resumedFrom().empty())
-                progress << "  resumed from " << experiment.resumedFrom() << ": " << experiment.resumedRuns() << " of "
-                         << entry.runs.size() * set.planners.size() << " runs finished" << std::endl;
+                world.progress << "  resumed from " << experiment.resumedFrom() << ": " << experiment.resumedRuns()
+                               << " of " << entry.runs.size() * spec.set.planners.size() << " runs finished"
+                               << std::endl;
             RunFinished finished;
-            if (runs != nullptr)
+            if (world.runs != nullptr)
             {
-                runs->resumed(experiment.resumedRuns());
-                finished = [runs, &entry](const std::string &planner, unsigned int run,
-                                          const ot::Benchmark::RunProperties &properties) {
+                world.runs->resumed(experiment.resumedRuns());
+                finished = [runs = world.runs, &entry](const std::string &planner, unsigned int run,
+                                                       const ot::Benchmark::RunProperties &properties) {
                     runs->finished(entry.world.name, planner, run, properties);
                 };
             }
-            ExperimentOutcome outcome = experiment.run(recorder, stop, finished);
+            ExperimentOutcome outcome = experiment.run(world.recorder, world.stop, finished);
             if (outcome.interrupted)
             {
                 std::error_code error;
-                const std::string partial = partialLogPath(log);
-                result.interruption = Interruption{entry.world.name, outcome.interruptedPlanner,
-                                                   outcome.interruptedRun, fs::exists(partial, error) ? partial : ""};
+                const std::string partial = partialLogPath(spec.log);
+                world.result.interruption = Interruption{entry.world.name, outcome.interruptedPlanner,
+                                                         outcome.interruptedRun,
+                                                         fs::exists(partial, error) ? partial : ""};
                 return false;
             }
-            result.experiments.push_back({std::move(outcome.data), log});
+            world.result.experiments.push_back({std::move(outcome.data), spec.log});
             return true;
         }
 
@@ -231,17 +336,6 @@ namespace ompl_dirt::benchmark
                     if (fs::exists(log, error) || fs::exists(partialLogPath(log), error))
                         return true;
             return false;
-        }
-
-        /// "30 runs", or a shard's "runs 15 to 29 (shard 2/4)".
-        std::string runsText(const BenchmarkOptions &options, const WorldEntry &entry)
-        {
-            if (!options.shard.sharded())
-                return std::to_string(entry.runs.size()) + " runs";
-            const std::string shard = " (shard " + options.shard.text() + ")";
-            if (entry.runs.size() == 1)
-                return "run " + std::to_string(entry.runs.begin) + shard;
-            return "runs " + std::to_string(entry.runs.begin) + " to " + std::to_string(entry.runs.end - 1) + shard;
         }
 
         /// Each world's cells of options.shard (see loadWorlds()).
@@ -317,8 +411,8 @@ namespace ompl_dirt::benchmark
         if (options.has("dirt"))
             logs.push_back(base + ".dirt" + end);
         std::vector<std::string> timed;
-        for (const TimedPlannerChoice *choice : timedPlanners(options))
-            timed.push_back(choice->name);
+        for (const PlannerKind *kind : timedPlanners(options))
+            timed.push_back(kind->name);
         if (!timed.empty())
             logs.push_back(base + "." + kindsLabel(timed) + end);
         return logs;
@@ -347,72 +441,41 @@ namespace ompl_dirt::benchmark
         const ManeuverSamplerRegistry samplers = treadedSamplerRegistry(problem, options.models);
         const std::vector<std::string> logs = experimentLogs(options, entry);
 
+        WorldRun world{options, entry, problem, recorder, stop, progress, runs, result};
         if (options.timeBudget)
         {
             // Equal time: every planner, DIRT included, in one experiment with the same wall time per run.
-            result.budget = *options.timeBudget;
-            PlannerSet set;
+            ExperimentSpec spec;
+            spec.budget = Budget::EqualTime;
+            spec.wallTime = result.budget = *options.timeBudget;
+            spec.log = logs.front();
             if (options.has("dirt"))
-                addDirtPlanners(options, problem, samplers, result.budget, set);
-            addTimedPlanners(options, problem, result.budget, set);
-            const std::string title = entry.world.name + ": " + cli::join(set.names) + ", " +
-                                      runsText(options, entry) + " of " + formatNumber(result.budget, 4) +
-                                      " s each (--time-budget)";
-            runExperiment(options, entry, problem, set,
-                          {{P::kTimeBudget, formatNumber(result.budget)},
-                           {P::kWallTimeBudget, formatNumber(result.budget, 17)}},
-                          result.budget, logs.front(), title, recorder, stop, progress, runs, result);
+                addDirtPlanners(options, problem, samplers, spec.wallTime, spec.set);
+            addTimedPlanners(options, problem, spec.wallTime, spec.set);
+            runExperiment(world, spec);
             return result;
         }
-
-        // Planner Arena shows the runs of every experiment of one name (the world's) only when all of them carry
-        // the same experiment properties, so the DIRT experiment records the budget it gives the others, and they
-        // record its iteration budget.
-        const std::string iterations = std::to_string(options.iterations);
         if (options.has("dirt"))
         {
-            PlannerSet set;
-            addDirtPlanners(options, problem, samplers, options.maxTime, set);
-            const std::string title = entry.world.name + ": " + cli::join(set.names) + ", " +
-                                      runsText(options, entry) + " of " + iterations +
-                                      " iterations each (cap " + formatNumber(options.maxTime) + " s per run)";
-            const bool timed = !timedPlanners(options).empty();
-            const auto close = [&options, dirt = set.names.front()](Experiment &data) {
-                const double mean = meanPlanningTime(data, dirt);
-                data.parameters[P::kMeanDirtTime.logName()] = formatNumber(mean, 17);
-                data.parameters[P::kWallTimeBudget.logName()] = formatNumber(timedBudget(options, mean), 17);
-                data.parameters[P::kTimeFactor.logName()] = formatNumber(options.timeFactor);
-            };
-            if (!runExperiment(options, entry, problem, set, {{P::kIterationBudget, iterations}}, options.maxTime,
-                               logs.front(), title, recorder, stop, progress, runs, result,
-                               timed ? std::vector<ExperimentProperty>{P::kMeanDirtTime, P::kWallTimeBudget,
-                                                                       P::kTimeFactor}
-                                     : std::vector<ExperimentProperty>{},
-                               timed ? std::function<void(Experiment &)>(close) : nullptr))
+            ExperimentSpec spec;
+            spec.log = logs.front();
+            addDirtPlanners(options, problem, samplers, options.maxTime, spec.set);
+            if (!runExperiment(world, spec))
                 return result;
-            result.meanDirtTime = meanPlanningTime(result.experiments.back().data, set.names.front());
+            result.meanDirtTime = meanPlanningTime(result.experiments.back().data, spec.set.names.front());
         }
-
         if (!timedPlanners(options).empty())
         {
-            result.budget = timedBudget(options, result.meanDirtTime);
-            if (!(std::isfinite(result.budget) && result.budget > 0))
+            ExperimentSpec spec;
+            spec.budget = Budget::WallTime;
+            spec.wallTime = result.budget = timedBudget(options, result.meanDirtTime);
+            spec.meanDirtTime = result.meanDirtTime;
+            spec.log = logs.back();
+            if (!(std::isfinite(spec.wallTime) && spec.wallTime > 0))
                 throw std::runtime_error("no DIRT run finished on " + entry.world.name +
                                          ", so there is no wall-time budget for the other planners");
-            PlannerSet set;
-            addTimedPlanners(options, problem, result.budget, set);
-            const std::string title =
-                entry.world.name + ": " + cli::join(set.names) + ", " + runsText(options, entry) + " of " +
-                formatNumber(result.budget, 4) + " s each" +
-                (options.budget ? " (--budget)" : " (" + formatNumber(options.timeFactor) + " x mean DIRT time)");
-            std::vector<std::pair<ExperimentProperty, std::string>> properties = {
-                {P::kWallTimeBudget, formatNumber(result.budget, 17)},
-                {P::kTimeFactor, formatNumber(options.timeFactor)},
-                {P::kMeanDirtTime, formatNumber(result.meanDirtTime, 17)}};
-            if (options.has("dirt"))
-                properties.push_back({P::kIterationBudget, iterations});
-            runExperiment(options, entry, problem, set, properties, result.budget, logs.back(), title, recorder, stop,
-                          progress, runs, result);
+            addTimedPlanners(options, problem, spec.wallTime, spec.set);
+            runExperiment(world, spec);
         }
         return result;
     }

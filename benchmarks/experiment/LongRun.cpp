@@ -5,6 +5,7 @@
 #include "experiment/ChildProcess.h"
 #include "ompl_dirt/planner/ProcessMemory.h"
 #include "ompl_dirt/problem/Seeding.h"
+#include "ompl_dirt/session/PlanSession.h"
 
 #include <ompl/base/PlannerTerminationCondition.h>
 
@@ -121,10 +122,10 @@ namespace ompl_dirt::benchmark
 
         const ProblemOptions options;
         const World world =
-            cli::loadWorldByPathOrName(request.world, {options.vehicle.bodyLength, options.vehicle.bodyWidth});
+            loadWorldByPathOrName(request.world, {options.vehicle.bodyLength, options.vehicle.bodyWidth});
         TreadedVehicleProblem problem(world, options);
         const std::shared_ptr<DIRT> dirt = makeDirt(problem, request.models);
-        cli::selectSampler(*dirt, request.sampler);
+        selectSampler(*dirt, request.sampler);
         problem.setup().setPlanner(dirt);
         problem.setup().setup();
 

@@ -208,12 +208,12 @@ namespace ompl_dirt::benchmark
             // The planner polls this run's state only while it runs here, whatever way this function is left.
             struct StopRequest
             {
-                LoopCounter *counter;
+                BudgetedPlanner *counter;
                 ~StopRequest()
                 {
                     if (counter != nullptr) counter->stopWhen({});
                 }
-            } const stopRequest{dynamic_cast<LoopCounter *>(set.planners[i].get())};
+            } const stopRequest{dynamic_cast<BudgetedPlanner *>(set.planners[i].get())};
             if (stopRequest.counter != nullptr)
                 stopRequest.counter->stopWhen([&] { return failure != nullptr || interrupted(); });
             recorder.attach(benchmark, plan.firstRun + first, set.stopsAtFirstSolution, takeFinishedRuns);

@@ -1,7 +1,7 @@
 #include "experiment/RunProgress.h"
 
 #include "common/CommandLineSupport.h"
-#include "ompl_dirt/planner/RunProperties.h"
+#include "experiment/ExperimentProperties.h"
 
 #include <ompl/base/PlannerStatus.h>
 

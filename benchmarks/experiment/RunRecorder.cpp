@@ -4,7 +4,7 @@
 #include "experiment/BenchmarkPlanners.h"
 #include "ompl_dirt/planner/dirt/DIRT.h"
 #include "ompl_dirt/planner/ProcessMemory.h"
-#include "ompl_dirt/planner/RunProperties.h"
+#include "experiment/ExperimentProperties.h"
 #include "ompl_dirt/problem/Seeding.h"
 
 #include <ompl/control/PathControl.h>
@@ -68,11 +68,11 @@ namespace ompl_dirt::benchmark
             duration = pdef->getSolutionPath()->as<oc::PathControl>()->length();
         run[P::kSolutionDuration.logName()] = formatNumber(duration, 17);
         run[P::kRunSeed.logName()] = std::to_string(runSeed_);
-        const auto *counter = dynamic_cast<const LoopCounter *>(&planner);
+        const auto *counter = dynamic_cast<const BudgetedPlanner *>(&planner);
         run[P::kPropagations.logName()] =
             std::to_string(counter != nullptr ? counter->propagationsAtReturn() : propagations_.count());
 
-        if (const auto *dirt = dynamic_cast<const DIRT *>(&planner))
+        if (const auto *dirt = dynamic_cast<const DIRT *>(counter != nullptr ? &counter->planner() : &planner))
             run[P::kPlanningTime.logName()] = formatNumber(dirt->statistics().planningTime, 17);
         if (counter != nullptr && run.count(P::kIterations.logName()) == 0)
             run[P::kIterations.logName()] = std::to_string(counter->loopIterations());

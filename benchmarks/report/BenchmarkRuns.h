@@ -2,8 +2,8 @@
 
 // What ompl_dirt_report knows of a benchmark database: per experiment name (world) the runs of each planner.
 
+#include "experiment/ExperimentProperties.h"
 #include "ompl_dirt/planner/dirt/DirtStatistics.h"
-#include "ompl_dirt/planner/RunProperties.h"
 
 #include <limits>
 #include <map>

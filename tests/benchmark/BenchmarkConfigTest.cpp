@@ -202,7 +202,7 @@ TEST(BenchmarkConfigTest, BuildsNamedPlannersInFileOrder)
     bm::addTimedPlanners(o, problem, 1.0, set);
     EXPECT_EQ(set.names, (std::vector<std::string>{"DIRT-Curated", "DIRT-Random[blossom_number=10]",
                                                    "SST[selection_radius=0.5]", "MyRRT"}));
-    EXPECT_EQ(ompl_dirt::cli::describePlannerParameters(set.parameters),
+    EXPECT_EQ(ompl_dirt::describePlannerParameters(set.parameters),
               "dirt.blossom_number=10, sst.selection_radius=0.5");
     EXPECT_NO_THROW(bm::checkBeforeRunning(o, worlds[0]));
 }
@@ -362,7 +362,7 @@ TEST(BenchmarkConfigTest, FlagsOverrideTheFile)
     bm::addDirtPlanners(o, problem, ompl_dirt::treadedSamplerRegistry(problem, o.models), 1.0, set);
     EXPECT_EQ(set.names, (std::vector<std::string>{"DIRT-Curated[blossom_number=3]",
                                                    "DIRT-Random[blossom_number=3]"}));
-    EXPECT_EQ(ompl_dirt::cli::describePlannerParameters(set.parameters), "dirt.blossom_number=3");
+    EXPECT_EQ(ompl_dirt::describePlannerParameters(set.parameters), "dirt.blossom_number=3");
     EXPECT_EQ(o.memoryLimit, 64.0);
     EXPECT_TRUE(o.quiet);
 

@@ -2,7 +2,7 @@
 // that the last run leaves out.
 
 #include "experiment/RunProgress.h"
-#include "ompl_dirt/planner/RunProperties.h"
+#include "experiment/ExperimentProperties.h"
 
 #include <ompl/base/PlannerStatus.h>
 

@@ -693,7 +693,7 @@ ompl_dirt_benchmark_usage_test(param_unknown_name ompl_dirt_benchmark
 ompl_dirt_benchmark_usage_test(param_bad_value ompl_dirt_benchmark "DIRT's pruning: 'maybe' is not 0, 1, true or false"
                                ARGS --param dirt.pruning=maybe)
 ompl_dirt_benchmark_usage_test(param_iterations_is_a_flag ompl_dirt_benchmark
-                               "DIRT's max_iterations is set by --iterations" ARGS --param dirt.max_iterations=10)
+                               "DIRT's max_iterations is set by the iterations option" ARGS --param dirt.max_iterations=10)
 ompl_dirt_benchmark_usage_test(param_planner_not_run ompl_dirt_benchmark "is for rrt, but --planners runs dirt, sst"
                                ARGS --planners dirt,sst --param rrt.goal_bias=0.1)
 ompl_dirt_benchmark_usage_test(shard_malformed ompl_dirt_benchmark "--shard: '2of4' is not K/N" ARGS --shard 2of4)

@@ -92,7 +92,7 @@ ompl_dirt_cli_test(plan_greedy_sst_ompl EXIT 0 REPRODUCIBLE
 ompl_dirt_cli_test(plan_explore_dirt EXIT 0 REPRODUCIBLE
                    ARGS --world ${PROJECT_SOURCE_DIR}/worlds/explore.world --planner dirt --seed 2 --iterations 20000
                         --svg out.svg --quiet
-                   OUTPUT "planner: +DIRT.*status: +EXACT_SOLUTION.*path check: +passed.*first solution: iteration"
+                   OUTPUT "planner: +DIRT.*status: +EXACT_SOLUTION.*path check: +passed.*first solution iterations: [1-9]"
                    SVG out.svg)
 
 # Iteration budgets: RRT adds at most one vertex per loop iteration, so 20 iterations leave at most 21 vertices
@@ -123,11 +123,10 @@ ompl_dirt_cli_test(param_sst EXIT 1
                         --seed 1 --quiet
                    OUTPUT "planner: +SST\nparameters: +selection_radius=0.5, pruning_radius=0.05\n")
 # Bad --param values: exit 2 and one line naming the parameter; an unknown name lists the planner's names.
-# The names DIRT declares, in ParamSet (alphabetical) order, without maneuver_sampler (--sampler's); others may
-# come between them.
+# The names DIRT declares, in ParamSet (alphabetical) order, without maneuver_sampler and max_iterations (--sampler's
+# and --iterations'); others may come between them.
 string(CONCAT dirt_parameters "([a-z_]+, )*blossom_number, ([a-z_]+, )*cheapest_selection, ([a-z_]+, )*goal_bias, "
-                              "goal_pruning_exemption, ([a-z_]+, )*informed_sampling, max_iterations, "
-                              "([a-z_]+, )*pruning(, [a-z_]+)*")
+                              "goal_pruning_exemption, ([a-z_]+, )*informed_sampling, ([a-z_]+, )*pruning(, [a-z_]+)*")
 ompl_dirt_cli_test(param_unknown_name EXIT 2 ARGS --param nosuch=1
                    ERROR "--param: unknown parameter 'nosuch' for DIRT \\(valid: ${dirt_parameters}\\)\n")
 ompl_dirt_cli_test(param_unknown_name_rrt EXIT 2 ARGS --planner rrt --param selection_radius=1
@@ -145,7 +144,7 @@ ompl_dirt_cli_test(param_without_equals EXIT 2 ARGS --param blossom_number
 ompl_dirt_cli_test(param_other_planner EXIT 2 ARGS --planner dirt --param sst.goal_bias=0.1
                    ERROR "'sst\\.goal_bias=0\\.1' is for sst, but --planner runs dirt")
 ompl_dirt_cli_test(param_sampler_is_a_flag EXIT 2 ARGS --param maneuver_sampler=curated
-                   ERROR "DIRT's maneuver_sampler is set by --sampler")
+                   ERROR "DIRT's maneuver_sampler is set by the sampler option")
 
 # --path and --tree: the solution as a table, the planner data as GraphML; an approximate solution is written too.
 ompl_dirt_cli_test(path_and_tree EXIT 0

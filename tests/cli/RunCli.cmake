@@ -114,12 +114,12 @@ if(EXPECT_REPRODUCIBLE)
     execute_process(COMMAND "${TOOL}" ${arguments}
                     WORKING_DIRECTORY "${WORK_DIR}"
                     RESULT_VARIABLE second_exit_code OUTPUT_VARIABLE second_output ERROR_VARIABLE second_error)
-    # Wall times are the only part allowed to differ: "planning time: 0.14 s", "iteration 6955, 0.05 s".
+    # Wall times and the process's memory are the only parts allowed to differ: "planning time: 0.14 s",
+    # "first solution time: 0.05", "peak resident memory: 31.2".
     set(first "${output}")
     set(second "${second_output}")
     foreach(text first second)
-        string(REGEX REPLACE "planning time:? [^\n]*" "" ${text} "${${text}}")
-        string(REGEX REPLACE "(iteration [0-9]+), [0-9.e+-]+ s" "\\1" ${text} "${${text}}")
+        string(REGEX REPLACE "(planning time|solution time|peak resident memory):? [^\n]*" "" ${text} "${${text}}")
     endforeach()
     if(NOT second_exit_code STREQUAL exit_code OR NOT first STREQUAL second)
         message(FATAL_ERROR "a second run differs\n${report}\n--- second stdout\n${second_output}---")

@@ -28,7 +28,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
     {
         return 0;
     }
-    const std::vector<std::string> kinds = benchmark::plannerKinds();
+    const std::vector<std::string> kinds = ompl_dirt::plannerKindNames();
     bool sound = !options.problems.empty() && !options.instances.empty();
     for (const benchmark::ProblemSpec &problem : options.problems)
         sound = sound && !problem.world.empty();

@@ -14,6 +14,11 @@ BUILD = os.environ.get("OMPL_DIRT_BUILD_DIR", os.path.join(SOURCE, "build"))
 A_MAX = 0.2  # the treaded vehicle's tread acceleration bound (m/s^2)
 
 
+def tried(stats, kind):
+    """The candidate edges of `kind` ("informed" or "random") that DIRT tried, from the plan's statistics."""
+    return sum(stats[f"{kind}_edges_{outcome}"] for outcome in ("accepted", "collision", "pruned", "branch_and_bound"))
+
+
 # ---- Worlds ------------------------------------------------------------------------------------------------------
 
 def test_embedded_worlds_as_plain_values():
@@ -67,7 +72,7 @@ def test_plan_greedy_returns_path_controls_tree_and_stats():
     assert math.hypot(r.path[-1, 0] - 20, r.path[-1, 1] - 20) <= 0.5 + 1e-9
     assert r.stats["iterations"] == 20000
     assert r.stats["best_solution_cost"] == pytest.approx(r.cost)
-    assert r.stats["random_edges"]["tried"] > 0
+    assert tried(r.stats, "random") > 0
     states, parents = r.tree.states, r.tree.parents
     assert states.shape[1] == 5 and parents.shape == (states.shape[0],)
     assert parents.dtype == np.int64
@@ -98,6 +103,31 @@ def test_same_seed_same_plan_other_seed_other_plan():
     assert a.cost == b.cost and np.array_equal(a.path, b.path)
     assert np.array_equal(a.tree.states, b.tree.states)
     assert not np.array_equal(a.tree.states, c.tree.states)
+
+
+def test_stats_are_the_benchmark_database_columns(tmp_path):
+    """One schema: plan()'s stats keys are the columns ompl_benchmark_statistics makes of DIRT's runs, integers
+    where the database has integers."""
+    import sqlite3
+    benchmark = os.path.join(BUILD, "benchmarks", "ompl_dirt_benchmark")
+    if not os.path.exists(benchmark):
+        pytest.skip("ompl_dirt_benchmark is not built")
+    log = tmp_path / "schema"
+    subprocess.run([benchmark, "--world", "Greedy", "--planners", "dirt", "--iterations", "3000", "--runs", "1",
+                    "--seed", "3", "--log", str(log), "--quiet"], check=True, capture_output=True)
+    database = tmp_path / "schema.db"
+    subprocess.run(["ompl_benchmark_statistics", "-d", str(database), str(log) + ".greedy.dirt.log"], check=True,
+                   capture_output=True)
+    connection = sqlite3.connect(database)
+    cursor = connection.execute("SELECT * FROM runs")
+    columns = [d[0] for d in cursor.description]
+    run = dict(zip(columns, cursor.fetchone()))
+    r = ompl_dirt.plan(ompl_dirt.load_world("Greedy"), iterations=3000, seed=3)
+    dirt_columns = {c for c in columns if c in r.stats}
+    assert set(r.stats) == dirt_columns, set(r.stats) ^ dirt_columns
+    assert len(r.stats) >= 25  # the solution statistics, the tree, the maneuvers, refinement, memory and edges
+    for key, value in r.stats.items():
+        assert isinstance(value, int) == isinstance(run[key], int), key
 
 
 def test_planners_samplers_parameters_and_integrators():
@@ -213,7 +243,7 @@ def test_python_random_sampler_solves_greedy():
     r = ompl_dirt.plan(ompl_dirt.load_world("Greedy"), sampler=sampler, iterations=20000, seed=1)
     assert r.exact and r.planner == "DIRT-Python"
     assert sampler.calls == r.stats["maneuver_sets"] > 0
-    assert r.stats["informed_edges"]["tried"] > 0
+    assert tried(r.stats, "informed") > 0
     assert sampler.states[0].shape == (5,) and sampler.states[0].dtype == np.float64
     assert np.allclose(sampler.states[0], (0, 0, 0, 0, 0))  # the root is expanded first
 
@@ -258,7 +288,7 @@ def test_python_sampler_errors():
         ompl_dirt.plan(greedy, sampler=recursive, iterations=100)
     # Fewer maneuvers than slots, or none, are allowed: DIRT falls back on random ones.
     r = ompl_dirt.plan(greedy, sampler=lambda s: [], iterations=2000, seed=1)
-    assert r.stats["informed_edges"]["tried"] == 0 and r.stats["random_edges"]["tried"] > 0
+    assert tried(r.stats, "informed") == 0 and tried(r.stats, "random") > 0
 
 
 # ---- Data and model files ----------------------------------------------------------------------------------------

@@ -7,7 +7,7 @@
 namespace P = ompl_dirt::properties;
 
 // The log names are what ompl::tools::Benchmark writes, the columns what OMPL 1.5.2's ompl_benchmark_statistics
-// makes of them: run and progress properties '_'.join(words), experiment properties ''.join(words) with '-' as '_'.
+// makes of them: run and progress properties '_'.join(words).
 TEST(RunPropertiesTest, RunPropertiesBecomeWordsJoinedByUnderscores)
 {
     EXPECT_EQ(P::kFirstSolutionIterations.logName(), "first solution iterations INTEGER");
@@ -19,15 +19,4 @@ TEST(RunPropertiesTest, RunPropertiesBecomeWordsJoinedByUnderscores)
     EXPECT_EQ(P::kInformedEdges.branchAndBound.logName(), "informed edges branch and bound INTEGER");
     EXPECT_EQ(P::kRandomEdges.accepted.column(), "random_edges_accepted");
     EXPECT_EQ(P::kRandomEdges.kind, "random");
-}
-
-TEST(RunPropertiesTest, ExperimentPropertiesBecomeWordsRunTogether)
-{
-    EXPECT_EQ(P::kIterationBudget.name(), "iteration budget");
-    EXPECT_STREQ(P::kIterationBudget.typeName(), "INTEGER");
-    EXPECT_EQ(P::kIterationBudget.logName(), "iteration budget INTEGER");
-    EXPECT_EQ(P::kIterationBudget.column(), "iterationbudget");
-    EXPECT_EQ(P::kWallTimeBudget.column(), "walltimebudget");
-    EXPECT_EQ(P::kPlannerParameters.logName(), "planner parameters TEXT");
-    EXPECT_EQ(ompl_dirt::ExperimentProperty("a-b c", ompl_dirt::PropertyType::Real).column(), "a_bc");
 }

@@ -5,6 +5,8 @@
 // its flag, and the tables the tools print format numbers alike. The flags of a planning problem are in
 // ProblemArguments.h.
 
+#include "ompl_dirt/session/PlanError.h"
+
 #include <boost/program_options.hpp>
 
 #include <exception>
@@ -35,8 +37,8 @@ namespace ompl_dirt::cli
     void printError(const std::string &program, const std::string &message);
 
     /// The body of main(): runs `work` and returns its exit code. An exception ends the tool with printError() and
-    /// kExitUsage for a UsageError or an exception of one of the types `UserErrors` (e.g. an unreadable data
-    /// file), and with `otherErrorExitCode` for any other.
+    /// kExitUsage for a UsageError, a PlanError (as "--<option>: <detail>") or an exception of one of the types
+    /// `UserErrors` (e.g. an unreadable data file), and with `otherErrorExitCode` for any other.
     template <class... UserErrors>
     int runReportingErrors(const std::string &program, int otherErrorExitCode, const std::function<int()> &work)
     {
@@ -47,6 +49,11 @@ namespace ompl_dirt::cli
         catch (const UsageError &e)
         {
             printError(program, e.what());
+            return kExitUsage;
+        }
+        catch (const PlanError &e)
+        {
+            printError(program, "--" + std::string(e.what()));
             return kExitUsage;
         }
         catch (const std::exception &e)
@@ -63,6 +70,21 @@ namespace ompl_dirt::cli
     }
 
     // ---- Flag values -----------------------------------------------------------------------------------------
+
+    /// What `check` returns; a PlanError it throws becomes the UsageError "--<option>: <detail>". For the library's
+    /// checks of a command line's values (a planner, a sampler, --param), so that a parser throws only UsageError.
+    template <class Check>
+    decltype(auto) flagChecked(Check check)
+    {
+        try
+        {
+            return check();
+        }
+        catch (const PlanError &e)
+        {
+            throw UsageError("--" + std::string(e.what()));
+        }
+    }
 
     /// Throws UsageError "--<flag>: '<value>' is not <expected>".
     [[noreturn]] void badValue(const std::string &flag, const std::string &value, const std::string &expected);

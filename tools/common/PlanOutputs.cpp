@@ -12,31 +12,6 @@ namespace oc = ompl::control;
 
 namespace ompl_dirt::cli
 {
-    const char *statusName(ompl::base::PlannerStatus::StatusType status)
-    {
-        switch (status)
-        {
-            case ompl::base::PlannerStatus::INVALID_START:
-                return "INVALID_START";
-            case ompl::base::PlannerStatus::INVALID_GOAL:
-                return "INVALID_GOAL";
-            case ompl::base::PlannerStatus::UNRECOGNIZED_GOAL_TYPE:
-                return "UNRECOGNIZED_GOAL_TYPE";
-            case ompl::base::PlannerStatus::TIMEOUT:
-                return "TIMEOUT";
-            case ompl::base::PlannerStatus::APPROXIMATE_SOLUTION:
-                return "APPROXIMATE_SOLUTION";
-            case ompl::base::PlannerStatus::EXACT_SOLUTION:
-                return "EXACT_SOLUTION";
-            case ompl::base::PlannerStatus::CRASH:
-                return "CRASH";
-            case ompl::base::PlannerStatus::ABORT:
-                return "ABORT";
-            default:
-                return "UNKNOWN";
-        }
-    }
-
     namespace
     {
         /// How many discrete components a control has: printAsMatrix() prints them before the real ones.

@@ -3,7 +3,6 @@
 // The solution path as data for other programs (docs/outputs.md). The search tree needs nothing of its own:
 // ompl::base::PlannerData::printGraphML() writes it.
 
-#include <ompl/base/PlannerStatus.h>
 #include <ompl/control/PathControl.h>
 #include <ompl/control/SpaceInformation.h>
 
@@ -13,9 +12,6 @@
 
 namespace ompl_dirt::cli
 {
-    /// The status as the tools print it: EXACT_SOLUTION, APPROXIMATE_SOLUTION, TIMEOUT, ...
-    const char *statusName(ompl::base::PlannerStatus::StatusType status);
-
     /// The columns of PathControl::printAsMatrix() for the paths of `si`: the state's reals (as
     /// StateSpace::copyToReals() lists them), the control's components (discrete ones first, as printAsMatrix()
     /// prints them), and "duration". For the treaded vehicle: x y theta v_left v_right a_left a_right duration;

@@ -2,10 +2,6 @@
 
 #include "common/CommandLineSupport.h"
 
-#include <algorithm>
-#include <cctype>
-#include <exception>
-#include <filesystem>
 
 namespace po = boost::program_options;
 
@@ -14,36 +10,7 @@ namespace ompl_dirt::cli
     namespace
     {
         constexpr unsigned long long kMaxSteps = 100000;
-
-        bool equalsIgnoringCase(const std::string &a, const std::string &b)
-        {
-            return a.size() == b.size() &&
-                   std::equal(a.begin(), a.end(), b.begin(),
-                              [](unsigned char x, unsigned char y) { return std::tolower(x) == std::tolower(y); });
-        }
     }  // namespace
-
-    World loadWorldByPathOrName(const std::string &spec, const Footprint &footprint)
-    {
-        std::error_code error;
-        const std::filesystem::file_status status = std::filesystem::status(spec, error);
-        if (std::filesystem::exists(status))
-        {
-            if (std::filesystem::is_directory(status))
-                throw UsageError("--world: '" + spec + "' is a directory, not a world file");
-            return loadWorld(spec, footprint);
-        }
-        for (const std::string &name : defaultWorldNames())
-            if (equalsIgnoringCase(name, spec))
-                return defaultWorld(name);
-        throw UsageError("--world: no world file '" + spec +
-                         "' (nor an embedded world of that name: " + join(defaultWorldNames()) + ")");
-    }
-
-    LearnedModels modelsFlag(const std::string &directory)
-    {
-        return LearnedModels::fromDirectory(directory.empty() ? shippedModelDirectory() : directory);
-    }
 
     std::vector<std::string> catalogSamplerNames()
     {
@@ -51,32 +18,6 @@ namespace ompl_dirt::cli
         for (const SamplerDescription &sampler : samplerCatalog())
             names.push_back(sampler.name);
         return names;
-    }
-
-    void requireCatalogSampler(const std::string &name)
-    {
-        for (const SamplerDescription &sampler : samplerCatalog())
-            if (sampler.name == name)
-                return;
-        throw UsageError("--sampler: unknown sampler '" + name + "' (expected one of: " + samplerCatalogNames() + ")");
-    }
-
-    ManeuverSamplerAllocator samplerAllocator(const ManeuverSamplerRegistry &registry, const std::string &name)
-    {
-        try
-        {
-            return registry.allocator(name);
-        }
-        catch (const ModelFileError &e)
-        {
-            throw UsageError(std::string("--models: ") + e.what());
-        }
-    }
-
-    void selectSampler(DIRT &dirt, const std::string &name)
-    {
-        samplerAllocator(dirt.maneuverSamplerRegistry(), name);  // made once, here, for its errors
-        dirt.setManeuverSamplerName(name);
     }
 
     void addProblemFlags(po::options_description &options)

@@ -1,16 +1,15 @@
 #pragma once
 
-// The names of every property this project's planners and its benchmark record for a run, a progress sample or an
-// experiment, and the database column each becomes: the one place they are spelled. Writers (DIRT, DurationSST,
-// SSTWithProgress, SolutionStatistics, ompl_dirt_benchmark) take the log name from here, the report the column.
+// The names of every property this project's planners record for a run or a progress sample, and the database column
+// each becomes: the one place they are spelled. Writers (DIRT, DurationSST, SSTWithProgress, SolutionStatistics) take
+// the log name from here, the benchmark's report the column. The properties that only the benchmark records (of its
+// runs and experiments) are the benchmark's own (benchmarks/experiment/ExperimentProperties.h).
 //
 // In an ompl::tools::Benchmark log a property is words plus a final type, "first solution iterations INTEGER".
 // OMPL 1.5.2's ompl_benchmark_statistics (/usr/bin/ompl_benchmark_statistics, from ompl/ompl
 // scripts/ompl_benchmark_statistics.py) makes it a column as follows:
 // - a run or progress property: the words joined by '_', the type dropped ('_'.join(field[:-1])):
 //   "first_solution_iterations" in the tables runs and progress;
-// - an experiment property: the words joined with nothing, '-' replaced by '_', the type dropped
-//   (''.join(nameAndType[:-1]).replace('-', '_')): "iteration budget INTEGER" -> experiments.iterationbudget.
 // A name holds no '-', '(', ',' or ';' (OMPL's log format); words are separated by single blanks.
 
 #include <string>
@@ -80,43 +79,6 @@ namespace ompl_dirt
         PropertyType type_;
     };
 
-    /// A property of an experiment (Benchmark::addExperimentParameter(words, type, value)). Plain literal data;
-    /// copyable.
-    class ExperimentProperty
-    {
-    public:
-        constexpr ExperimentProperty(std::string_view words, PropertyType type) : words_(words), type_(type) {}
-
-        /// The name as addExperimentParameter() takes it: "iteration budget".
-        std::string name() const
-        {
-            return std::string(words_);
-        }
-        /// Its type as addExperimentParameter() takes it: "INTEGER".
-        const char *typeName() const
-        {
-            return propertyTypeName(type_);
-        }
-        /// "iteration budget INTEGER", as the log holds it.
-        std::string logName() const
-        {
-            return name() + " " + typeName();
-        }
-        /// The column of the table experiments: "iterationbudget".
-        std::string column() const
-        {
-            std::string name;
-            for (char c : words_)
-                if (c != ' ')
-                    name += c == '-' ? '_' : c;
-            return name;
-        }
-
-    private:
-        std::string_view words_;
-        PropertyType type_;
-    };
-
     /// The properties of the candidate edges of one kind (DirtStatistics::EdgeOutcomes).
     struct EdgeOutcomeProperties
     {
@@ -156,7 +118,7 @@ namespace ompl_dirt
         inline constexpr RunProperty kRefinementEdges{"refinement edges", Type::Integer};
         inline constexpr RunProperty kBoundCutCandidates{"bound cut candidates", Type::Integer};
         /// MiB: the process's peak resident memory (VmHWM) at the end of the solve, the largest over the solve()
-        /// calls of the tree; ompl_dirt_benchmark resets the peak before every run, so there it is the run's own.
+        /// calls of the tree; a caller that resets the peak before a run (resetPeakResidentMemory()) gets the run's.
         inline constexpr RunProperty kPeakResidentMemory{"peak resident memory", Type::Real};
         inline constexpr EdgeOutcomeProperties kInformedEdges{"informed",
                                                               {"informed edges accepted", Type::Integer},
@@ -178,33 +140,7 @@ namespace ompl_dirt
         // ---- Progress (DIRT, DurationSST, SSTWithProgress): the current best duration (s), "inf" before one
         inline constexpr RunProperty kBestCost{"best cost", Type::Real};
 
-        // ---- ompl_dirt_benchmark, per run
-        inline constexpr RunProperty kSolutionDuration{"solution duration", Type::Real};  ///< s; inf unsolved
-        inline constexpr RunProperty kRunSeed{"run seed", Type::Integer};
-        inline constexpr RunProperty kPropagations{"propagations", Type::Integer};  ///< propagation steps
-        /// DIRT's runs: DirtStatistics::planningTime (s), of which the wall-time budget of SST and RRT is the mean
+        /// DIRT's DirtStatistics::planningTime (s): the time inside solve()
         inline constexpr RunProperty kPlanningTime{"planning time", Type::Real};
-
-        // ---- ompl_dirt_benchmark, per experiment
-        inline constexpr ExperimentProperty kBaseSeed{"base seed", Type::Integer};
-        inline constexpr ExperimentProperty kWorldSource{"world source", Type::Text};
-        inline constexpr ExperimentProperty kIntegrator{"integrator", Type::Text};
-        inline constexpr ExperimentProperty kPropagationStep{"propagation step", Type::Real};  ///< s
-        inline constexpr ExperimentProperty kMinSteps{"min steps", Type::Integer};
-        inline constexpr ExperimentProperty kMaxSteps{"max steps", Type::Integer};
-        inline constexpr ExperimentProperty kBuildType{"build type", Type::Text};
-        inline constexpr ExperimentProperty kOmplVersion{"ompl version", Type::Text};
-        inline constexpr ExperimentProperty kOmplDirtVersion{"ompl_dirt version", Type::Text};
-        /// Only with --config: the configuration file as given (its text is in the experiment's setup).
-        inline constexpr ExperimentProperty kConfigurationFile{"configuration file", Type::Text};
-        inline constexpr ExperimentProperty kPlannerParameters{"planner parameters", Type::Text};
-        inline constexpr ExperimentProperty kIterationBudget{"iteration budget", Type::Integer};
-        inline constexpr ExperimentProperty kTimeBudget{"time budget", Type::Real};           ///< s
-        inline constexpr ExperimentProperty kWallTimeBudget{"wall time budget", Type::Real};  ///< s
-        inline constexpr ExperimentProperty kTimeFactor{"time factor", Type::Real};
-        inline constexpr ExperimentProperty kMeanDirtTime{"mean dirt time", Type::Real};  ///< s
-        /// Only in a shard's logs (ompl_dirt_benchmark --shard K/N): "K/N", and the index of its first run.
-        inline constexpr ExperimentProperty kShard{"shard", Type::Text};
-        inline constexpr ExperimentProperty kShardFirstRun{"shard first run", Type::Integer};
     }                                                                                     // namespace properties
 }  // namespace ompl_dirt

@@ -859,29 +859,10 @@ namespace ompl_dirt
         addTreeToPlannerData(data, *siC_, tree_->roots(), tree_->bestGoal(),
                              [](const Node *n) { return n->inactive; });
 
-        const DirtStatistics &s = stats_;
+        DirtStatistics s = stats_;  // the tree's counts as they are now, also between solve() calls
+        s.activeNodes = tree_->activeCount();
+        s.inactiveNodes = tree_->aliveCount() - tree_->activeCount();
+        s.freedNodes = tree_->freedCount();
         s.writeProperties(data.properties);
-        const auto put = [&data](const RunProperty &property, const auto &value) {
-            setProperty(data.properties, property, value);
-        };
-        put(properties::kActiveNodes, tree_->activeCount());
-        put(properties::kInactiveNodes, tree_->aliveCount() - tree_->activeCount());
-        put(properties::kFreedNodes, tree_->freedCount());
-        put(properties::kManeuverSets, s.maneuverSets);
-        put(properties::kInformedRejections, s.informedRejections);
-        put(properties::kRefinementMoves, s.refinementMoves);
-        put(properties::kRefinementImprovements, s.refinementImprovements);
-        put(properties::kRefinementEdges, s.refinementEdges);
-        put(properties::kBoundCutCandidates, s.boundCutCandidates);
-        if (s.peakResidentMemory > 0.0)
-            put(properties::kPeakResidentMemory, s.peakResidentMemory);
-        for (const auto &[names, e] : {std::pair{&properties::kInformedEdges, s.informedEdges},
-                                       std::pair{&properties::kRandomEdges, s.randomEdges}})
-        {
-            put(names->accepted, e.accepted);
-            put(names->collision, e.collision);
-            put(names->pruned, e.pruned);
-            put(names->branchAndBound, e.branchAndBound);
-        }
     }
 }  // namespace ompl_dirt

@@ -1,10 +1,12 @@
-// Tests of what the tools share for --param (PlannerParameters.h) and --path (PlanOutputs.h), on a planner that
-// declares one parameter of each type the planners here use, and on the treaded-vehicle problem.
+// Tests of the library's planner parameters (ompl_dirt/session/PlannerParameters.h), with their errors as the tools'
+// --param prints them, on a planner that declares one parameter of each type the planners here use, and of the
+// tools' --path (PlanOutputs.h) on the treaded-vehicle problem.
 
 #include "common/CommandLineSupport.h"
 #include "common/PlanOutputs.h"
-#include "common/PlannerParameters.h"
 #include "ompl_dirt/problem/TreadedVehicleProblem.h"
+#include "ompl_dirt/session/PlanError.h"
+#include "ompl_dirt/session/PlannerParameters.h"
 #include "ompl_dirt/world/World.h"
 
 #include <gtest/gtest.h>
@@ -79,7 +81,7 @@ namespace ompl_dirt::cli
             return parsePlannerParameters(texts, kKinds, requireKind);
         }
 
-        /// The UsageError message of `apply`, "" when it throws none.
+        /// The message of the PlanError `apply` throws as the tools print it ("--" + what()), "" when it throws none.
         template <class F>
         std::string usageError(F apply)
         {
@@ -87,9 +89,9 @@ namespace ompl_dirt::cli
             {
                 apply();
             }
-            catch (const UsageError &e)
+            catch (const PlanError &e)
             {
-                return e.what();
+                return "--" + std::string(e.what());
             }
             return "";
         }
@@ -164,10 +166,10 @@ namespace ompl_dirt::cli
     TEST(PlannerParametersTest, RejectsUnknownReservedRefusedAndChangedValues)
     {
         KnobPlanner planner;
-        const std::vector<ReservedParameter> reserved = {{"knobs", "label", "--label"}, {"other", "count", "--n"}};
+        const std::vector<ReservedParameter> reserved = {{"knobs", "label", "label"}, {"other", "count", "n"}};
         EXPECT_EQ(applyError(planner, "nosuch=1", reserved),
                   "--param: unknown parameter 'nosuch' for Knobs (valid: checked, clamped, count, flag)");
-        EXPECT_EQ(applyError(planner, "label=x", reserved), "--param: Knobs's label is set by --label, not by --param");
+        EXPECT_EQ(applyError(planner, "label=x", reserved), "--param: Knobs's label is set by the label option, not by a parameter");
         EXPECT_EQ(applyError(planner, "checked=2"),
                   "--param: Knobs's checked: '2' is rejected (Knobs: checked must be in [0, 1])");
         EXPECT_EQ(applyError(planner, "clamped=2"),

@@ -2,7 +2,9 @@
 
 #include "ompl_dirt/planner/SolutionStatistics.h"
 
+#include <map>
 #include <string>
+#include <vector>
 
 namespace ompl_dirt
 {
@@ -48,7 +50,24 @@ namespace ompl_dirt
         EdgeOutcomes informedEdges;  ///< candidates from informed maneuver sets
         EdgeOutcomes randomEdges;    ///< candidates from random maneuvers (random sets and the random tail)
 
-        /// A multi-line human-readable summary.
+        /// Every field of dirtStatisticsSchema() as "<words>: <value>", one line each, in the schema's order.
         std::string summary() const;
+        /// Every field of dirtStatisticsSchema() as a PlannerData property (its logName(), the value with 17
+        /// significant digits): what DIRT::getPlannerData() publishes.
+        void writeProperties(std::map<std::string, std::string> &properties) const;
     };
+
+    /// One statistic of DIRT under its one name: the PlannerData property and benchmark log entry
+    /// (property.logName()), the database column and the key of Python's stats dictionary (property.column()), and
+    /// the words summary() prints (property.words()).
+    struct DirtStatisticsField
+    {
+        RunProperty property;
+        /// The value, an integer for Type::Integer properties, with 17 significant digits.
+        std::string (*text)(const DirtStatistics &);
+    };
+
+    /// DIRT's statistics, in the order summary() prints them: the solution statistics, the planning time, the tree,
+    /// the maneuver sets and redrawn targets, refinement, the peak memory, and the candidate edges of each kind.
+    const std::vector<DirtStatisticsField> &dirtStatisticsSchema();
 }  // namespace ompl_dirt

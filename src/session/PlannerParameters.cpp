@@ -1,6 +1,6 @@
-#include "common/PlannerParameters.h"
+#include "ompl_dirt/session/PlannerParameters.h"
 
-#include "common/CommandLineSupport.h"
+#include "ompl_dirt/session/PlanError.h"
 
 #include <ompl/base/GenericParam.h>
 #include <ompl/util/Console.h>
@@ -15,10 +15,32 @@
 
 namespace ob = ompl::base;
 
-namespace ompl_dirt::cli
+namespace ompl_dirt
 {
     namespace
     {
+        std::string join(const std::vector<std::string> &items)
+        {
+            std::string text;
+            for (const std::string &item : items)
+                text += (text.empty() ? "" : ", ") + item;
+            return text;
+        }
+
+        std::string kindsText(const std::vector<std::string> &kinds, const std::string &suffix)
+        {
+            std::string text;
+            for (std::size_t i = 0; i < kinds.size(); ++i)
+                text += (i == 0 ? "" : i + 1 == kinds.size() ? " or " : ", ") + kinds[i] + suffix;
+            return text;
+        }
+
+        /// Throws PlanError "param: <what>: '<value>' is not <expected>".
+        [[noreturn]] void badValue(const std::string &what, const std::string &value, const std::string &expected)
+        {
+            throw PlanError("param", what + ": '" + value + "' is not " + expected);
+        }
+
         /// What a parameter's value must look like, from the type it was declared with.
         enum class ValueType
         {
@@ -113,7 +135,7 @@ namespace ompl_dirt::cli
             return value;
         }
 
-        /// The text to hand to OMPL for `value`, which OMPL parses the same way; UsageError if it is no value of
+        /// The text to hand to OMPL for `value`, which OMPL parses the same way; PlanError if it is no value of
         /// the kind.
         std::string checkedValue(const std::string &flag, const std::string &value, const ValueKind &kind)
         {
@@ -195,14 +217,6 @@ namespace ompl_dirt::cli
                     return &entry;
             return nullptr;
         }
-
-        std::string kindsText(const std::vector<std::string> &kinds, const std::string &suffix)
-        {
-            std::string text;
-            for (std::size_t i = 0; i < kinds.size(); ++i)
-                text += (i == 0 ? "" : i + 1 == kinds.size() ? " or " : ", ") + kinds[i] + suffix;
-            return text;
-        }
     }  // namespace
 
     std::string PlannerParameter::text() const
@@ -218,7 +232,7 @@ namespace ompl_dirt::cli
         {
             const std::size_t equals = text.find('=');
             if (equals == std::string::npos || equals == 0)
-                throw UsageError("--param: '" + text + "' is not NAME=VALUE");
+                throw PlanError("param", "'" + text + "' is not NAME=VALUE");
             PlannerParameter parameter{"", text.substr(0, equals), text.substr(equals + 1)};
             const std::size_t dot = parameter.name.find('.');
             if (dot != std::string::npos &&
@@ -227,24 +241,24 @@ namespace ompl_dirt::cli
                 parameter.kind = parameter.name.substr(0, dot);
                 parameter.name.erase(0, dot + 1);
                 if (parameter.name.empty())
-                    throw UsageError("--param: '" + text + "' is not " + parameter.kind + ".NAME=VALUE");
+                    throw PlanError("param", "'" + text + "' is not " + parameter.kind + ".NAME=VALUE");
             }
             else if (requireKind)
-                throw UsageError("--param: '" + text + "' names no planner (expected " +
-                                 kindsText(kinds, ".NAME=VALUE") + ")");
+                throw PlanError("param",
+                                "'" + text + "' names no planner (expected " + kindsText(kinds, ".NAME=VALUE") + ")");
             parameters.push_back(parameter);
         }
         return parameters;
     }
 
     void requireRunningKinds(const std::vector<PlannerParameter> &parameters, const std::vector<std::string> &runKinds,
-                             const std::string &flag)
+                             const std::string &chosenBy)
     {
         for (const PlannerParameter &parameter : parameters)
             if (!parameter.kind.empty() &&
                 std::find(runKinds.begin(), runKinds.end(), parameter.kind) == runKinds.end())
-                throw UsageError("--param: '" + parameter.text() + "' is for " + parameter.kind + ", but " + flag +
-                                 " runs " + join(runKinds));
+                throw PlanError("param", "'" + parameter.text() + "' is for " + parameter.kind + ", but " +
+                                             chosenBy + " runs " + join(runKinds));
     }
 
     std::vector<PlannerParameter> parametersFor(const std::vector<PlannerParameter> &parameters,
@@ -267,19 +281,19 @@ namespace ompl_dirt::cli
         for (const PlannerParameter &parameter : parametersFor(parameters, kind))
         {
             if (const ReservedParameter *entry = findReserved(reserved, kind, parameter.name))
-                throw UsageError("--param: " + plannerName + "'s " + parameter.name + " is set by " + entry->flag +
-                                 ", not by --param");
+                throw PlanError("param", plannerName + "'s " + parameter.name + " is set by the " + entry->option +
+                                                     " option, not by a parameter");
             if (!params.hasParam(parameter.name))
             {
                 std::vector<std::string> valid;
                 for (const auto &declared : params.getParams())
                     if (findReserved(reserved, kind, declared.first) == nullptr)
                         valid.push_back(declared.first);
-                throw UsageError("--param: unknown parameter '" + parameter.name + "' for " + plannerName +
-                                 " (valid: " + (valid.empty() ? std::string("none") : join(valid)) + ")");
+                throw PlanError("param", "unknown parameter '" + parameter.name + "' for " + plannerName +
+                                             " (valid: " + (valid.empty() ? std::string("none") : join(valid)) + ")");
             }
-            // badValue() adds the "--": "--param: DIRT's pruning: 'maybe' is not 0, 1, true or false".
-            const std::string flag = "param: " + plannerName + "'s " + parameter.name;
+            // "param: DIRT's pruning: 'maybe' is not 0, 1, true or false".
+            const std::string flag = plannerName + "'s " + parameter.name;
             const ValueKind valueKind = valueKindOf(*params.getParam(parameter.name));
             const std::string value = checkedValue(flag, parameter.value, valueKind);
             bool taken = false;
@@ -291,14 +305,14 @@ namespace ompl_dirt::cli
             }
             catch (const std::exception &e)
             {
-                throw UsageError("--" + flag + ": '" + parameter.value + "' is rejected (" + e.what() + ")");
+                throw PlanError("param", flag + ": '" + parameter.value + "' is rejected (" + e.what() + ")");
             }
             if (!taken)
-                throw UsageError("--" + flag + ": '" + parameter.value + "' is rejected");
+                throw PlanError("param", flag + ": '" + parameter.value + "' is rejected");
             params.getParam(parameter.name, reported);
             if (!reportsGiven(value, reported, valueKind))
-                throw UsageError("--" + flag + ": '" + parameter.value + "' is not taken (the planner reports '" +
-                                 reported + "')");
+                throw PlanError("param", flag + ": '" + parameter.value + "' is not taken (the planner reports '" +
+                                                 reported + "')");
             applied.push_back({kind, parameter.name, reported});
         }
         return applied;
@@ -311,4 +325,4 @@ namespace ompl_dirt::cli
             texts.push_back(parameter.text());
         return texts.empty() ? "none" : join(texts);
     }
-}  // namespace ompl_dirt::cli
+}  // namespace ompl_dirt
