@@ -35,7 +35,7 @@ find_package(SQLite3 REQUIRED)
 ompl_dirt_add_tool_library(ompl_dirt_report_lib
                            SOURCES report/BenchmarkDatabase.cpp report/MarkdownReport.cpp report/Report.cpp
                                    report/ReportPlots.cpp report/RunStatistics.cpp report/SqliteDatabase.cpp
-                           LIBRARIES ompl_dirt_cli ompl_dirt PRIVATE_LIBRARIES SQLite::SQLite3)
+                           LIBRARIES ompl_dirt_cli ompl_dirt PRIVATE_LIBRARIES ompl_dirt_benchmarking SQLite::SQLite3)
 ompl_dirt_add_tool_library(ompl_dirt_report_command_line SOURCES ReportCommandLine.cpp LIBRARIES ompl_dirt_report_lib)
 ompl_dirt_add_tool(ompl_dirt_report ompl_dirt_report.cpp LIBRARIES ompl_dirt_report_command_line INSTALL)
 

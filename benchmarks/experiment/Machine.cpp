@@ -1,8 +1,11 @@
 #include "experiment/Machine.h"
 
 #include <ompl/config.h>
+#include <ompl/tools/benchmark/MachineSpecs.h>
 
-#include <fstream>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
 #include <thread>
 
 #ifndef OMPL_DIRT_VERSION
@@ -31,38 +34,36 @@ namespace ompl_dirt::benchmark
         return OMPL_DIRT_BUILD_TYPE;
     }
 
-    std::string cpuModel()
+    std::string cpuModelOf(const std::string &cpuInfo)
     {
-        std::ifstream cpuinfo("/proc/cpuinfo");
-        std::string text;
-        while (std::getline(cpuinfo, text))
-            if (text.rfind("model name", 0) == 0)
+        std::istringstream in(cpuInfo);
+        std::string line;
+        const std::string field = "Model name:";
+        while (std::getline(in, line))
+            if (line.rfind(field, 0) == 0)
             {
-                const std::size_t colon = text.find(':');
-                if (colon != std::string::npos)
-                {
-                    std::string model = text.substr(colon + 1);
-                    model.erase(0, model.find_first_not_of(" \t"));
-                    return model;
-                }
+                const std::size_t start = line.find_first_not_of(" \t", field.size());
+                return start == std::string::npos ? "" : line.substr(start);
             }
-        return "unknown CPU";
+        return "";
     }
 
     std::string machineDescription()
     {
-        return "machine: " + cpuModel() + ", " + std::to_string(std::thread::hardware_concurrency()) +
-               " hardware threads; OMPL " + omplVersion() + " (OMPL_VERSION_VALUE " +
-               std::to_string(OMPL_VERSION_VALUE) + "); ompl_dirt " + omplDirtVersion() + "; build " + buildType() +
-               "; planning is single-threaded";
+        const std::string cpu = cpuModelOf(ompl::machine::getCPUInfo());
+        return "machine: " + (cpu.empty() ? std::string("unknown CPU") : cpu) + ", " +
+               std::to_string(std::thread::hardware_concurrency()) + " hardware threads; OMPL " + omplVersion() +
+               " (OMPL_VERSION_VALUE " + std::to_string(OMPL_VERSION_VALUE) + "); ompl_dirt " + omplDirtVersion() +
+               "; build " + buildType() + "; planning is single-threaded";
     }
 
     std::string loadDescription()
     {
-        std::ifstream loadavg("/proc/loadavg");
-        std::string one, five, fifteen;
-        if (!(loadavg >> one >> five >> fifteen))
+        double load[3];
+        if (getloadavg(load, 3) != 3)
             return "load average: unknown";
-        return "load average: " + one + " " + five + " " + fifteen + " (1, 5, 15 min)";
+        char text[64];
+        std::snprintf(text, sizeof text, "%.2f %.2f %.2f", load[0], load[1], load[2]);
+        return "load average: " + std::string(text) + " (1, 5, 15 min)";
     }
 }  // namespace ompl_dirt::benchmark

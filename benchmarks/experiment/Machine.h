@@ -1,6 +1,7 @@
 #pragma once
 
-// What a benchmark ran on, for its logs and its output: benchmarks print the machine they measured.
+// What a benchmark ran on, for its logs and its output: benchmarks print the machine they measured. The machine's
+// facts are OMPL's (ompl::machine, which ompl::tools::Benchmark also logs); this adds the versions and the build.
 
 #include <string>
 
@@ -12,12 +13,13 @@ namespace ompl_dirt::benchmark
     std::string omplDirtVersion();
     /// The CMake build type of the tools ("Release", ...).
     std::string buildType();
-    /// The first "model name" of /proc/cpuinfo; "unknown CPU" without one.
-    std::string cpuModel();
+    /// The CPU model in `cpuInfo`, the text of ompl::machine::getCPUInfo() (lscpu's output on Linux), which OMPL's
+    /// Benchmark logs as the experiment's "cpuinfo": its "Model name:" line; "" without one.
+    std::string cpuModelOf(const std::string &cpuInfo);
     /// "machine: <CPU>, N hardware threads; OMPL 1.5.2 (OMPL_VERSION_VALUE ...); build Release; planning is
-    /// single-threaded".
+    /// single-threaded", the CPU from ompl::machine::getCPUInfo() ("unknown CPU" without a model name).
     std::string machineDescription();
-    /// "load average: 0.39 0.12 0.03 (1, 5, 15 min)" from /proc/loadavg: how busy the machine was, which stretches
-    /// wall times; "load average: unknown" without it.
+    /// "load average: 0.39 0.12 0.03 (1, 5, 15 min)" (getloadavg()): how busy the machine was, which stretches wall
+    /// times; "load average: unknown" without it.
     std::string loadDescription();
 }  // namespace ompl_dirt::benchmark

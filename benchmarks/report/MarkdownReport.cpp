@@ -2,6 +2,7 @@
 
 #include "RunStatistics.h"
 #include "common/CommandLineSupport.h"
+#include "experiment/Machine.h"
 
 #include <algorithm>
 #include <cmath>
@@ -40,20 +41,6 @@ namespace ompl_dirt::report
                 escaped += c == '\n' ? ' ' : c;
             }
             return escaped;
-        }
-
-        std::string cpuModel(const std::string &cpuinfo)
-        {
-            std::istringstream in(cpuinfo);
-            std::string line;
-            while (std::getline(in, line))
-                if (line.rfind("Model name:", 0) == 0)
-                {
-                    std::string model = line.substr(line.find(':') + 1);
-                    model.erase(0, model.find_first_not_of(" \t"));
-                    return model;
-                }
-            return "";
         }
 
         /// "30", the runs each planner has: the rows' run count would be one shard's when the database was made from
@@ -130,7 +117,7 @@ namespace ompl_dirt::report
                 out << " Integrator " << experiment.value(P::kIntegrator) << ", maneuvers of "
                     << experiment.value(P::kMinSteps) << "–" << experiment.value(P::kMaxSteps) << " steps of "
                     << experiment.value(P::kPropagationStep) << " s.";
-            const std::string cpu = cpuModel(experiment.value("cpuinfo"));
+            const std::string cpu = benchmark::cpuModelOf(experiment.value("cpuinfo"));
             const std::string ompl = experiment.value(P::kOmplVersion);
             out << " " << hostsText(experiment, cpu) << ", "
                 << (ompl.empty() ? experiment.value("version") : "OMPL " + ompl);
