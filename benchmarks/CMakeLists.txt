@@ -9,8 +9,8 @@ target_compile_options(ompl_dirt_microbenchmarks PRIVATE -Wall -Wextra)
 ompl_dirt_add_tool_library(ompl_dirt_benchmarking
                            SOURCES experiment/BenchmarkLog.cpp experiment/BenchmarkPlanners.cpp
                                    experiment/BenchmarkRunner.cpp experiment/BenchmarkSummary.cpp
-                                   experiment/ChildProcess.cpp experiment/Interruption.cpp experiment/LongRun.cpp
-                                   experiment/Machine.cpp experiment/ResumableExperiment.cpp experiment/RunProgress.cpp
+                                   experiment/Interruption.cpp experiment/LongRun.cpp experiment/Machine.cpp
+                                   experiment/ResumableExperiment.cpp experiment/RunProgress.cpp
                                    experiment/RunRecorder.cpp
                            LIBRARIES ompl_dirt_cli ompl_dirt)
 target_compile_definitions(ompl_dirt_benchmarking PRIVATE OMPL_DIRT_BUILD_TYPE="$<CONFIG>"
@@ -22,8 +22,8 @@ ompl_dirt_add_tool_library(ompl_dirt_benchmark_command_line
                            LIBRARIES ompl_dirt_benchmarking)
 ompl_dirt_add_tool(ompl_dirt_benchmark ompl_dirt_benchmark.cpp LIBRARIES ompl_dirt_benchmark_command_line INSTALL)
 
-# Long DIRT runs (a million iterations per sampler and world), each in a child process: peak memory, node counts and
-# the iteration rate as the tree grows.
+# Long DIRT runs (a million iterations per sampler and world), one after another: each run's peak memory, node counts
+# and the iteration rate as the tree grows.
 ompl_dirt_add_tool_library(ompl_dirt_longrun_command_line SOURCES LongRunCommandLine.cpp LIBRARIES ompl_dirt_cli ompl_dirt)
 ompl_dirt_add_tool(ompl_dirt_longrun ompl_dirt_longrun.cpp LIBRARIES ompl_dirt_longrun_command_line ompl_dirt_benchmarking
                    INSTALL)

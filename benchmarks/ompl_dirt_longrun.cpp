@@ -1,8 +1,9 @@
-// ompl_dirt_longrun: long DIRT runs (a million iterations by default), one per maneuver sampler and world, each in a
-// process of its own, reporting the peak resident memory, the tree's node counts and the iteration rate as the tree
-// grows. Run with --help for the flags.
+// ompl_dirt_longrun: long DIRT runs (a million iterations by default), one per maneuver sampler and world, one after
+// another, reporting each run's peak resident memory, the tree's node counts and the iteration rate as the tree
+// grows. Run with --help for the flags; docs/benchmarks.md ("Long runs") runs one world and sampler per process with
+// GNU parallel.
 //
-// The path of one run: main() -> parseCommandLine() (LongRunCommandLine.h) -> per world and sampler runLongRunInChildProcess()
+// The path of one run: main() -> parseCommandLine() (LongRunCommandLine.h) -> per world and sampler runLongRun()
 // (benchmarks/experiment/LongRun.h) -> printLongRunTable() and the machine.
 
 #include "LongRunCommandLine.h"
@@ -33,8 +34,10 @@ namespace
     {
         out << "Usage: " << kProgram << " [options]\n"
             << "\n"
-            << "Runs DIRT for --iterations iterations per maneuver sampler and world, each run in a child process\n"
-            << "of its own, and prints a Markdown table: the run's peak resident memory (VmHWM, MiB), DIRT's active,\n"
+            << "Runs DIRT for --iterations iterations per maneuver sampler and world, one run after another, and\n"
+            << "prints a Markdown table: the run's peak resident memory (VmHWM, MiB; reset before each run, or the\n"
+            << "process's since it started where the kernel does not allow that, as the line under the table says;\n"
+            << "one world and sampler per invocation gives every run a process of its own), DIRT's active,\n"
             << "inactive and freed nodes, the best solution's duration, and the iteration rate at 5 %, 20 % and\n"
             << "100 % of the run (50k, 200k and 1M iterations for a million): the iterations of a window of 1 % of\n"
             << "the run ending there over the planning thread's CPU time in it, so that other work on the machine\n"
@@ -49,7 +52,7 @@ namespace
 int main(int argc, char **argv)
 {
     CommandLine line;
-    ompl_dirt::LearnedModels models;
+    std::string modelDirectory;
     const int checked = cli::runReportingErrors(kProgram, kExitUsage, [&] {
         line = parseCommandLine(argc, argv);
         if (!line.help)
@@ -57,8 +60,8 @@ int main(int argc, char **argv)
             // Before the first run, not after an hour of runs.
             for (const std::string &world : line.worlds)
                 cli::loadWorldByPathOrName(world, {});
-            models = cli::modelsFlag(line.models);
-            bm::requireSamplerModels(line.samplers, models);
+            modelDirectory = cli::modelsFlag(line.models).directory;
+            bm::requireSamplerModels(line.samplers, modelDirectory);
         }
         return kExitOk;
     });
@@ -78,9 +81,8 @@ int main(int argc, char **argv)
             for (const std::string &sampler : line.samplers)
             {
                 std::cout << "run " << results.size() + 1 << "/" << runs << ": " << world << ", " << sampler << ", "
-                          << line.iterations << " iterations" << std::endl;  // flushed before the child starts
-                results.push_back(
-                    bm::runLongRunInChildProcess({world, sampler, line.iterations, line.seed, models}));
+                          << line.iterations << " iterations" << std::endl;
+                results.push_back(bm::runLongRun({world, sampler, line.iterations, line.seed, modelDirectory}));
             }
         std::cout << "\n";
         bm::printLongRunTable(results, std::cout);

@@ -2,19 +2,18 @@
 
 #include "common/CommandLineSupport.h"
 #include "common/ProblemArguments.h"
-#include "experiment/ChildProcess.h"
 #include "ompl_dirt/planner/ProcessMemory.h"
 #include "ompl_dirt/problem/Seeding.h"
 
 #include <ompl/base/PlannerTerminationCondition.h>
+
+#include <malloc.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <ctime>
 #include <limits>
-#include <sstream>
-#include <stdexcept>
 
 namespace ompl_dirt::benchmark
 {
@@ -29,37 +28,6 @@ namespace ompl_dirt::benchmark
             timespec now{};
             clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
             return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
-        }
-
-        /// The numbers of `result` as one line (the world and the sampler are the request's).
-        std::string encode(const LongRunResult &r)
-        {
-            std::ostringstream out;
-            out.precision(17);
-            out << r.iterations << ' ' << r.peakResidentMemory << ' ' << r.activeNodes << ' ' << r.inactiveNodes << ' '
-                << r.freedNodes << ' ' << r.bestCost << ' ' << r.cpuSeconds << ' ' << r.wallSeconds << ' '
-                << r.rates.size();
-            for (const RateSample &sample : r.rates)
-                out << ' ' << sample.iteration << ' ' << sample.window << ' ' << sample.rate;
-            return out.str();
-        }
-
-        LongRunResult decode(const std::string &text)
-        {
-            std::istringstream in(text);
-            // inf (no solution) does not read back through operator>>: the cost goes as a word.
-            std::string cost;
-            LongRunResult r;
-            std::size_t rates = 0;
-            in >> r.iterations >> r.peakResidentMemory >> r.activeNodes >> r.inactiveNodes >> r.freedNodes >> cost >>
-                r.cpuSeconds >> r.wallSeconds >> rates;
-            r.rates.resize(in ? rates : 0);
-            for (RateSample &sample : r.rates)
-                in >> sample.iteration >> sample.window >> sample.rate;
-            if (!in)
-                throw std::runtime_error("unreadable answer of a long run's process: '" + text + "'");
-            r.bestCost = std::stod(cost);
-            return r;
         }
 
         std::string rateCell(double rate)
@@ -89,10 +57,9 @@ namespace ompl_dirt::benchmark
         return std::max<unsigned long long>(1, iterations / 100);
     }
 
-    void requireSamplerModels(const std::vector<std::string> &samplers, const LearnedModels &models)
+    void requireSamplerModels(const std::vector<std::string> &samplers, const std::string &directory)
     {
-        // A fresh cache: what is read here is freed on return, and the runs read their own.
-        const LearnedModels check = LearnedModels::fromDirectory(models.directory);
+        const LearnedModels check = LearnedModels::fromDirectory(directory);
         for (const NetworkArchitecture architecture : {NetworkArchitecture::FC, NetworkArchitecture::Conv})
             for (const LearnedMode mode : {LearnedMode::Exploit, LearnedMode::All})
             {
@@ -117,13 +84,15 @@ namespace ompl_dirt::benchmark
         const auto wallStart = std::chrono::steady_clock::now();
         const double cpuStart = threadCpuSeconds();
         reseedOmpl(request.seed);
-        resetPeakResidentMemory();  // in a child process: its peak from here on, not the one it was forked with
+        // The peak from here on: what earlier runs freed is given back first, so that it does not count as this run's.
+        malloc_trim(0);
+        const bool peakReset = resetPeakResidentMemory();
 
         const ProblemOptions options;
         const World world =
             cli::loadWorldByPathOrName(request.world, {options.vehicle.bodyLength, options.vehicle.bodyWidth});
         TreadedVehicleProblem problem(world, options);
-        const std::shared_ptr<DIRT> dirt = makeDirt(problem, request.models);
+        const std::shared_ptr<DIRT> dirt = makeDirt(problem, LearnedModels::fromDirectory(request.modelDirectory));
         cli::selectSampler(*dirt, request.sampler);
         problem.setup().setPlanner(dirt);
         problem.setup().setup();
@@ -157,20 +126,13 @@ namespace ompl_dirt::benchmark
         const DirtStatistics &statistics = dirt->statistics();
         result.iterations = statistics.iterations;
         result.peakResidentMemory = statistics.peakResidentMemory;
+        result.peakSinceRunStart = peakReset;
         result.activeNodes = statistics.activeNodes;
         result.inactiveNodes = statistics.inactiveNodes;
         result.freedNodes = statistics.freedNodes;
         result.bestCost = statistics.bestSolutionCost;
         result.cpuSeconds = threadCpuSeconds() - cpuStart;
         result.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
-        return result;
-    }
-
-    LongRunResult runLongRunInChildProcess(const LongRunRequest &request)
-    {
-        LongRunResult result = decode(runInChildProcess([&request] { return encode(runLongRun(request)); }));
-        result.world = request.world;
-        result.sampler = request.sampler;
         return result;
     }
 
@@ -195,5 +157,12 @@ namespace ompl_dirt::benchmark
             out << " " << cli::formatCell(r.rateRetained(), 2, "n/a", "n/a") << " | "
                 << cli::formatFixed(r.cpuSeconds, 1) << " | " << cli::formatFixed(r.wallSeconds, 1) << " |\n";
         }
+        const bool ownPeaks = std::all_of(results.begin(), results.end(),
+                                          [](const LongRunResult &r) { return r.peakSinceRunStart; });
+        out << "\npeak RSS: "
+            << (ownPeaks ? "each run's own, the process's peak (VmHWM) since the run began"
+                         : "the process's peak (VmHWM) since it started, so a run's includes the runs before it (the "
+                           "kernel did not allow resetting it); run one world and sampler per process for their own")
+            << "\n";
     }
 }  // namespace ompl_dirt::benchmark

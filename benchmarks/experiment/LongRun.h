@@ -1,7 +1,8 @@
 #pragma once
 
-// ompl_dirt_longrun's experiment: long DIRT runs, one per world and maneuver sampler, each in a process of its own,
-// measuring the peak resident memory, the tree's node counts and how the iteration rate changes as the tree grows.
+// ompl_dirt_longrun's experiment: long DIRT runs, one per world and maneuver sampler, one after another in this
+// process, measuring the peak resident memory, the tree's node counts and how the iteration rate changes as the tree
+// grows.
 
 #include "ompl_dirt/problem/PlannerFactory.h"
 
@@ -18,8 +19,8 @@ namespace ompl_dirt::benchmark
         std::string world;    ///< a world file or the name of an embedded world
         std::string sampler;  ///< a samplerCatalog() name
         unsigned long long iterations = 1000000;
-        std::uint32_t seed = 1;  ///< OMPL's seed, set before the problem is built
-        LearnedModels models;    ///< for the learned samplers
+        std::uint32_t seed = 1;      ///< OMPL's seed, set before the problem is built
+        std::string modelDirectory;  ///< fc.model and conv.model for the learned samplers, read by the run itself
     };
 
     /// The iteration rate measured at one point of a run.
@@ -35,7 +36,10 @@ namespace ompl_dirt::benchmark
     {
         std::string world, sampler;
         unsigned long long iterations = 0;
-        double peakResidentMemory = 0.0;  ///< MiB: the run's process, DirtStatistics::peakResidentMemory
+        /// MiB: the process's peak (DirtStatistics::peakResidentMemory) since the run began, or since the process
+        /// started when the kernel did not let the run reset it (peakSinceRunStart false)
+        double peakResidentMemory = 0.0;
+        bool peakSinceRunStart = false;
         unsigned long long activeNodes = 0, inactiveNodes = 0, freedNodes = 0;
         double bestCost = 0.0;          ///< the best solution's duration (s); infinite without one
         std::vector<RateSample> rates;  ///< at longRunCheckpoints(iterations)
@@ -54,18 +58,18 @@ namespace ompl_dirt::benchmark
 
     /// Runs `request` in this process: OMPL seeded, the world's problem, DIRT with the sampler (makeDirt()), solved
     /// in pieces that end at the checkpoints so that each rate window is timed alone. A run split so is the same
-    /// search as one solve() of the whole budget. Throws what loading the world or the sampler throws.
+    /// search as one solve() of the whole budget. The run's peak memory is its own: it first hands the heap that
+    /// earlier runs freed back to the system (malloc_trim) and resets the process's peak to the resident size
+    /// (resetPeakResidentMemory()), and it reads its own models, which it frees at its end. Throws what loading the
+    /// world or the sampler throws.
     LongRunResult runLongRun(const LongRunRequest &request);
 
     /// Throws cli::UsageError "--models: ..." unless every learned sampler of `samplers` finds its model in
-    /// `models`. The models are read into a copy of `models` that is dropped afterwards, so that the process that
-    /// starts the runs stays small (each child starts as a copy of it).
-    void requireSamplerModels(const std::vector<std::string> &samplers, const LearnedModels &models);
-
-    /// runLongRun() in a child process (runInChildProcess()), so that each run's peak memory is its own.
-    LongRunResult runLongRunInChildProcess(const LongRunRequest &request);
+    /// `directory`. The models read are freed on return: the runs read their own.
+    void requireSamplerModels(const std::vector<std::string> &samplers, const std::string &directory);
 
     /// The results as a Markdown table: world, sampler, iterations, peak RSS, node counts, best cost, the rate at
-    /// each checkpoint and the last over the first.
+    /// each checkpoint and the last over the first; then a line saying what the peaks are (each run's own, or the
+    /// process's since it started).
     void printLongRunTable(const std::vector<LongRunResult> &results, std::ostream &out);
 }  // namespace ompl_dirt::benchmark

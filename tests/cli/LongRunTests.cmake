@@ -2,8 +2,8 @@
 # - included by tests/CMakeLists.txt, it declares the tests;
 # - run as `cmake -DLONGRUN=<tool> -DWORK_DIR=<dir> -P LongRunTests.cmake`, it is the smoke test: --quick on both
 #   embedded worlds with the default samplers (the catalog's but the collision-screened ones), expecting a table row per run with a peak resident memory, the
-#   node counts, a best cost and a rate at each of its three checkpoints (500, 2000 and 10000 iterations), and the
-#   machine and load lines.
+#   node counts, a best cost and a rate at each of its three checkpoints (500, 2000 and 10000 iterations), the line
+#   saying what the peaks are (each run's own, the runs sharing one process), and the machine and load lines.
 # Its usage errors are ompl_dirt_usage_test()s (UsageErrorTest.cmake).
 
 if(CMAKE_SCRIPT_MODE_FILE)
@@ -37,6 +37,9 @@ if(CMAKE_SCRIPT_MODE_FILE)
     endforeach()
     if(out MATCHES "-screened \\|")
         message(FATAL_ERROR "a collision-screened sampler among the default ones\n${report}")
+    endif()
+    if(NOT out MATCHES "\npeak RSS: (each run's own|the process's peak \\(VmHWM\\) since it started)")
+        message(FATAL_ERROR "no line on what the peaks are\n${report}")
     endif()
     if(NOT out MATCHES "\nmachine: [^\n]*OMPL 1\\.5\\.2[^\n]*\nbefore the runs: load average: [0-9.]+ [0-9.]+ [0-9.]+ ")
         message(FATAL_ERROR "no machine and load lines\n${report}")
