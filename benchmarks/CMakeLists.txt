@@ -28,13 +28,13 @@ ompl_dirt_add_tool_library(ompl_dirt_longrun_command_line SOURCES LongRunCommand
 ompl_dirt_add_tool(ompl_dirt_longrun ompl_dirt_longrun.cpp LIBRARIES ompl_dirt_longrun_command_line ompl_dirt_benchmarking
                    INSTALL)
 
-# The paper's table and SVG plots from the database ompl_benchmark_statistics makes. Reading the database (by column
-# name), the statistics, the tables and the plots are a library of their own that only the report links, so that the
-# planning library does not depend on SQLite.
+# The paper's table from the database ompl_benchmark_statistics makes (its plots: scripts/benchmark_frame.py --plots,
+# matplotlib). Reading the database (by column name), the statistics and the tables are a library of their own that
+# only the report links, so that the planning library does not depend on SQLite.
 find_package(SQLite3 REQUIRED)
 ompl_dirt_add_tool_library(ompl_dirt_report_lib
-                           SOURCES report/BenchmarkDatabase.cpp report/MarkdownReport.cpp report/Report.cpp
-                                   report/ReportPlots.cpp report/RunStatistics.cpp report/SqliteDatabase.cpp
+                           SOURCES report/BenchmarkDatabase.cpp report/MarkdownReport.cpp report/RunStatistics.cpp
+                                   report/SqliteDatabase.cpp
                            LIBRARIES ompl_dirt_cli ompl_dirt PRIVATE_LIBRARIES ompl_dirt_benchmarking SQLite::SQLite3)
 ompl_dirt_add_tool_library(ompl_dirt_report_command_line SOURCES ReportCommandLine.cpp LIBRARIES ompl_dirt_report_lib)
 ompl_dirt_add_tool(ompl_dirt_report ompl_dirt_report.cpp LIBRARIES ompl_dirt_report_command_line INSTALL)

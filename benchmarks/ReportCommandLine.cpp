@@ -16,13 +16,6 @@ namespace ompl_dirt::report_tool
         po::options_description options("Options", 110, 60);
         options.add_options()("markdown", po::value<std::string>()->value_name("OUT.md"),
                               "also write the Markdown to OUT.md");
-        options.add_options()(
-            "plots", po::value<std::string>()->value_name("DIR"),
-            "write two SVG plots per experiment into DIR (created if missing): <world>_best_cost.svg, "
-            "the median over runs of the best solution's duration over time, with a band from the "
-            "runs' 25 % to 75 % quantile (a run without a solution counting as infinite), and "
-            "<world>_success.svg, the fraction of runs with a solution by time t; the Markdown "
-            "links them");
         options.add_options()("help,h", "print this help and exit");
         return options;
     }
@@ -41,19 +34,17 @@ namespace ompl_dirt::report_tool
             return line;
         }
         if (const auto markdown = cli::flagText(vm, "markdown"))
-            line.options.markdown = cli::requireNonEmpty("markdown", *markdown, "path");
-        if (const auto plots = cli::flagText(vm, "plots"))
-            line.options.plots = cli::requireNonEmpty("plots", *plots, "path");
+            line.markdown = cli::requireNonEmpty("markdown", *markdown, "path");
         const std::vector<std::string> databases =
             vm.count("database") ? vm["database"].as<std::vector<std::string>>() : std::vector<std::string>();
         if (databases.empty())
             throw UsageError("no database given (usage: " + std::string(kProgram) +
-                             " DB [--markdown OUT.md] [--plots DIR])");
+                             " DB [--markdown OUT.md])");
         if (databases.size() > 1)
             throw UsageError("more than one database: '" + databases[0] + "' and '" + databases[1] + "'");
-        line.options.database = databases.front();
-        if (!line.options.markdown.empty())
-            cli::requireParentDirectory("markdown", line.options.markdown);
+        line.database = databases.front();
+        if (!line.markdown.empty())
+            cli::requireParentDirectory("markdown", line.markdown);
         return line;
     }
 }  // namespace ompl_dirt::report_tool

@@ -3,9 +3,9 @@
 // The command line of ompl_dirt_report: its flags and the report options they parse into. A library of its own
 // (ompl_dirt_report_command_line), linked by the tool and by its fuzz target (tests/fuzz/ReportFlagsFuzzer.cpp).
 
-#include "report/Report.h"
-
 #include <boost/program_options.hpp>
+
+#include <string>
 
 namespace ompl_dirt::report_tool
 {
@@ -14,7 +14,8 @@ namespace ompl_dirt::report_tool
     struct CommandLine
     {
         bool help = false;
-        report::ReportOptions options;
+        std::string database;  ///< made by `ompl_benchmark_statistics -d DB LOG...`
+        std::string markdown;  ///< where the Markdown is also written; "" for stdout only
     };
 
     boost::program_options::options_description optionsDescription();

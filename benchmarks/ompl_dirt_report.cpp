@@ -1,14 +1,16 @@
-// ompl_dirt_report: the DIRT paper's comparison table, as Markdown, and SVG plots, from the SQLite database that
-// `ompl_benchmark_statistics -d DB LOG...` makes of ompl_dirt_benchmark's logs. Run with --help for the usage.
+// ompl_dirt_report: the DIRT paper's comparison table, as Markdown, from the SQLite database that
+// `ompl_benchmark_statistics -d DB LOG...` makes of ompl_dirt_benchmark's logs; its plots are matplotlib's
+// (scripts/benchmark_frame.py DB --plots DIR --markdown OUT.md). Run with --help for the usage.
 //
-// The path of one report: main() -> parseCommandLine() -> report::makeReport() (benchmarks/report/Report.h):
-// readBenchmarkDatabase() (experiments, runs, progress, read by column name; grouped by experiment name, i.e. world,
-// then planner) -> per experiment timeGrid(), plotBestCost() and plotSuccess() (ompl_dirt::SvgLinePlot) ->
-// markdownFor() with summarise() and totalEdgeOutcomes() per planner -> printed here, and written to --markdown.
+// The path of one report: main() -> parseCommandLine() -> report::readBenchmarkDatabase()
+// (benchmarks/report/BenchmarkDatabase.h: experiments, runs, progress, read by column name; grouped by experiment
+// name, i.e. world, then planner) -> report::markdownFor() with summarise() and totalEdgeOutcomes() per planner ->
+// printed here, and written to --markdown.
 
 #include "ReportCommandLine.h"
 #include "common/CommandLineSupport.h"
-#include "report/Report.h"
+#include "report/BenchmarkDatabase.h"
+#include "report/MarkdownReport.h"
 
 #include <boost/program_options.hpp>
 
@@ -29,7 +31,7 @@ namespace
 
     void printHelp(std::ostream &out)
     {
-        out << "Usage: " << kProgram << " DB [--markdown OUT.md] [--plots DIR]\n"
+        out << "Usage: " << kProgram << " DB [--markdown OUT.md]\n"
             << "\n"
             << "Reads DB, made by `ompl_benchmark_statistics -d DB LOG...` from ompl_dirt_benchmark's logs, and\n"
             << "prints per experiment (world) the DIRT paper's table as Markdown: NumSolns, FirstSolnIters,\n"
@@ -40,7 +42,9 @@ namespace
             << "for DIRT the maneuver outcomes: how many of its informed and random candidate edges were accepted,\n"
             << "collided, were pruned or cut by branch and bound, summed over the runs (a note under each table says\n"
             << "which statistic each is). Columns are read by name; a column OMPL always writes that DB lacks is an\n"
-            << "error, a run property a log lacks is left out of the tables.\n"
+            << "error, a run property a log lacks is left out of the tables. The plots (best cost and success over\n"
+            << "time per world, as SVG) are matplotlib's: scripts/benchmark_frame.py DB --plots DIR --markdown OUT.md\n"
+            << "writes them and links them at the end of OUT.md.\n"
             << "\n"
             << optionsDescription() << "\n"
             << "Exit status: 0 report written; 1 an output file could not be written;\n"
@@ -55,15 +59,16 @@ namespace
             printHelp(std::cout);
             return kExitOk;
         }
-        const std::string markdown = ompl_dirt::report::makeReport(line.options);
+        namespace report = ompl_dirt::report;
+        const std::string markdown = report::markdownFor(report::readBenchmarkDatabase(line.database));
         std::cout << markdown;
         std::cout.flush();
-        if (!line.options.markdown.empty())
+        if (!line.markdown.empty())
         {
-            std::ofstream out(line.options.markdown);
+            std::ofstream out(line.markdown);
             out << markdown;
             if (!(out << std::flush))
-                throw std::runtime_error("cannot write '" + line.options.markdown + "'");
+                throw std::runtime_error("cannot write '" + line.markdown + "'");
         }
         return kExitOk;
     }

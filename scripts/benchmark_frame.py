@@ -1,14 +1,21 @@
 #!/usr/bin/env python3
-"""A benchmark database (ompl_benchmark_statistics -d DB LOGS) as a table of numpy columns, without pandas.
+"""A benchmark database (ompl_benchmark_statistics -d DB LOGS) as a table of numpy columns, without pandas, and the
+report's plots.
 
-    python3 scripts/benchmark_frame.py DB [--plot OUT.png] [--csv OUT.csv]
+    python3 scripts/benchmark_frame.py DB [--plots DIR [--markdown REPORT.md]] [--plot OUT.png] [--csv OUT.csv]
 
 prints one line per (experiment, planner): runs, solved runs, the median time and iterations to a first solution
-(an unsolved run counting as never, as ompl_dirt_report does) and the mean final cost of the solved runs; --plot
-draws the median best cost over time of every planner, one panel per experiment; --csv writes every run.
+(an unsolved run counting as never, as ompl_dirt_report does) and the mean final cost of the solved runs.
+--plots writes the report's two SVG plots per experiment (world) into DIR: <world>_best_cost.svg, the median over
+runs of the duration of the solution each run holds over time, with a band from the runs' 25 % to 75 % quantile (a
+run without a solution counting as infinite), and <world>_success.svg, the fraction of runs with a solution by time
+t; with --markdown they are linked at the end of the report ompl_dirt_report wrote there. --plot draws the best-cost
+panels of every experiment side by side into one picture; --csv writes every run. The plots need matplotlib
+(python3-matplotlib).
 
 As a module: read_frame(db) gives every column of the runs table, joined with the experiment's and planner's names,
-as numpy arrays (NULL -> nan); summarize(frame) the table above; read_progress(db) the cost-over-time samples.
+as numpy arrays (NULL -> nan); summarize(frame) the table above; read_progress(db) the cost-over-time samples;
+experiments(frame, progress) the runs of each experiment and planner that the plots draw.
 """
 import argparse
 import csv
@@ -86,58 +93,222 @@ def summarize(frame):
     return rows
 
 
-def read_progress(db):
-    """{(experiment, planner): [(times, best costs) per run]} from the progress table (empty without one)."""
+def read_run_progress(db):
+    """{run id: (times, best costs)} from the progress table, by time (empty without one; a NULL cost is inf)."""
     with _connect(db) as connection:
         tables = {row[0] for row in connection.execute("SELECT name FROM sqlite_master WHERE type='table'")}
         if "progress" not in tables or "best_cost" not in _columns(connection, "progress"):
             return {}
-        rows = connection.execute(
-            "SELECT experiments.name, plannerConfigs.name, progress.runid, progress.time, progress.best_cost"
-            " FROM progress JOIN runs ON progress.runid = runs.id"
-            " JOIN experiments ON runs.experimentid = experiments.id"
-            " JOIN plannerConfigs ON runs.plannerid = plannerConfigs.id ORDER BY progress.runid, progress.time"
-        ).fetchall()
-    runs = {}
-    for experiment, planner, run, time, cost in rows:
-        planner = planner[len("control_"):] if planner.startswith("control_") else planner
-        runs.setdefault((experiment, planner), {}).setdefault(run, []).append(
-            (time, math.inf if cost is None else cost))
-    return {key: [(np.array([t for t, _ in s]), np.array([c for _, c in s])) for s in by_run.values()]
-            for key, by_run in runs.items()}
+        rows = connection.execute("SELECT runid, time, best_cost FROM progress WHERE runid IS NOT NULL AND time IS"
+                                  " NOT NULL ORDER BY runid, time").fetchall()
+    samples = {}
+    for run, time, cost in rows:
+        samples.setdefault(int(run), []).append((time, math.inf if cost is None else cost))
+    return {run: (np.array([t for t, _ in s], dtype=float), np.array([c for _, c in s], dtype=float))
+            for run, s in samples.items()}
 
 
-def median_cost_over_time(series, times):
-    """The median over runs of the best cost held at each of `times` (inf before a run's first solution)."""
-    held = []
-    for run_times, costs in series:
-        index = np.searchsorted(run_times, times, side="right") - 1
-        held.append(np.where(index >= 0, costs[np.maximum(index, 0)], math.inf))
-    return np.median(np.array(held), axis=0)
+def read_progress(db):
+    """{(experiment, planner): [(times, best costs) per run]} from the progress table (empty without one)."""
+    frame, by_run = read_frame(db), read_run_progress(db)
+    progress = {}
+    for i, run in enumerate(frame["id"]):
+        if int(run) in by_run:
+            progress.setdefault((frame["experiment"][i], frame["planner"][i]), []).append(by_run[int(run)])
+    return progress
 
 
-def plot(progress, out):
-    import matplotlib
+def experiments(frame, progress):
+    """{experiment: {planner: [run]}} in order of appearance, `progress` as read_run_progress() gives it. A run is a
+    dict of the numbers the plots read: solved, time, first/best (time, cost), duration (inf when unsolved or
+    missing) and its progress (times, costs)."""
+    none = (np.array([]), np.array([]))
+    grouped = {}
+    for i in range(len(frame["experiment"])):
+        value = {name: float(_column(frame, name)[i]) for name in (
+            "time", "first_solution_time", "first_solution_cost", "best_solution_time", "best_solution_cost")}
+        duration = float(_column(frame, "solution_duration")[i])
+        run = {"solved": _column(frame, "solved")[i] == 1, "time": value["time"],
+               "first": (value["first_solution_time"], value["first_solution_cost"]),
+               "best": (value["best_solution_time"], value["best_solution_cost"]),
+               "duration": math.inf if math.isnan(duration) else duration,
+               "progress": progress.get(int(frame["id"][i]), none)}
+        grouped.setdefault(frame["experiment"][i], {}).setdefault(frame["planner"][i], []).append(run)
+    return grouped
 
+
+def first_solution_time(run):
+    """The planner's record of its first exact solution, else the first progress sample with a finite cost; inf when
+    the run did not solve, nan when a solved run says nothing about it (as ompl_dirt_report reads it)."""
+    if not run["solved"]:
+        return math.inf
+    if math.isfinite(run["first"][0]):
+        return run["first"][0]
+    times, costs = run["progress"]
+    finite = np.flatnonzero(np.isfinite(costs))
+    return float(times[finite[0]]) if len(finite) else math.nan
+
+
+def cost_over_time(run, times):
+    """The duration of the solution a run holds at each of `times` (inf before its first), as ompl_dirt_report's
+    best cost over time: its progress samples and its exactly timed first and final solutions, the last at or before
+    t; from the end of the run on, the solution it ended with."""
+    events = list(zip(*run["progress"]))
+    if run["solved"]:
+        for time, cost in (run["first"], run["best"], (run["time"], run["duration"])):
+            if math.isfinite(time) and math.isfinite(cost):
+                events.append((time, cost))
+    # Stable, so that of events at one time the end of the run, added last, wins.
+    events.sort(key=lambda event: event[0])
+    event_times = np.array([t for t, _ in events], dtype=float)
+    event_costs = np.array([c for _, c in events] + [math.inf], dtype=float)
+    index = np.searchsorted(event_times, times, side="right") - 1
+    return event_costs[index]  # index -1 (before every event) reads the appended inf
+
+
+def quantile(values, q):
+    """The q-quantile interpolated between neighbouring order statistics; inf when it falls among unsolved (inf)
+    runs, where numpy's interpolation would give nan."""
+    values = np.sort(np.asarray(values, dtype=float))
+    position = q * (len(values) - 1)
+    below = int(math.floor(position))
+    fraction = position - below
+    if below + 1 >= len(values) or fraction == 0 or math.isinf(values[below + 1]):
+        return values[below] if fraction == 0 or below + 1 >= len(values) else values[below + 1]
+    return values[below] + fraction * (values[below + 1] - values[below])
+
+
+def time_grid(planners, points=200):
+    """The times the plots are drawn at: log-spaced from a little before the earliest first solution to the longest
+    run."""
+    earliest, latest = math.inf, 0.0
+    for runs in planners.values():
+        for run in runs:
+            if math.isfinite(run["time"]):
+                latest = max(latest, run["time"])
+            first = first_solution_time(run)
+            if math.isfinite(first) and first > 0:
+                earliest = min(earliest, first)
+            times = run["progress"][0]
+            if len(times):
+                latest = max(latest, float(times.max()))
+                if (times > 0).any():
+                    earliest = min(earliest, float(times[times > 0].min()))
+    latest = latest if latest > 0 else 1.0
+    start = 10 ** math.floor(math.log10(earliest)) if math.isfinite(earliest) else latest / 1000
+    start = min(max(start, latest * 1e-5), latest / 10)
+    return np.geomspace(start, latest, points)
+
+
+def _pyplot():
+    """matplotlib's pyplot without a display, text in SVGs as text; SystemExit with a clear message without it."""
+    try:
+        import matplotlib
+    except ImportError as error:
+        raise SystemExit(f"benchmark_frame.py: error: the plots need matplotlib (Debian: python3-matplotlib): {error}")
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    experiments = list(dict.fromkeys(e for e, _ in progress))
-    fig, axes = plt.subplots(1, max(1, len(experiments)), figsize=(6 * max(1, len(experiments)), 4.5),
-                             squeeze=False)
-    for ax, experiment in zip(axes[0], experiments):
-        for (e, planner), series in progress.items():
-            if e != experiment:
-                continue
-            end = max(t[-1] for t, _ in series if len(t))
-            times = np.linspace(0, end, 200)
-            median = median_cost_over_time(series, times)
-            finite = np.isfinite(median)
-            ax.plot(times[finite], median[finite], label=planner)
-        ax.set_title(experiment)
-        ax.set_xlabel("time (s)")
-        ax.set_ylabel("median best cost (s)")
-        ax.legend(fontsize=7)
+    plt.rcParams.update({"svg.fonttype": "none", "svg.hashsalt": "ompl_dirt"})
+    return plt
+
+
+def _log_time_axis(ax):
+    """A log time axis labelled at 1, 2 and 5 times the powers of ten, in plain numbers."""
+    from matplotlib import ticker
+
+    ax.set_xscale("log")
+    ax.xaxis.set_major_locator(ticker.LogLocator(subs=(1.0, 2.0, 5.0)))
+    ax.xaxis.set_major_formatter(ticker.FuncFormatter(lambda x, _: f"{x:g}"))
+    ax.xaxis.set_minor_formatter(ticker.NullFormatter())
+    ax.set_xlabel("time (s, log scale)")
+
+
+def draw_best_cost(ax, experiment, planners, grid):
+    """Per planner the median over runs of cost_over_time() as a line, and behind it a faint band from the 25 % to
+    the 75 % quantile over all runs, an unsolved run counting as infinite (the band reaches the top of the plot while
+    fewer than three quarters of the runs are solved)."""
+    curves = []
+    for planner, runs in planners.items():
+        held = np.array([cost_over_time(run, grid) for run in runs])
+        curves.append((planner, np.median(held, axis=0), [quantile(held[:, i], 0.25) for i in range(len(grid))],
+                       [quantile(held[:, i], 0.75) for i in range(len(grid))]))
+    finite = [v for _, *values in curves for series in values for v in series if math.isfinite(v)]
+    top = max(finite) * 1.05 if finite else 1.0
+    bottom = min(finite) * 0.95 if finite else 0.0
+    for planner, median, low, high in curves:
+        line, = ax.plot(grid, np.where(np.isfinite(median), median, np.nan), label=planner, lw=2,
+                        gid=f"median-{planner}")
+        low, high = np.array(low), np.array(high)
+        ax.fill_between(grid, low, np.minimum(high, top), where=np.isfinite(low), color=line.get_color(),
+                        alpha=0.15, lw=0, gid=f"band-{planner}")
+    ax.set_ylim(bottom, top)
+    _log_time_axis(ax)
+    ax.set_title(f"{experiment}: best solution duration over time (median over runs)", fontsize=10)
+    ax.set_ylabel("solution duration (s)")
+    ax.legend(fontsize=7, loc="best")
+    ax.text(0.02, 0.02, "line: median of the runs\nband: 25-75 % of the runs\n(a run without a solution\nyet counts "
+            "as infinite)", transform=ax.transAxes, fontsize=7, color="#555555", va="bottom")
+
+
+def draw_success(ax, experiment, planners, grid):
+    """Per planner the fraction of runs with a solution by time t."""
+    for planner, runs in planners.items():
+        firsts = np.array([first_solution_time(run) for run in runs])
+        ax.plot(grid, [(firsts <= t).mean() for t in grid], label=planner, lw=2, gid=f"solved-{planner}")
+    ax.set_ylim(0, 1)
+    _log_time_axis(ax)
+    ax.set_title(f"{experiment}: runs with a solution", fontsize=10)
+    ax.set_ylabel("fraction of runs solved")
+    ax.legend(fontsize=7, loc="lower right")
+
+
+def slug(name, used):
+    """`name` as a file name: letters and digits lower-cased, the rest '_'; made unique among `used` with -2, -3."""
+    base = "".join(c.lower() if c.isascii() and c.isalnum() else "_" for c in name) or "experiment"
+    name, k = base, 2
+    while name in used:
+        name, k = f"{base}-{k}", k + 1
+    used.add(name)
+    return name
+
+
+def write_report_plots(grouped, directory, markdown=None):
+    """The two SVG plots of every experiment into `directory` (created); links to them appended to the Markdown file
+    `markdown`, relative to its folder. Returns the files written."""
+    plt = _pyplot()
+    os.makedirs(directory, exist_ok=True)
+    written, used = [], set()
+    for experiment, planners in grouped.items():
+        name, grid = slug(experiment, used), time_grid(planners)
+        for kind, draw in (("best_cost", draw_best_cost), ("success", draw_success)):
+            fig, ax = plt.subplots(figsize=(7.2, 4.5))
+            draw(ax, experiment, planners, grid)
+            ax.grid(True, color="#e0e0e0")
+            fig.tight_layout()
+            path = os.path.join(directory, f"{name}_{kind}.svg")
+            fig.savefig(path, metadata={"Date": None})
+            plt.close(fig)
+            written.append((experiment, kind, path))
+    if markdown:
+        base = os.path.dirname(os.path.abspath(markdown))
+        what = {"best_cost": "best cost over time", "success": "success over time"}
+        escaped = lambda text: "".join("\\" + c if c in "|*_`" else c for c in text.replace("\n", " "))
+        with open(markdown, "a") as out:
+            out.write("\n## Plots\n\n")
+            for experiment, kind, path in written:
+                link = os.path.relpath(os.path.abspath(path), base).replace(os.sep, "/")
+                out.write(f"![{escaped(experiment)}: {what[kind]}]({link})\n")
+    return [path for _, _, path in written]
+
+
+def plot(grouped, out):
+    """The best-cost panels of every experiment side by side in one picture (PNG, or what `out`'s suffix says)."""
+    plt = _pyplot()
+    count = max(1, len(grouped))
+    fig, axes = plt.subplots(1, count, figsize=(6 * count, 4.5), squeeze=False)
+    for ax, (experiment, planners) in zip(axes[0], grouped.items()):
+        draw_best_cost(ax, experiment, planners, time_grid(planners))
     fig.tight_layout()
     fig.savefig(out, dpi=110)
     plt.close(fig)
@@ -146,11 +317,18 @@ def plot(progress, out):
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("db", help="a database of ompl_benchmark_statistics")
-    parser.add_argument("--plot", metavar="OUT.png", help="draw the median best cost over time")
+    parser.add_argument("--plots", metavar="DIR", help="write the report's SVG plots, two per experiment, into DIR")
+    parser.add_argument("--markdown", metavar="REPORT.md", help="with --plots: append links to them to REPORT.md")
+    parser.add_argument("--plot", metavar="OUT.png", help="draw the best-cost panels of every experiment")
     parser.add_argument("--csv", metavar="OUT.csv", help="write every run with every column")
     args = parser.parse_args(argv)
+    if args.markdown and not args.plots:
+        parser.error("--markdown needs --plots")
     try:
         frame = read_frame(args.db)
+        if (args.plots or args.plot) and len(frame["experiment"]) == 0:
+            raise ValueError("holds no benchmark runs")
+        grouped = experiments(frame, read_run_progress(args.db)) if args.plots or args.plot else {}
     except (sqlite3.Error, ValueError) as error:
         print(f"benchmark_frame.py: error: {args.db}: {error}", file=sys.stderr)
         return 2
@@ -168,8 +346,11 @@ def main(argv=None):
             for i in range(len(frame["experiment"])):
                 writer.writerow([frame[n][i] for n in names])
         print(f"runs: {args.csv}")
+    if args.plots:
+        for path in write_report_plots(grouped, args.plots, args.markdown):
+            print(f"plot: {path}")
     if args.plot:
-        plot(read_progress(args.db), args.plot)
+        plot(grouped, args.plot)
         print(f"plot: {args.plot}")
     return 0
 

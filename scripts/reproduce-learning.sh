@@ -72,5 +72,8 @@ build/benchmarks/ompl_dirt_benchmark "${bench[@]}" --seed 1 --integrator euler \
     --sampler random,curated,fc-exploit,fc-all,conv-exploit,conv-all --planners dirt \
     --models "$out/models" --log "$out/learned.log"
 ompl_benchmark_statistics -d "$out/learned.db" "$out"/learned.*.log > /dev/null
-build/benchmarks/ompl_dirt_report "$out/learned.db" --markdown "$out/learned.md" --plots "$out/plots"
+build/benchmarks/ompl_dirt_report "$out/learned.db" --markdown "$out/learned.md"
+source scripts/lib/report-plots.sh
+"$ompl_dirt_python" "$ompl_dirt_report_plots" "$out/learned.db" --plots "$out/plots" --markdown "$out/learned.md" \
+    > /dev/null
 echo "total wall time: $(( $(date +%s) - start )) s"

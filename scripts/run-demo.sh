@@ -17,6 +17,7 @@ done
 samplers="${SAMPLERS:-random,curated,fc-exploit,fc-all,conv-exploit,conv-all}"
 
 source scripts/lib/builds.sh
+source scripts/lib/report-plots.sh
 configure_demo_build build
 cmake --build build -j"$jobs" --target ompl_dirt_plan ompl_dirt_benchmark ompl_dirt_report
 mkdir -p results
@@ -25,7 +26,9 @@ rm -f results/demo.*.log results/demo.db
 ./build/benchmarks/ompl_dirt_benchmark --runs "$runs" --iterations "$iterations" --seed 1 \
     --sampler "$samplers" --planners dirt,sst,rrt --log results/demo.log
 ompl_benchmark_statistics -d results/demo.db results/demo.*.log > /dev/null
-./build/benchmarks/ompl_dirt_report results/demo.db --markdown results/demo.md --plots results/plots
+./build/benchmarks/ompl_dirt_report results/demo.db --markdown results/demo.md
+"$ompl_dirt_python" "$ompl_dirt_report_plots" results/demo.db --plots results/plots --markdown results/demo.md \
+    > /dev/null
 
 for world in Greedy Explore; do
     ./build/demos/ompl_dirt_plan --world "$world" --planner dirt --sampler fc-all --seed 1 \

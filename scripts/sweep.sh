@@ -3,6 +3,7 @@
 # this machine with GNU parallel (or one shard after another). The shards and the merge are the tools' own steps:
 #   benchmark: ompl_dirt_benchmark FLAGS --log OUT/logs/sweep.log --resume --shard K/N  (K = 1 .. N)
 #              -> ompl_benchmark_statistics -d OUT/sweep.db OUT/logs/sweep.*.shard-*-of-N.log -> ompl_dirt_report
+#              -> scripts/benchmark_frame.py OUT/sweep.db --plots OUT/plots --markdown OUT/report.md
 #   collect:   ompl_dirt_collect FLAGS --out OUT/data --shard K/N -> ompl_dirt_collect --merge OUT/data.ods OUT/data
 #              [-> ompl_dirt_train --data OUT/data.ods TRAIN_FLAGS]
 # Every shard runs the runs (worlds) it would run in the unsharded command, with the same seeds, so the merged
@@ -159,6 +160,7 @@ if [ "$kind" = benchmark ]; then
     benchmark=$(find_tool ompl_dirt_benchmark)
     report=$(find_tool ompl_dirt_report)
     statistics=$(command -v ompl_benchmark_statistics) || fail_usage "ompl_benchmark_statistics not found (ompl-demos)"
+    source "$(dirname "${BASH_SOURCE[0]}")/lib/report-plots.sh"
     mkdir -p "$out/logs"
     shard_command="$(quoted "$benchmark" "${tool_flags[@]}" --log "$out/logs/sweep.log" --resume)"
     shard_command+=" --shard \"\$k/$shards\""
@@ -167,7 +169,9 @@ if [ "$kind" = benchmark ]; then
     [ "$shards" -gt 1 ] || logs="sweep.*.log"
     merge_commands="rm -f $(quoted "$out/sweep.db")
 $(quoted "$statistics" -d "$out/sweep.db") $(quoted "$out/logs")/$logs > /dev/null
-$(quoted "$report" "$out/sweep.db" --markdown "$out/report.md" --plots "$out/plots")"
+$(quoted "$report" "$out/sweep.db" --markdown "$out/report.md")
+$(quoted "$ompl_dirt_python" "$ompl_dirt_report_plots" "$out/sweep.db" --plots "$out/plots") \
+    --markdown $(quoted "$out/report.md") > /dev/null"
 else
     collect=$(find_tool ompl_dirt_collect)
     shard_command="$(quoted "$collect" --quiet "${tool_flags[@]}" --out "$out/data") --shard \"\$k/$shards\""

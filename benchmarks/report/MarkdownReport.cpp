@@ -285,7 +285,7 @@ namespace ompl_dirt::report
         }
     }  // namespace
 
-    std::string markdownFor(const std::vector<Experiment> &experiments, const std::vector<PlotFiles> &plots)
+    std::string markdownFor(const std::vector<Experiment> &experiments)
     {
         std::ostringstream md;
         md << "# DIRT benchmark report\n";
@@ -339,9 +339,6 @@ namespace ompl_dirt::report
             md << costOverTimeTable(experiment);
             md << maneuverOutcomesTable(experiment);
             md << "\n" << describeExperiment(experiment) << "\n";
-            if (e < plots.size())
-                md << "\n![" << markdownText(experiment.name) << ": best cost over time](" << plots[e].bestCost
-                   << ")\n![" << markdownText(experiment.name) << ": success over time](" << plots[e].success << ")\n";
         }
         return md.str();
     }

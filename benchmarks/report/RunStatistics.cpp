@@ -136,22 +136,6 @@ namespace ompl_dirt::report
         return values;
     }
 
-    double quantile(std::vector<double> values, double q)
-    {
-        if (values.empty() || std::any_of(values.begin(), values.end(), [](double v) { return std::isnan(v); }))
-            return kNaN;
-        std::sort(values.begin(), values.end());
-        const double position = q * static_cast<double>(values.size() - 1);
-        const std::size_t below = static_cast<std::size_t>(std::floor(position));
-        const double fraction = position - static_cast<double>(below);
-        if (below + 1 >= values.size() || fraction == 0)
-            return values[below];
-        // Interpolating towards +inf would give inf (or NaN from inf - inf); either way the quantile is unsolved.
-        if (std::isinf(values[below + 1]))
-            return values[below + 1];
-        return values[below] + fraction * (values[below + 1] - values[below]);
-    }
-
     double longestRunTime(const Experiment &experiment)
     {
         double longest = 0;

@@ -39,11 +39,6 @@ namespace ompl_dirt::report
     /// agrees with the main table.
     std::vector<double> costOverTime(const Run &run, const std::vector<double> &times);
 
-    /// The q-quantile, interpolated between neighbouring order statistics as cli::median() is (q = 0.5 is the
-    /// median); +inf sorts above every number, so a quantile that falls among unsolved runs is +inf. NaN when
-    /// `values` is empty or holds a NaN.
-    double quantile(std::vector<double> values, double q);
-
     /// The longest wall time of the experiment's runs (s); 0 when no run has one.
     double longestRunTime(const Experiment &experiment);
 }  // namespace ompl_dirt::report

@@ -4,17 +4,17 @@
 #     MODE=pipeline: a quick benchmark on Greedy -> ompl_benchmark_statistics -> ompl_dirt_report, checking each
 #       step's exit code and output, that the database holds the runs and seeds and DIRT's peak resident memory,
 #       that DIRT's runs are reproducible from their seeds, that the Markdown tables (the maneuver outcomes for
-#       DIRT only, summed over its runs), the best cost over time (a cell "mean / median (solved/runs)" per
-#       planner and time, the solved counts never falling) and the SVG plots, the best-cost plot with its bands,
-#       are written; the column "propagation steps/s" is there exactly when the database's DIRT runs have
-#       "propagations";
+#       DIRT only, summed over its runs) and the best cost over time (a cell "mean / median (solved/runs)" per
+#       planner and time, the solved counts never falling) are written, and scripts/benchmark_frame.py --plots
+#       draws the SVG plots, the best-cost plot with its bands, and links them in the Markdown; the column
+#       "propagation steps/s" is there exactly when the database's DIRT runs have "propagations";
 #     MODE=parameters: a quick benchmark with --param dirt.blossom_number=7 --param sst.selection_radius=0.5 writes
 #       the values into each planner's block of the logs (and, with ompl_benchmark_statistics, into the
 #       database's plannerConfigs) and into the experiment property "planner parameters"; RRT keeps its defaults;
 #     MODE=time_budget: --time-budget gives every planner (DIRT in two --dirt-config configurations, the two SSTs, RRT)
 #       the same wall time in one experiment and log: each planner's name carries its configuration, the log the
 #       budget, every run its propagation steps, and DIRT no iteration budget;
-#     MODE=report_data: ompl_dirt_report on a shipped database DB (tests/cli/data), CASE=old (no column
+#     MODE=report_data: ompl_dirt_report and the plots on a shipped database DB (tests/cli/data), CASE=old (no column
 #       runs.propagations: the main table as before, the best cost over time) or CASE=propagations (the column,
 #       N/A for a planner without values, left out when no run has one; the exact best cost over time, also
 #       for runs without first and best solution columns, whose final solution holds from the end of the run).
@@ -99,8 +99,28 @@ if(CMAKE_SCRIPT_MODE_FILE)
 
     string(CONCAT main_header "| Planner | NumSolns | FirstSolnIters | FirstSolnCost | FinalSolnIters | FinalSolnCost |"
                               " median time to first solution (s) | iterations/s |")
-    # A band of the best-cost plot: a polygon in a series' colour, drawn faintly.
-    set(band "<polygon fill=\"#[0-9a-f]+\" fill-opacity=\"0\\.15\" stroke=\"none\" points=\"([0-9.]+,[0-9.]+ )+\"/>")
+    # The plots of `db` (scripts/benchmark_frame.py FRAME run by PYTHON, matplotlib) into plots/, linked at the end of
+    # the Markdown file `markdown`: Greedy's two SVGs with DIRT-Random's line, the best-cost one with its caption
+    # and, when `with_band` is true, DIRT-Random's band (the quartiles interpolate between runs, so with 2 runs a
+    # band needs both solved).
+    function(expect_plots db markdown with_band)
+        run_step(plots COMMAND "${PYTHON}" "${FRAME}" "${db}" --plots plots --markdown "${markdown}")
+        file(READ "${WORK_DIR}/${markdown}" text)
+        foreach(svg greedy_best_cost.svg greedy_success.svg)
+            if(NOT EXISTS "${WORK_DIR}/plots/${svg}")
+                message(FATAL_ERROR "no plot plots/${svg}\n${step_report}")
+            endif()
+            file(READ "${WORK_DIR}/plots/${svg}" picture)
+            expect_match("${picture}" "^<\\?xml[^\n]*\n.*<svg .*>DIRT-Random</text>.*</svg>\n$" "${svg}")
+            expect_match("${text}" "\n## Plots\n.*\\(plots/${svg}\\)" "plot link")
+        endforeach()
+        file(READ "${WORK_DIR}/plots/greedy_best_cost.svg" picture)
+        expect_match("${picture}" ">band: 25-75 % of the runs</text>" "greedy_best_cost.svg caption")
+        if(with_band)
+            expect_match("${picture}" "<g id=\"band-DIRT-Random\">[ \n]*(<defs>[ \n]*)?<path [^>]*d=\"M"
+                         "greedy_best_cost.svg band")
+        endif()
+    endfunction()
 
     file(REMOVE_RECURSE "${WORK_DIR}")
     file(MAKE_DIRECTORY "${WORK_DIR}")
@@ -162,11 +182,16 @@ if(CMAKE_SCRIPT_MODE_FILE)
         endif()
 
         # 4. The report: the paper's table, the DIRT row, and the plots.
-        run_step(report COMMAND "${REPORT}" quick.db --markdown quick.md --plots plots)
+        run_step(report COMMAND "${REPORT}" quick.db --markdown quick.md)
         file(READ "${WORK_DIR}/quick.md" markdown)
         if(NOT markdown STREQUAL step_output)
             message(FATAL_ERROR "the Markdown file differs from what the report printed\n${step_report}")
         endif()
+        set(both_solved FALSE)
+        if(markdown MATCHES "\n\\| DIRT-Random \\| 2/2 \\|")
+            set(both_solved TRUE)
+        endif()
+        expect_plots(quick.db quick.md ${both_solved})
         string(FIND "${markdown}" "${main_header}" at)
         if(at LESS 0)
             message(FATAL_ERROR "no table header in the Markdown\n${markdown}")
@@ -177,20 +202,6 @@ if(CMAKE_SCRIPT_MODE_FILE)
         expect_match("${markdown}" "\n\\| DIRT-Random \\| [0-2]/2 \\|${cell}${cell}${cell}${cell}" "report")
         expect_match("${markdown}" "\n\\| SST \\| [0-2]/2 \\|" "report")
         expect_match("${markdown}" "\n\\| RRT \\| [0-2]/2 \\|" "report")
-        foreach(svg greedy_best_cost.svg greedy_success.svg)
-            if(NOT EXISTS "${WORK_DIR}/plots/${svg}")
-                message(FATAL_ERROR "no plot plots/${svg}\n${step_report}")
-            endif()
-            file(READ "${WORK_DIR}/plots/${svg}" picture)
-            expect_match("${picture}" "^<\\?xml[^\n]*\n<svg .*<polyline .*DIRT-Random.*</svg>\n$" "${svg}")
-            expect_match("${markdown}" "\\(plots/${svg}\\)" "plot link")
-        endforeach()
-        # The quartiles interpolate between runs, so with 2 runs a band needs both solved.
-        file(READ "${WORK_DIR}/plots/greedy_best_cost.svg" picture)
-        expect_match("${picture}" "<polyline .*band: 25-75 % of the runs" "greedy_best_cost.svg caption")
-        if(markdown MATCHES "\n\\| DIRT-Random \\| 2/2 \\|")
-            expect_match("${picture}" "\n${band}\n.*<polyline " "greedy_best_cost.svg band")
-        endif()
 
         # 4b. The best cost over time, and the propagation steps per second where DIRT's runs log them.
         expect_cost_over_time("${markdown}" 2 DIRT-Random SST RRT)
@@ -255,13 +266,12 @@ if(CMAKE_SCRIPT_MODE_FILE)
     elseif(MODE STREQUAL "report_data")
         file(COPY "${DB}" DESTINATION "${WORK_DIR}")
         get_filename_component(db "${DB}" NAME)
-        run_step(report COMMAND "${REPORT}" ${db} --markdown report.md --plots plots)
+        run_step(report COMMAND "${REPORT}" ${db} --markdown report.md)
         file(READ "${WORK_DIR}/report.md" markdown)
         if(NOT markdown STREQUAL step_output)
             message(FATAL_ERROR "the Markdown file differs from what the report printed\n${step_report}")
         endif()
-        file(READ "${WORK_DIR}/plots/greedy_best_cost.svg" picture)
-        expect_match("${picture}" "\n${band}\n" "greedy_best_cost.svg band")
+        expect_plots(${db} report.md TRUE)
         if(CASE STREQUAL "old")
             # A database from before "propagations": the main table as it always was, the new table all the same.
             string(FIND "${markdown}" "${main_header}\n|---|---:|---:|---:|---:|---:|---:|---:|\n" at)
@@ -449,6 +459,38 @@ if(CMAKE_SCRIPT_MODE_FILE)
         expect_match("${log}" "\nmax_iterations = 0\n" "DIRT without an iteration budget")
         expect_match("${log}" "\npropagations INTEGER\n" "the propagation steps")
         expect_match("${step_output}" "SST-OMPL +2/2|SST-OMPL +[01]/2" "the summary")
+    elseif(MODE STREQUAL "plot_errors")
+        # `args` of scripts/benchmark_frame.py (env: `environment`, a list of NAME=VALUE) ends with exit status
+        # `expected`, one line on stderr matching `regex`, and no plot.
+        function(expect_plot_error what environment expected regex)
+            execute_process(COMMAND ${CMAKE_COMMAND} -E env ${environment} "${PYTHON}" "${FRAME}" ${ARGN}
+                            WORKING_DIRECTORY "${WORK_DIR}" RESULT_VARIABLE code OUTPUT_VARIABLE out
+                            ERROR_VARIABLE err)
+            set(report "${what}: ${ARGN}\nexit code: ${code}\n--- stdout\n${out}--- stderr\n${err}---")
+            if(NOT code STREQUAL "${expected}" OR NOT err MATCHES "^benchmark_frame\\.py: error: ${regex}\n$")
+                message(FATAL_ERROR "${what}: not exit status ${expected} and one line '${regex}'\n${report}")
+            endif()
+            file(GLOB plots "${WORK_DIR}/plots/*")
+            if(plots)
+                message(FATAL_ERROR "${what}: plots written: ${plots}\n${report}")
+            endif()
+        endfunction()
+        expect_plot_error("a text file" "" 2 "[^\n]*bad_value\\.cfg: file is not a database"
+                          "${DATA}/configs/bad_value.cfg" --plots plots)
+        # A database whose runs are deleted.
+        file(COPY "${DATA}/report_propagations.db" DESTINATION "${WORK_DIR}")
+        execute_process(COMMAND "${PYTHON}" -c
+                        "import sqlite3, sys; c = sqlite3.connect(sys.argv[1]); c.execute('DELETE FROM runs'); c.commit()"
+                        "${WORK_DIR}/report_propagations.db" COMMAND_ERROR_IS_FATAL ANY)
+        expect_plot_error("no runs" "" 2 "report_propagations\\.db: holds no benchmark runs" report_propagations.db
+                          --plots plots)
+        # A matplotlib that fails to import, before the installed one on the path.
+        file(WRITE "${WORK_DIR}/no_matplotlib/matplotlib/__init__.py"
+             "raise ImportError(\"No module named 'matplotlib'\")\n")
+        file(COPY "${DATA}/report_propagations.db" DESTINATION "${WORK_DIR}/full")
+        expect_plot_error("no matplotlib" "PYTHONPATH=${WORK_DIR}/no_matplotlib" 1
+                          "the plots need matplotlib \\(Debian: python3-matplotlib\\): No module named 'matplotlib'"
+                          full/report_propagations.db --plots plots)
     elseif(MODE STREQUAL "resume" OR MODE STREQUAL "interrupt")
         # signal_when(<signal> <glob> <regex> <expected exit code> <arg>...): the benchmark with <arg>..., sent
         # <signal> once a file matching <glob> holds a line matching <regex>; sets signalled_output/_error.
@@ -581,13 +623,19 @@ find_program(OMPL_DIRT_BENCHMARK_STATISTICS ompl_benchmark_statistics HINTS /usr
              DOC "OMPL's log-to-SQLite tool (Debian package ompl-demos)")
 find_program(OMPL_DIRT_SQLITE3 sqlite3 DOC "SQLite's command-line shell, to inspect benchmark databases")
 set(ompl_dirt_benchmark_script ${CMAKE_CURRENT_LIST_FILE})
+# The report's plots: scripts/benchmark_frame.py with Debian's python3 (python3-matplotlib), as python/ chooses it.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(ompl_dirt_plots -DPYTHON=${Python3_EXECUTABLE} -DFRAME=${PROJECT_SOURCE_DIR}/scripts/benchmark_frame.py)
 
 if(OMPL_DIRT_BENCHMARK_STATISTICS)
     add_test(NAME benchmark_quick_pipeline
              COMMAND ${CMAKE_COMMAND} -DMODE=pipeline -DBENCHMARK=$<TARGET_FILE:ompl_dirt_benchmark>
                      -DREPORT=$<TARGET_FILE:ompl_dirt_report> -DSTATISTICS=${OMPL_DIRT_BENCHMARK_STATISTICS}
                      -DSQLITE3=${OMPL_DIRT_SQLITE3} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/benchmark/pipeline
-                     -P ${ompl_dirt_benchmark_script})
+                     ${ompl_dirt_plots} -P ${ompl_dirt_benchmark_script})
     set_tests_properties(benchmark_quick_pipeline PROPERTIES LABELS benchmark TIMEOUT 120)
 else()
     message(STATUS "ompl_benchmark_statistics not found (Debian package ompl-demos): benchmark_quick_pipeline skipped")
@@ -711,7 +759,7 @@ ompl_dirt_benchmark_usage_test(report_empty_db ompl_dirt_report "not an ompl_ben
                                SETUP empty_file ARGS input.db)
 ompl_dirt_benchmark_usage_test(report_text_file ompl_dirt_report "not an ompl_benchmark_statistics database"
                                SETUP text_file ARGS input.db)
-ompl_dirt_benchmark_usage_test(report_no_db ompl_dirt_report "no database given" ARGS --plots out)
+ompl_dirt_benchmark_usage_test(report_no_db ompl_dirt_report "no database given" ARGS --markdown out.md)
 # The report reads columns by name: a database without a column OMPL always writes is an error naming the database
 # and the column (a run property a log lacks, e.g. runs.propagations, is not: report_data_old).
 if(OMPL_DIRT_SQLITE3)
@@ -724,13 +772,20 @@ if(OMPL_DIRT_SQLITE3)
     endforeach()
 endif()
 
-# A database from a --quick run under load, whose best-cost plot has a y range of a rounding error: the tick loop
-# once never ended there. The report must finish and draw both plots.
+# A database from a --quick run under load, whose best-cost plot has a y range of a rounding error: both plots must
+# still be drawn.
 add_test(NAME report_near_equal_costs
-         COMMAND $<TARGET_FILE:ompl_dirt_report> ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/report_near_equal_costs.db
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/benchmark_frame.py
+                 ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/report_near_equal_costs.db
                  --plots ${CMAKE_CURRENT_BINARY_DIR}/report_near_equal_costs)
 set_tests_properties(report_near_equal_costs PROPERTIES LABELS benchmark TIMEOUT 30
                      PASS_REGULAR_EXPRESSION "greedy_best_cost\\.svg")
+# The plots' errors: a file that is no database, a database without runs, a Python without matplotlib.
+add_test(NAME report_plots_errors
+         COMMAND ${CMAKE_COMMAND} -DMODE=plot_errors -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/cli/data
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/benchmark/plot_errors ${ompl_dirt_plots}
+                 -P ${ompl_dirt_benchmark_script})
+set_tests_properties(report_plots_errors PROPERTIES LABELS benchmark TIMEOUT 60)
 
 # The report on shipped databases: one from before the run property "propagations" (the one above), and one
 # with it for some runs (tests/cli/data/report_propagations.db: a --quick run of 3 runs per planner on Greedy, the
@@ -745,6 +800,6 @@ foreach(case old propagations)
              COMMAND ${CMAKE_COMMAND} -DMODE=report_data -DCASE=${case} -DDB=${database}
                      -DREPORT=$<TARGET_FILE:ompl_dirt_report> -DSQLITE3=${OMPL_DIRT_SQLITE3}
                      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/benchmark/report_data_${case}
-                     -P ${ompl_dirt_benchmark_script})
+                     ${ompl_dirt_plots} -P ${ompl_dirt_benchmark_script})
     set_tests_properties(report_data_${case} PROPERTIES LABELS benchmark TIMEOUT 30)
 endforeach()
