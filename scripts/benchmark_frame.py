@@ -213,11 +213,13 @@ def _pyplot():
     return plt
 
 
-def _log_time_axis(ax):
-    """A log time axis labelled at 1, 2 and 5 times the powers of ten, in plain numbers."""
+def _log_time_axis(ax, grid):
+    """A log time axis over `grid`, labelled at 1, 2 and 5 times the powers of ten, in plain numbers (its range set
+    here, so that a plot without a finite value still has one)."""
     from matplotlib import ticker
 
     ax.set_xscale("log")
+    ax.set_xlim(grid[0], grid[-1])
     ax.xaxis.set_major_locator(ticker.LogLocator(subs=(1.0, 2.0, 5.0)))
     ax.xaxis.set_major_formatter(ticker.FuncFormatter(lambda x, _: f"{x:g}"))
     ax.xaxis.set_minor_formatter(ticker.NullFormatter())
@@ -243,7 +245,7 @@ def draw_best_cost(ax, experiment, planners, grid):
         ax.fill_between(grid, low, np.minimum(high, top), where=np.isfinite(low), color=line.get_color(),
                         alpha=0.15, lw=0, gid=f"band-{planner}")
     ax.set_ylim(bottom, top)
-    _log_time_axis(ax)
+    _log_time_axis(ax, grid)
     ax.set_title(f"{experiment}: best solution duration over time (median over runs)", fontsize=10)
     ax.set_ylabel("solution duration (s)")
     ax.legend(fontsize=7, loc="best")
@@ -257,7 +259,7 @@ def draw_success(ax, experiment, planners, grid):
         firsts = np.array([first_solution_time(run) for run in runs])
         ax.plot(grid, [(firsts <= t).mean() for t in grid], label=planner, lw=2, gid=f"solved-{planner}")
     ax.set_ylim(0, 1)
-    _log_time_axis(ax)
+    _log_time_axis(ax, grid)
     ax.set_title(f"{experiment}: runs with a solution", fontsize=10)
     ax.set_ylabel("fraction of runs solved")
     ax.legend(fontsize=7, loc="lower right")

@@ -480,7 +480,8 @@ if(CMAKE_SCRIPT_MODE_FILE)
         # A database whose runs are deleted.
         file(COPY "${DATA}/report_propagations.db" DESTINATION "${WORK_DIR}")
         execute_process(COMMAND "${PYTHON}" -c
-                        "import sqlite3, sys; c = sqlite3.connect(sys.argv[1]); c.execute('DELETE FROM runs'); c.commit()"
+                        "import sqlite3, sys\nc = sqlite3.connect(sys.argv[1])\nc.execute('DELETE FROM runs')
+c.commit()"
                         "${WORK_DIR}/report_propagations.db" COMMAND_ERROR_IS_FATAL ANY)
         expect_plot_error("no runs" "" 2 "report_propagations\\.db: holds no benchmark runs" report_propagations.db
                           --plots plots)
@@ -491,6 +492,17 @@ if(CMAKE_SCRIPT_MODE_FILE)
         expect_plot_error("no matplotlib" "PYTHONPATH=${WORK_DIR}/no_matplotlib" 1
                           "the plots need matplotlib \\(Debian: python3-matplotlib\\): No module named 'matplotlib'"
                           full/report_propagations.db --plots plots)
+        # Not an error: an experiment without a solved run still gets both plots (a time axis without a line).
+        execute_process(COMMAND "${PYTHON}" -c
+                        "import sqlite3, sys; c = sqlite3.connect(sys.argv[1])\nc.execute('UPDATE runs SET solved = 0')
+c.execute('DELETE FROM progress')\nc.commit()" "${WORK_DIR}/full/report_propagations.db" COMMAND_ERROR_IS_FATAL ANY)
+        run_step(unsolved_plots COMMAND "${PYTHON}" "${FRAME}" full/report_propagations.db --plots unsolved)
+        foreach(svg greedy_best_cost.svg greedy_success.svg)
+            file(SIZE "${WORK_DIR}/unsolved/${svg}" size)
+            if(NOT size GREATER 0)
+                message(FATAL_ERROR "unsolved/${svg} is empty\n${step_report}")
+            endif()
+        endforeach()
     elseif(MODE STREQUAL "resume" OR MODE STREQUAL "interrupt")
         # signal_when(<signal> <glob> <regex> <expected exit code> <arg>...): the benchmark with <arg>..., sent
         # <signal> once a file matching <glob> holds a line matching <regex>; sets signalled_output/_error.
@@ -780,7 +792,8 @@ add_test(NAME report_near_equal_costs
                  --plots ${CMAKE_CURRENT_BINARY_DIR}/report_near_equal_costs)
 set_tests_properties(report_near_equal_costs PROPERTIES LABELS benchmark TIMEOUT 30
                      PASS_REGULAR_EXPRESSION "greedy_best_cost\\.svg")
-# The plots' errors: a file that is no database, a database without runs, a Python without matplotlib.
+# The plots' errors: a file that is no database, a database without runs, a Python without matplotlib; and the plots of
+# a database without a solved run.
 add_test(NAME report_plots_errors
          COMMAND ${CMAKE_COMMAND} -DMODE=plot_errors -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/cli/data
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/benchmark/plot_errors ${ompl_dirt_plots}
