@@ -2,6 +2,7 @@
 
 #include "common/CommandLineSupport.h"
 #include "experiment/Machine.h"
+#include "ompl_dirt/util/Integers.h"
 
 #include <ompl/util/Time.h>
 
@@ -11,6 +12,7 @@
 #include <fstream>
 #include <iomanip>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <system_error>
 #include <vector>
@@ -56,11 +58,12 @@ namespace ompl_dirt::benchmark
             unsigned long long count(const std::string &suffix)
             {
                 const std::string line = next(suffix.c_str());
-                std::size_t digits = 0;
-                while (digits < line.size() && std::isdigit(static_cast<unsigned char>(line[digits]))) ++digits;
-                if (digits == 0 || digits > 19 || line.substr(digits) != suffix)
+                const std::size_t digits = line.size() >= suffix.size() ? line.size() - suffix.size() : 0;
+                const std::optional<unsigned long long> n =
+                    parseWholeInteger<unsigned long long>(std::string_view(line).substr(0, digits));
+                if (!n || line.substr(digits) != suffix)
                     fail("expected 'N" + suffix + "', found '" + line + "'");
-                return std::stoull(line.substr(0, digits));
+                return *n;
             }
 
             /// The number of the next line "<number><suffix>", as the log's stream wrote it.
@@ -155,9 +158,11 @@ namespace ompl_dirt::benchmark
             const std::string suffix = " progress properties for each run";
             if (line.size() <= suffix.size() || line.compare(line.size() - suffix.size(), suffix.size(), suffix))
                 lines.fail("expected '.' or 'N" + suffix + "', found '" + line + "'");
-            if (!std::isdigit(static_cast<unsigned char>(line[0])))
+            const std::optional<unsigned long long> names =
+                parseWholeInteger<unsigned long long>(std::string_view(line).substr(0, line.size() - suffix.size()));
+            if (!names || *names > 1000)
                 lines.fail("expected 'N" + suffix + "', found '" + line + "'");
-            planner.progressPropertyNames.resize(std::stoull(line));
+            planner.progressPropertyNames.resize(*names);
             for (std::string &name : planner.progressPropertyNames) name = lines.next("a progress property name");
             const unsigned long long progressRuns = lines.count(" runs");
             if (progressRuns != runs)

@@ -2,6 +2,7 @@
 
 #include "common/CommandLineSupport.h"
 #include "experiment/ExperimentProperties.h"
+#include "ompl_dirt/util/Integers.h"
 
 #include <ompl/base/PlannerStatus.h>
 
@@ -28,16 +29,10 @@ namespace ompl_dirt::benchmark
             const auto found = properties.find("status ENUM");
             if (found == properties.end())
                 return "no status";
-            try
-            {
-                const int index = std::stoi(found->second);
-                if (index >= 0 && index < ompl::base::PlannerStatus::TYPE_COUNT)
-                    return ompl::base::PlannerStatus(static_cast<ompl::base::PlannerStatus::StatusType>(index))
-                        .asString();
-            }
-            catch (const std::exception &)
-            {
-            }
+            const std::optional<int> index = parseWholeInteger<int>(found->second);
+            if (index && *index >= 0 && *index < ompl::base::PlannerStatus::TYPE_COUNT)
+                return ompl::base::PlannerStatus(static_cast<ompl::base::PlannerStatus::StatusType>(*index))
+                    .asString();
             return "status " + found->second;
         }
 

@@ -1,6 +1,7 @@
 #include "ompl_dirt/session/PlannerParameters.h"
 
 #include "ompl_dirt/session/PlanError.h"
+#include "ompl_dirt/util/Integers.h"
 
 #include <ompl/base/GenericParam.h>
 #include <ompl/util/Console.h>
@@ -122,17 +123,16 @@ namespace ompl_dirt
             return std::nullopt;
         }
 
-        /// An integer that is all of `text` (digits, a '-' first for a signed type) within the kind's range.
-        std::optional<long double> parseInteger(const std::string &text, const ValueKind &kind)
+        /// Whether `text` is an integer that is all of it (digits, a '-' first for a signed type) in the kind's range.
+        bool isInteger(const std::string &text, const ValueKind &kind)
         {
-            const std::size_t sign = kind.type == ValueType::Signed && !text.empty() && text[0] == '-' ? 1 : 0;
-            if (text.size() == sign ||
-                !std::all_of(text.begin() + sign, text.end(), [](unsigned char c) { return std::isdigit(c); }))
-                return std::nullopt;
-            const std::optional<long double> value = parseReal(text);
-            if (!value || *value < kind.min || *value > kind.max)
-                return std::nullopt;
-            return value;
+            if (kind.type == ValueType::Signed)
+            {
+                const std::optional<long long> value = parseWholeInteger<long long>(text);
+                return value && *value >= kind.min && *value <= kind.max;
+            }
+            const std::optional<unsigned long long> value = parseWholeInteger<unsigned long long>(text);
+            return value && *value <= kind.max;
         }
 
         /// The text to hand to OMPL for `value`, which OMPL parses the same way; PlanError if it is no value of
@@ -149,7 +149,7 @@ namespace ompl_dirt
                     badValue(flag, value, "0, 1, true or false");
                 case ValueType::Unsigned:
                 case ValueType::Signed:
-                    if (!parseInteger(value, kind))
+                    if (!isInteger(value, kind))
                         badValue(flag, value, "an integer " + kind.range);
                     return value;
                 case ValueType::Real:

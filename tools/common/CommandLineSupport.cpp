@@ -1,5 +1,7 @@
 #include "common/CommandLineSupport.h"
 
+#include "ompl_dirt/util/Integers.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -100,21 +102,10 @@ namespace ompl_dirt::cli
     unsigned long long parseInteger(const std::string &flag, const std::string &value, unsigned long long min,
                                     unsigned long long max)
     {
-        const std::string expected = "an integer from " + std::to_string(min) + " to " + std::to_string(max);
-        // std::stoull alone would take "-5" and wrap it around, and would skip leading blanks.
-        if (value.empty() || !std::all_of(value.begin(), value.end(), [](unsigned char c) { return std::isdigit(c); }))
-            badValue(flag, value, expected);
-        try
-        {
-            std::size_t used = 0;
-            const unsigned long long parsed = std::stoull(value, &used);
-            if (used == value.size() && parsed >= min && parsed <= max)
-                return parsed;
-        }
-        catch (const std::exception &)
-        {
-        }
-        badValue(flag, value, expected);
+        const std::optional<unsigned long long> parsed = parseWholeInteger<unsigned long long>(value);
+        if (!parsed || *parsed < min || *parsed > max)
+            badValue(flag, value, "an integer from " + std::to_string(min) + " to " + std::to_string(max));
+        return *parsed;
     }
 
     namespace
