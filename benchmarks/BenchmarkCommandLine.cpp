@@ -219,7 +219,7 @@ namespace ompl_dirt::benchmark_tool
             throw UsageError(o.configurationFile + ": [benchmark] min_steps (" +
                              std::to_string(o.problem.minControlSteps) + ") exceeds max_steps (" +
                              std::to_string(o.problem.maxControlSteps) + ")");
-        cli::readProblemFlags(vm, o.problem);
+        o.problem = cli::readProblemFlags(vm).resolve(o.problem);
         if (const auto factor = text("time-factor"))
             o.timeFactor = cli::parsePositiveNumber("time-factor", *factor, 1e6);
         if (const auto seconds = text("max-time"))

@@ -1,6 +1,7 @@
 # Third-party packages, all from Debian 12 (scripts/install-deps.sh installs them).
 find_package(ompl REQUIRED)
 find_package(fcl REQUIRED)
+find_package(yaml-cpp REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(Boost REQUIRED COMPONENTS serialization filesystem system program_options)
 

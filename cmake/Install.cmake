@@ -8,6 +8,7 @@ install(TARGETS ompl_dirt ompl_dirt_ompl EXPORT ompl_dirtTargets
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY worlds/ DESTINATION ${CMAKE_INSTALL_DATADIR}/ompl_dirt/worlds)
 install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/ompl_dirt/models)
+install(DIRECTORY vehicles/ DESTINATION ${CMAKE_INSTALL_DATADIR}/ompl_dirt/vehicles)
 install(EXPORT ompl_dirtTargets NAMESPACE ompl_dirt:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ompl_dirt)
 
 configure_package_config_file(cmake/ompl_dirtConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/ompl_dirtConfig.cmake

@@ -5,6 +5,7 @@
 #include "ompl_dirt/session/PlanSession.h"
 #include "ompl_dirt/session/PlannerTable.h"
 
+#include <filesystem>
 #include <limits>
 
 namespace po = boost::program_options;
@@ -53,6 +54,12 @@ namespace ompl_dirt::plan_tool
              "write the solution path as a table: a header line '# x y theta v_left v_right a_left a_right "
              "duration', then a line per state in PathControl::printAsMatrix() layout (docs/outputs.md). An "
              "approximate solution is written too (exit status 1 tells); without any solution nothing is written")
+            ("trajectory", po::value<std::string>()->value_name("OUT.csv|OUT.yaml"),
+             "write the solution as a robot follows it: timestamped poses with tread speeds every --period s, "
+             "propagated from the path's controls; .csv: time,x,y,theta,v_left,v_right; .yaml: a nav_msgs/Path "
+             "(frame map) (docs/outputs.md)")
+            ("period", po::value<std::string>()->value_name("S"),
+             "sample period of --trajectory in seconds (default 0.1)")
             ("tree", po::value<std::string>()->value_name("OUT.graphml"),
              "write the planner data (search tree) as GraphML (PlannerData::printGraphML(), docs/outputs.md)")
             ("param", po::value<std::vector<std::string>>()->value_name("NAME=VALUE"),
@@ -67,6 +74,7 @@ namespace ompl_dirt::plan_tool
               "control sampler").c_str())
             ("models", po::value<std::string>()->value_name("DIR"),
              "directory with fc.model and conv.model (default: the shipped models, $OMPL_DIRT_MODELS if set)");
+        cli::addPoseFlags(options);
         cli::addProblemFlags(options);
         options.add_options()("help", "print this help and exit");
         return options;
@@ -113,7 +121,8 @@ namespace ompl_dirt::plan_tool
         }
         if (const auto models = text("models"))
             line.models = *models;
-        cli::readProblemFlags(vm, line.problem);
+        line.problem = cli::readProblemFlags(vm);
+        line.poses = cli::readPoseFlags(vm);
         if (vm.count("param"))
         {
             cli::flagChecked([&] {
@@ -124,11 +133,25 @@ namespace ompl_dirt::plan_tool
         }
         if (const auto path = text("path"))
             line.path = cli::requireNonEmpty("path", *path, "file name");
+        if (const auto trajectory = text("trajectory"))
+        {
+            line.trajectory = cli::requireNonEmpty("trajectory", *trajectory, "file name");
+            const std::string extension = std::filesystem::path(line.trajectory).extension().string();
+            if (extension != ".csv" && extension != ".yaml" && extension != ".yml")
+                throw UsageError("--trajectory: '" + line.trajectory + "' is neither .csv nor .yaml");
+        }
+        if (const auto period = text("period"))
+        {
+            if (line.trajectory.empty())
+                throw UsageError("--period: without --trajectory there is nothing to sample");
+            line.period = cli::parsePositiveNumber("period", *period, 3600.0, "a number of seconds");
+        }
         if (const auto tree = text("tree"))
             line.tree = cli::requireNonEmpty("tree", *tree, "file name");
 
         // Before planning, not after a minute of it.
-        cli::requireOutputFiles({{"svg", line.svg}, {"path", line.path}, {"tree", line.tree}});
+        cli::requireOutputFiles(
+            {{"svg", line.svg}, {"path", line.path}, {"trajectory", line.trajectory}, {"tree", line.tree}});
         return line;
     }
 

@@ -3,9 +3,10 @@
 // The command line of ompl_dirt_plan: its flags and what they parse into. A library of its own
 // (ompl_dirt_plan_command_line), linked by the tool and by its fuzz target (tests/fuzz/PlanFlagsFuzzer.cpp).
 
-#include "ompl_dirt/session/PlannerParameters.h"
+#include "common/ProblemArguments.h"
 #include "ompl_dirt/problem/TreadedVehicleProblem.h"
 #include "ompl_dirt/samplers/ManeuverSamplerRegistry.h"
+#include "ompl_dirt/session/PlannerParameters.h"
 
 #include <boost/program_options.hpp>
 
@@ -33,10 +34,13 @@ namespace ompl_dirt::plan_tool
         std::optional<unsigned long long> iterations;  ///< planner loop iteration budget; excludes seconds
         std::string svg;                               ///< output picture; none when empty
         std::string path;                              ///< output solution path table; none when empty
+        std::string trajectory;                        ///< output trajectory (.csv or .yaml); none when empty
+        double period = 0.1;                           ///< its sample period (s)
         std::string tree;                              ///< output planner data GraphML; none when empty
         std::vector<PlannerParameter> parameters; ///< --param, bare or qualified with --planner's kind
         bool quiet = false;                            ///< OMPL log level warn
-        ProblemOptions problem;                        ///< integrator and maneuver step range
+        cli::ProblemFlags problem;  ///< --vehicle (read when planning), --integrator, --min-steps, --max-steps
+        StartAndGoal poses;                            ///< --start, --goal, --goal-radius, --heading-tolerance
     };
 
     boost::program_options::options_description optionsDescription();

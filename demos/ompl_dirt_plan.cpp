@@ -10,6 +10,7 @@
 #include "common/CommandLineSupport.h"
 #include "common/PlanOutputs.h"
 #include "ompl_dirt/io/SvgWriter.h"
+#include "ompl_dirt/io/Trajectory.h"
 #include "ompl_dirt/problem/Seeding.h"
 #include "ompl_dirt/problem/TreadedVehicleProblem.h"
 #include "ompl_dirt/session/PlanSession.h"
@@ -24,6 +25,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <filesystem>
 #include <functional>
 #include <iomanip>
 #include <iostream>
@@ -87,13 +89,14 @@ namespace
 
         PlanRequest request;
         request.world = line.world;
-        request.problem = line.problem;
+        request.problem = line.problem.resolve();
         request.planner = line.planner;
         request.sampler = line.sampler;
         request.models = line.models;
         request.iterations = line.iterations;
         request.seconds = line.seconds.value_or(kDefaultSeconds);
         request.parameters = line.parameters;
+        request.poses = line.poses;
         const PlanResult run = runPlan(request);
         const ompl_dirt::World &world = run.world;
         oc::SimpleSetup &setup = run.problem->setup();
@@ -159,6 +162,22 @@ namespace
         }
         else if (!line.path.empty())
             std::cout << "path:           none, " << line.path << " not written\n";
+        if (!line.trajectory.empty() && path != nullptr)
+        {
+            const std::vector<ompl_dirt::TrajectoryPoint> samples = ompl_dirt::sampleTrajectory(*path, line.period);
+            const bool csv = std::filesystem::path(line.trajectory).extension() == ".csv";
+            cli::writeOutputFile(line.trajectory, "the trajectory", [&](std::ostream &out) {
+                if (csv)
+                    ompl_dirt::writeTrajectoryCsv(samples, out);
+                else
+                    ompl_dirt::writeTrajectoryYaml(samples, out);
+                return true;
+            });
+            std::cout << "trajectory:     " << line.trajectory << " (" << samples.size() << " poses every "
+                      << line.period << " s)\n";
+        }
+        else if (!line.trajectory.empty())
+            std::cout << "trajectory:     none, " << line.trajectory << " not written\n";
         if (!line.tree.empty())
         {
             cli::writeOutputFile(line.tree, "the tree", [&tree](std::ostream &out) {

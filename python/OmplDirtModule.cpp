@@ -5,10 +5,12 @@
 
 #include "PythonManeuverSampler.h"
 
+#include "ompl_dirt/io/Trajectory.h"
 #include "ompl_dirt/learning/Dataset.h"
 #include "ompl_dirt/learning/ModelFile.h"
 #include "ompl_dirt/planner/dirt/DIRT.h"
 #include "ompl_dirt/problem/Seeding.h"
+#include "ompl_dirt/problem/VehicleFile.h"
 #include "ompl_dirt/session/PlanError.h"
 #include "ompl_dirt/session/PlanSession.h"
 #include "ompl_dirt/session/PlannerParameters.h"
@@ -24,6 +26,7 @@
 #include <pybind11/stl.h>
 
 #include <cmath>
+#include <exception>
 #include <filesystem>
 #include <limits>
 #include <memory>
@@ -125,6 +128,7 @@ namespace
         std::string planner;
         double cost = std::numeric_limits<double>::infinity();  ///< the path's duration (s)
         py::array_t<double> path, controls, durations;
+        py::array_t<double> trajectory;  ///< N x 6: time, x, y, theta, v_left, v_right every `period` s
         py::dict stats;
         Tree tree;
     };
@@ -212,9 +216,96 @@ namespace
         return py::str(value).cast<std::string>();
     }
 
+    /// The numbers of `value`, a sequence of `min` to `max` of them; ValueError naming `what` otherwise.
+    std::vector<double> numbersOf(const py::object &value, std::size_t min, std::size_t max, const std::string &what)
+    {
+        std::vector<double> numbers;
+        try
+        {
+            numbers = value.cast<std::vector<double>>();
+        }
+        catch (const py::cast_error &)
+        {
+            throw py::value_error("plan(): " + what + " must be a sequence of numbers");
+        }
+        if (numbers.size() < min || numbers.size() > max)
+            throw py::value_error("plan(): " + what + " must have " + std::to_string(min) +
+                                  (min == max ? "" : " or " + std::to_string(max)) + " numbers");
+        return numbers;
+    }
+
+    /// The start, goal and tolerance arguments of plan() as changes of the world's start and goal.
+    StartAndGoal posesOf(const py::object &start, const py::object &goal, const py::object &tolerance)
+    {
+        StartAndGoal poses;
+        if (!start.is_none())
+        {
+            const std::vector<double> v = numbersOf(start, 3, 3, "start (x, y, theta)");
+            poses.startX = v[0];
+            poses.startY = v[1];
+            poses.startTheta = v[2];
+        }
+        if (!goal.is_none())
+        {
+            const std::vector<double> v = numbersOf(goal, 2, 3, "goal (x, y) or (x, y, theta)");
+            poses.goalX = v[0];
+            poses.goalY = v[1];
+            if (v.size() == 3)
+                poses.goalTheta = v[2];
+        }
+        if (!tolerance.is_none())
+        {
+            const std::vector<double> v = py::isinstance<py::float_>(tolerance) || py::isinstance<py::int_>(tolerance)
+                                              ? std::vector<double>{tolerance.cast<double>()}
+                                              : numbersOf(tolerance, 1, 2, "tolerance (radius, heading)");
+            poses.goalRadius = v[0];
+            if (v.size() == 2)
+                poses.goalHeadingTolerance = v[1];
+        }
+        return poses;
+    }
+
+    /// plan()'s progress callback in the planning thread: callback(seconds, best_cost) with the GIL taken; planning
+    /// stops when it returns False or raises, and the exception is raised again once planning has stopped.
+    struct PythonProgress
+    {
+        py::object callback;
+        std::exception_ptr error;
+
+        bool operator()(double seconds, double bestCost)
+        {
+            const py::gil_scoped_acquire gil;
+            try
+            {
+                const py::object answer = callback(seconds, bestCost);
+                return answer.is_none() || answer.cast<bool>();
+            }
+            catch (...)
+            {
+                error = std::current_exception();
+                return false;
+            }
+        }
+    };
+
+    /// The trajectory of `run`'s solution every `period` s as an N x 6 array (time, x, y, theta, v_left, v_right).
+    py::array_t<double> trajectoryOf(const PlanResult &run, double period)
+    {
+        std::vector<double> values;
+        if (run.path != nullptr)
+            for (const TrajectoryPoint &p : sampleTrajectory(*run.path, period))
+                values.insert(values.end(), {p.time, p.state.x, p.state.y, p.state.theta, p.state.vLeft,
+                                             p.state.vRight});
+        const auto n = static_cast<py::ssize_t>(values.size() / 6);
+        return ownedArray(std::move(values), {n, 6});
+    }
+
     PythonPlanResult plan(const World &world, const std::string &planner, const py::object &sampler,
-                    std::optional<unsigned long long> iterations, std::optional<double> time, std::uint32_t seed,
-                    const py::dict &params, const std::string &integrator, const std::string &models)
+                          std::optional<unsigned long long> iterations, std::optional<double> time, std::uint32_t seed,
+                          const py::dict &params, const std::optional<std::string> &integrator,
+                          const std::string &models, const py::object &start, const py::object &goal,
+                          const py::object &tolerance, const std::optional<std::string> &vehicle,
+                          const py::object &progress, double period)
     {
         if (iterations && time)
             throw py::value_error("plan(): give iterations or time, not both");
@@ -224,17 +315,35 @@ namespace
             throw py::value_error("plan(): time must be a number of seconds > 0 and <= 1e7");
         if (seed == 0)
             throw py::value_error("plan(): seed must be at least 1");
+        if (!(std::isfinite(period) && period > 0))
+            throw py::value_error("plan(): period must be a number of seconds > 0");
         PlanRequest request;
         request.planner = planner;
         request.models = models;
         request.iterations = iterations;
         request.seconds = time.value_or(10.0);
+        request.poses = posesOf(start, goal, tolerance);
+        if (vehicle)
+        {
+            requireFile(*vehicle, "vehicle file");
+            request.problem = loadVehicleFile(*vehicle, request.problem);
+        }
         if (integrator == "rk4")
             request.problem.vehicle.integrator = Integrator::RungeKutta4;
         else if (integrator == "euler")
             request.problem.vehicle.integrator = Integrator::Euler;
-        else
-            throw py::value_error("plan(): integrator '" + integrator + "' is not rk4 or euler");
+        else if (integrator)
+            throw py::value_error("plan(): integrator '" + *integrator + "' is not rk4 or euler");
+        std::shared_ptr<PythonProgress> progressCallback;
+        if (!progress.is_none())
+        {
+            if (PyCallable_Check(progress.ptr()) == 0)
+                throw py::type_error("plan(): progress must be a callable(seconds, best_cost)");
+            progressCallback = std::make_shared<PythonProgress>(PythonProgress{progress, nullptr});
+            request.progress = [progressCallback](double seconds, double bestCost) {
+                return (*progressCallback)(seconds, bestCost);
+            };
+        }
         std::vector<std::string> assignments;
         for (const auto &item : params)
             assignments.push_back(py::str(item.first).cast<std::string>() + "=" + parameterText(item.second));
@@ -268,7 +377,10 @@ namespace
             reseedOmpl(seed);
             run = std::make_unique<PlanResult>(runPlan(world, request));
         }
+        if (progressCallback && progressCallback->error)
+            std::rethrow_exception(progressCallback->error);
         PythonPlanResult result = resultOf(*run);
+        result.trajectory = trajectoryOf(*run, period);
         if (callable)
         {
             result.stats["python_calls"] = callable->calls();
@@ -376,6 +488,10 @@ PYBIND11_MODULE(ompl_dirt, m)
         {
             PyErr_SetString(PyExc_ValueError, e.what());
         }
+        catch (const VehicleFileError &e)
+        {
+            PyErr_SetString(PyExc_ValueError, e.what());
+        }
         catch (const DatasetError &e)
         {
             PyErr_SetString(PyExc_ValueError, e.what());
@@ -422,7 +538,8 @@ PYBIND11_MODULE(ompl_dirt, m)
         .def_readonly("parents", &Tree::parents);
 
     py::class_<PythonPlanResult>(m, "PlanResult", "What plan() returns")
-        .def_readonly("solved", &PythonPlanResult::solved, "a path came back, exact or approximate (OMPL's convention)")
+        .def_readonly("solved", &PythonPlanResult::solved,
+                      "a path came back, exact or approximate (OMPL's convention)")
         .def_readonly("exact", &PythonPlanResult::exact, "the path reaches the goal")
         .def_readonly("status", &PythonPlanResult::status, "OMPL's planner status, e.g. 'EXACT_SOLUTION'")
         .def_readonly("planner", &PythonPlanResult::planner, "the planner's name, e.g. 'DIRT-Random'")
@@ -430,6 +547,9 @@ PYBIND11_MODULE(ompl_dirt, m)
         .def_readonly("path", &PythonPlanResult::path, "the path's states, N x 5")
         .def_readonly("controls", &PythonPlanResult::controls, "the path's controls (tread accelerations), M x 2")
         .def_readonly("durations", &PythonPlanResult::durations, "each control's duration in s, M")
+        .def_readonly("trajectory", &PythonPlanResult::trajectory,
+                      "the solution every `period` s as a robot follows it: N x 6 (time, x, y, theta, v_left, "
+                      "v_right), propagated from the controls")
         .def_readonly("stats", &PythonPlanResult::stats,
                       "DIRT's statistics, and python_calls and python_seconds with a Python sampler")
         .def_readonly("tree", &PythonPlanResult::tree)
@@ -446,12 +566,17 @@ PYBIND11_MODULE(ompl_dirt, m)
     m.def("world_names", &defaultWorldNames, "The embedded worlds' names.");
     m.def("plan", &plan, py::arg("world"), py::arg("planner") = "dirt", py::arg("sampler") = "random",
           py::arg("iterations") = py::none(), py::arg("time") = py::none(), py::arg("seed") = 1,
-          py::arg("params") = py::dict(), py::arg("integrator") = "rk4", py::arg("models") = "",
+          py::arg("params") = py::dict(), py::arg("integrator") = py::none(), py::arg("models") = "",
+          py::arg("start") = py::none(), py::arg("goal") = py::none(), py::arg("tolerance") = py::none(),
+          py::arg("vehicle") = py::none(), py::arg("progress") = py::none(), py::arg("period") = 0.1,
           "Plans the world as ompl_dirt_plan does (same seed and settings, same result): planner 'dirt', 'rrt', "
           "'sst' or 'sst-ompl'; sampler a name ('random', 'curated', 'fc-all', ...) or a callable(state) -> "
           "[(control, steps), ...]; a budget of iterations or time (s, default 10); params as planner "
-          "parameters ({'blossom_number': 10} or {'dirt.blossom_number': 10}). The GIL is released while "
-          "planning.");
+          "parameters ({'blossom_number': 10} or {'dirt.blossom_number': 10}); start (x, y, theta) and goal "
+          "(x, y) or (x, y, theta) in place of the world's; tolerance the goal radius, or (radius, heading "
+          "tolerance); vehicle a vehicle file (YAML); integrator 'rk4' or 'euler' over the vehicle's; progress a "
+          "callable(seconds, best_cost) called about every 0.1 s, planning stops when it returns False; period "
+          "the sample period of the result's trajectory (s). The GIL is released while planning.");
     m.def("read_dataset", &readDataset, py::arg("path"),
           "A data file of ompl_dirt_collect as numpy arrays: states (K x F), occupancy and heuristic "
           "(K x N x N), maneuvers (K x S x 3), and its header.");

@@ -19,7 +19,7 @@ endif()
 add_library(ompl_dirt::ompl_dirt ALIAS ompl_dirt)
 target_include_directories(ompl_dirt PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(ompl_dirt PUBLIC ompl_dirt_ompl Eigen3::Eigen PRIVATE fcl)
+target_link_libraries(ompl_dirt PUBLIC ompl_dirt_ompl Eigen3::Eigen PRIVATE fcl yaml-cpp)
 target_compile_features(ompl_dirt PUBLIC cxx_std_17)
 target_compile_options(ompl_dirt PRIVATE -Wall -Wextra -Wpedantic)
 # The ABI may change with every minor version before 1.0 (the package config accepts the same minor version only),
@@ -34,4 +34,6 @@ set_target_properties(ompl_dirt PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 
 
 # Shipped models: found in the source tree when built from it, else where `cmake --install` puts them.
 target_compile_definitions(ompl_dirt PRIVATE OMPL_DIRT_SOURCE_MODEL_DIR="${PROJECT_SOURCE_DIR}/models"
-                                             OMPL_DIRT_INSTALLED_MODEL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/ompl_dirt/models")
+                                             OMPL_DIRT_INSTALLED_MODEL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/ompl_dirt/models"
+                                             OMPL_DIRT_SOURCE_VEHICLE_DIR="${PROJECT_SOURCE_DIR}/vehicles"
+                                             OMPL_DIRT_INSTALLED_VEHICLE_DIR="${CMAKE_INSTALL_FULL_DATADIR}/ompl_dirt/vehicles")

@@ -2,10 +2,12 @@
 
 #include "common/CommandLineSupport.h"
 #include "common/ProblemArguments.h"
+#include "ompl_dirt/problem/VehicleFile.h"
 #include "experiment/BenchmarkPlanners.h"
 #include "ompl_dirt/session/PlanSession.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <functional>
 #include <limits>
@@ -129,10 +131,10 @@ namespace ompl_dirt::benchmark_tool
             bm::ProblemSpec spec;
             KeySet keys(file);
             std::optional<unsigned int> worldLine;
-            const std::map<std::string, std::optional<double> bm::ProblemSpec::*> poses = {
-                {"start.x", &bm::ProblemSpec::startX}, {"start.y", &bm::ProblemSpec::startY},
-                {"start.theta", &bm::ProblemSpec::startTheta}, {"goal.x", &bm::ProblemSpec::goalX},
-                {"goal.y", &bm::ProblemSpec::goalY}};
+            const std::map<std::string, std::optional<double> StartAndGoal::*> poses = {
+                {"start.x", &StartAndGoal::startX}, {"start.y", &StartAndGoal::startY},
+                {"start.theta", &StartAndGoal::startTheta}, {"goal.x", &StartAndGoal::goalX},
+                {"goal.y", &StartAndGoal::goalY}, {"goal.theta", &StartAndGoal::goalTheta}};
             for (const IniEntry &raw : section.entries)
             {
                 keys.add(raw);
@@ -154,12 +156,14 @@ namespace ompl_dirt::benchmark_tool
                     worldLine = raw.line;
                 }
                 else if (const auto pose = poses.find(entry.key()); pose != poses.end())
-                    spec.*(pose->second) = entry.number(-kMaxCoordinate, kMaxCoordinate);
+                    spec.poses.*(pose->second) = entry.number(-kMaxCoordinate, kMaxCoordinate);
                 else if (entry.key() == "goal.radius")
-                    spec.goalRadius = entry.positive(kMaxCoordinate);
+                    spec.poses.goalRadius = entry.positive(kMaxCoordinate);
+                else if (entry.key() == "goal.heading_tolerance")
+                    spec.poses.goalHeadingTolerance = entry.number(1e-9, M_PI);
                 else
                     unknownKey(entry, "problem", "name, world, start.x, start.y, start.theta, goal.x, goal.y, "
-                                                 "goal.radius");
+                                                 "goal.radius, goal.theta, goal.heading_tolerance");
             }
             if (!worldLine)
                 throw UsageError(file.at(section.line) + ": [problem] without a world: add 'world = FILE_OR_NAME' "
@@ -177,12 +181,28 @@ namespace ompl_dirt::benchmark_tool
             std::optional<unsigned int> iterationsLine, timeBudgetLine, factorLine, budgetLine;
             std::optional<std::string> output;
             const std::string stem = fs::path(file.path).stem().string();
+            // The vehicle file first, so that the section's integrator, min_steps and max_steps override it.
+            for (const IniSection *section : sections)
+                for (const IniEntry &raw : section->entries)
+                    if (const Entry entry(file, raw); entry.key() == "vehicle")
+                    {
+                        try
+                        {
+                            o.problem = loadVehicleFile(entry.path(), o.problem);
+                        }
+                        catch (const VehicleFileError &e)
+                        {
+                            entry.fail(e.what());
+                        }
+                    }
             for (const IniSection *section : sections)
                 for (const IniEntry &raw : section->entries)
                 {
                     keys.add(raw);
                     const Entry entry(file, raw);
                     const std::string &key = entry.key();
+                    if (key == "vehicle")
+                        continue;  // read above
                     if (key == "time_limit")
                         o.maxTime = entry.positive(1e6);
                     else if (key == "mem_limit")
@@ -235,8 +255,8 @@ namespace ompl_dirt::benchmark_tool
                     }
                     else
                         unknownKey(entry, "benchmark", "time_limit, mem_limit, run_count, output, iterations, seed, "
-                                                       "integrator, time_budget, time_factor, budget, min_steps, "
-                                                       "max_steps, progress_interval, models");
+                                                       "vehicle, integrator, time_budget, time_factor, budget, "
+                                                       "min_steps, max_steps, progress_interval, models");
                 }
             if (timeBudgetLine)
                 for (const auto &[line, key] : {std::pair{iterationsLine, "iterations"},

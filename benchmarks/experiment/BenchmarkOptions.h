@@ -25,8 +25,7 @@ namespace ompl_dirt::benchmark
     {
         std::string world;  ///< a world file or an embedded world's name
         std::string name;   ///< the experiment's name; empty: the world's, else the file's stem
-        std::optional<double> startX, startY, startTheta;  ///< overrides of the world's start pose (m, m, rad)
-        std::optional<double> goalX, goalY, goalRadius;    ///< and of its goal disc (m)
+        StartAndGoal poses;  ///< changes of the world's start pose and goal
         std::string origin;  ///< "FILE.cfg:LINE: world" of its [problem], prefixed to its errors; empty for --world
         std::string nameOrigin;  ///< "FILE.cfg:LINE" of its name
     };

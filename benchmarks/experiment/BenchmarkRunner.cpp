@@ -73,16 +73,9 @@ namespace ompl_dirt::benchmark
             try
             {
                 World world = loadWorldByPathOrName(spec.world, footprint);
-                const bool overridden = spec.startX || spec.startY || spec.startTheta || spec.goalX || spec.goalY ||
-                                        spec.goalRadius;
-                world.startX = spec.startX.value_or(world.startX);
-                world.startY = spec.startY.value_or(world.startY);
-                world.startTheta = spec.startTheta.value_or(world.startTheta);
-                world.goalCentre.x = spec.goalX.value_or(world.goalCentre.x);
-                world.goalCentre.y = spec.goalY.value_or(world.goalCentre.y);
-                world.goalRadius = spec.goalRadius.value_or(world.goalRadius);
-                if (overridden)
-                    validateWorld(world, spec.world + " with the start and goal of its [problem]", footprint);
+                if (spec.poses.any())
+                    world = withStartAndGoal(world, spec.poses, spec.world + " with the start and goal of its [problem]",
+                                             footprint);
                 world.name = experimentName(spec, world);
                 return world;
             }

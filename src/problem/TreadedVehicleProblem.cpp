@@ -32,15 +32,26 @@ namespace ompl_dirt
         }
     }  // namespace
 
-    GoalDisc::GoalDisc(const ob::SpaceInformationPtr &si, Point2 centre, double radius)
-      : ob::GoalSampleableRegion(si), centre_(centre), radius_(radius)
+    GoalDisc::GoalDisc(const ob::SpaceInformationPtr &si, Point2 centre, double radius, std::optional<double> heading,
+                       double headingTolerance, double metresPerRadian)
+      : ob::GoalSampleableRegion(si), centre_(centre), radius_(radius), heading_(heading),
+        headingTolerance_(headingTolerance), metresPerRadian_(metresPerRadian)
     {
         setThreshold(0.0);
     }
 
+    double GoalDisc::headingExcess(const ob::State *state) const
+    {
+        if (!heading_)
+            return 0.0;
+        const double error = std::remainder(TreadedStateSpace::read(state).theta - *heading_, 2.0 * M_PI);
+        return std::max(0.0, std::abs(error) - headingTolerance_);
+    }
+
     double GoalDisc::distanceGoal(const ob::State *state) const
     {
-        return distanceToDisc(planarPosition(state), centre_, radius_);
+        const double planar = distanceToDisc(planarPosition(state), centre_, radius_);
+        return heading_ ? std::max(planar, headingExcess(state) * metresPerRadian_) : planar;
     }
 
     bool GoalDisc::isSatisfied(const ob::State *state) const
@@ -51,9 +62,12 @@ namespace ompl_dirt
     bool GoalDisc::isSatisfied(const ob::State *state, double *distanceToGoal) const
     {
         const double d = distance(planarPosition(state), centre_);
+        const double excess = headingExcess(state);
         if (distanceToGoal != nullptr)
-            *distanceToGoal = std::isnan(d) ? std::numeric_limits<double>::infinity() : std::max(0.0, d - radius_);
-        return d <= radius_;
+            *distanceToGoal = std::isnan(d) || std::isnan(excess)
+                                  ? std::numeric_limits<double>::infinity()
+                                  : std::max(std::max(0.0, d - radius_), excess * metresPerRadian_);
+        return d <= radius_ && excess == 0.0;
     }
 
     void GoalDisc::sampleGoal(ob::State *state) const
@@ -66,6 +80,8 @@ namespace ompl_dirt
         const double r = radius_ * std::sqrt(rng_.uniform01()), a = rng_.uniformReal(-M_PI, M_PI);
         s.x = centre_.x + r * std::cos(a);
         s.y = centre_.y + r * std::sin(a);
+        if (heading_)
+            s.theta = std::remainder(*heading_ + rng_.uniformReal(-headingTolerance_, headingTolerance_), 2.0 * M_PI);
         TreadedStateSpace::write(s, state);
     }
 
@@ -140,7 +156,9 @@ namespace ompl_dirt
         stateSpace->as<ob::SE2StateSpace>(0)->getSubspace(1)->enforceBounds(
             start->as<ob::CompoundState>()->as<ob::SE2StateSpace::StateType>(0)->as<ob::SO2StateSpace::StateType>(1));
         setup_->setStartState(start);
-        goal_ = std::make_shared<GoalDisc>(si, world.goalCentre, world.goalRadius);
+        goal_ = std::make_shared<GoalDisc>(si, world.goalCentre, world.goalRadius, world.goalTheta,
+                                           world.goalHeadingTolerance,
+                                           maxPlanarSpeed(options.vehicle) / maxYawRate(options.vehicle));
         setup_->setGoal(goal_);
         setup_->setOptimizationObjective(
             std::make_shared<MinimumDurationObjective>(si, maxPlanarSpeed(options.vehicle)));

@@ -8,7 +8,10 @@
 
 #include <algorithm>
 #include <cctype>
+#include <chrono>
 #include <filesystem>
+#include <limits>
+#include <memory>
 
 namespace ob = ompl::base;
 namespace oc = ompl::control;
@@ -57,6 +60,29 @@ namespace ompl_dirt
                 return "UNKNOWN";
         }
     }
+
+    namespace
+    {
+        /// True once request.progress returns false; calls it every request.progressInterval s.
+        ob::PlannerTerminationCondition progressCondition(TreadedVehicleProblem &problem, const PlanRequest &request)
+        {
+            using Clock = std::chrono::steady_clock;
+            const Clock::time_point start = Clock::now();
+            auto next = std::make_shared<Clock::time_point>(start);
+            const ob::ProblemDefinitionPtr pdef = problem.setup().getProblemDefinition();
+            const auto interval = std::chrono::duration_cast<Clock::duration>(
+                std::chrono::duration<double>(std::max(request.progressInterval, 1e-3)));
+            return ob::PlannerTerminationCondition([progress = request.progress, start, next, pdef, interval] {
+                const Clock::time_point now = Clock::now();
+                if (now < *next)
+                    return false;
+                *next = now + interval;
+                const double best = pdef->hasExactSolution() ? pdef->getSolutionPath()->length()
+                                                             : std::numeric_limits<double>::infinity();
+                return !progress(std::chrono::duration<double>(now - start).count(), best);
+            });
+        }
+    }  // namespace
 
     World loadWorldByPathOrName(const std::string &spec, const Footprint &footprint)
     {
@@ -115,7 +141,10 @@ namespace ompl_dirt
     PlanResult runPlan(World world, const PlanRequest &request)
     {
         PlanResult run;
-        run.world = std::move(world);
+        const Footprint footprint{request.problem.vehicle.bodyLength, request.problem.vehicle.bodyWidth};
+        const std::string source = world.name + " with the requested start and goal";
+        run.world = request.poses.any() ? withStartAndGoal(std::move(world), request.poses, source, footprint)
+                                        : std::move(world);
         run.problem = std::make_unique<TreadedVehicleProblem>(run.world, request.problem);
         TreadedVehicleProblem &problem = *run.problem;
         const LearnedModels models = learnedModels(request.models);
@@ -150,8 +179,12 @@ namespace ompl_dirt
         setup.setPlanner(run.planner);
         setup.setup();
 
-        run.status = request.iterations ? setup.solve(iterationTerminationCondition(*request.iterations))
-                                        : setup.solve(ob::timedPlannerTerminationCondition(request.seconds));
+        ob::PlannerTerminationCondition budget = request.iterations
+                                                     ? iterationTerminationCondition(*request.iterations)
+                                                     : ob::timedPlannerTerminationCondition(request.seconds);
+        if (request.progress)
+            budget = ob::plannerOrTerminationCondition(budget, progressCondition(problem, request));
+        run.status = setup.solve(budget);
         run.tree = std::make_unique<oc::PlannerData>(problem.spaceInformation());
         setup.getPlannerData(*run.tree);
         run.path = setup.haveSolutionPath() ? &setup.getSolutionPath() : nullptr;

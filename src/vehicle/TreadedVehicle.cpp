@@ -79,6 +79,11 @@ namespace ompl_dirt
         return {forward, -omega * params.icrLongitudinal, omega};
     }
 
+    double maxYawRate(const TreadedVehicleParameters &params)
+    {
+        return std::abs(bodyVelocity(params, -params.maxTreadSpeed, params.maxTreadSpeed).yawRate);
+    }
+
     double maxPlanarSpeed(const TreadedVehicleParameters &params)
     {
         // Planar speed is the norm of a linear map of (v_l, v_r), so its maximum over the square of tread speeds

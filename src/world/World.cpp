@@ -162,11 +162,16 @@ namespace ompl_dirt
             }
             else if (key == "goal")
             {
-                const auto v = numbers(words, 3, 3, "3 values: x y radius", source, line);
+                const auto v = numbers(words, 3, 5, "3 to 5 values: x y radius [theta [heading_tolerance]]", source,
+                                       line);
                 world.goalCentre = {v[0], v[1]};
                 world.goalRadius = v[2];
                 if (!(world.goalRadius > 0))
                     fail(source, line, "'goal': radius must be positive");
+                if (v.size() >= 4)
+                    world.goalTheta = v[3];
+                if (v.size() == 5)
+                    world.goalHeadingTolerance = v[4];
             }
             else if (key == "box")
             {
@@ -216,6 +221,10 @@ namespace ompl_dirt
         }
         if (!(world.goalRadius > 0))
             fail(source, 0, "goal radius must be positive");
+        if (world.goalTheta && !std::isfinite(*world.goalTheta))
+            fail(source, 0, "goal heading must be finite");
+        if (!(world.goalHeadingTolerance > 0 && world.goalHeadingTolerance <= M_PI))
+            fail(source, 0, "goal heading tolerance must be in (0, pi]");
         if (!std::isfinite(world.startVLeft) || !std::isfinite(world.startVRight))
             fail(source, 0, "start tread speeds must be finite");
         if (!world.inBounds({world.startX, world.startY}))
@@ -236,6 +245,29 @@ namespace ompl_dirt
         }
     }
 
+    bool StartAndGoal::any() const
+    {
+        return startX || startY || startTheta || goalX || goalY || goalRadius || goalTheta || goalHeadingTolerance;
+    }
+
+    World withStartAndGoal(World world, const StartAndGoal &changes, const std::string &source,
+                           const Footprint &footprint)
+    {
+        world.startX = changes.startX.value_or(world.startX);
+        world.startY = changes.startY.value_or(world.startY);
+        world.startTheta = changes.startTheta.value_or(world.startTheta);
+        world.goalCentre.x = changes.goalX.value_or(world.goalCentre.x);
+        world.goalCentre.y = changes.goalY.value_or(world.goalCentre.y);
+        world.goalRadius = changes.goalRadius.value_or(world.goalRadius);
+        if (changes.goalTheta)
+            world.goalTheta = changes.goalTheta;
+        world.goalHeadingTolerance = changes.goalHeadingTolerance.value_or(world.goalHeadingTolerance);
+        if (changes.goalHeadingTolerance && !world.goalTheta)
+            fail(source, 0, "a goal heading tolerance needs a goal heading");
+        validateWorld(world, source, footprint);
+        return world;
+    }
+
     void writeWorld(std::ostream &output, const World &world, const std::vector<std::string> &comments)
     {
         // The format's name is one word; anything else would not read back as written.
@@ -254,7 +286,10 @@ namespace ompl_dirt
         output << "bounds " << world.xMin << ' ' << world.yMin << ' ' << world.xMax << ' ' << world.yMax << "\n";
         output << "start " << world.startX << ' ' << world.startY << ' ' << world.startTheta << ' '
                << world.startVLeft << ' ' << world.startVRight << "\n";
-        output << "goal " << world.goalCentre.x << ' ' << world.goalCentre.y << ' ' << world.goalRadius << "\n";
+        output << "goal " << world.goalCentre.x << ' ' << world.goalCentre.y << ' ' << world.goalRadius;
+        if (world.goalTheta)
+            output << ' ' << *world.goalTheta << ' ' << world.goalHeadingTolerance;
+        output << "\n";
         for (const OrientedBox &box : world.obstacles)
             output << "box " << box.centre.x << ' ' << box.centre.y << ' ' << box.sizeX << ' ' << box.sizeY << ' '
                    << box.yaw << "\n";

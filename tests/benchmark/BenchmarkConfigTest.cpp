@@ -162,8 +162,8 @@ TEST(BenchmarkConfigTest, ReadsProblemsBenchmarkAndPlanners)
     EXPECT_EQ(o.problems[0].origin, "dir/test.cfg:4: world");
     EXPECT_EQ(o.problems[1].name, "");
     EXPECT_EQ(o.problems[1].world, "Explore");  // no file dir/Explore: the embedded world
-    EXPECT_EQ(o.problems[1].startX, 1.5);
-    EXPECT_FALSE(o.problems[1].startY.has_value());
+    EXPECT_EQ(o.problems[1].poses.startX, 1.5);
+    EXPECT_FALSE(o.problems[1].poses.startY.has_value());
 
     EXPECT_EQ(o.runs, 7u);
     EXPECT_EQ(o.iterations, 1234u);
@@ -213,7 +213,7 @@ TEST(BenchmarkConfigTest, UnknownSectionsAndKeysNameFileLineAndKey)
               "dir/test.cfg:5: [plot]: unknown section (expected [problem], [benchmark] or [planner])");
     EXPECT_EQ(errorOf("[problem]\nworld = Greedy\nrobot = car.dae\n[planner]\ndirt =\n"),
               "dir/test.cfg:3: robot: unknown key in [problem] (known: name, world, start.x, start.y, start.theta, "
-              "goal.x, goal.y, goal.radius)");
+              "goal.x, goal.y, goal.radius, goal.theta, goal.heading_tolerance)");
     EXPECT_NE(errorOf(withPlanners("[benchmark]\nsave_paths = all\n[planner]\ndirt =\n"))
                   .find("dir/test.cfg:4: save_paths: unknown key in [benchmark] (known: time_limit,"),
               std::string::npos);

@@ -164,6 +164,28 @@ ompl_dirt_cli_test(tree_directory EXIT 2 ARGS --tree no_such_dir/tree.graphml
 ompl_dirt_cli_test(outputs_same_file EXIT 2 ARGS --svg out.txt --path ./out.txt
                    ERROR "--path: '\\./out\\.txt' is also the file of --svg")
 
+# --start, --goal with a heading, --vehicle and --trajectory: a pose goal, a vehicle file, the solution sampled in time.
+ompl_dirt_cli_test(pose_goal_vehicle_trajectory EXIT 0
+                   ARGS --world Greedy --seed 1 --iterations 20000 --quiet --start 0,0,0.5 --goal 20,20,1.5708
+                        --goal-radius 1 --heading-tolerance 0.3 --vehicle ${PROJECT_SOURCE_DIR}/vehicles/paper.yaml
+                        --trajectory out.yaml --period 0.5
+                   OUTPUT "status: +EXACT_SOLUTION.*trajectory: +out.yaml \\([0-9]+ poses every 0.50 s\\)")
+ompl_dirt_cli_test(vehicle_impossible EXIT 2
+                   ARGS --vehicle ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/vehicles/negative_track.yaml --iterations 10
+                   ERROR "--vehicle: .*negative_track.yaml: track_width: '-0.6' is not above 0")
+ompl_dirt_cli_test(vehicle_missing EXIT 2 ARGS --vehicle no_such.yaml --iterations 10
+                   ERROR "--vehicle: no_such.yaml: no such vehicle file")
+ompl_dirt_cli_test(goal_four_numbers EXIT 2 ARGS --goal 1,2,3,4
+                   ERROR "--goal: '1,2,3,4' is not X,Y or X,Y,THETA")
+ompl_dirt_cli_test(start_in_box EXIT 2 ARGS --start 10,10,0 --iterations 10
+                   ERROR "start pose collides with box 1")
+ompl_dirt_cli_test(heading_tolerance_without_heading EXIT 2 ARGS --heading-tolerance 0.3 --iterations 10
+                   ERROR "a goal heading tolerance needs a goal heading")
+ompl_dirt_cli_test(period_without_trajectory EXIT 2 ARGS --period 0.5
+                   ERROR "--period: without --trajectory there is nothing to sample")
+ompl_dirt_cli_test(trajectory_extension EXIT 2 ARGS --trajectory out.txt
+                   ERROR "--trajectory: 'out.txt' is neither .csv nor .yaml")
+
 # --sampler: the catalog's names; only DIRT (maneuver sets) and RRT (directed sampler) use one.
 ompl_dirt_cli_test(unknown_sampler EXIT 2 ARGS --sampler bogus
                    ERROR "--sampler: unknown sampler 'bogus' \\(expected one of: random, curated, fc-exploit")

@@ -130,6 +130,46 @@ def test_stats_are_the_benchmark_database_columns(tmp_path):
         assert isinstance(value, int) == isinstance(run[key], int), key
 
 
+def test_pose_goal_vehicle_progress_and_trajectory(tmp_path):
+    greedy = ompl_dirt.load_world("Greedy")
+    calls = []
+
+    def progress(seconds, best_cost):
+        calls.append((seconds, best_cost))
+
+    r = ompl_dirt.plan(greedy, iterations=20000, seed=1, start=(0, 0, 0.5), goal=(20, 20, math.pi / 2),
+                       tolerance=(1.0, 0.3), vehicle=os.path.join(SOURCE, "vehicles", "paper.yaml"),
+                       progress=progress, period=0.5)
+    assert r.exact
+    assert r.path[0, 2] == pytest.approx(0.5)
+    x, y, theta = r.path[-1, :3]
+    assert math.hypot(x - 20, y - 20) <= 1.0 + 1e-9
+    assert abs(math.remainder(theta - math.pi / 2, 2 * math.pi)) <= 0.3 + 1e-9
+    # The trajectory: every 0.5 s from 0 to the path's duration, ending at its last state.
+    assert r.trajectory.shape[1] == 6
+    assert np.allclose(np.diff(r.trajectory[:-1, 0]), 0.5)
+    assert r.trajectory[-1, 0] == pytest.approx(r.cost)
+    assert np.allclose(r.trajectory[-1, 1:], r.path[-1])
+    assert all(a[0] <= b[0] for a, b in zip(calls, calls[1:]))
+    # A progress callback that says stop ends planning early; one that raises raises from plan().
+    stopped = ompl_dirt.plan(greedy, time=30, seed=1, progress=lambda seconds, cost: seconds < 0.2)
+    assert stopped.stats["planning_time"] < 5
+
+    def broken(seconds, cost):
+        raise KeyError("progress broke")
+
+    with pytest.raises(KeyError, match="progress broke"):
+        ompl_dirt.plan(greedy, time=30, seed=1, progress=broken)
+    with pytest.raises(ValueError, match="start"):
+        ompl_dirt.plan(greedy, iterations=10, start=(1, 2))
+    with pytest.raises(ValueError, match="heading tolerance needs a goal heading"):
+        ompl_dirt.plan(greedy, iterations=10, tolerance=(0.5, 0.2))
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("footprint: {length: 0.9, width: 0.6}\ntrack_width: -1\n")
+    with pytest.raises(ValueError, match="track_width"):
+        ompl_dirt.plan(greedy, iterations=10, vehicle=str(bad))
+
+
 def test_planners_samplers_parameters_and_integrators():
     greedy = ompl_dirt.load_world("Greedy")
     assert set(ompl_dirt.planners) >= {"dirt", "rrt", "sst"}

@@ -53,8 +53,13 @@ TEST(DirtStatisticsSchemaTest, PlannerDataAndSummaryCarryTheSchemaNames)
     for (const DirtStatisticsField &field : dirtStatisticsSchema())
     {
         ASSERT_TRUE(std::getline(summary, line));
-        EXPECT_EQ(line, std::string(field.property.words()) + ": " +
-                            data.properties.at(field.property.logName()));
+        const std::string published = data.properties.at(field.property.logName());
+        std::ostringstream value;  // reals with the stream's 6 significant digits
+        if (field.property.type() == PropertyType::Real)
+            value << std::stod(published);
+        else
+            value << published;
+        EXPECT_EQ(line, std::string(field.property.words()) + ": " + value.str());
     }
     EXPECT_FALSE(std::getline(summary, line)) << "summary() prints more than the schema: " << line;
 }

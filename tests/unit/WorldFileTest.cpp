@@ -416,7 +416,7 @@ namespace ompl_dirt
         expectErrorAtLine(withLine(4, "start 0 0"), 4, {"'start'", "3 or 5", "got 2"});
         expectErrorAtLine(withLine(4, "start 0 0 0 0"), 4, {"'start'", "3 or 5", "got 4"});
         expectErrorAtLine(withLine(4, "start 0 0 0 0 0 0"), 4, {"'start'", "got 6"});
-        expectErrorAtLine(withLine(5, "goal 20 20"), 5, {"'goal'", "3 values", "got 2"});
+        expectErrorAtLine(withLine(5, "goal 20 20"), 5, {"'goal'", "3 to 5 values", "got 2"});
         expectErrorAtLine(withLine(5, "goal"), 5, {"'goal'", "got 0"});
         expectErrorAtLine(withLine(6, "box 10 10 3"), 6, {"'box'", "4 or 5", "got 3"});
         expectErrorAtLine(withLine(6, "box 10 10 3 3 0 1"), 6, {"'box'", "got 6"});

@@ -1,8 +1,9 @@
 #pragma once
 
 // The flags that set up a treaded-vehicle problem, the same in every tool that plans (ompl_dirt_plan,
-// ompl_dirt_benchmark): the problem options --integrator, --min-steps, --max-steps; --world, --models and --sampler
-// are read by the library's plan session (ompl_dirt/session/PlanSession.h).
+// ompl_dirt_benchmark): the vehicle file --vehicle and the problem options --integrator, --min-steps, --max-steps, and
+// the start and goal (--start, --goal, --goal-radius, --heading-tolerance); --world, --models and --sampler are read
+// by the library's plan session (ompl_dirt/session/PlanSession.h).
 
 #include "ompl_dirt/problem/PlannerFactory.h"
 #include "ompl_dirt/problem/TreadedVehicleProblem.h"
@@ -10,6 +11,7 @@
 
 #include <boost/program_options.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +29,26 @@ namespace ompl_dirt::cli
     /// Appends --integrator, --min-steps and --max-steps, with their help, to `options`.
     void addProblemFlags(boost::program_options::options_description &options);
 
-    /// Sets what those flags give in `problem` and keeps the rest; UsageError for a bad value or min > max steps.
-    void readProblemFlags(const boost::program_options::variables_map &flags, ProblemOptions &problem);
+    /// What the problem flags give, read without opening a file: the vehicle file's name and the flags that
+    /// override what it says.
+    struct ProblemFlags
+    {
+        std::string vehicleFile;  ///< --vehicle; empty: keep the base vehicle
+        std::optional<Integrator> integrator;
+        std::optional<unsigned int> minControlSteps, maxControlSteps;
+
+        /// `base` with the vehicle file (read now) and then the flags; UsageError "--vehicle: ..." for a file that
+        /// does not load, and for min > max steps.
+        ProblemOptions resolve(const ProblemOptions &base = {}) const;
+    };
+
+    /// The problem flags; UsageError for a bad value.
+    ProblemFlags readProblemFlags(const boost::program_options::variables_map &flags);
+
+    /// Appends --start X,Y,THETA, --goal X,Y[,THETA], --goal-radius R and --heading-tolerance RAD, with their help.
+    void addPoseFlags(boost::program_options::options_description &options);
+
+    /// What those flags give (empty fields for the flags not given); UsageError for a bad value, or a heading
+    /// tolerance out of (0, pi]. Whether a tolerance has a heading to go with is withStartAndGoal()'s to check.
+    StartAndGoal readPoseFlags(const boost::program_options::variables_map &flags);
 }  // namespace ompl_dirt::cli

@@ -10,8 +10,10 @@
 #include <ompl/base/StateSampler.h>
 #include <ompl/control/SimpleSetup.h>
 
+#include <cmath>
 #include <memory>
 #include <mutex>
+#include <optional>
 
 namespace ompl_dirt
 {
@@ -28,12 +30,17 @@ namespace ompl_dirt
         void validate() const;
     };
 
-    /// The goal: a disc on (x, y); heading and tread speeds are free. Sampleable, so goal-biased
-    /// planners can use it. distanceGoal() is the planar distance to the disc (0 inside).
+    /// The goal: a disc on (x, y), and, when it has a heading, a heading within a tolerance; tread speeds are free.
+    /// Sampleable, so goal-biased planners can use it. distanceGoal() is the planar distance to the disc (0 inside),
+    /// or, when larger, the heading error beyond the tolerance times `metresPerRadian`: with metresPerRadian = the
+    /// top planar speed over the top yaw rate, distanceGoal() over the top speed stays a lower bound of the time to
+    /// the goal, so the objective's cost-to-go stays admissible.
     class GoalDisc : public ompl::base::GoalSampleableRegion
     {
     public:
-        GoalDisc(const ompl::base::SpaceInformationPtr &si, Point2 centre, double radius);
+        GoalDisc(const ompl::base::SpaceInformationPtr &si, Point2 centre, double radius,
+                 std::optional<double> heading = std::nullopt, double headingTolerance = M_PI,
+                 double metresPerRadian = 0.0);
 
         double distanceGoal(const ompl::base::State *state) const override;
         /// Inside or on the disc (GoalRegion's own test is strict, which a clamped distance never passes).
@@ -50,10 +57,23 @@ namespace ompl_dirt
         {
             return radius_;
         }
+        const std::optional<double> &heading() const
+        {
+            return heading_;
+        }
+        double headingTolerance() const
+        {
+            return headingTolerance_;
+        }
+        /// How far (rad) the state's heading is beyond the tolerance around the goal heading; 0 without a heading.
+        double headingExcess(const ompl::base::State *state) const;
 
     private:
         Point2 centre_;
         double radius_;
+        std::optional<double> heading_;
+        double headingTolerance_;
+        double metresPerRadian_;
         mutable std::mutex samplingMutex_;  ///< planners in several threads may sample one goal
         mutable ompl::RNG rng_;
         mutable ompl::base::StateSamplerPtr stateSampler_;  ///< made at the first goal sample, then reused

@@ -15,6 +15,7 @@
 #include <ompl/control/PathControl.h>
 #include <ompl/control/PlannerData.h>
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -43,7 +44,8 @@ namespace ompl_dirt
     struct PlanRequest
     {
         std::string world;                             ///< a world file, or the name of an embedded world
-        ProblemOptions problem;                        ///< integrator and maneuver step range
+        StartAndGoal poses;                            ///< changes of the world's start and goal
+        ProblemOptions problem;                        ///< the vehicle, integrator and maneuver step range
         std::string planner = "dirt";                  ///< a plannerKinds() name
         std::string sampler = ManeuverSamplerRegistry::randomSamplerName();  ///< DIRT's or RRT's sampler
         std::string models;                            ///< model directory; empty: the shipped models
@@ -54,6 +56,11 @@ namespace ompl_dirt
         /// named "DIRT-<customSamplerLabel>", or RRT's directed control sampler.
         ManeuverSamplerAllocator customSampler;
         std::string customSamplerLabel = "Custom";
+        /// Called in the planning thread about every progressInterval s of planning with the time since the start
+        /// (s) and the best exact solution's duration so far (+inf before one); planning stops when it returns
+        /// false. Empty: no calls.
+        std::function<bool(double seconds, double bestCost)> progress;
+        double progressInterval = 0.1;  ///< s
     };
 
     /// What the plan gave. The problem owns the solution path and outlives `planner`.
@@ -70,7 +77,7 @@ namespace ompl_dirt
         bool pathValid = false;                      ///< PathControl::check()
     };
 
-    /// Loads the world, builds the problem and the planner (DIRT named after its sampler, "DIRT-Curated"), sets the
+    /// Loads the world, makes request.poses' changes (withStartAndGoal()), builds the problem and the planner (DIRT named after its sampler, "DIRT-Curated"), sets the
     /// parameters and the sampler, and solves. Seed OMPL before calling for a reproducible run. Throws PlanError for
     /// an unknown planner, a bad world, parameter, sampler or model, WorldFileError for a world file that does not
     /// parse.

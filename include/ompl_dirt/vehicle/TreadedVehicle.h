@@ -73,6 +73,8 @@ namespace ompl_dirt
     /// The largest planar speed (m/s) the vehicle can reach: the top tread speed when x_v = 0, more with side
     /// slip (the lateral velocity -omega x_v adds to the forward one). The time heuristic divides by it.
     double maxPlanarSpeed(const TreadedVehicleParameters &params);
+    /// The largest yaw rate (rad/s) the vehicle can reach: at opposite top tread speeds.
+    double maxYawRate(const TreadedVehicleParameters &params);
 
     /// The most integration steps one integrateTreaded() call takes: 10^4 s at the default 0.01 s step, far beyond
     /// any maneuver, and short of a call that would seem to hang.

@@ -3,6 +3,7 @@
 #include "ompl_dirt/world/Geometry.h"
 
 #include <iosfwd>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -16,8 +17,11 @@ namespace ompl_dirt
         double width = 0.6;   ///< across the heading (m)
     };
 
-    /// A planar planning problem: workspace bounds, box obstacles, start state and goal disc.
-    /// A plain value type; copy freely.
+    /// The heading tolerance of a goal with a heading when none is given (rad): nav2's default yaw goal tolerance.
+    constexpr double kDefaultHeadingTolerance = 0.25;
+
+    /// A planar planning problem: workspace bounds, box obstacles, start state and goal region (a disc on (x, y),
+    /// optionally with a heading). A plain value type; copy freely.
     struct World
     {
         std::string name = "unnamed";
@@ -27,6 +31,9 @@ namespace ompl_dirt
         double startVLeft = 0, startVRight = 0;         ///< start tread speeds (m/s)
         Point2 goalCentre{20, 20};                      ///< goal disc centre (m)
         double goalRadius = 0.5;                        ///< goal disc radius (m)
+        /// The heading the goal asks for (rad), within goalHeadingTolerance; none: any heading reaches the goal.
+        std::optional<double> goalTheta;
+        double goalHeadingTolerance = kDefaultHeadingTolerance;  ///< rad, in (0, pi]; used with goalTheta
 
         double width() const
         {
@@ -72,6 +79,22 @@ namespace ompl_dirt
     /// Semantic checks (bounds, at most kMaxWorldSide a side, sizes, start and goal placement). Throws WorldFileError
     /// prefixed by `source`.
     void validateWorld(const World &world, const std::string &source, const Footprint &footprint = {});
+
+    /// Changes of a world's start pose and goal, as a command line, a configuration file's [problem] or Python give
+    /// them; each field left empty keeps the world's own.
+    struct StartAndGoal
+    {
+        std::optional<double> startX, startY, startTheta;       ///< m, m, rad
+        std::optional<double> goalX, goalY, goalRadius;         ///< m
+        std::optional<double> goalTheta, goalHeadingTolerance;  ///< rad; a tolerance alone keeps the goal's heading
+
+        /// Whether any field is set.
+        bool any() const;
+    };
+
+    /// `world` with `changes` made, validated as validateWorld() does (WorldFileError prefixed by `source`).
+    World withStartAndGoal(World world, const StartAndGoal &changes, const std::string &source,
+                           const Footprint &footprint = {});
 
     /// The evaluation worlds shipped with the library ("Greedy", "Explore"), embedded in it.
     std::vector<std::string> defaultWorldNames();

@@ -56,10 +56,17 @@ namespace ompl_dirt
 
     std::string DirtStatistics::summary() const
     {
-        std::string text;
+        std::ostringstream text;
         for (const DirtStatisticsField &field : dirtStatisticsSchema())
-            text += std::string(field.property.words()) + ": " + field.text(*this) + "\n";
-        return text;
+        {
+            text << field.property.words() << ": ";
+            if (field.property.type() == PropertyType::Real)
+                text << std::stod(field.text(*this));  // 6 significant digits: for reading, not for logs
+            else
+                text << field.text(*this);
+            text << "\n";
+        }
+        return text.str();
     }
 
     void DirtStatistics::writeProperties(std::map<std::string, std::string> &properties) const

@@ -50,7 +50,8 @@ namespace ompl_dirt
         EdgeOutcomes informedEdges;  ///< candidates from informed maneuver sets
         EdgeOutcomes randomEdges;    ///< candidates from random maneuvers (random sets and the random tail)
 
-        /// Every field of dirtStatisticsSchema() as "<words>: <value>", one line each, in the schema's order.
+        /// Every field of dirtStatisticsSchema() as "<words>: <value>", one line each, in the schema's order (reals
+        /// with 6 significant digits).
         std::string summary() const;
         /// Every field of dirtStatisticsSchema() as a PlannerData property (its logName(), the value with 17
         /// significant digits): what DIRT::getPlannerData() publishes.
