@@ -74,8 +74,8 @@ namespace ompl_dirt::benchmark
             {
                 World world = loadWorldByPathOrName(spec.world, footprint);
                 if (spec.poses.any())
-                    world = withStartAndGoal(world, spec.poses, spec.world + " with the start and goal of its [problem]",
-                                             footprint);
+                    world = withStartAndGoal(world, spec.poses,
+                                             spec.world + " with the start and goal of its [problem]", footprint);
                 world.name = experimentName(spec, world);
                 return world;
             }

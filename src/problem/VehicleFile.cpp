@@ -132,58 +132,63 @@ namespace ompl_dirt
             }
             return static_cast<unsigned int>(steps);
         }
+
+        /// parseVehicleFile() of the YAML document `root`.
+        ProblemOptions readVehicle(const YAML::Node &root, const std::string &source, const ProblemOptions &base)
+        {
+            const VehicleYaml file(root, source);
+            file.requireKnownKeys({"footprint.length", "footprint.width", "track_width", "icr_longitudinal",
+                                   "max_tread_speed", "max_tread_acceleration", "integrator", "integration_step",
+                                   "propagation_step", "maneuver_duration.min", "maneuver_duration.max"});
+            constexpr double kMaxSize = 100.0;  // m: a vehicle, not a building
+            ProblemOptions options = base;
+            TreadedVehicleParameters &v = options.vehicle;
+            v.bodyLength = file.number("footprint.length", 0.0, kMaxSize, false, true);
+            v.bodyWidth = file.number("footprint.width", 0.0, kMaxSize, false, true);
+            const double track = file.number("track_width", 0.0, kMaxSize, false, true);
+            v.icrLeft = track / 2.0;
+            v.icrRight = -track / 2.0;
+            v.icrLongitudinal = file.number("icr_longitudinal", -kMaxSize, kMaxSize, true, false, 0.0);
+            v.maxTreadSpeed = file.number("max_tread_speed", 0.0, 1000.0, false, true);
+            v.maxTreadAcceleration = file.number("max_tread_acceleration", 0.0, 1000.0, false, true);
+            const std::string integrator = file.word("integrator", "rk4");
+            if (integrator == "rk4")
+                v.integrator = Integrator::RungeKutta4;
+            else if (integrator == "euler")
+                v.integrator = Integrator::Euler;
+            else
+                file.fail("integrator", "'" + integrator + "' is not rk4 or euler");
+            options.propagationStep = file.number("propagation_step", 0.0, 10.0, false, true);
+            v.integrationStep = file.number("integration_step", 0.0, options.propagationStep, true, false, 0.0);
+            const double shortest = file.number("maneuver_duration.min", 0.0, 1e6, false, true);
+            const double longest = file.number("maneuver_duration.max", 0.0, 1e6, false, true);
+            options.minControlSteps = wholeSteps(file, "maneuver_duration.min", shortest, options.propagationStep);
+            options.maxControlSteps = wholeSteps(file, "maneuver_duration.max", longest, options.propagationStep);
+            if (options.maxControlSteps < options.minControlSteps)
+                file.fail("maneuver_duration.max", "shorter than maneuver_duration.min");
+            try
+            {
+                options.validate();
+            }
+            catch (const std::exception &e)
+            {
+                file.fail("", e.what());
+            }
+            return options;
+        }
     }  // namespace
 
     ProblemOptions parseVehicleFile(const std::string &text, const std::string &source, const ProblemOptions &base)
     {
-        YAML::Node root;
         try
         {
-            root = YAML::Load(text);
+            return readVehicle(YAML::Load(text), source, base);
         }
         catch (const YAML::Exception &e)
         {
-            throw VehicleFileError(source + ": not YAML (" + e.what() + ")");
+            // Text that is not YAML, and YAML that reads as something else (a key that is not a word, ...).
+            throw VehicleFileError(source + ": not a vehicle file's YAML (" + e.what() + ")");
         }
-        const VehicleYaml file(root, source);
-        file.requireKnownKeys({"footprint.length", "footprint.width", "track_width", "icr_longitudinal",
-                               "max_tread_speed", "max_tread_acceleration", "integrator", "integration_step",
-                               "propagation_step", "maneuver_duration.min", "maneuver_duration.max"});
-        constexpr double kMaxSize = 100.0;  // m: a vehicle, not a building
-        ProblemOptions options = base;
-        TreadedVehicleParameters &v = options.vehicle;
-        v.bodyLength = file.number("footprint.length", 0.0, kMaxSize, false, true);
-        v.bodyWidth = file.number("footprint.width", 0.0, kMaxSize, false, true);
-        const double track = file.number("track_width", 0.0, kMaxSize, false, true);
-        v.icrLeft = track / 2.0;
-        v.icrRight = -track / 2.0;
-        v.icrLongitudinal = file.number("icr_longitudinal", -kMaxSize, kMaxSize, true, false, 0.0);
-        v.maxTreadSpeed = file.number("max_tread_speed", 0.0, 1000.0, false, true);
-        v.maxTreadAcceleration = file.number("max_tread_acceleration", 0.0, 1000.0, false, true);
-        const std::string integrator = file.word("integrator", "rk4");
-        if (integrator == "rk4")
-            v.integrator = Integrator::RungeKutta4;
-        else if (integrator == "euler")
-            v.integrator = Integrator::Euler;
-        else
-            file.fail("integrator", "'" + integrator + "' is not rk4 or euler");
-        options.propagationStep = file.number("propagation_step", 0.0, 10.0, false, true);
-        v.integrationStep = file.number("integration_step", 0.0, options.propagationStep, true, false, 0.0);
-        const double shortest = file.number("maneuver_duration.min", 0.0, 1e6, false, true);
-        const double longest = file.number("maneuver_duration.max", 0.0, 1e6, false, true);
-        options.minControlSteps = wholeSteps(file, "maneuver_duration.min", shortest, options.propagationStep);
-        options.maxControlSteps = wholeSteps(file, "maneuver_duration.max", longest, options.propagationStep);
-        if (options.maxControlSteps < options.minControlSteps)
-            file.fail("maneuver_duration.max", "shorter than maneuver_duration.min");
-        try
-        {
-            options.validate();
-        }
-        catch (const std::exception &e)
-        {
-            file.fail("", e.what());
-        }
-        return options;
     }
 
     ProblemOptions loadVehicleFile(const std::string &path, const ProblemOptions &base)

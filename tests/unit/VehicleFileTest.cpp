@@ -93,7 +93,8 @@ TEST(VehicleFileTest, RefusesMissingUnknownAndImpossibleValuesNamingTheKey)
     EXPECT_EQ(errorOf(text), "v.yaml: maneuver_duration.max: '.nan' is not a finite number");
     EXPECT_NE(errorOf(kValid + "integrator: midpoint\n").find("integrator: 'midpoint' is not rk4 or euler"),
               std::string::npos);
-    EXPECT_NE(errorOf("[1, 2").find("v.yaml: not YAML"), std::string::npos);
+    EXPECT_NE(errorOf("[1, 2").find("v.yaml: not a vehicle file's YAML"), std::string::npos);
+    EXPECT_NE(errorOf(kValid + "? [a, b]\n: 1\n").find("v.yaml: not a vehicle file's YAML"), std::string::npos);
     EXPECT_EQ(errorOf("- 1\n- 2\n"), "v.yaml: the file is not a map of keys to values");
     EXPECT_EQ(errorOf(""), "v.yaml: the file is not a map of keys to values");
     EXPECT_THROW(loadVehicleFile(kSourceDir + "/no/such.yaml"), VehicleFileError);

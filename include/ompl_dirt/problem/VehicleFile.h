@@ -28,6 +28,7 @@ namespace ompl_dirt
     ProblemOptions loadVehicleFile(const std::string &path, const ProblemOptions &base = {});
     /// The text of a vehicle file that parseVehicleFile() reads back as `options` (its vehicle and maneuvers).
     std::string vehicleFileText(const ProblemOptions &options);
-    /// The shipped vehicle files' directory (vehicles/ in the source tree, else the installed share/ompl_dirt/vehicles).
+    /// The shipped vehicle files' directory: vehicles/ in the source tree, else the installed
+    /// share/ompl_dirt/vehicles.
     std::string shippedVehicleDirectory();
 }  // namespace ompl_dirt

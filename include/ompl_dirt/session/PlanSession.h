@@ -77,10 +77,10 @@ namespace ompl_dirt
         bool pathValid = false;                      ///< PathControl::check()
     };
 
-    /// Loads the world, makes request.poses' changes (withStartAndGoal()), builds the problem and the planner (DIRT named after its sampler, "DIRT-Curated"), sets the
-    /// parameters and the sampler, and solves. Seed OMPL before calling for a reproducible run. Throws PlanError for
-    /// an unknown planner, a bad world, parameter, sampler or model, WorldFileError for a world file that does not
-    /// parse.
+    /// Loads the world, makes request.poses' changes (withStartAndGoal()), builds the problem and the planner (DIRT
+    /// named after its sampler, "DIRT-Curated"), sets the parameters and the sampler, and solves. Seed OMPL before
+    /// calling for a reproducible run. Throws PlanError for an unknown planner, a bad world, parameter, sampler or
+    /// model, WorldFileError for a world file that does not parse or a start or goal it cannot take.
     PlanResult runPlan(const PlanRequest &request);
     /// The same on `world` (request.world unused), e.g. a world built in memory.
     PlanResult runPlan(World world, const PlanRequest &request);
