@@ -67,8 +67,8 @@ endif()
 if(TARGET ompl_dirt_cli AND (OMPL_DIRT_BUILD_TRAINING OR OMPL_DIRT_BUILD_TESTS OR OMPL_DIRT_FUZZ))
     add_subdirectory(learning)
 endif()
-# The Python module links the tools' cli library (one plan as ompl_dirt_plan runs it).
-if(OMPL_DIRT_PYTHON AND TARGET ompl_dirt_cli)
+# The Python module plans through the library's plan session, as ompl_dirt_plan does.
+if(OMPL_DIRT_PYTHON)
     add_subdirectory(python)
 endif()
 if(OMPL_DIRT_BUILD_TESTS OR OMPL_DIRT_FUZZ)

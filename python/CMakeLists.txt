@@ -67,3 +67,12 @@ if(OMPL_DIRT_BUILD_TESTS)
                      -P ${PROJECT_SOURCE_DIR}/tests/python/InstalledModule.cmake)
     set_tests_properties(python_installed_module PROPERTIES LABELS "install;python" TIMEOUT 300)
 endif()
+
+# `python3 -m pip install .` in a fresh virtual environment (pyproject.toml, setup.py): builds the library and the
+# module again from scratch (a few minutes), so its own label.
+if(OMPL_DIRT_BUILD_TESTS)
+    add_test(NAME python_pip_install
+             COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/pip
+                     -DPYTHON=${Python3_EXECUTABLE} -P ${PROJECT_SOURCE_DIR}/tests/python/PipInstall.cmake)
+    set_tests_properties(python_pip_install PROPERTIES LABELS "python;pip" TIMEOUT 1500)
+endif()

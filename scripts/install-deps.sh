@@ -22,6 +22,8 @@ packages=(
     slurmctld slurmd slurm-client slurm-wlm-basic-plugins parallel
     # The Python module (pybind11, numpy), its pytest suite, and the Python demo's plots.
     pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
+    # `pip install .` of the module in a virtual environment, offline (its test): venv, and the build backend's wheels.
+    python3-venv python3-setuptools-whl python3-wheel-whl
 )
 
 missing=()

@@ -33,7 +33,15 @@ endif()
 set_target_properties(ompl_dirt PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${ompl_dirt_soversion} INSTALL_RPATH "")
 
 # Shipped models: found in the source tree when built from it, else where `cmake --install` puts them.
-target_compile_definitions(ompl_dirt PRIVATE OMPL_DIRT_SOURCE_MODEL_DIR="${PROJECT_SOURCE_DIR}/models"
+# OMPL_DIRT_SOURCE_DATA=OFF (the pip build, setup.py) looks only where they are installed.
+option(OMPL_DIRT_SOURCE_DATA "Find the shipped models and vehicles in the source tree first" ON)
+set(source_models "")
+set(source_vehicles "")
+if(OMPL_DIRT_SOURCE_DATA)
+    set(source_models "${PROJECT_SOURCE_DIR}/models")
+    set(source_vehicles "${PROJECT_SOURCE_DIR}/vehicles")
+endif()
+target_compile_definitions(ompl_dirt PRIVATE OMPL_DIRT_SOURCE_MODEL_DIR="${source_models}"
                                              OMPL_DIRT_INSTALLED_MODEL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/ompl_dirt/models"
-                                             OMPL_DIRT_SOURCE_VEHICLE_DIR="${PROJECT_SOURCE_DIR}/vehicles"
+                                             OMPL_DIRT_SOURCE_VEHICLE_DIR="${source_vehicles}"
                                              OMPL_DIRT_INSTALLED_VEHICLE_DIR="${CMAKE_INSTALL_FULL_DATADIR}/ompl_dirt/vehicles")

@@ -4,10 +4,12 @@
 
 ompl_dirt_source_dir="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 
-# configure_demo_build DIR: the Release build of the demo (scripts/run-demo.sh), without the test suite.
+# configure_demo_build DIR: the Release build of the demo (scripts/run-demo.sh), the Python module included, without
+# the test suite.
 configure_demo_build() {
     cmake -S "$ompl_dirt_source_dir" -B "$1" -DCMAKE_BUILD_TYPE=Release -DOMPL_DIRT_BUILD_TESTS=OFF \
-        -DOMPL_DIRT_BUILD_DEMOS=ON -DOMPL_DIRT_BUILD_BENCHMARKS=ON -DOMPL_DIRT_SANITIZE=OFF -DOMPL_DIRT_TSAN=OFF
+        -DOMPL_DIRT_BUILD_DEMOS=ON -DOMPL_DIRT_BUILD_BENCHMARKS=ON -DOMPL_DIRT_PYTHON=ON \
+        -DOMPL_DIRT_PYTHON_REQUIRED=ON -DOMPL_DIRT_SANITIZE=OFF -DOMPL_DIRT_TSAN=OFF
 }
 
 # configure_release_tests_build DIR: the Release build of the whole suite, libtorch training tests and the Python

@@ -19,7 +19,7 @@ namespace ompl_dirt
         if (const char *fromEnvironment = std::getenv("OMPL_DIRT_MODELS"))
             return fromEnvironment;
         std::error_code error;
-        if (std::filesystem::is_directory(OMPL_DIRT_SOURCE_MODEL_DIR, error))
+        if (*OMPL_DIRT_SOURCE_MODEL_DIR != '\0' && std::filesystem::is_directory(OMPL_DIRT_SOURCE_MODEL_DIR, error))
             return OMPL_DIRT_SOURCE_MODEL_DIR;
         return OMPL_DIRT_INSTALLED_MODEL_DIR;
     }

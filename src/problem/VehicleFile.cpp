@@ -228,7 +228,7 @@ namespace ompl_dirt
     std::string shippedVehicleDirectory()
     {
         std::error_code error;
-        if (std::filesystem::is_directory(OMPL_DIRT_SOURCE_VEHICLE_DIR, error))
+        if (*OMPL_DIRT_SOURCE_VEHICLE_DIR != '\0' && std::filesystem::is_directory(OMPL_DIRT_SOURCE_VEHICLE_DIR, error))
             return OMPL_DIRT_SOURCE_VEHICLE_DIR;
         return OMPL_DIRT_INSTALLED_VEHICLE_DIR;
     }
