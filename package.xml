@@ -20,6 +20,8 @@
   <depend>eigen</depend>
   <depend>fcl</depend>
   <depend>boost</depend>
+  <depend>yaml-cpp</depend>
+  <depend>libpng-dev</depend>
 
   <test_depend>gtest</test_depend>
 

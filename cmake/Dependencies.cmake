@@ -3,6 +3,9 @@ find_package(ompl REQUIRED)
 find_package(fcl REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(Boost REQUIRED COMPONENTS serialization filesystem system program_options)
+# Occupancy-grid maps (world/OccupancyMap.h): the YAML file, and PNG images (also the map drawn in SVG pictures).
+find_package(yaml-cpp REQUIRED)
+find_package(PNG REQUIRED)
 
 # OMPL's config sets variables only; wrap them in a target.
 if(NOT TARGET ompl_dirt_ompl)

@@ -7,6 +7,7 @@ install(TARGETS ompl_dirt ompl_dirt_ompl EXPORT ompl_dirtTargets
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY worlds/ DESTINATION ${CMAKE_INSTALL_DATADIR}/ompl_dirt/worlds)
+install(DIRECTORY maps/ DESTINATION ${CMAKE_INSTALL_DATADIR}/ompl_dirt/maps)
 install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/ompl_dirt/models)
 install(EXPORT ompl_dirtTargets NAMESPACE ompl_dirt:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ompl_dirt)
 

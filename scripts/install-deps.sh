@@ -14,6 +14,8 @@ packages=(
     libsqlite3-dev sqlite3
     # Occupancy-grid maps in the ROS map_server format: the YAML file and its PGM or PNG image.
     libyaml-cpp-dev libpng-dev
+    # The unit tests decode the test map's PNG with stb_image, a decoder independent of the library's libpng reader.
+    libstb-dev
     # The libFuzzer build of scripts/run-tests.sh (docs/fuzzing.md): clang 14 and its fuzzer and sanitizer runtimes.
     clang libclang-rt-14-dev
     # The training tool ompl_dirt_train (optional component); OpenBLAS replaces the slow reference BLAS.

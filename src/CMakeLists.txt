@@ -19,7 +19,7 @@ endif()
 add_library(ompl_dirt::ompl_dirt ALIAS ompl_dirt)
 target_include_directories(ompl_dirt PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(ompl_dirt PUBLIC ompl_dirt_ompl Eigen3::Eigen PRIVATE fcl)
+target_link_libraries(ompl_dirt PUBLIC ompl_dirt_ompl Eigen3::Eigen PRIVATE fcl yaml-cpp PNG::PNG)
 target_compile_features(ompl_dirt PUBLIC cxx_std_17)
 target_compile_options(ompl_dirt PRIVATE -Wall -Wextra -Wpedantic)
 # The ABI may change with every minor version before 1.0 (the package config accepts the same minor version only),

@@ -4,7 +4,7 @@ include(GoogleTest)
 # Unit tests: every tests/unit/*Test.cpp goes into one gtest binary.
 file(GLOB unit_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*Test.cpp)
 add_executable(ompl_dirt_unit_tests ${unit_test_sources})
-target_link_libraries(ompl_dirt_unit_tests PRIVATE ompl_dirt GTest::gtest GTest::gtest_main)
+target_link_libraries(ompl_dirt_unit_tests PRIVATE ompl_dirt PNG::PNG GTest::gtest GTest::gtest_main)
 target_compile_definitions(ompl_dirt_unit_tests PRIVATE OMPL_DIRT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The library's private classes with tests of their own (DIRT's tree: planner/dirt/DirtTree.h).
 target_include_directories(ompl_dirt_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -104,6 +104,11 @@ namespace ompl_dirt
     {
         options_.validate();
         const Footprint footprint{options.vehicle.bodyLength, options.vehicle.bodyWidth};
+        // A world read from a map has neither (setStart() and setGoal() in world/World.h give them).
+        if (!world_.hasStart())
+            throw WorldFileError(world_.name + ": the world has no start pose; give one");
+        if (!world_.hasGoal())
+            throw WorldFileError(world_.name + ": the world has no goal; give one");
         try
         {
             validateWorld(world_, world_.name, footprint);

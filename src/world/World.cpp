@@ -1,5 +1,7 @@
 #include "ompl_dirt/world/World.h"
 
+#include "ompl_dirt/world/OccupancyMap.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -69,6 +71,51 @@ namespace ompl_dirt
             for (std::size_t i = 1; i < words.size(); ++i)
                 values.push_back(toNumber(words[i], words[0], source, line));
             return values;
+        }
+
+        bool isMapPath(const std::string &path)
+        {
+            std::string lower = path;
+            std::transform(lower.begin(), lower.end(), lower.begin(),
+                           [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+            const auto endsWith = [&](const std::string &tail) {
+                return lower.size() >= tail.size() && lower.compare(lower.size() - tail.size(), tail.size(), tail) == 0;
+            };
+            return endsWith(".yaml") || endsWith(".yml");
+        }
+
+        void validateStart(const World &world, const std::string &source, const Footprint &footprint)
+        {
+            if (!std::isfinite(world.startX) || !std::isfinite(world.startY) || !std::isfinite(world.startTheta))
+                fail(source, 0, "start pose must be finite");
+            if (!std::isfinite(world.startVLeft) || !std::isfinite(world.startVRight))
+                fail(source, 0, "start tread speeds must be finite");
+            if (!world.inBounds({world.startX, world.startY}))
+                fail(source, 0, "start (" + std::to_string(world.startX) + ", " + std::to_string(world.startY) +
+                                    ") is outside the bounds");
+            const OrientedBox body = world.startBody(footprint);
+            for (std::size_t i = 0; i < world.obstacles.size(); ++i)
+                if (world.obstacles[i].intersects(body))
+                    fail(source, 0, "start pose collides with box " + std::to_string(i + 1));
+            if (world.grid && world.grid->touchesBlocked(body))
+                fail(source, 0, "start pose (" + std::to_string(world.startX) + ", " + std::to_string(world.startY) +
+                                    ") collides with a blocked cell of the map");
+        }
+
+        void validateGoal(const World &world, const std::string &source)
+        {
+            if (!std::isfinite(world.goalCentre.x) || !std::isfinite(world.goalCentre.y))
+                fail(source, 0, "goal centre must be finite");
+            if (!(world.goalRadius > 0) || !std::isfinite(world.goalRadius))
+                fail(source, 0, "goal radius must be positive");
+            if (!world.inBounds(world.goalCentre))
+                fail(source, 0, "goal centre is outside the bounds");
+            for (std::size_t i = 0; i < world.obstacles.size(); ++i)
+                if (world.obstacles[i].contains(world.goalCentre))
+                    fail(source, 0, "goal centre lies inside box " + std::to_string(i + 1));
+            if (world.grid && world.grid->blockedAt(world.goalCentre))
+                fail(source, 0, "goal centre (" + std::to_string(world.goalCentre.x) + ", " +
+                                    std::to_string(world.goalCentre.y) + ") lies in a blocked cell of the map");
         }
 
         void requireText(const std::string &text, const std::string &source)
@@ -197,6 +244,12 @@ namespace ompl_dirt
 
     World loadWorld(const std::string &path, const Footprint &footprint)
     {
+        if (isMapPath(path))
+        {
+            World world = loadMapWorld(path);
+            validateWorld(world, path, footprint);
+            return world;
+        }
         std::ifstream file(path, std::ios::binary);
         if (!file)
             fail(path, 0, "cannot open world file");
@@ -214,30 +267,91 @@ namespace ompl_dirt
                     << kMaxWorldSide << " m a side";
             fail(source, 0, message.str());
         }
-        if (!(world.goalRadius > 0))
-            fail(source, 0, "goal radius must be positive");
-        if (!std::isfinite(world.startVLeft) || !std::isfinite(world.startVRight))
-            fail(source, 0, "start tread speeds must be finite");
-        if (!world.inBounds({world.startX, world.startY}))
-            fail(source, 0, "start (" + std::to_string(world.startX) + ", " + std::to_string(world.startY) +
-                                ") is outside the bounds");
-        if (!world.inBounds(world.goalCentre))
-            fail(source, 0, "goal centre is outside the bounds");
-        const OrientedBox body = world.startBody(footprint);
         for (std::size_t i = 0; i < world.obstacles.size(); ++i)
         {
             const OrientedBox &box = world.obstacles[i];
             if (!(box.sizeX > 0) || !(box.sizeY > 0))
                 fail(source, 0, "box " + std::to_string(i + 1) + " has a non-positive size");
-            if (box.intersects(body))
-                fail(source, 0, "start pose collides with box " + std::to_string(i + 1));
-            if (box.contains(world.goalCentre))
-                fail(source, 0, "goal centre lies inside box " + std::to_string(i + 1));
+        }
+        if (world.hasStart())
+            validateStart(world, source, footprint);
+        if (world.hasGoal())
+            validateGoal(world, source);
+    }
+
+    void setStart(World &world, double x, double y, double theta, double vLeft, double vRight,
+                  const Footprint &footprint)
+    {
+        World changed = world;
+        changed.startX = x;
+        changed.startY = y;
+        changed.startTheta = theta;
+        changed.startVLeft = vLeft;
+        changed.startVRight = vRight;
+        // NaN would read as "no start" and pass unseen.
+        if (std::isnan(x))
+            fail(world.name, 0, "start x must be a finite number");
+        validateStart(changed, world.name, footprint);
+        world = std::move(changed);
+    }
+
+    void setGoal(World &world, const Point2 &centre, double radius)
+    {
+        World changed = world;
+        changed.goalCentre = centre;
+        changed.goalRadius = radius;
+        if (std::isnan(centre.x))
+            fail(world.name, 0, "goal x must be a finite number");
+        validateGoal(changed, world.name);
+        world = std::move(changed);
+    }
+
+    World gridWorld(const OccupancyGrid &grid, const std::string &name)
+    {
+        World world;
+        world.name = name;
+        const AxisAlignedBounds extent = grid.extent();
+        world.xMin = extent.xMin;
+        world.yMin = extent.yMin;
+        world.xMax = extent.xMax;
+        world.yMax = extent.yMax;
+        world.grid = std::make_shared<const OccupancyGrid>(grid);
+        world.startX = world.startY = world.startTheta = kUnsetCoordinate;
+        world.goalCentre = {kUnsetCoordinate, kUnsetCoordinate};
+        world.goalRadius = kUnsetCoordinate;
+        validateWorld(world, name);
+        return world;
+    }
+
+    World gridWorld(const std::vector<std::uint8_t> &cells, int width, int height, double resolution,
+                    const Point2 &origin, const std::string &name, bool unknownIsFree)
+    {
+        std::vector<CellState> states(cells.size());
+        for (std::size_t c = 0; c < cells.size(); ++c)
+        {
+            if (cells[c] > static_cast<std::uint8_t>(CellState::Unknown))
+                fail(name, 0, "cell " + std::to_string(c) + " has the value " + std::to_string(cells[c]) +
+                                  " (expected 0 free, 1 occupied or 2 unknown)");
+            states[c] = static_cast<CellState>(cells[c]);
+        }
+        try
+        {
+            return gridWorld(OccupancyGrid(width, height, resolution, origin, std::move(states), unknownIsFree), name);
+        }
+        catch (const std::invalid_argument &e)
+        {
+            fail(name, 0, e.what());
         }
     }
 
     void writeWorld(std::ostream &output, const World &world, const std::vector<std::string> &comments)
     {
+        if (world.grid)
+            throw WorldFileError("writeWorld: world '" + world.name + "' has an occupancy grid, which the text " +
+                                 "format cannot hold (keep its map file)");
+        if (!world.hasStart() || !world.hasGoal())
+            throw WorldFileError("writeWorld: world '" + world.name + "' has no start or no goal, which the text " +
+                                 "format requires");
         // The format's name is one word; anything else would not read back as written.
         if (world.name.empty() || world.name.find_first_of(" \t\r\n\v\f#") != std::string::npos)
             throw WorldFileError("writeWorld: name '" + world.name + "' must be one word without '#'");

@@ -619,8 +619,14 @@ namespace ompl_dirt
         EXPECT_THROW(validateWorld(noArea, "mine"), WorldFileError);
 
         World nanStart = w;
-        nanStart.startX = std::numeric_limits<double>::quiet_NaN();
+        nanStart.startY = std::numeric_limits<double>::quiet_NaN();
         EXPECT_THROW(validateWorld(nanStart, "mine"), WorldFileError);
+
+        // A NaN start x (kUnsetCoordinate) says "no start", as in a world read from a map: valid, but no problem.
+        World noStart = w;
+        noStart.startX = kUnsetCoordinate;
+        EXPECT_FALSE(noStart.hasStart());
+        EXPECT_NO_THROW(validateWorld(noStart, "mine"));
 
         World nanSpeed = w;
         nanSpeed.startVRight = std::numeric_limits<double>::infinity();

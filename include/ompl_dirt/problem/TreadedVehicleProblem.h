@@ -82,6 +82,8 @@ namespace ompl_dirt
     class TreadedVehicleProblem
     {
     public:
+        /// Throws WorldFileError "<world>: the world has no start pose; give one" (or "no goal") for a world without
+        /// them (one read from a map), and ompl::Exception for a world validateWorld() refuses.
         TreadedVehicleProblem(const World &world, const ProblemOptions &options = {});
         TreadedVehicleProblem(const TreadedVehicleProblem &) = delete;
         TreadedVehicleProblem &operator=(const TreadedVehicleProblem &) = delete;

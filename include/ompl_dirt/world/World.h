@@ -1,8 +1,13 @@
 #pragma once
 
 #include "ompl_dirt/world/Geometry.h"
+#include "ompl_dirt/world/OccupancyGrid.h"
 
+#include <cmath>
+#include <cstdint>
 #include <iosfwd>
+#include <limits>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -16,17 +21,33 @@ namespace ompl_dirt
         double width = 0.6;   ///< across the heading (m)
     };
 
-    /// A planar planning problem: workspace bounds, box obstacles, start state and goal disc.
-    /// A plain value type; copy freely.
+    /// The value of World's start and goal fields that says "not given" (a world loaded from a map has neither).
+    constexpr double kUnsetCoordinate = std::numeric_limits<double>::quiet_NaN();
+
+    /// A planar planning problem: workspace bounds, obstacles (boxes, and the blocked cells of an occupancy grid),
+    /// start state and goal disc. A world read from a map has no start and no goal (startX and goalCentre.x are
+    /// kUnsetCoordinate) until setStart() and setGoal() give them. A plain value type; copy freely (the grid's
+    /// cells are shared).
     struct World
     {
         std::string name = "unnamed";
         double xMin = -10, yMin = -10, xMax = 30, yMax = 30;  ///< workspace bounds (m)
         std::vector<OrientedBox> obstacles;
-        double startX = 0, startY = 0, startTheta = 0;  ///< start pose (m, m, rad)
+        /// Map obstacles beside the boxes (null: none). A world made from a map has the grid's extent as bounds.
+        std::shared_ptr<const OccupancyGrid> grid;
+        double startX = 0, startY = 0, startTheta = 0;  ///< start pose (m, m, rad); startX NaN: no start
         double startVLeft = 0, startVRight = 0;         ///< start tread speeds (m/s)
-        Point2 goalCentre{20, 20};                      ///< goal disc centre (m)
+        Point2 goalCentre{20, 20};                      ///< goal disc centre (m); x NaN: no goal
         double goalRadius = 0.5;                        ///< goal disc radius (m)
+
+        bool hasStart() const
+        {
+            return !std::isnan(startX);
+        }
+        bool hasGoal() const
+        {
+            return !std::isnan(goalCentre.x);
+        }
 
         double width() const
         {
@@ -62,16 +83,41 @@ namespace ompl_dirt
     /// `source` names the input in error messages. Throws WorldFileError.
     World parseWorld(std::istream &input, const std::string &source, const Footprint &footprint = {});
     World parseWorldText(const std::string &text, const std::string &source, const Footprint &footprint = {});
+    /// Reads a world file; a path ending in ".yaml" or ".yml" is read as an occupancy-grid map instead
+    /// (loadMapWorld(), world/OccupancyMap.h: unknown cells blocked, no start, no goal).
     World loadWorld(const std::string &path, const Footprint &footprint = {});
 
     /// Writes `world` in the text format; parseWorld() reads it back exactly (17 significant digits). Each of
-    /// `comments` becomes a "# ..." line after the format line (line breaks in it become blanks).
+    /// `comments` becomes a "# ..." line after the format line (line breaks in it become blanks). Throws
+    /// WorldFileError for a world the format cannot hold: one with a grid, or without start or goal.
     void writeWorld(std::ostream &output, const World &world, const std::vector<std::string> &comments = {});
     void saveWorld(const std::string &path, const World &world, const std::vector<std::string> &comments = {});
 
-    /// Semantic checks (bounds, at most kMaxWorldSide a side, sizes, start and goal placement). Throws WorldFileError
-    /// prefixed by `source`.
+    /// Semantic checks (bounds, at most kMaxWorldSide a side, sizes, start and goal placement, against the boxes and
+    /// the grid's blocked cells). A world without start or goal passes; TreadedVehicleProblem refuses it. Throws
+    /// WorldFileError prefixed by `source`.
     void validateWorld(const World &world, const std::string &source, const Footprint &footprint = {});
+
+    /// Gives `world` a start state: the pose must be finite, its centre within the bounds and its body (`footprint`)
+    /// clear of the boxes and of the grid's blocked cells. Throws WorldFileError prefixed by the world's name, and
+    /// leaves the world as it was.
+    void setStart(World &world, double x, double y, double theta, double vLeft = 0.0, double vRight = 0.0,
+                  const Footprint &footprint = {});
+    /// Gives `world` a goal disc: a finite centre within the bounds and outside every box and blocked cell, a radius
+    /// > 0. Throws WorldFileError prefixed by the world's name, and leaves the world as it was.
+    void setGoal(World &world, const Point2 &centre, double radius);
+
+    /// A world whose obstacles are the blocked cells of `grid`: bounds = the grid's extent, no box, no start and no
+    /// goal. Throws WorldFileError (prefixed by `name`) for a grid longer than kMaxWorldSide a side.
+    World gridWorld(const OccupancyGrid &grid, const std::string &name = "map");
+    /// The same from an array of cells, as an image or an array library holds a map: `cells` has width x height
+    /// values, row-major from the lowest row (index j * width + i is the cell at column i, row j, whose lower-left
+    /// corner is origin + (i, j) resolution), each 0 (free), 1 (occupied) or 2 (unknown, blocked unless
+    /// `unknownIsFree`). `resolution` is the cell side (m). Throws WorldFileError prefixed by `name` for a wrong
+    /// count or value, a resolution that is not finite and > 0, a non-finite origin, more than
+    /// OccupancyGrid::kMaxCells cells or more than kMaxWorldSide a side.
+    World gridWorld(const std::vector<std::uint8_t> &cells, int width, int height, double resolution,
+                    const Point2 &origin, const std::string &name = "map", bool unknownIsFree = false);
 
     /// The evaluation worlds shipped with the library ("Greedy", "Explore"), embedded in it.
     std::vector<std::string> defaultWorldNames();

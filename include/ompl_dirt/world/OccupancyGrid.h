@@ -1,0 +1,131 @@
+#pragma once
+
+#include "ompl_dirt/world/Geometry.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace ompl_dirt
+{
+    /// What a map says of one cell. The numbers are the values of the cell arrays that gridWorld() takes.
+    enum class CellState : std::uint8_t
+    {
+        Free = 0,
+        Occupied = 1,
+        Unknown = 2
+    };
+
+    /**
+       A map of square cells, as a mapping run gives it. Cell (i, j), column i = 0 .. width - 1 along x and row
+       j = 0 .. height - 1 along y, is the closed square [x0 + i r, x0 + (i + 1) r] x [y0 + j r, y0 + (j + 1) r],
+       where (x0, y0) is the origin (the lower-left corner of cell (0, 0)) and r the resolution. Row 0 is the lowest
+       (the order of a ROS OccupancyGrid message; an image's row 0 is its top, and the map loader flips it).
+
+       A cell is blocked, an obstacle to planning, when it is occupied, or unknown and unknownIsFree() is false.
+       Space outside the grid is no obstacle: the world's bounds keep the vehicle's centre on the grid.
+
+       A plain value: copies share the immutable cells, so a copy costs a reference count. Thread-safe to read.
+    */
+    class OccupancyGrid
+    {
+    public:
+        /// The most cells a grid may have (16.8 million, 4096 x 4096): what is built over a grid (distance grid,
+        /// wavefront, raster) stays within a few hundred megabytes.
+        static constexpr std::size_t kMaxCells = std::size_t{1} << 24;
+
+        /// @param width, height cells along x and y, each >= 1, width x height <= kMaxCells
+        /// @param resolution side of a cell (m), finite and > 0
+        /// @param origin the lower-left corner of cell (0, 0) (m), finite
+        /// @param cells width x height states, row-major from the lowest row: index j * width + i is cell (i, j)
+        /// @param unknownIsFree whether unknown cells are free (else they are blocked)
+        /// Throws std::invalid_argument for any other argument.
+        OccupancyGrid(int width, int height, double resolution, const Point2 &origin, std::vector<CellState> cells,
+                      bool unknownIsFree = false);
+
+        int width() const
+        {
+            return width_;
+        }
+        int height() const
+        {
+            return height_;
+        }
+        double resolution() const
+        {
+            return resolution_;
+        }
+        const Point2 &origin() const
+        {
+            return origin_;
+        }
+        bool unknownIsFree() const
+        {
+            return unknownIsFree_;
+        }
+        /// The rectangle the cells cover (m).
+        AxisAlignedBounds extent() const
+        {
+            return {origin_.x, origin_.y, origin_.x + width_ * resolution_, origin_.y + height_ * resolution_};
+        }
+
+        /// The state of cell (i, j), which must be on the grid.
+        CellState state(int i, int j) const
+        {
+            return data_->states[index(i, j)];
+        }
+        bool blocked(int i, int j) const
+        {
+            return isBlocked(state(i, j));
+        }
+        /// Cells in `state`, and blocked cells.
+        std::size_t count(CellState state) const;
+        std::size_t blockedCount() const
+        {
+            return data_->blockedCount;
+        }
+
+        /// Whether point p lies in a blocked cell (a point on the edge between two cells counts in the upper or
+        /// right one). False off the grid and for NaN.
+        bool blockedAt(const Point2 &p) const;
+
+        /// Whether the closed rectangle `box` touches or overlaps a blocked cell's closed square: exact, by the
+        /// x-interval the rectangle covers in each row of cells it spans and the blocked cells counted per row
+        /// (one subtraction per row). `box` must be finite.
+        bool touchesBlocked(const OrientedBox &box) const;
+
+        /// The Euclidean distance (m) from each cell's centre to the centre of the nearest blocked cell, row-major
+        /// like the cells (0 in a blocked cell, +infinity everywhere when no cell is blocked): an exact distance
+        /// transform, linear in the cells. The distance from a point to the blocked squares lies between this
+        /// value at the point's cell less r / sqrt(2) less the point's offset from the centre, and this value
+        /// plus the offset.
+        std::vector<float> blockedCentreDistances() const;
+
+    private:
+        struct Data
+        {
+            std::vector<CellState> states;
+            /// Per row, width + 1 running counts of blocked cells: blocked cells of columns [a, b] of row j are
+            /// runs[j * (width + 1) + b + 1] - runs[j * (width + 1) + a].
+            std::vector<std::uint32_t> runs;
+            std::size_t blockedCount = 0;
+        };
+
+        std::size_t index(int i, int j) const
+        {
+            return static_cast<std::size_t>(j) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(i);
+        }
+        bool isBlocked(CellState s) const
+        {
+            return s == CellState::Occupied || (s == CellState::Unknown && !unknownIsFree_);
+        }
+        bool anyBlockedInRow(int j, int i0, int i1) const;
+
+        int width_, height_;
+        double resolution_;
+        Point2 origin_;
+        bool unknownIsFree_;
+        std::shared_ptr<const Data> data_;
+    };
+}  // namespace ompl_dirt
