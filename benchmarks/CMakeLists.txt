@@ -3,6 +3,8 @@ find_package(benchmark REQUIRED)
 add_executable(ompl_dirt_microbenchmarks MicroBenchmarks.cpp)
 target_link_libraries(ompl_dirt_microbenchmarks PRIVATE ompl_dirt benchmark::benchmark)
 target_compile_options(ompl_dirt_microbenchmarks PRIVATE -Wall -Wextra)
+# The validity-check kernels also run on the shipped depot map.
+target_compile_definitions(ompl_dirt_microbenchmarks PRIVATE OMPL_DIRT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # DIRT against OMPL's SST and RRT with ompl::tools::Benchmark; its logs load into ompl_benchmark_statistics. The
 # experiments are the library ompl_dirt_benchmarking (experiment/); the tool is its command line.

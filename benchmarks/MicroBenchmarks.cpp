@@ -1,5 +1,5 @@
 // Kernels of the planning loop on the treaded vehicle: one propagation step, one 27-step maneuver,
-// one validity check (FCL alone and with the distance-grid pre-check).
+// one validity check (FCL alone and with the distance-grid pre-check; on the box worlds and on the depot map).
 // Run: build/benchmarks/ompl_dirt_microbenchmarks [--benchmark_min_time=0.2]
 #include "ompl_dirt/learning/LocalMaps.h"
 #include "ompl_dirt/learning/ManeuverNetwork.h"
@@ -29,14 +29,22 @@ namespace
                 return defaultWorld("Greedy");
             case 1:
                 return defaultWorld("Explore");
-            default:
+            case 2:
                 return generateRandomWorld(7, 0);
+            default:
+            {
+                // The shipped map, from its west aisle to its east end (the same as the unit tests').
+                World depot = loadWorld(std::string(OMPL_DIRT_SOURCE_DIR) + "/maps/depot.yaml");
+                setStart(depot, 2.5, 7.5, 0.0);
+                setGoal(depot, {27.5, 7.5}, 0.5);
+                return depot;
+            }
         }
     }
 
     const char *worldLabel(int index)
     {
-        return index == 0 ? "Greedy" : index == 1 ? "Explore" : "Random(7,0)";
+        return index == 0 ? "Greedy" : index == 1 ? "Explore" : index == 2 ? "Random(7,0)" : "depot map";
     }
 
     /// A problem, a random control and a start state moving at a typical speed.
@@ -128,8 +136,9 @@ namespace
             bm.counters["grid_decided"] = static_cast<double>(c.gridFree + c.gridCollision) / c.calls;
         }
     }
-    BENCHMARK_TEMPLATE(BM_ValidityCheck, false)->Name("BM_ValidityCheck_FclOnly")->DenseRange(0, 2);
-    BENCHMARK_TEMPLATE(BM_ValidityCheck, true)->Name("BM_ValidityCheck_GridThenFcl")->DenseRange(0, 2);
+    // range(0) = 3 is the depot map: "FclOnly" is then the exact rectangle-versus-cells test alone.
+    BENCHMARK_TEMPLATE(BM_ValidityCheck, false)->Name("BM_ValidityCheck_FclOnly")->DenseRange(0, 3);
+    BENCHMARK_TEMPLATE(BM_ValidityCheck, true)->Name("BM_ValidityCheck_GridThenFcl")->DenseRange(0, 3);
     /// One curated set (M = 1000, N = 4) from random valid states of a world; range(0) picks the world,
     /// range(1) = 1 for exact step-by-step rollouts. Reports the per-phase breakdown as counters (us per set).
     void BM_CuratedSet(benchmark::State &bm)

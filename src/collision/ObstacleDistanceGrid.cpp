@@ -18,6 +18,37 @@ namespace ompl_dirt
             return std::ceil(extent / resolution) + 1;
         }
 
+        /// The index of the grid point nearest to v, clamped to [0, count - 1] in double (NaN gives 0); a product by
+        /// 1 / spacing and a truncation, no libm call. Which point it picks does not matter for the verdicts, which
+        /// add the offset to it.
+        int nearestIndex(double v, double origin, double perPoint, int count)
+        {
+            const double index = (v - origin) * perPoint + 0.5;
+            if (!(index >= 1.0))
+                return 0;
+            return static_cast<int>(std::min(index, static_cast<double>(count - 1)));
+        }
+
+        /// Where the points lie: on the corners of `resolution` cells from the world's lower-left corner, or, in a
+        /// world with an occupancy grid, on the centres of its cells.
+        struct Layout
+        {
+            double x0, y0, resolution, nx, ny;
+
+            static Layout of(const World &world, double resolution)
+            {
+                if (world.grid)
+                {
+                    const OccupancyGrid &grid = *world.grid;
+                    const double r = grid.resolution();
+                    return {grid.origin().x + 0.5 * r, grid.origin().y + 0.5 * r, r, double(grid.width()),
+                            double(grid.height())};
+                }
+                return {world.xMin, world.yMin, resolution, pointsAlong(world.width(), resolution),
+                        pointsAlong(world.height(), resolution)};
+            }
+        };
+
         /// Grid points from `low` to `high` (m), clipped to the `count` points from `origin`, as the constructor
         /// loops over them.
         double pointsBetween(double low, double high, double origin, double resolution, int count)
@@ -30,47 +61,62 @@ namespace ompl_dirt
     ObstacleDistanceGrid::Cost ObstacleDistanceGrid::construction(const World &world, double resolution, double cap)
     {
         Cost cost;
-        const double nx = pointsAlong(world.width(), resolution), ny = pointsAlong(world.height(), resolution);
-        cost.cells = nx * ny;
+        const Layout layout = Layout::of(world, resolution);
+        cost.cells = layout.nx * layout.ny;
         // NaN (an empty or non-finite world) is not affordable either.
         if (!(cost.cells <= kMaxCells))
         {
             cost.cells = std::numeric_limits<double>::infinity();
             return cost;
         }
+        const double r = layout.resolution;
         for (const OrientedBox &box : world.obstacles)
         {
             const AxisAlignedBounds b = box.boundingBox();
             cost.obstacleCellVisits +=
-                pointsBetween(b.xMin - cap, b.xMax + cap + resolution, world.xMin, resolution, static_cast<int>(nx)) *
-                pointsBetween(b.yMin - cap, b.yMax + cap + resolution, world.yMin, resolution, static_cast<int>(ny));
+                pointsBetween(b.xMin - cap, b.xMax + cap + r, layout.x0, r, static_cast<int>(layout.nx)) *
+                pointsBetween(b.yMin - cap, b.yMax + cap + r, layout.y0, r, static_cast<int>(layout.ny));
         }
+        if (world.grid)
+            cost.obstacleCellVisits += cost.cells;  // the distance transform, a few passes over the cells
         return cost;
     }
 
-    ObstacleDistanceGrid::ObstacleDistanceGrid(const World &world, double resolution, double cap)
-      : xMin_(world.xMin), yMin_(world.yMin), resolution_(resolution), cap_(cap)
+    ObstacleDistanceGrid::ObstacleDistanceGrid(const World &world, double resolution, double cap) : cap_(cap)
     {
         if (!(resolution > 0) || !(cap > 0))
             throw std::invalid_argument("ObstacleDistanceGrid: resolution and cap must be positive");
         if (!construction(world, resolution, cap).affordable())
             throw std::invalid_argument("ObstacleDistanceGrid: the grid of this world would be too large");
-        nx_ = static_cast<int>(pointsAlong(world.width(), resolution));
-        ny_ = static_cast<int>(pointsAlong(world.height(), resolution));
+        const Layout layout = Layout::of(world, resolution);
+        xMin_ = layout.x0;
+        yMin_ = layout.y0;
+        resolution_ = layout.resolution;
+        perPoint_ = 1.0 / resolution_;
+        nx_ = static_cast<int>(layout.nx);
+        ny_ = static_cast<int>(layout.ny);
         distances_.assign(static_cast<std::size_t>(nx_) * ny_, static_cast<float>(cap));
+        if (world.grid)
+        {
+            // The points are the cell centres, so the transform's values are the distances at the points.
+            slack_ = resolution_ * std::sqrt(0.5);
+            const std::vector<float> centres = world.grid->blockedCentreDistances();
+            for (std::size_t c = 0; c < distances_.size(); ++c)
+                distances_[c] = static_cast<float>(std::clamp(centres[c] - slack_, 0.0, cap));
+        }
         for (const OrientedBox &box : world.obstacles)
         {
             // Grid points lie on cell corners here, so the upper indices round up.
             const AxisAlignedBounds b = box.boundingBox();
-            const int i0 = clampedCellIndex(b.xMin - cap, xMin_, resolution, nx_);
-            const int i1 = clampedCellIndex(b.xMax + cap + resolution, xMin_, resolution, nx_);
-            const int j0 = clampedCellIndex(b.yMin - cap, yMin_, resolution, ny_);
-            const int j1 = clampedCellIndex(b.yMax + cap + resolution, yMin_, resolution, ny_);
+            const int i0 = clampedCellIndex(b.xMin - cap, xMin_, resolution_, nx_);
+            const int i1 = clampedCellIndex(b.xMax + cap + resolution_, xMin_, resolution_, nx_);
+            const int j0 = clampedCellIndex(b.yMin - cap, yMin_, resolution_, ny_);
+            const int j1 = clampedCellIndex(b.yMax + cap + resolution_, yMin_, resolution_, ny_);
             for (int j = j0; j <= j1; ++j)
                 for (int i = i0; i <= i1; ++i)
                 {
                     float &cell = distances_[static_cast<std::size_t>(j) * nx_ + i];
-                    const double d = box.distanceTo({xMin_ + i * resolution, yMin_ + j * resolution});
+                    const double d = box.distanceTo({xMin_ + i * resolution_, yMin_ + j * resolution_});
                     cell = std::min(cell, static_cast<float>(std::min(d, cap)));
                 }
         }
@@ -78,22 +124,22 @@ namespace ompl_dirt
 
     double ObstacleDistanceGrid::distanceNear(double x, double y) const
     {
-        const int i = std::clamp(static_cast<int>(std::lround((x - xMin_) / resolution_)), 0, nx_ - 1);
-        const int j = std::clamp(static_cast<int>(std::lround((y - yMin_) / resolution_)), 0, ny_ - 1);
+        const int i = nearestIndex(x, xMin_, perPoint_, nx_), j = nearestIndex(y, yMin_, perPoint_, ny_);
         return distances_[static_cast<std::size_t>(j) * nx_ + i];
     }
 
     ObstacleDistanceGrid::Verdict ObstacleDistanceGrid::classify(double x, double y, double innerRadius,
                                                                  double outerRadius) const
     {
-        const int i = std::clamp(static_cast<int>(std::lround((x - xMin_) / resolution_)), 0, nx_ - 1);
-        const int j = std::clamp(static_cast<int>(std::lround((y - yMin_) / resolution_)), 0, ny_ - 1);
+        const int i = nearestIndex(x, xMin_, perPoint_, nx_), j = nearestIndex(y, yMin_, perPoint_, ny_);
         const double d = distances_[static_cast<std::size_t>(j) * nx_ + i];
-        const double offset = std::hypot(x - (xMin_ + i * resolution_), y - (yMin_ + j * resolution_));
+        // sqrt, not hypot: the offsets are far from overflow, and hypot's care costs more than the rest of a check.
+        const double dx = x - (xMin_ + i * resolution_), dy = y - (yMin_ + j * resolution_);
+        const double offset = std::sqrt(dx * dx + dy * dy);
         // A value at the cap only bounds the distance from below.
         if (d - offset > outerRadius + kMargin)
             return Verdict::Free;
-        if (d < cap_ && d + offset < innerRadius - kMargin)
+        if (d < cap_ && d + slack_ + offset < innerRadius - kMargin)
             return Verdict::Collision;
         return Verdict::Unknown;
     }

@@ -10,42 +10,64 @@ namespace ompl_dirt
 {
     namespace
     {
-        /// The x-interval [low, high] that the convex polygon `corners` covers within the horizontal strip
-        /// y0 <= y <= y1; false when it does not reach the strip. The extremes lie on the parts of the edges
-        /// inside the strip, so the edges clipped to it give them.
-        bool stripInterval(const std::array<Point2, 4> &corners, double y0, double y1, double &low, double &high)
+        /// One side of a rectangle from its lowest corner through a middle corner to its highest: x as a function of
+        /// y, convex on the left side and concave on the right, so that its extreme over an interval of y lies at an
+        /// end of the interval or at the middle corner. Where a piece is horizontal (an axis-aligned rectangle), x
+        /// is that piece's outer end.
+        class RectangleSide
         {
-            low = std::numeric_limits<double>::infinity();
-            high = -low;
-            for (std::size_t k = 0; k < corners.size(); ++k)
+        public:
+            RectangleSide(const Point2 &low, const Point2 &middle, const Point2 &high, bool left)
+              : low_(low), middle_(middle), high_(high), left_(left)
             {
-                const Point2 &p = corners[k], &q = corners[(k + 1) % corners.size()];
-                if (std::max(p.y, q.y) < y0 || std::min(p.y, q.y) > y1)
-                    continue;
-                double tLow = 0.0, tHigh = 1.0;
-                if (p.y != q.y)
-                {
-                    const double ta = (y0 - p.y) / (q.y - p.y), tb = (y1 - p.y) / (q.y - p.y);
-                    tLow = std::max(0.0, std::min(ta, tb));
-                    tHigh = std::min(1.0, std::max(ta, tb));
-                }
-                for (const double t : {tLow, tHigh})
-                {
-                    const double x = p.x + t * (q.x - p.x);
-                    low = std::min(low, x);
-                    high = std::max(high, x);
-                }
+                lowerSlope_ = middle.y > low.y ? (middle.x - low.x) / (middle.y - low.y) : 0.0;
+                upperSlope_ = high.y > middle.y ? (high.x - middle.x) / (high.y - middle.y) : 0.0;
             }
-            return low <= high;
+
+            /// x at y, for y from the lowest corner's to the highest corner's.
+            double xAt(double y) const
+            {
+                if (y <= middle_.y)
+                    return middle_.y > low_.y ? low_.x + (y - low_.y) * lowerSlope_ : outer(low_.x, middle_.x);
+                return high_.y > middle_.y ? middle_.x + (y - middle_.y) * upperSlope_ : outer(middle_.x, high_.x);
+            }
+            const Point2 &middle() const
+            {
+                return middle_;
+            }
+
+        private:
+            double outer(double a, double b) const
+            {
+                return left_ ? std::min(a, b) : std::max(a, b);
+            }
+
+            Point2 low_, middle_, high_;
+            bool left_;
+            double lowerSlope_, upperSlope_;
+        };
+
+        /// floor and ceil of a v within [-2^30, 2^30], by truncation: without SSE4.1 std::floor is a long sequence.
+        int floorToInt(double v)
+        {
+            const int t = static_cast<int>(v);
+            return t - (t > v ? 1 : 0);
+        }
+        int ceilToInt(double v)
+        {
+            const int t = static_cast<int>(v);
+            return t + (t < v ? 1 : 0);
         }
 
         /// The cells along one axis whose closed intervals [origin + k cell, origin + (k + 1) cell] meet
-        /// [low, high], clipped to [0, count - 1] in double so that no conversion overflows; empty when first > last.
-        void cellsMeeting(double low, double high, double origin, double cell, int count, int &first, int &last)
+        /// [low, high] (finite), clipped to [0, count - 1]; empty when first > last. `perCell` is 1 / cell: a
+        /// product instead of a quotient, which may put a bound lying exactly on a cell's edge (to the last bit) one
+        /// cell further.
+        inline void cellsMeeting(double low, double high, double origin, double perCell, int count, int &first, int &last)
         {
-            const double a = std::ceil((low - origin) / cell) - 1.0, b = std::floor((high - origin) / cell);
-            first = static_cast<int>(std::clamp(a, 0.0, static_cast<double>(count)));
-            last = static_cast<int>(std::clamp(b, -1.0, static_cast<double>(count - 1)));
+            const double limit = count + 1.0;
+            first = std::max(0, ceilToInt(std::clamp((low - origin) * perCell, -1.0, limit)) - 1);
+            last = std::min(count - 1, floorToInt(std::clamp((high - origin) * perCell, -1.0, limit)));
         }
 
         /// Felzenszwalb and Huttenlocher's squared distance transform of the `n` samples f[0], f[stride], ...
@@ -111,15 +133,16 @@ namespace ompl_dirt
                                             "(unknown)");
         auto data = std::make_shared<Data>();
         data->states = std::move(cells);
-        const std::size_t rowLength = static_cast<std::size_t>(width) + 1;
-        data->runs.assign(rowLength * static_cast<std::size_t>(height), 0);
+        data->wordsPerRow = (static_cast<std::size_t>(width) + 63) / 64;
+        data->blockedBits.assign(data->wordsPerRow * static_cast<std::size_t>(height), 0);
         for (int j = 0; j < height; ++j)
-        {
-            std::uint32_t *run = &data->runs[static_cast<std::size_t>(j) * rowLength];
             for (int i = 0; i < width; ++i)
-                run[i + 1] = run[i] + (isBlocked(data->states[index(i, j)]) ? 1u : 0u);
-            data->blockedCount += run[width];
-        }
+                if (isBlocked(data->states[index(i, j)]))
+                {
+                    data->blockedBits[static_cast<std::size_t>(j) * data->wordsPerRow + (i >> 6)] |=
+                        std::uint64_t{1} << (i & 63);
+                    ++data->blockedCount;
+                }
         data_ = std::move(data);
     }
 
@@ -130,8 +153,18 @@ namespace ompl_dirt
 
     bool OccupancyGrid::anyBlockedInRow(int j, int i0, int i1) const
     {
-        const std::uint32_t *run = &data_->runs[static_cast<std::size_t>(j) * (static_cast<std::size_t>(width_) + 1)];
-        return run[i1 + 1] != run[i0];
+        const std::uint64_t *row = &data_->blockedBits[static_cast<std::size_t>(j) * data_->wordsPerRow];
+        const int w0 = i0 >> 6, w1 = i1 >> 6;
+        const std::uint64_t fromI0 = ~std::uint64_t{0} << (i0 & 63);
+        const std::uint64_t toI1 = ~std::uint64_t{0} >> (63 - (i1 & 63));
+        if (w0 == w1)
+            return (row[w0] & fromI0 & toI1) != 0;
+        if ((row[w0] & fromI0) != 0 || (row[w1] & toI1) != 0)
+            return true;
+        for (int w = w0 + 1; w < w1; ++w)
+            if (row[w] != 0)
+                return true;
+        return false;
     }
 
     bool OccupancyGrid::blockedAt(const Point2 &p) const
@@ -144,20 +177,42 @@ namespace ompl_dirt
 
     bool OccupancyGrid::touchesBlocked(const OrientedBox &box) const
     {
-        const std::array<Point2, 4> corners = box.corners();
-        const AxisAlignedBounds b = box.boundingBox();
+        // The corners go round the rectangle, so the lowest and the highest are opposite, and the other two lie on
+        // either side between them.
+        const std::array<Point2, 4> c = box.corners();
+        std::size_t lowest = 0;
+        for (std::size_t k = 1; k < c.size(); ++k)
+            if (c[k].y < c[lowest].y)
+                lowest = k;
+        const Point2 &bottom = c[lowest], &top = c[(lowest + 2) % 4];
+        const Point2 &one = c[(lowest + 1) % 4], &other = c[(lowest + 3) % 4];
+        const bool oneIsLeft = one.x < other.x;
+        const RectangleSide left(bottom, oneIsLeft ? one : other, top, true);
+        const RectangleSide right(bottom, oneIsLeft ? other : one, top, false);
+
+        const double perCell = 1.0 / resolution_;
         int j0, j1;
-        cellsMeeting(b.yMin, b.yMax, origin_.y, resolution_, height_, j0, j1);
+        cellsMeeting(bottom.y, top.y, origin_.y, perCell, height_, j0, j1);
+        // Each row's x-interval: the sides at the row's lower and upper edges (the upper one is the next row's
+        // lower one) and a middle corner within the row.
+        double yLow = std::max(origin_.y + j0 * resolution_, bottom.y);
+        double leftAtLow = left.xAt(yLow), rightAtLow = right.xAt(yLow);
         for (int j = j0; j <= j1; ++j)
         {
-            const double y0 = origin_.y + j * resolution_;
-            double low, high;
-            if (!stripInterval(corners, y0, y0 + resolution_, low, high))
-                continue;
+            const double yHigh = std::min(origin_.y + (j + 1) * resolution_, top.y);
+            const double leftAtHigh = left.xAt(yHigh), rightAtHigh = right.xAt(yHigh);
+            double low = std::min(leftAtLow, leftAtHigh), high = std::max(rightAtLow, rightAtHigh);
+            if (left.middle().y >= yLow && left.middle().y <= yHigh)
+                low = std::min(low, left.middle().x);
+            if (right.middle().y >= yLow && right.middle().y <= yHigh)
+                high = std::max(high, right.middle().x);
             int i0, i1;
-            cellsMeeting(low, high, origin_.x, resolution_, width_, i0, i1);
+            cellsMeeting(low, high, origin_.x, perCell, width_, i0, i1);
             if (i0 <= i1 && anyBlockedInRow(j, i0, i1))
                 return true;
+            yLow = yHigh;
+            leftAtLow = leftAtHigh;
+            rightAtLow = rightAtHigh;
         }
         return false;
     }

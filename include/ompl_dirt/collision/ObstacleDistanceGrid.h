@@ -12,6 +12,11 @@ namespace ompl_dirt
     /// It answers "is a body that contains a disc of radius r_in and fits in a disc of radius r_out,
     /// centred at p, certainly free or certainly in collision?" using the 1-Lipschitz bound
     /// |d(p) - d(c)| <= |p - c| for the nearest grid point c.
+    ///
+    /// In a world with an occupancy grid the points are the map's cell centres, spaced by the map's resolution
+    /// (the `resolution` argument is not used), and the blocked cells count as obstacles: their distance comes from
+    /// the grid's distance transform between cell centres, which bounds the distance to the blocked squares within
+    /// r / sqrt(2) (slack()). The stored value is the lower bound, and slack() is added for the upper one.
     class ObstacleDistanceGrid
     {
     public:
@@ -55,9 +60,15 @@ namespace ompl_dirt
         {
             return resolution_;
         }
+        /// How far the true distance may exceed the stored one (m): 0 for boxes alone, half a cell's diagonal with
+        /// a grid.
+        double slack() const
+        {
+            return slack_;
+        }
 
     private:
-        double xMin_, yMin_, resolution_, cap_;
+        double xMin_, yMin_, resolution_, perPoint_, cap_, slack_ = 0.0;
         int nx_, ny_;
         std::vector<float> distances_;
     };

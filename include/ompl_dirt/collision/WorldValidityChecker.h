@@ -19,7 +19,8 @@ namespace ompl_dirt
         double gridResolution = 0.1;  ///< spacing of the distance grid (m)
     };
 
-    /// Counts of how each isValid() call was decided, for benchmarks.
+    /// Counts of how each isValid() call was decided, for benchmarks. fclCalls counts the exact tests: FCL on the
+    /// boxes and OccupancyGrid::touchesBlocked() on a map.
     struct ValidityCheckCounters
     {
         unsigned long long calls = 0, outOfBounds = 0, gridFree = 0, gridCollision = 0, fclCalls = 0;
@@ -45,8 +46,9 @@ namespace ompl_dirt
     };
 
     /// A state of the treaded vehicle is valid when its numbers are finite, (x, y) lies within the world's
-    /// bounds and the body does not touch an obstacle. The grid pre-check only ever answers where FCL would
-    /// give the same answer (tests compare them on random states). Thread-safe: planners in several threads may
+    /// bounds and the body does not touch an obstacle: a box (FCL decides) or a blocked cell of the world's
+    /// occupancy grid (OccupancyGrid::touchesBlocked(), exact). The distance-grid pre-check only ever answers where
+    /// the exact tests would give the same answer (tests compare them on random states). Thread-safe: planners in several threads may
     /// share one checker (the counters are then approximate, see RelaxedCounter).
     class WorldValidityChecker : public ompl::base::StateValidityChecker
     {
@@ -58,7 +60,8 @@ namespace ompl_dirt
 
         /// The same decision on a raw pose, without an OMPL state.
         bool isPoseValid(double x, double y, double theta) const;
-        /// The FCL answer alone (bounds included), for tests and benchmarks.
+        /// The exact answer alone (bounds included; FCL on the boxes and the grid's exact test, no distance grid), for
+        /// tests and benchmarks.
         bool isPoseValidFclOnly(double x, double y, double theta) const;
 
         /// A snapshot of the counters.
@@ -75,10 +78,23 @@ namespace ompl_dirt
 
     private:
         bool inBounds(double x, double y) const;
+        bool bodyCollides(double x, double y, double theta) const;
+        /// The distance grid's verdict on the body at (x, y, theta): first by the discs around and inside the
+        /// body's centre; where they cannot tell, by kCoveringDiscs discs that cover equal pieces of the body along
+        /// its long axis (free when all are clear) and the two inscribed discs at the ends of that axis (in
+        /// collision when one is hit).
+        ObstacleDistanceGrid::Verdict screen(double x, double y, double theta) const;
 
         World world_;
         Footprint footprint_;
         double innerRadius_, outerRadius_;
+        /// Along the body's long axis (the heading when length >= width): the centres of the covering discs lie
+        /// coverOffsets_ from the body's centre and have the radius coverRadius_; the inscribed discs of
+        /// innerRadius_ lie +-innerOffset_ from it.
+        static constexpr int kCoveringDiscs = 4;
+        double coverOffsets_[kCoveringDiscs];
+        double coverRadius_, innerOffset_;
+        double axisTurn_;  ///< angle from the heading to the long axis (0 or pi / 2)
         FclWorldCollision fcl_;
         std::optional<ObstacleDistanceGrid> grid_;
         struct Counters

@@ -91,8 +91,8 @@ namespace ompl_dirt
         bool blockedAt(const Point2 &p) const;
 
         /// Whether the closed rectangle `box` touches or overlaps a blocked cell's closed square: exact, by the
-        /// x-interval the rectangle covers in each row of cells it spans and the blocked cells counted per row
-        /// (one subtraction per row). `box` must be finite.
+        /// x-interval the rectangle covers in each row of cells it spans, looked up in a bit per cell (a 600 x 300
+        /// map's bits take 24 kB, so they stay in cache). `box` must be finite.
         bool touchesBlocked(const OrientedBox &box) const;
 
         /// The Euclidean distance (m) from each cell's centre to the centre of the nearest blocked cell, row-major
@@ -106,9 +106,9 @@ namespace ompl_dirt
         struct Data
         {
             std::vector<CellState> states;
-            /// Per row, width + 1 running counts of blocked cells: blocked cells of columns [a, b] of row j are
-            /// runs[j * (width + 1) + b + 1] - runs[j * (width + 1) + a].
-            std::vector<std::uint32_t> runs;
+            /// A bit per cell, set when blocked: row j's columns from bit 0 of word j * wordsPerRow on.
+            std::vector<std::uint64_t> blockedBits;
+            std::size_t wordsPerRow = 0;
             std::size_t blockedCount = 0;
         };
 
