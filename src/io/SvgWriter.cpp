@@ -5,8 +5,12 @@
 #include <ompl/base/ScopedState.h>
 #include <ompl/control/PlannerData.h>
 
+#include <png.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <fstream>
 #include <iomanip>
 #include <locale>
@@ -29,6 +33,9 @@ namespace ompl_dirt
 
         // Colours.
         constexpr const char *kObstacleFill = "#5a5a5a";
+        constexpr std::uint8_t kBlockedGrey = 0x5a;  ///< a blocked map cell, as kObstacleFill
+        constexpr std::uint8_t kUnknownGrey = 0xc8;  ///< an unknown map cell that is free
+        constexpr const char *kUnknownFill = "#c8c8c8";
         constexpr const char *kGoalColour = "#2ca02c";
         constexpr const char *kStartColour = "#ff7f0e";
         constexpr const char *kTreeColour = "#5b8cc0";
@@ -106,6 +113,71 @@ namespace ompl_dirt
             os << "<polygon points=\"";
             writePoints(os, points, 0.0);
             os << "\"/>\n";
+        }
+
+        std::string base64(const std::vector<std::uint8_t> &bytes)
+        {
+            static const char *const digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+            std::string out;
+            out.reserve((bytes.size() + 2) / 3 * 4);
+            for (std::size_t k = 0; k < bytes.size(); k += 3)
+            {
+                const std::size_t left = bytes.size() - k;
+                const unsigned chunk = (bytes[k] << 16u) | (left > 1 ? bytes[k + 1] << 8u : 0u) |
+                                       (left > 2 ? bytes[k + 2] : 0u);
+                out += digits[(chunk >> 18) & 63];
+                out += digits[(chunk >> 12) & 63];
+                out += left > 1 ? digits[(chunk >> 6) & 63] : '=';
+                out += left > 2 ? digits[chunk & 63] : '=';
+            }
+            return out;
+        }
+
+        /// The map as a grey + alpha PNG, one pixel a cell: blocked cells dark, unknown free cells light, free cells
+        /// transparent. Its rows go from the map's lowest row, since the picture's world group flips y. Empty when
+        /// libpng fails.
+        std::vector<std::uint8_t> mapPng(const OccupancyGrid &grid)
+        {
+            std::vector<std::uint8_t> pixels(2 * static_cast<std::size_t>(grid.width()) * grid.height(), 0);
+            for (int j = 0; j < grid.height(); ++j)
+                for (int i = 0; i < grid.width(); ++i)
+                {
+                    std::uint8_t *pixel = &pixels[2 * (static_cast<std::size_t>(j) * grid.width() + i)];
+                    if (grid.blocked(i, j))
+                        pixel[0] = kBlockedGrey;
+                    else if (grid.state(i, j) == CellState::Unknown)
+                        pixel[0] = kUnknownGrey;
+                    else
+                        continue;
+                    pixel[1] = 255;
+                }
+            png_image image;
+            std::memset(&image, 0, sizeof image);
+            image.version = PNG_IMAGE_VERSION;
+            image.width = static_cast<png_uint_32>(grid.width());
+            image.height = static_cast<png_uint_32>(grid.height());
+            image.format = PNG_FORMAT_GA;
+            png_alloc_size_t size = 0;
+            if (!png_image_write_get_memory_size(image, size, 0, pixels.data(), 0, nullptr))
+                return {};
+            std::vector<std::uint8_t> png(size);
+            if (!png_image_write_to_memory(&image, png.data(), &size, 0, pixels.data(), 0, nullptr))
+                return {};
+            png.resize(size);
+            return png;
+        }
+
+        /// The occupancy grid as one embedded image over its extent (m), drawn without smoothing.
+        void writeMapImage(std::ostream &os, const OccupancyGrid &grid)
+        {
+            const std::vector<std::uint8_t> png = mapPng(grid);
+            if (png.empty())
+                return;
+            const AxisAlignedBounds extent = grid.extent();
+            os << "<image id=\"map\" x=\"" << extent.xMin << "\" y=\"" << extent.yMin << "\" width=\""
+               << extent.xMax - extent.xMin << "\" height=\"" << extent.yMax - extent.yMin
+               << "\" preserveAspectRatio=\"none\" style=\"image-rendering:pixelated\" "
+               << "xlink:href=\"data:image/png;base64," << base64(png) << "\"/>\n";
         }
 
         /// A legend entry: a swatch and a label, and the width both take.
@@ -296,6 +368,8 @@ namespace ompl_dirt
                 label += ", " + std::to_string(treeEdgesDrawn_) + " drawn";
             legend.push_back({LegendItem::Swatch::Line, kTreeColour, label + ")"});
         }
+        if (world_.grid && world_.grid->unknownIsFree() && world_.grid->count(CellState::Unknown) > 0)
+            legend.push_back({LegendItem::Swatch::Box, kUnknownFill, "unknown (free)"});
         if (!inactiveEdges_.empty() || !inactiveVertices_.empty())
             legend.push_back({LegendItem::Swatch::Line, kInactiveColour, "inactive"});
         if (!paths_.empty())
@@ -318,7 +392,9 @@ namespace ompl_dirt
 
         std::ostringstream os = documentStream(decimals);
         os << "<?xml version=\"1.0\" encoding=\"UTF-8\" standalone=\"no\"?>\n";
-        os << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" << px(canvasWidth)
+        // SVG 1.1 names an image's data by xlink:href.
+        const char *xlink = world_.grid ? " xmlns:xlink=\"http://www.w3.org/1999/xlink\"" : "";
+        os << "<svg xmlns=\"http://www.w3.org/2000/svg\"" << xlink << " version=\"1.1\" width=\"" << px(canvasWidth)
            << "\" height=\"" << px(canvasHeight) << "\" viewBox=\"0 0 " << px(canvasWidth) << ' '
            << px(canvasHeight) << "\">\n";
         os << "<title>" << escapeXml(title_) << "</title>\n";
@@ -334,6 +410,9 @@ namespace ompl_dirt
         os << "<rect id=\"bounds\" x=\"" << world_.xMin << "\" y=\"" << world_.yMin << "\" width=\"" << worldWidth
            << "\" height=\"" << worldHeight << "\" fill=\"#fbfbfb\" stroke=\"black\" stroke-width=\""
            << 1.5 * pixel << "\"/>\n";
+
+        if (world_.grid)
+            writeMapImage(os, *world_.grid);
 
         const auto writePolylines = [&](const char *id, const std::vector<Polyline> &lines, const char *colour,
                                         double widthPx, double opacity) {

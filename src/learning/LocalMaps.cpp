@@ -73,6 +73,12 @@ namespace ompl_dirt
                                     [this](int i, int j) {
                                         raster_[static_cast<std::size_t>(j) * rasterWidth_ + i] = 1;
                                     });
+        if (world_.grid)
+            for (int j = 0; j < rasterHeight_; ++j)
+                for (int i = 0; i < rasterWidth_; ++i)
+                    if (world_.grid->blockedAt({world_.xMin + (i + 0.5) * rasterResolution_,
+                                                world_.yMin + (j + 0.5) * rasterResolution_}))
+                        raster_[static_cast<std::size_t>(j) * rasterWidth_ + i] = 1;
     }
 
     bool LocalMapExtractor::occupiedAt(double x, double y) const

@@ -53,6 +53,8 @@ namespace ompl_dirt
                             blocked_[index(i, j)] = 1;
                     }
                 for (const OrientedBox &box : world.obstacles) block(box, margin);
+                if (world.grid)
+                    blockNearCells(*world.grid, margin);
             }
 
             int nx() const
@@ -99,6 +101,51 @@ namespace ompl_dirt
                         if (box.distanceTo(centre(i, j)) < margin) blocked_[index(i, j)] = 1;
             }
 
+            /// Blocks the cells nearer than `margin` to a blocked map cell's square: by the map's distance transform,
+            /// which gives the distance to the nearest blocked centre within half a map cell's diagonal, and the exact
+            /// distance to the squares where that does not decide.
+            void blockNearCells(const OccupancyGrid &map, double margin)
+            {
+                const std::vector<float> centres = map.blockedCentreDistances();
+                const double r = map.resolution(), halfDiagonal = r * std::sqrt(0.5);
+                const double reach = margin + 2 * halfDiagonal;
+                for (int j = 0; j < ny_; ++j)
+                    for (int i = 0; i < nx_; ++i)
+                    {
+                        const Point2 c = centre(i, j);
+                        const int mi = clampedCellIndex(c.x, map.origin().x, r, map.width());
+                        const int mj = clampedCellIndex(c.y, map.origin().y, r, map.height());
+                        const Point2 m{map.origin().x + (mi + 0.5) * r, map.origin().y + (mj + 0.5) * r};
+                        // The distance to the nearest blocked square is at least this.
+                        const double low = centres[static_cast<std::size_t>(mj) * map.width() + mi] -
+                                           distance(c, m) - halfDiagonal;
+                        if (low >= margin)
+                            continue;
+                        if (nearBlockedSquare(map, c, margin, reach))
+                            blocked_[index(i, j)] = 1;
+                    }
+            }
+
+            static bool nearBlockedSquare(const OccupancyGrid &map, const Point2 &c, double margin, double reach)
+            {
+                const double r = map.resolution();
+                const int i0 = clampedCellIndex(c.x - reach, map.origin().x, r, map.width());
+                const int i1 = clampedCellIndex(c.x + reach, map.origin().x, r, map.width());
+                const int j0 = clampedCellIndex(c.y - reach, map.origin().y, r, map.height());
+                const int j1 = clampedCellIndex(c.y + reach, map.origin().y, r, map.height());
+                for (int j = j0; j <= j1; ++j)
+                    for (int i = i0; i <= i1; ++i)
+                    {
+                        if (!map.blocked(i, j))
+                            continue;
+                        const OrientedBox square{{map.origin().x + (i + 0.5) * r, map.origin().y + (j + 0.5) * r}, r,
+                                                 r, 0.0};
+                        if (square.distanceTo(c) < margin)
+                            return true;
+                    }
+                return false;
+            }
+
             double x0_, y0_, cell_;
             int nx_, ny_;
             std::vector<char> blocked_;
@@ -122,6 +169,8 @@ namespace ompl_dirt
     {
         if (!(resolution > 0) || !std::isfinite(resolution))
             throw std::invalid_argument("checkPassage: the resolution must be > 0");
+        if (!world.hasStart() || !world.hasGoal())
+            throw std::invalid_argument("checkPassage: world '" + world.name + "' has no start or no goal");
         PassageCheck check;
         check.resolution = resolution;
         check.margin = std::hypot(footprint.length / 2, footprint.width / 2) + resolution * std::sqrt(0.5);

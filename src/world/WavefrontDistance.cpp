@@ -23,6 +23,15 @@ namespace ompl_dirt
                 throw std::invalid_argument("wavefront: the resolution must be finite and >= 0");
             if (requested > 0.0)
                 return requested;
+            if (world.grid)
+            {
+                // The map's own cells, or a whole number of them a side when it has more than kMaxCells: from the
+                // map's corner, so that each cell's centre is a map cell's centre or a corner between map cells.
+                const double cells = static_cast<double>(world.width()) * world.height() /
+                                     (world.grid->resolution() * world.grid->resolution());
+                const double factor = std::ceil(std::sqrt(cells / static_cast<double>(WavefrontDistance::kMaxCells)));
+                return world.grid->resolution() * std::max(1.0, factor);
+            }
             // The finest cells that keep the grid within kMaxCells.
             const double area = std::max(world.width(), 0.0) * std::max(world.height(), 0.0);
             return std::max(WavefrontDistance::kFinestResolution,
@@ -48,6 +57,11 @@ namespace ompl_dirt
             forEachCellCentreInside(box, xMin_, yMin_, resolution_, nx_, ny_, [&](int i, int j) {
                 blocked[static_cast<std::size_t>(j) * nx_ + i] = 1;
             });
+        if (world.grid)
+            for (int j = 0; j < ny_; ++j)
+                for (int i = 0; i < nx_; ++i)
+                    if (world.grid->blockedAt({xMin_ + (i + 0.5) * resolution_, yMin_ + (j + 0.5) * resolution_}))
+                        blocked[static_cast<std::size_t>(j) * nx_ + i] = 1;
         blocked_ = static_cast<std::size_t>(std::count(blocked.begin(), blocked.end(), 1));
 
         // Seeds: the free cells whose centre is in the disc, and the cell holding the centre (a disc smaller than a

@@ -1,5 +1,8 @@
 // The treaded vehicle's admissible time bounds: the obstacle-aware wavefront distance, the acceleration-limited
-// time to cover a distance, and their admissibility along paths DIRT found on worlds they were not tuned for.
+// time to cover a distance, and their admissibility along paths DIRT found on worlds they were not tuned for (random box
+// worlds and occupancy-grid maps).
+
+#include "MapTestSupport.h"
 
 #include "ompl_dirt/problem/PlannerFactory.h"
 #include "ompl_dirt/problem/Seeding.h"
@@ -21,6 +24,7 @@
 namespace ob = ompl::base;
 namespace oc = ompl::control;
 using namespace ompl_dirt;
+using ompl_dirt::test::depotProblemWorld;
 
 namespace
 {
@@ -115,55 +119,102 @@ TEST(WavefrontDistance, RefusesBadTargetsAndResolutions)
     EXPECT_LE(coarse.cells(), WavefrontDistance::kMaxCells);
 }
 
+namespace
+{
+    /// Solves `world` with DIRT and the paper's heuristic (so the bounds under test do not shape the paths they are
+    /// checked on), then checks along the path found, at every state, that the cost-to-go bound is at most the time
+    /// left and the cost-to-come bound at most the time elapsed, for every combination of the options.
+    void expectAdmissibleAlongFoundPath(const World &world, const ProblemOptions &problemOptions, std::uint32_t seed)
+    {
+        ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+        TreadedVehicleProblem problem(world, problemOptions);
+        DirtProblemOptions paper;
+        paper.timeBounds = {false, false};
+        reseedOmpl(seed);
+        auto dirt = makeDirt(problem, {}, paper);
+        dirt->setMaxIterations(20000);
+        problem.setup().setPlanner(dirt);
+        problem.setup().setup();
+        problem.setup().solve(ob::plannerNonTerminatingCondition());
+        ASSERT_TRUE(problem.setup().haveExactSolutionPath()) << world.name;
+        oc::PathControl path = problem.setup().getSolutionPath();
+        ASSERT_TRUE(path.check());
+        path.interpolate();  // every propagation step
+        const double dt = problem.spaceInformation()->getPropagationStepSize();
+        const std::size_t n = path.getStateCount();
+        for (const TimeBoundOptions options : {TimeBoundOptions{false, false}, TimeBoundOptions{true, false},
+                                               TimeBoundOptions{false, true}, TimeBoundOptions{true, true}})
+        {
+            const TreadedTimeBounds bounds(problem, options);
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                const double elapsed = static_cast<double>(i) * dt, left = static_cast<double>(n - 1 - i) * dt;
+                ASSERT_LE(bounds.costToGo(path.getState(i)), left + 1e-9)
+                    << world.name << " state " << i << " wavefront " << options.wavefront << " acceleration "
+                    << options.acceleration;
+                ASSERT_LE(bounds.costToCome(path.getState(i), path.getState(0)), elapsed + 1e-9)
+                    << world.name << " state " << i << " wavefront " << options.wavefront << " acceleration "
+                    << options.acceleration;
+            }
+        }
+    }
+
+    /// The walled world as an occupancy grid of 0.1 m cells: a wall of blocked cells from the bottom to y = 7 m,
+    /// so that the way goes over its top.
+    World walledGridWorld()
+    {
+        const int width = 200, height = 100;
+        std::vector<std::uint8_t> cells(static_cast<std::size_t>(width) * height, 0);
+        for (int j = 0; j < 70; ++j)
+            for (int i = 98; i < 102; ++i)
+                cells[static_cast<std::size_t>(j) * width + i] = 1;
+        World world = gridWorld(cells, width, height, 0.1, {0.0, 0.0}, "walled_grid");
+        setStart(world, 2.0, 5.0, 0.0);
+        setGoal(world, {18.0, 5.0}, 0.5);
+        return world;
+    }
+}  // namespace
+
 class TimeBoundsAdmissibility : public ::testing::TestWithParam<int>
 {
 };
 
 TEST_P(TimeBoundsAdmissibility, NeverExceedTheRemainingOrElapsedTimeAlongFoundPaths)
 {
-    // Random worlds of the training family with a way through, solved by DIRT with the paper's heuristic (so the bounds under test do
-    // not shape the paths they are checked on): along every path found, at every state, the cost-to-go bound is at
-    // most the time left and the cost-to-come bound at most the time elapsed, for every combination of the options.
-    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    // Random worlds of the training family with a way through.
     RandomWorldOptions solvable;
     solvable.requirePassage = true;
     const World world = generateRandomWorld(77, static_cast<std::uint64_t>(GetParam()), solvable);
     ProblemOptions problemOptions;  // both integrators: odd worlds explicit Euler, even ones RK4
     if (GetParam() % 2 == 1)
         problemOptions.vehicle.integrator = Integrator::Euler;
-    TreadedVehicleProblem problem(world, problemOptions);
-    DirtProblemOptions paper;
-    paper.timeBounds = {false, false};
-    reseedOmpl(100 + static_cast<std::uint32_t>(GetParam()));
-    auto dirt = makeDirt(problem, {}, paper);
-    dirt->setMaxIterations(20000);
-    problem.setup().setPlanner(dirt);
-    problem.setup().setup();
-    problem.setup().solve(ob::plannerNonTerminatingCondition());
-    ASSERT_TRUE(problem.setup().haveExactSolutionPath()) << world.name;
-    oc::PathControl path = problem.setup().getSolutionPath();
-    ASSERT_TRUE(path.check());
-    path.interpolate();  // every propagation step
-    const double dt = problem.spaceInformation()->getPropagationStepSize();
-    const std::size_t n = path.getStateCount();
-    for (const TimeBoundOptions options : {TimeBoundOptions{false, false}, TimeBoundOptions{true, false},
-                                           TimeBoundOptions{false, true}, TimeBoundOptions{true, true}})
-    {
-        const TreadedTimeBounds bounds(problem, options);
-        for (std::size_t i = 0; i < n; ++i)
-        {
-            const double elapsed = static_cast<double>(i) * dt, left = static_cast<double>(n - 1 - i) * dt;
-            ASSERT_LE(bounds.costToGo(path.getState(i)), left + 1e-9)
-                << world.name << " state " << i << " wavefront " << options.wavefront << " acceleration "
-                << options.acceleration;
-            ASSERT_LE(bounds.costToCome(path.getState(i), path.getState(0)), elapsed + 1e-9)
-                << world.name << " state " << i << " wavefront " << options.wavefront << " acceleration "
-                << options.acceleration;
-        }
-    }
+    expectAdmissibleAlongFoundPath(world, problemOptions, 100 + static_cast<std::uint32_t>(GetParam()));
 }
 
 INSTANTIATE_TEST_SUITE_P(RandomWorlds, TimeBoundsAdmissibility, ::testing::Range(0, 8));
+
+TEST(TimeBoundsAdmissibility, HoldOnMaps)
+{
+    // The wavefront runs over the map's own cells: a wall of cells it must go round, and the shipped depot map.
+    expectAdmissibleAlongFoundPath(walledGridWorld(), {}, 200);
+    expectAdmissibleAlongFoundPath(depotProblemWorld(), {}, 201);
+}
+
+TEST(WavefrontDistance, RunsOverTheMapsOwnCells)
+{
+    const World walled = walledGridWorld();
+    const WavefrontDistance wave(walled, walled.goalCentre, walled.goalRadius);
+    EXPECT_DOUBLE_EQ(wave.resolution(), 0.1);
+    EXPECT_EQ(wave.cells(), 200u * 100u);
+    EXPECT_EQ(wave.blockedCells(), walled.grid->blockedCount());
+    // Behind the wall the way goes over its top: well above the straight line.
+    const double straight = distanceToDisc({9.0, 1.0}, walled.goalCentre, walled.goalRadius);
+    EXPECT_GT(wave.distance(9.0, 1.0), straight + 2.0);
+    const World depot = depotProblemWorld();
+    const WavefrontDistance depotWave(depot, depot.goalCentre, depot.goalRadius);
+    EXPECT_DOUBLE_EQ(depotWave.resolution(), 0.05);
+    EXPECT_EQ(depotWave.blockedCells(), depot.grid->blockedCount());
+}
 
 TEST(TimeBounds, AreDirtParametersOfTheTreadedProblem)
 {

@@ -22,7 +22,8 @@ namespace ompl_dirt
     /// @anchor SvgWriter
     /// @par Short description
     /// Draws a treaded-vehicle problem and what a control planner made of it as one SVG 1.1 picture, about
-    /// 800 px on its longer side: the world bounds, the (rotated) obstacle boxes, the start body, the goal
+    /// 800 px on its longer side: the world bounds, the occupancy grid's map as an embedded PNG image (one pixel a
+    /// cell, a few kB for a building), the (rotated) obstacle boxes, the start body, the goal
     /// disc, any number of search trees and solution paths, a title line above and a legend line below.
     /// Geometry is written in world coordinates (m) inside one group whose transform scales and flips y, so
     /// y points up in the picture as in the world.

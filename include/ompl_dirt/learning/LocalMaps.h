@@ -74,7 +74,8 @@ namespace ompl_dirt
         /// The centre of `state`'s window: its position moved forwardOffset along its heading, in either frame.
         Point2 windowCentre(const TreadedState &state) const;
 
-        /// occupancy[N*N]: 1 where the cell centre lies in an obstacle or out of bounds, else 0.
+        /// occupancy[N*N]: 1 where the cell centre lies in an obstacle (a box, or where the raster cell's centre lies
+        /// in a blocked cell of the world's occupancy grid) or out of bounds, else 0.
         /// heuristic[N*N]: h(cell centre) - h(robot position), in seconds (the local shape of the heuristic).
         /// Row-major, cell (i, j) at index i * N + j.
         void extract(const TreadedState &state, float *occupancy, float *heuristic) const;

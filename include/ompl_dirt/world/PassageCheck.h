@@ -32,8 +32,9 @@ namespace ompl_dirt
     };
 
     /// Searches `world` (Dijkstra over 8 neighbours, which also gives the shortest chain's length) for a way of
-    /// free cells from the cell of the start position to any cell whose centre lies in the goal disc.
-    /// Throws std::invalid_argument for resolution <= 0, bounds without width or height, or a grid of more than
-    /// 16 million cells.
+    /// free cells from the cell of the start position to any cell whose centre lies in the goal disc. A cell is free
+    /// when its centre is at least the margin from every box, every blocked cell of the world's occupancy grid and
+    /// the bounds. Throws std::invalid_argument for resolution <= 0, bounds without width or height, a grid of more
+    /// than 16 million cells, or a world without start or goal.
     PassageCheck checkPassage(const World &world, const Footprint &footprint = {}, double resolution = 0.1);
 }  // namespace ompl_dirt
