@@ -32,6 +32,7 @@ endfunction()
 
 # The library's parsers.
 ompl_dirt_fuzz_target(world WorldFuzzer.cpp LIBRARIES ompl_dirt)
+ompl_dirt_fuzz_target(map MapFuzzer.cpp LIBRARIES ompl_dirt)
 ompl_dirt_fuzz_target(model ModelFuzzer.cpp LIBRARIES ompl_dirt)
 ompl_dirt_fuzz_target(dataset DatasetFuzzer.cpp LIBRARIES ompl_dirt)
 

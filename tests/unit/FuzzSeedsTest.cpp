@@ -1,9 +1,11 @@
 // The fuzzers' binary seeds (tests/fuzz/corpus/model/, tests/fuzz/corpus/dataset/) are what the library writes for a
 // tiny network and a tiny data set, so that the fuzzers start from valid files of the current format. After a format
-// change, OMPL_DIRT_UPDATE_FUZZ_SEEDS=1 makes this test write them anew.
+// change, OMPL_DIRT_UPDATE_FUZZ_SEEDS=1 makes this test write them anew. The map target's seeds
+// (tests/fuzz/corpus/map/) are written by hand; this test checks that the reader accepts them.
 
 #include "ompl_dirt/learning/Dataset.h"
 #include "ompl_dirt/learning/ModelFile.h"
+#include "ompl_dirt/world/OccupancyMap.h"
 
 #include <gtest/gtest.h>
 
@@ -81,4 +83,22 @@ TEST(FuzzSeeds, TinyDataFileIsWhatTheLibraryWrites)
     const std::string bytes = readBytes(path);
     std::filesystem::remove(path);
     expectSeed(kCorpus + "dataset/tiny.ods", bytes);
+}
+
+TEST(FuzzSeeds, MapSeedsAreMapsTheReaderAccepts)
+{
+    // Each seed of the map target is YAML, a NUL byte and an image: a fuzzer starting from rejected inputs would
+    // spend its runs on the first error message.
+    std::size_t seeds = 0;
+    for (const auto &entry : std::filesystem::directory_iterator(kCorpus + "map"))
+    {
+        const std::string bytes = readBytes(entry.path().string());
+        const std::size_t separator = bytes.find('\0');
+        ASSERT_NE(separator, std::string::npos) << entry.path();
+        EXPECT_NO_THROW(parseOccupancyMap(bytes.substr(0, separator), bytes.substr(separator + 1),
+                                          entry.path().string()))
+            << entry.path();
+        ++seeds;
+    }
+    EXPECT_GE(seeds, 4u);
 }
