@@ -76,6 +76,9 @@ ompl_dirt_cli_test(time_and_iterations EXIT 2 ARGS --time 1 --iterations 100 ERR
 ompl_dirt_cli_test(missing_world_file EXIT 2 ARGS --world no_such_file.world ERROR "no_such_file.world")
 ompl_dirt_cli_test(malformed_world_file EXIT 2 ARGS --world broken.world MALFORMED_WORLD broken.world
                    ERROR "broken.world:3: 'bounds'")
+# A map loads as a world, but has no start pose of its own.
+ompl_dirt_cli_test(map_without_start EXIT 2 ARGS --world ${PROJECT_SOURCE_DIR}/maps/depot.yaml
+                   ERROR "depot: the world has no start pose; give one")
 
 # Help: exit 0, documents the defaults.
 ompl_dirt_cli_test(help EXIT 0 ARGS --help
