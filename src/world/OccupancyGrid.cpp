@@ -63,7 +63,8 @@ namespace ompl_dirt
         /// [low, high] (finite), clipped to [0, count - 1]; empty when first > last. `perCell` is 1 / cell: a
         /// product instead of a quotient, which may put a bound lying exactly on a cell's edge (to the last bit) one
         /// cell further.
-        inline void cellsMeeting(double low, double high, double origin, double perCell, int count, int &first, int &last)
+        inline void cellsMeeting(double low, double high, double origin, double perCell, int count, int &first,
+                                 int &last)
         {
             const double limit = count + 1.0;
             first = std::max(0, ceilToInt(std::clamp((low - origin) * perCell, -1.0, limit)) - 1);

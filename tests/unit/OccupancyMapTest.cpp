@@ -189,9 +189,9 @@ TEST(OccupancyMap, ModesNegateAndUnknownCells)
     EXPECT_EQ(picture(loadOccupancyMap(folder.write("t.yaml", mapYaml("ga.png")))), "#...??");
     EXPECT_EQ(picture(loadOccupancyMap(folder.write("s.yaml", mapYaml("ga.png", "mode: scale\n")))), "#..???");
     // Negate: the occupancy is the shade, so white is occupied and black free; 100 (0.39) stays unknown.
-    EXPECT_EQ(picture(loadOccupancyMap(folder.write("n.yaml", "image: ga.png\nresolution: 0.5\norigin: [0, 0, 0]\n"
-                                                              "negate: 1\noccupied_thresh: 0.65\nfree_thresh: 0.25\n"))),
-              ".###?#");
+    const std::string negated = "image: ga.png\nresolution: 0.5\norigin: [0, 0, 0]\nnegate: 1\n"
+                                "occupied_thresh: 0.65\nfree_thresh: 0.25\n";
+    EXPECT_EQ(picture(loadOccupancyMap(folder.write("n.yaml", negated))), ".###?#");
     // Raw: the value is the occupancy in percent; above 100 unknown.
     std::string raw = "P5\n3 2\n255\n";
     for (const unsigned value : {0u, 100u, 50u, 20u, 255u, 66u})

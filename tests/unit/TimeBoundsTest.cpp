@@ -1,6 +1,6 @@
 // The treaded vehicle's admissible time bounds: the obstacle-aware wavefront distance, the acceleration-limited
-// time to cover a distance, and their admissibility along paths DIRT found on worlds they were not tuned for (random box
-// worlds and occupancy-grid maps).
+// time to cover a distance, and their admissibility along paths DIRT found on worlds they were not tuned for (random
+// box worlds and occupancy-grid maps).
 
 #include "MapTestSupport.h"
 

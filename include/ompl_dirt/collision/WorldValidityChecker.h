@@ -48,8 +48,8 @@ namespace ompl_dirt
     /// A state of the treaded vehicle is valid when its numbers are finite, (x, y) lies within the world's
     /// bounds and the body does not touch an obstacle: a box (FCL decides) or a blocked cell of the world's
     /// occupancy grid (OccupancyGrid::touchesBlocked(), exact). The distance-grid pre-check only ever answers where
-    /// the exact tests would give the same answer (tests compare them on random states). Thread-safe: planners in several threads may
-    /// share one checker (the counters are then approximate, see RelaxedCounter).
+    /// the exact tests would give the same answer (tests compare them on random states). Thread-safe: planners in
+    /// several threads may share one checker (the counters are then approximate, see RelaxedCounter).
     class WorldValidityChecker : public ompl::base::StateValidityChecker
     {
     public:

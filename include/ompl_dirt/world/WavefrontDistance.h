@@ -11,9 +11,9 @@ namespace ompl_dirt
        An obstacle-aware lower bound of the planar distance from a point to a target disc: the length of the
        shortest 8-connected path between grid cells that avoids the cells whose centres lie inside an obstacle
        (the obstacles as they are, the footprint not inflated; in a world with an occupancy grid, the blocked map
-       cells, on the map's own cells unless the map has more than kMaxCells), computed once by Dijkstra's algorithm from the cells
-       in the disc, then scaled and shifted so that it never exceeds the length of any path of the vehicle's centre
-       that keeps the body out of the obstacles (see docs/dirt.md, "Heuristics"):
+       cells, on the map's own cells unless the map has more than kMaxCells), computed once by Dijkstra's algorithm
+       from the cells in the disc, then scaled and shifted so that it never exceeds the length of any path of the
+       vehicle's centre that keeps the body out of the obstacles (see docs/dirt.md, "Heuristics"):
 
            lower(p) = max(euclidean(p), D(cell of p) / kOctileStretch - kCellSlack * resolution)
 
@@ -35,8 +35,8 @@ namespace ompl_dirt
         /// @param centre, radius the target disc (m)
         /// @param resolution cell size (m); 0 picks the finest of kFinestResolution and the size that keeps the grid
         ///        within kMaxCells, and in a world with a grid the map's resolution (times the smallest whole number
-        ///        that keeps the grid within kMaxCells). Throws std::invalid_argument for a negative or non-finite resolution, a radius
-        ///        below 0, or a centre that is not finite.
+        ///        that keeps the grid within kMaxCells). Throws std::invalid_argument for a negative or non-finite
+        ///        resolution, a radius below 0, or a centre that is not finite.
         WavefrontDistance(const World &world, const Point2 &centre, double radius, double resolution = 0.0);
 
         /// Lower bound (m) of the length of any collision-free path of the centre from (x, y) to the disc: at least
