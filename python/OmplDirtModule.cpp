@@ -217,7 +217,8 @@ namespace
     }
 
     /// The numbers of `value`, a sequence of `min` to `max` of them; ValueError naming `what` otherwise.
-    std::vector<double> numbersOf(const py::object &value, std::size_t min, std::size_t max, const std::string &what)
+    std::vector<double> numbersOf(const py::object &value, std::size_t min, std::size_t max, const std::string &what,
+                                  const std::string &function = "plan()")
     {
         std::vector<double> numbers;
         try
@@ -226,10 +227,10 @@ namespace
         }
         catch (const py::cast_error &)
         {
-            throw py::value_error("plan(): " + what + " must be a sequence of numbers");
+            throw py::value_error(function + ": " + what + " must be a sequence of numbers");
         }
         if (numbers.size() < min || numbers.size() > max)
-            throw py::value_error("plan(): " + what + " must have " + std::to_string(min) +
+            throw py::value_error(function + ": " + what + " must have " + std::to_string(min) +
                                   (min == max ? "" : " or " + std::to_string(max)) + " numbers");
         return numbers;
     }
@@ -459,6 +460,32 @@ namespace
 
     // ---- Worlds ------------------------------------------------------------------------------------------------
 
+    World gridWorldOf(const py::array &cells, double resolution, const py::object &origin, const std::string &name,
+                      bool unknownIsFree)
+    {
+        const char kind = cells.dtype().kind();
+        if (kind != 'i' && kind != 'u' && kind != 'b')
+            throw py::value_error("grid_world(): cells must be an integer array of 0, 1 and 2, not of dtype " +
+                                  py::str(cells.dtype()).cast<std::string>());
+        if (cells.ndim() != 2)
+            throw py::value_error("grid_world(): cells must be a 2-D array (height x width), not " +
+                                  std::to_string(cells.ndim()) + "-D");
+        const auto values = py::array_t<long long, py::array::c_style | py::array::forcecast>::ensure(cells);
+        std::vector<std::uint8_t> codes;
+        codes.reserve(static_cast<std::size_t>(values.size()));
+        for (py::ssize_t i = 0; i < values.size(); ++i)
+        {
+            const long long v = values.data()[i];
+            if (v < 0 || v > 2)
+                throw py::value_error("grid_world(): cell " + std::to_string(i) + " is " + std::to_string(v) +
+                                      ", not 0 (free), 1 (occupied) or 2 (unknown)");
+            codes.push_back(static_cast<std::uint8_t>(v));
+        }
+        const std::vector<double> corner = numbersOf(origin, 2, 2, "origin (x, y)", "grid_world()");
+        return gridWorld(codes, static_cast<int>(cells.shape(1)), static_cast<int>(cells.shape(0)), resolution,
+                         {corner[0], corner[1]}, name, unknownIsFree);
+    }
+
     World loadWorldArgument(const std::string &spec)
     {
         std::error_code error;
@@ -506,7 +533,9 @@ PYBIND11_MODULE(ompl_dirt, m)
         }
     });
 
-    py::class_<World>(m, "World", "A planar world: bounds, box obstacles, start state and goal disc (plain values)")
+    py::class_<World>(m, "World",
+                      "A planar world: bounds, obstacles (boxes, or an occupancy grid's blocked cells), start state and "
+                      "goal (plain values; a map has no start or goal until plan() gets them)")
         .def_readonly("name", &World::name)
         .def_property_readonly("bounds",
                                [](const World &w) { return py::make_tuple(w.xMin, w.yMin, w.xMax, w.yMax); },
@@ -529,8 +558,13 @@ PYBIND11_MODULE(ompl_dirt, m)
         .def_property_readonly(
             "goal", [](const World &w) { return py::make_tuple(w.goalCentre.x, w.goalCentre.y, w.goalRadius); },
             "(centre x, centre y, radius) in m")
+        .def_property_readonly("has_start", &World::hasStart, "False for a map, whose start plan() must get")
+        .def_property_readonly("has_goal", &World::hasGoal, "False for a map, whose goal plan() must get")
+        .def_property_readonly("has_grid", [](const World &w) { return w.grid != nullptr; },
+                               "its obstacles include an occupancy grid")
         .def("__repr__", [](const World &w) {
-            return "<ompl_dirt.World '" + w.name + "', " + std::to_string(w.obstacles.size()) + " boxes>";
+            return "<ompl_dirt.World '" + w.name + "', " +
+                   (w.grid ? std::string("an occupancy grid") : std::to_string(w.obstacles.size()) + " boxes") + ">";
         });
 
     py::class_<Tree>(m, "Tree", "The planner's tree: node states (N x 5) and parent indices (N, -1 for a root)")
@@ -558,8 +592,14 @@ PYBIND11_MODULE(ompl_dirt, m)
         });
 
     m.def("load_world", &loadWorldArgument, py::arg("path_or_name"),
-          "A world file, or an embedded world by name ('Greedy', 'Explore'). OSError for a missing file, "
-          "ValueError for one that does not parse or an unknown name.");
+          "A world file, a ROS map_server map (.yaml, docs/world-format.md), or an embedded world by name ('Greedy', "
+          "'Explore'). OSError for a missing file, ValueError for one that does not parse or an unknown name.");
+    m.def("grid_world", &gridWorldOf, py::arg("cells"), py::arg("resolution"), py::arg("origin") = py::make_tuple(0, 0),
+          py::arg("name") = "map", py::arg("unknown_is_free") = false,
+          "A world whose obstacles are an occupancy grid: `cells` a height x width array of 0 (free), 1 (occupied) "
+          "and 2 (unknown; blocked unless unknown_is_free), row 0 the lowest (y smallest) as in a ROS "
+          "OccupancyGrid (np.flipud() an image's rows); `resolution` the cell side (m), `origin` the (x, y) of "
+          "cell (0, 0)'s lower-left corner. No start or goal: give them to plan().");
     m.def(
         "random_world", [](std::uint64_t seed, std::uint64_t index) { return generateRandomWorld(seed, index); },
         py::arg("seed"), py::arg("index"), "The random training world of that seed and index.");

@@ -130,6 +130,34 @@ def test_stats_are_the_benchmark_database_columns(tmp_path):
         assert isinstance(value, int) == isinstance(run[key], int), key
 
 
+def test_plans_on_a_map_and_on_a_numpy_grid():
+    depot = ompl_dirt.load_world(os.path.join(SOURCE, "maps", "depot.yaml"))
+    assert depot.has_grid and not depot.has_start and not depot.has_goal
+    assert depot.bounds == pytest.approx((0.0, 0.0, 604 * 0.05, 307 * 0.05))
+    with pytest.raises(ValueError, match="no start"):
+        ompl_dirt.plan(depot, iterations=10)
+    r = ompl_dirt.plan(depot, start=(2, 2, 0), goal=(25, 9.5, 1.5708), tolerance=(0.5, 0.25), iterations=30000,
+                       seed=1)
+    assert r.exact and math.hypot(r.path[-1, 0] - 25, r.path[-1, 1] - 9.5) <= 0.5 + 1e-9
+    # A 20 m x 10 m room of 0.1 m cells with a wall across it and a gap at its top; row 0 is the lowest.
+    cells = np.zeros((100, 200), dtype=np.uint8)
+    cells[:, 0] = cells[:, -1] = cells[0, :] = cells[-1, :] = 1
+    cells[:70, 100:103] = 1
+    room = ompl_dirt.grid_world(cells, 0.1, origin=(-1.0, -2.0), name="room")
+    assert room.bounds == pytest.approx((-1.0, -2.0, 19.0, 8.0))
+    r = ompl_dirt.plan(room, start=(3, 0, 0), goal=(15, 0), iterations=40000, seed=2)
+    assert r.exact
+    assert r.path[:, 1].max() > 5.0  # through the gap above the wall
+    with pytest.raises(ValueError, match="start pose"):
+        ompl_dirt.plan(room, start=(9.1, 0, 0), goal=(15, 0), iterations=10)
+    with pytest.raises(ValueError, match="not 0 \\(free\\), 1"):
+        ompl_dirt.grid_world(cells * 3, 0.1)
+    with pytest.raises(ValueError, match="integer array"):
+        ompl_dirt.grid_world(cells.astype(float), 0.1)
+    with pytest.raises(ValueError, match="2-D"):
+        ompl_dirt.grid_world(cells[0], 0.1)
+
+
 def test_pose_goal_vehicle_progress_and_trajectory(tmp_path):
     greedy = ompl_dirt.load_world("Greedy")
     calls = []
