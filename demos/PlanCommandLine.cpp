@@ -36,6 +36,8 @@ namespace ompl_dirt::plan_tool
             ("world", po::value<std::string>()->value_name("FILE"),
              "world file (format: docs/world-format.md). When no file FILE exists, FILE may name an embedded "
              "world instead: Greedy or Explore (case-insensitive). Default: Greedy.")
+            ("unknown-free", po::bool_switch(),
+             "a map's unknown cells (between its thresholds) are free; by default they are obstacles")
             ("planner", po::value<std::string>()->value_name("NAME"),
              ("control planner, one of " + cli::join(plannerKindNames()) + " (default " + kDefaultPlanner + ")" +
               plannerSummaries())
@@ -123,6 +125,7 @@ namespace ompl_dirt::plan_tool
             line.models = *models;
         line.problem = cli::readProblemFlags(vm);
         line.poses = cli::readPoseFlags(vm);
+        line.maps.unknownIsFree = vm["unknown-free"].as<bool>();
         if (vm.count("param"))
         {
             cli::flagChecked([&] {

@@ -7,6 +7,7 @@
 #include "ompl_dirt/problem/TreadedVehicleProblem.h"
 #include "ompl_dirt/samplers/ManeuverSamplerRegistry.h"
 #include "ompl_dirt/session/PlannerParameters.h"
+#include "ompl_dirt/world/OccupancyMap.h"
 
 #include <boost/program_options.hpp>
 
@@ -41,6 +42,7 @@ namespace ompl_dirt::plan_tool
         bool quiet = false;                            ///< OMPL log level warn
         cli::ProblemFlags problem;  ///< --vehicle (read when planning), --integrator, --min-steps, --max-steps
         StartAndGoal poses;                            ///< --start, --goal, --goal-radius, --heading-tolerance
+        OccupancyMapOptions maps;                      ///< --unknown-free
     };
 
     boost::program_options::options_description optionsDescription();

@@ -97,6 +97,7 @@ namespace
         request.seconds = line.seconds.value_or(kDefaultSeconds);
         request.parameters = line.parameters;
         request.poses = line.poses;
+        request.maps = line.maps;
         const PlanResult run = runPlan(request);
         const ompl_dirt::World &world = run.world;
         oc::SimpleSetup &setup = run.problem->setup();

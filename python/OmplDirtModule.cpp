@@ -486,13 +486,13 @@ namespace
                          {corner[0], corner[1]}, name, unknownIsFree);
     }
 
-    World loadWorldArgument(const std::string &spec)
+    World loadWorldArgument(const std::string &spec, bool unknownIsFree)
     {
         std::error_code error;
         const bool isFile = fs::exists(spec, error);
         if (!isFile && (spec.find('/') != std::string::npos || fs::path(spec).extension() == ".world"))
             requireFile(spec, "world file");
-        return loadWorldByPathOrName(spec, Footprint{});
+        return loadWorldByPathOrName(spec, Footprint{}, OccupancyMapOptions{unknownIsFree});
     }
 }  // namespace
 
@@ -591,9 +591,10 @@ PYBIND11_MODULE(ompl_dirt, m)
             return "<ompl_dirt.PlanResult " + r.planner + " " + r.status + ", cost " + std::to_string(r.cost) + ">";
         });
 
-    m.def("load_world", &loadWorldArgument, py::arg("path_or_name"),
+    m.def("load_world", &loadWorldArgument, py::arg("path_or_name"), py::arg("unknown_is_free") = false,
           "A world file, a ROS map_server map (.yaml, docs/world-format.md), or an embedded world by name ('Greedy', "
-          "'Explore'). OSError for a missing file, ValueError for one that does not parse or an unknown name.");
+          "'Explore'); a map's unknown cells are obstacles unless unknown_is_free. OSError for a missing file, "
+          "ValueError for one that does not parse or an unknown name.");
     m.def("grid_world", &gridWorldOf, py::arg("cells"), py::arg("resolution"), py::arg("origin") = py::make_tuple(0, 0),
           py::arg("name") = "map", py::arg("unknown_is_free") = false,
           "A world whose obstacles are an occupancy grid: `cells` a height x width array of 0 (free), 1 (occupied) "

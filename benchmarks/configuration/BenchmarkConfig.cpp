@@ -161,9 +161,11 @@ namespace ompl_dirt::benchmark_tool
                     spec.poses.goalRadius = entry.positive(kMaxCoordinate);
                 else if (entry.key() == "goal.heading_tolerance")
                     spec.poses.goalHeadingTolerance = entry.number(1e-9, M_PI);
+                else if (entry.key() == "unknown_is_free")
+                    spec.maps.unknownIsFree = entry.integer(0, 1) == 1;
                 else
                     unknownKey(entry, "problem", "name, world, start.x, start.y, start.theta, goal.x, goal.y, "
-                                                 "goal.radius, goal.theta, goal.heading_tolerance");
+                                                 "goal.radius, goal.theta, goal.heading_tolerance, unknown_is_free");
             }
             if (!worldLine)
                 throw UsageError(file.at(section.line) + ": [problem] without a world: add 'world = FILE_OR_NAME' "

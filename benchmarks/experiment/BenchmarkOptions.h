@@ -7,6 +7,7 @@
 #include "ompl_dirt/problem/PlannerFactory.h"
 #include "ompl_dirt/problem/TreadedVehicleProblem.h"
 #include "ompl_dirt/samplers/ManeuverSamplerRegistry.h"
+#include "ompl_dirt/world/OccupancyMap.h"
 
 #include <algorithm>
 #include <cstdint>
@@ -26,6 +27,7 @@ namespace ompl_dirt::benchmark
         std::string world;  ///< a world file or an embedded world's name
         std::string name;   ///< the experiment's name; empty: the world's, else the file's stem
         StartAndGoal poses;  ///< changes of the world's start pose and goal
+        OccupancyMapOptions maps;  ///< how a map's unknown cells count
         std::string origin;  ///< "FILE.cfg:LINE: world" of its [problem], prefixed to its errors; empty for --world
         std::string nameOrigin;  ///< "FILE.cfg:LINE" of its name
     };

@@ -72,7 +72,7 @@ namespace ompl_dirt::benchmark
         {
             try
             {
-                World world = loadWorldByPathOrName(spec.world, footprint);
+                World world = loadWorldByPathOrName(spec.world, footprint, spec.maps);
                 if (spec.poses.any())
                     world = withStartAndGoal(world, spec.poses,
                                              spec.world + " with the start and goal of its [problem]", footprint);

@@ -84,7 +84,7 @@ namespace ompl_dirt
         }
     }  // namespace
 
-    World loadWorldByPathOrName(const std::string &spec, const Footprint &footprint)
+    World loadWorldByPathOrName(const std::string &spec, const Footprint &footprint, const OccupancyMapOptions &maps)
     {
         std::error_code error;
         const std::filesystem::file_status status = std::filesystem::status(spec, error);
@@ -92,6 +92,13 @@ namespace ompl_dirt
         {
             if (std::filesystem::is_directory(status))
                 throw PlanError("world", "'" + spec + "' is a directory, not a world file");
+            const std::string extension = std::filesystem::path(spec).extension().string();
+            if (maps.unknownIsFree && (extension == ".yaml" || extension == ".yml"))
+            {
+                World world = loadMapWorld(spec, maps);
+                validateWorld(world, spec, footprint);
+                return world;
+            }
             return loadWorld(spec, footprint);
         }
         for (const std::string &name : defaultWorldNames())
@@ -135,7 +142,7 @@ namespace ompl_dirt
     PlanResult runPlan(const PlanRequest &request)
     {
         const Footprint footprint{request.problem.vehicle.bodyLength, request.problem.vehicle.bodyWidth};
-        return runPlan(loadWorldByPathOrName(request.world, footprint), request);
+        return runPlan(loadWorldByPathOrName(request.world, footprint, request.maps), request);
     }
 
     PlanResult runPlan(World world, const PlanRequest &request)

@@ -213,7 +213,7 @@ TEST(BenchmarkConfigTest, UnknownSectionsAndKeysNameFileLineAndKey)
               "dir/test.cfg:5: [plot]: unknown section (expected [problem], [benchmark] or [planner])");
     EXPECT_EQ(errorOf("[problem]\nworld = Greedy\nrobot = car.dae\n[planner]\ndirt =\n"),
               "dir/test.cfg:3: robot: unknown key in [problem] (known: name, world, start.x, start.y, start.theta, "
-              "goal.x, goal.y, goal.radius, goal.theta, goal.heading_tolerance)");
+              "goal.x, goal.y, goal.radius, goal.theta, goal.heading_tolerance, unknown_is_free)");
     EXPECT_NE(errorOf(withPlanners("[benchmark]\nsave_paths = all\n[planner]\ndirt =\n"))
                   .find("dir/test.cfg:4: save_paths: unknown key in [benchmark] (known: time_limit,"),
               std::string::npos);

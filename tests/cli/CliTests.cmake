@@ -173,6 +173,10 @@ ompl_dirt_cli_test(pose_goal_vehicle_trajectory EXIT 0
                         --goal-radius 1 --heading-tolerance 0.3 --vehicle ${PROJECT_SOURCE_DIR}/vehicles/paper.yaml
                         --trajectory out.yaml --period 0.5
                    OUTPUT "status: +EXACT_SOLUTION.*trajectory: +out.yaml \\([0-9]+ poses every 0.50 s\\)")
+ompl_dirt_cli_test(depot_map EXIT 0
+                   ARGS --world ${PROJECT_SOURCE_DIR}/maps/depot.yaml --unknown-free --start 2,2,0 --goal 25,9.5
+                        --seed 1 --iterations 30000 --quiet
+                   OUTPUT "world: +depot .*status: +EXACT_SOLUTION.*path check: +passed")
 ompl_dirt_cli_test(vehicle_impossible EXIT 2
                    ARGS --vehicle ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/vehicles/negative_track.yaml --iterations 10
                    ERROR "--vehicle: .*negative_track.yaml: track_width: '-0.6' is not above 0")

@@ -158,6 +158,22 @@ def test_plans_on_a_map_and_on_a_numpy_grid():
         ompl_dirt.grid_world(cells[0], 0.1)
 
 
+def test_unknown_cells_of_a_map_are_obstacles_unless_asked(tmp_path):
+    # A 10 m x 10 m map of 0.1 m cells: free, with an unknown (205) square around (2.5, 2.5) and a wall row on top.
+    pixels = np.full((100, 100), 254, dtype=np.uint8)
+    pixels[70:80, 20:30] = 205  # image rows from the top: y from 2 m to 3 m
+    pixels[0, :] = 0
+    (tmp_path / "room.pgm").write_bytes(b"P5\n100 100\n255\n" + pixels.tobytes())
+    (tmp_path / "room.yaml").write_text("image: room.pgm\nresolution: 0.1\norigin: [0.0, 0.0, 0.0]\nnegate: 0\n"
+                                        "occupied_thresh: 0.65\nfree_thresh: 0.196\nmode: trinary\n")
+    path = str(tmp_path / "room.yaml")
+    with pytest.raises(ValueError, match="blocked cell"):
+        ompl_dirt.plan(ompl_dirt.load_world(path), start=(2.5, 2.5, 0), goal=(8, 8), iterations=10)
+    r = ompl_dirt.plan(ompl_dirt.load_world(path, unknown_is_free=True), start=(2.5, 2.5, 0), goal=(8, 8),
+                       iterations=20000, seed=1)
+    assert r.exact
+
+
 def test_pose_goal_vehicle_progress_and_trajectory(tmp_path):
     greedy = ompl_dirt.load_world("Greedy")
     calls = []

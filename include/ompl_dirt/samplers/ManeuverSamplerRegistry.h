@@ -16,7 +16,7 @@ namespace ompl_dirt
 
     /// Maneuver samplers by name: each entry makes its allocator when it is first asked for (a learned sampler's
     /// model is loaded and its world rasterised then, not before), and keeps it. DIRT's "maneuver_sampler" parameter
-    /// selects from one; tools list an entry's name and description in --help and put its label in planner names
+    /// selects from one; tools list an entry's name and description in their help and put its label in planner names
     /// ("DIRT-" + label). Copies share the entries, and the allocators made, until one of them adds an entry.
     /// Thread-safe, but for add() while the registry is being copied.
     class ManeuverSamplerRegistry
@@ -77,18 +77,18 @@ namespace ompl_dirt
         std::function<std::shared_ptr<const ManeuverNetworkModel>(NetworkArchitecture)> model;
     };
 
-    /// One sampler of the catalog as --help lists it.
+    /// One sampler of the catalog as a tool's help lists it.
     struct SamplerDescription
     {
-        std::string name;         ///< what --sampler and "maneuver_sampler" take: "fc-exploit"
+        std::string name;         ///< what a plan's sampler and "maneuver_sampler" take: "fc-exploit"
         std::string label;        ///< in planner names: "FC-Exploit"
         std::string description;  ///< one line
         bool learned = false;     ///< needs a model
     };
 
-    /// Every sampler ompl_dirt provides, in --help order: random, curated, and per network architecture (FC,
-    /// Conv) and mode (Exploit, All) a learned one. To add a sampler: its class, and one line in the catalog
-    /// (src/samplers/ManeuverSamplerRegistry.cpp).
+    /// Every sampler ompl_dirt provides, in the order the tools list them: random, curated, and per network
+    /// architecture (FC, Conv) and mode (Exploit, All) a learned one. To add a sampler: its class, and one line in the
+    /// catalog (src/samplers/ManeuverSamplerRegistry.cpp).
     const std::vector<SamplerDescription> &samplerCatalog();
     /// The names of samplerCatalog(): "random, curated, fc-exploit, ...".
     std::string samplerCatalogNames();

@@ -8,6 +8,7 @@
 #include "ompl_dirt/problem/TreadedVehicleProblem.h"
 #include "ompl_dirt/samplers/ManeuverSampler.h"
 #include "ompl_dirt/session/PlannerParameters.h"
+#include "ompl_dirt/world/OccupancyMap.h"
 #include "ompl_dirt/world/World.h"
 
 #include <ompl/base/Planner.h>
@@ -26,10 +27,11 @@ namespace ompl_dirt
     /// The status as the tools print it and Python reports it: EXACT_SOLUTION, APPROXIMATE_SOLUTION, TIMEOUT, ...
     const char *statusName(ompl::base::PlannerStatus::StatusType status);
 
-    /// The world `spec` names: a world file when one exists at `spec`, else the embedded world of that name
-    /// (case-insensitive). Throws WorldFileError for a file that does not parse, PlanError "world" when `spec` is
-    /// neither.
-    World loadWorldByPathOrName(const std::string &spec, const Footprint &footprint);
+    /// The world `spec` names: a world file or a map (.yaml, read with `maps`) when one exists at `spec`, else the
+    /// embedded world of that name (case-insensitive). Throws WorldFileError for a file that does not parse,
+    /// PlanError "world" when `spec` is neither.
+    World loadWorldByPathOrName(const std::string &spec, const Footprint &footprint,
+                                const OccupancyMapOptions &maps = {});
     /// The learned samplers' models in `directory`, the shipped ones when it is empty; each is read when a learned
     /// sampler first needs it (samplerAllocator(), selectSampler()).
     LearnedModels learnedModels(const std::string &directory);
@@ -45,6 +47,7 @@ namespace ompl_dirt
     {
         std::string world;                             ///< a world file, or the name of an embedded world
         StartAndGoal poses;                            ///< changes of the world's start and goal
+        OccupancyMapOptions maps;                      ///< how a map's unknown cells count
         ProblemOptions problem;                        ///< the vehicle, integrator and maneuver step range
         std::string planner = "dirt";                  ///< a plannerKinds() name
         std::string sampler = ManeuverSamplerRegistry::randomSamplerName();  ///< DIRT's or RRT's sampler

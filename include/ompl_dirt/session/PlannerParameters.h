@@ -40,7 +40,7 @@ namespace ompl_dirt
                                                          const std::vector<std::string> &kinds, bool requireKind);
 
     /// PlanError "param" for a parameter qualified with a kind that is not in `runKinds`, the planners that run, as
-    /// `chosenBy` (the caller's words for where they were chosen, e.g. "--planner") chose them.
+    /// `chosenBy` (the caller's words for where they were chosen, e.g. its option's name) chose them.
     void requireRunningKinds(const std::vector<PlannerParameter> &parameters, const std::vector<std::string> &runKinds,
                              const std::string &chosenBy);
 
