@@ -5,10 +5,7 @@ if(OMPL_DIRT_SANITIZE OR OMPL_DIRT_TSAN OR OMPL_DIRT_FUZZ)
     message(STATUS "Python module: not built in sanitizer or fuzzing builds (the interpreter is not instrumented)")
     return()
 endif()
-# Debian's interpreter, for which python3-numpy and pybind11-dev are made, before any other python3 on PATH.
-if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
-    set(Python3_EXECUTABLE /usr/bin/python3)
-endif()
+# Debian's interpreter (chosen by the top-level CMakeLists.txt), for which python3-numpy and pybind11-dev are made.
 find_package(Python3 COMPONENTS Interpreter Development.Module)
 find_package(pybind11 CONFIG QUIET)
 if(NOT Python3_FOUND OR NOT pybind11_FOUND)

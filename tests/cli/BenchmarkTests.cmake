@@ -635,10 +635,8 @@ find_program(OMPL_DIRT_BENCHMARK_STATISTICS ompl_benchmark_statistics HINTS /usr
              DOC "OMPL's log-to-SQLite tool (Debian package ompl-demos)")
 find_program(OMPL_DIRT_SQLITE3 sqlite3 DOC "SQLite's command-line shell, to inspect benchmark databases")
 set(ompl_dirt_benchmark_script ${CMAKE_CURRENT_LIST_FILE})
-# The report's plots: scripts/benchmark_frame.py with Debian's python3 (python3-matplotlib), as python/ chooses it.
-if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
-    set(Python3_EXECUTABLE /usr/bin/python3)
-endif()
+# The report's plots: scripts/benchmark_frame.py with Debian's python3 (python3-matplotlib), which the top-level
+# CMakeLists.txt chooses.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(ompl_dirt_plots -DPYTHON=${Python3_EXECUTABLE} -DFRAME=${PROJECT_SOURCE_DIR}/scripts/benchmark_frame.py)
 
