@@ -1,5 +1,7 @@
 #include "ompl_dirt/session/PlanSession.h"
 
+#include "JoinedNames.h"
+
 #include "ompl_dirt/learning/ModelFile.h"
 #include "ompl_dirt/session/PlanError.h"
 #include "ompl_dirt/session/PlannerTable.h"
@@ -27,13 +29,6 @@ namespace ompl_dirt
                               [](unsigned char x, unsigned char y) { return std::tolower(x) == std::tolower(y); });
         }
 
-        std::string joined(const std::vector<std::string> &names)
-        {
-            std::string text;
-            for (const std::string &name : names)
-                text += (text.empty() ? "" : ", ") + name;
-            return text;
-        }
     }  // namespace
 
     const char *statusName(ob::PlannerStatus::StatusType status)
@@ -105,7 +100,7 @@ namespace ompl_dirt
             if (equalsIgnoringCase(name, spec))
                 return defaultWorld(name);
         throw PlanError("world", "no world file '" + spec + "' (nor an embedded world of that name: " +
-                                     joined(defaultWorldNames()) + ")");
+                                     joinedNames(defaultWorldNames()) + ")");
     }
 
     LearnedModels learnedModels(const std::string &directory)

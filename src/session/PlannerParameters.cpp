@@ -1,5 +1,7 @@
 #include "ompl_dirt/session/PlannerParameters.h"
 
+#include "JoinedNames.h"
+
 #include "ompl_dirt/session/PlanError.h"
 #include "ompl_dirt/util/Integers.h"
 
@@ -20,14 +22,6 @@ namespace ompl_dirt
 {
     namespace
     {
-        std::string join(const std::vector<std::string> &items)
-        {
-            std::string text;
-            for (const std::string &item : items)
-                text += (text.empty() ? "" : ", ") + item;
-            return text;
-        }
-
         std::string kindsText(const std::vector<std::string> &kinds, const std::string &suffix)
         {
             std::string text;
@@ -258,7 +252,7 @@ namespace ompl_dirt
             if (!parameter.kind.empty() &&
                 std::find(runKinds.begin(), runKinds.end(), parameter.kind) == runKinds.end())
                 throw PlanError("param", "'" + parameter.text() + "' is for " + parameter.kind + ", but " +
-                                             chosenBy + " runs " + join(runKinds));
+                                             chosenBy + " runs " + joinedNames(runKinds));
     }
 
     std::vector<PlannerParameter> parametersFor(const std::vector<PlannerParameter> &parameters,
@@ -289,8 +283,8 @@ namespace ompl_dirt
                 for (const auto &declared : params.getParams())
                     if (findReserved(reserved, kind, declared.first) == nullptr)
                         valid.push_back(declared.first);
-                throw PlanError("param", "unknown parameter '" + parameter.name + "' for " + plannerName +
-                                             " (valid: " + (valid.empty() ? std::string("none") : join(valid)) + ")");
+                throw PlanError("param", "unknown parameter '" + parameter.name + "' for " + plannerName + " (valid: " +
+                                             (valid.empty() ? std::string("none") : joinedNames(valid)) + ")");
             }
             // "param: DIRT's pruning: 'maybe' is not 0, 1, true or false".
             const std::string flag = plannerName + "'s " + parameter.name;
@@ -323,6 +317,6 @@ namespace ompl_dirt
         std::vector<std::string> texts;
         for (const PlannerParameter &parameter : parameters)
             texts.push_back(parameter.text());
-        return texts.empty() ? "none" : join(texts);
+        return texts.empty() ? "none" : joinedNames(texts);
     }
 }  // namespace ompl_dirt

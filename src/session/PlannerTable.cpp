@@ -1,5 +1,7 @@
 #include "ompl_dirt/session/PlannerTable.h"
 
+#include "JoinedNames.h"
+
 #include "ompl_dirt/planner/sst/DurationSST.h"
 #include "ompl_dirt/planner/sst/SSTWithProgress.h"
 #include "ompl_dirt/session/PlanError.h"
@@ -129,10 +131,8 @@ namespace ompl_dirt
     {
         if (const PlannerKind *kind = findPlannerKind(name))
             return *kind;
-        std::string names;
-        for (const std::string &known : plannerKindNames())
-            names += (names.empty() ? "" : ", ") + known;
-        throw PlanError("planner", "unknown planner '" + name + "' (expected one of: " + names + ")");
+        throw PlanError("planner", "unknown planner '" + name +
+                                       "' (expected one of: " + joinedNames(plannerKindNames()) + ")");
     }
 
     std::vector<std::string> plannerKindNames()
