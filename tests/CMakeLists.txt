@@ -52,8 +52,8 @@ if(TARGET ompl_dirt_ompl_style)
     add_executable(ompl_dirt_conformance_tests conformance/ConformanceTest.cpp conformance/ThreadSafetyTest.cpp)
     target_link_libraries(ompl_dirt_conformance_tests PRIVATE ompl_dirt_ompl_style GTest::gtest GTest::gtest_main)
     target_compile_options(ompl_dirt_conformance_tests PRIVATE -Wall -Wextra)
-    gtest_discover_tests(ompl_dirt_conformance_tests TEST_FILTER "-ThreadSafety*" DISCOVERY_TIMEOUT 60
+    gtest_discover_tests(ompl_dirt_conformance_tests TEST_FILTER "-ThreadSafety*:DirtThreads*" DISCOVERY_TIMEOUT 60
                          PROPERTIES LABELS conformance)
-    gtest_discover_tests(ompl_dirt_conformance_tests TEST_FILTER "ThreadSafety*" TEST_PREFIX "threads."
+    gtest_discover_tests(ompl_dirt_conformance_tests TEST_FILTER "ThreadSafety*:DirtThreads*" TEST_PREFIX "threads."
                          DISCOVERY_TIMEOUT 60 PROPERTIES LABELS threads)
 endif()

@@ -96,6 +96,14 @@ namespace ompl_dirt
                     least = std::min(least, bounds->costToCome(s, pdef->getStartState(i)));
                 return std::isfinite(least) ? least : 0.0;
             });
+            // The informed set of one start is inside an ellipse around the start and the goal; with several
+            // starts DIRT samples the whole space and rejects.
+            dirt.setInformedSampler([&problem, bounds](ompl::base::State *state, double costBound,
+                                                       ompl::base::StateSampler &uniform, ompl::RNG &rng) {
+                const ompl::base::ProblemDefinitionPtr &pdef = problem.setupPtr()->getProblemDefinition();
+                return pdef->getStartStateCount() == 1 &&
+                       bounds->sampleInformed(state, pdef->getStartState(0), costBound, uniform, rng);
+            });
         }
 
         /// Dominance within sectors of the direction the vehicle moves in (its heading, turned by pi when the forward

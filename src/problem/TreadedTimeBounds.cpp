@@ -60,4 +60,41 @@ namespace ompl_dirt
         const double speed = acceleration_ ? std::min(std::fabs(forwardSpeed(start)), std::fabs(forwardSpeed(state))) : 0.0;
         return timeFor(distance, speed);
     }
+
+    bool TreadedTimeBounds::sampleInformed(ob::State *state, const ob::State *start, double costBound,
+                                           ob::StateSampler &uniform, ompl::RNG &rng) const
+    {
+        // The ellipse with foci s and c whose points have distance sum at most 2a.
+        const TreadedState from = TreadedStateSpace::read(start);
+        const GoalDisc &goal = *problem_.goal();
+        const double slack = acceleration_ ? margin_ : 0.0;
+        const double a = 0.5 * (topSpeed_ * costBound + 2.0 * slack + goal.radius());
+        const double fx = 0.5 * (goal.centre().x - from.x), fy = 0.5 * (goal.centre().y - from.y);
+        const double f = std::hypot(fx, fy);
+        if (!(std::isfinite(a) && a > f))
+            return false;
+        const double b = std::sqrt(a * a - f * f);
+        const World &world = problem_.world();
+        if (!(M_PI * a * b < world.width() * world.height()))
+            return false;
+        const double cosine = f > 0.0 ? fx / f : 1.0, sine = f > 0.0 ? fy / f : 0.0;
+        const double mx = from.x + fx, my = from.y + fy;
+        constexpr int kAttempts = 100;  // the ellipse is no larger than the world, so most draws fall inside it
+        for (int attempt = 0; attempt < kAttempts; ++attempt)
+        {
+            // Uniform in the unit disc, stretched to the ellipse and turned onto the foci's axis.
+            const double radius = std::sqrt(rng.uniform01()), angle = rng.uniformReal(-M_PI, M_PI);
+            const double u = a * radius * std::cos(angle), w = b * radius * std::sin(angle);
+            const Point2 p{mx + cosine * u - sine * w, my + sine * u + cosine * w};
+            if (!world.inBounds(p))
+                continue;
+            uniform.sampleUniform(state);
+            TreadedState t = TreadedStateSpace::read(state);
+            t.x = p.x;
+            t.y = p.y;
+            TreadedStateSpace::write(t, state);
+            return true;
+        }
+        return false;
+    }
 }  // namespace ompl_dirt

@@ -156,6 +156,11 @@ namespace ompl_dirt
         run.parameters =
             applyPlannerParameters(*run.planner, request.planner, request.parameters, reservedParameters());
         auto *dirt = dynamic_cast<DIRT *>(run.planner.get());
+        // DIRT's own budget too (the same iterations alone, where the condition below counts them), so that with
+        // several threads it is the budget of all its trees together.
+        if (dirt != nullptr && request.iterations)
+            dirt->setMaxIterations(static_cast<unsigned int>(
+                std::min<unsigned long long>(*request.iterations, std::numeric_limits<unsigned int>::max())));
         if (dirt != nullptr && request.customSampler)
         {
             dirt->setManeuverSamplerAllocator(request.customSampler);

@@ -237,3 +237,63 @@ TEST(TimeBounds, AreDirtParametersOfTheTreadedProblem)
     parity.heuristicSpeed = 1.0;
     EXPECT_FALSE(makeDirt(problem, {}, parity)->params().hasParam("wavefront_heuristic"));
 }
+
+TEST(TimeBounds, InformedSamplesCoverTheInformedSetAndStayInTheEllipseAndTheWorld)
+{
+    // Direct informed sampling draws from an ellipse that must hold every state of the informed set
+    // {costToCome + costToGo <= bound}: uniform states of the world that are in the set are all inside it, and
+    // every drawn state is inside the ellipse, the world and the space's bounds, for each option.
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    for (const World &world : {walledWorld(), depotProblemWorld()})
+    {
+        TreadedVehicleProblem problem(world);
+        problem.setup().setup();
+        const auto &si = problem.spaceInformation();
+        ob::ScopedState<> start(si->getStateSpace());
+        start = problem.setup().getProblemDefinition()->getStartState(0);
+        const TreadedState s = TreadedStateSpace::read(start.get());
+        const double vTop = maxPlanarSpeed(problem.options().vehicle);
+        const double straight = std::hypot(world.goalCentre.x - s.x, world.goalCentre.y - s.y);
+        ompl::RNG rng(7);
+        const ob::StateSamplerPtr uniform = si->allocStateSampler();
+        ob::ScopedState<> state(si->getStateSpace());
+        for (const TimeBoundOptions options : {TimeBoundOptions{false, false}, TimeBoundOptions{true, true}})
+        {
+            const TreadedTimeBounds bounds(problem, options);
+            const double margin = options.acceleration ? 0.5 * vTop * si->getPropagationStepSize() : 0.0;
+            for (const double stretch : {1.05, 1.3, 2.0})
+            {
+                const double bound = stretch * straight / vTop;
+                const double sum = vTop * bound + 2 * margin + world.goalRadius;
+                const auto focalSum = [&](const TreadedState &t) {
+                    return std::hypot(t.x - s.x, t.y - s.y) +
+                           std::hypot(t.x - world.goalCentre.x, t.y - world.goalCentre.y);
+                };
+                unsigned int informed = 0, drawn = 0;
+                for (int i = 0; i < 4000; ++i)
+                {
+                    uniform->sampleUniform(state.get());
+                    if (bounds.costToCome(state.get(), start.get()) + bounds.costToGo(state.get()) <= bound)
+                    {
+                        ++informed;
+                        ASSERT_LE(focalSum(TreadedStateSpace::read(state.get())), sum + 1e-9) << world.name;
+                    }
+                    if (!bounds.sampleInformed(state.get(), start.get(), bound, *uniform, rng))
+                        continue;
+                    ++drawn;
+                    const TreadedState t = TreadedStateSpace::read(state.get());
+                    ASSERT_LE(focalSum(t), sum + 1e-9) << world.name;
+                    ASSERT_TRUE(world.inBounds({t.x, t.y})) << world.name;
+                    ASSERT_TRUE(si->satisfiesBounds(state.get())) << world.name;
+                }
+                EXPECT_GT(informed, 0u) << world.name << " stretch " << stretch;
+                if (stretch == 1.05)  // larger ellipses may cover more than the world: not drawn from then
+                {
+                    EXPECT_GT(drawn, 0u) << world.name << " stretch " << stretch;
+                }
+            }
+            // Below the straight-line time the ellipse is empty.
+            EXPECT_FALSE(bounds.sampleInformed(state.get(), start.get(), 0.5 * straight / vTop, *uniform, rng));
+        }
+    }
+}

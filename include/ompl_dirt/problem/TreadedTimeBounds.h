@@ -3,6 +3,8 @@
 #include "ompl_dirt/world/WavefrontDistance.h"
 
 #include <ompl/base/State.h>
+#include <ompl/base/StateSampler.h>
+#include <ompl/util/RandomNumbers.h>
 
 #include <memory>
 
@@ -37,6 +39,17 @@ namespace ompl_dirt
         double costToGo(const ompl::base::State *state) const;
         /// Lower bound (s) of the time from `start` to `state`.
         double costToCome(const ompl::base::State *state, const ompl::base::State *start) const;
+        /**
+           Direct informed sampling (DIRT::setInformedSampler) for one start: draws `state` uniformly from the states
+           whose position p satisfies |p - s| + |p - c| <= v (cost bound) + 2 e + r, where s is the start's
+           position, c and r are the goal disc's centre and radius, v the top planar speed and e the distance margin
+           (0 without the acceleration option). Both bounds are at least (straight-line distance - e) / v, so every
+           state with costToCome() + costToGo() <= `costBound` is among them. The position is drawn in that ellipse
+           and within the world's bounds, the rest of the state by `uniform`. False when the ellipse is empty or
+           covers more area than the world (sampling the world is then as good).
+        */
+        bool sampleInformed(ompl::base::State *state, const ompl::base::State *start, double costBound,
+                            ompl::base::StateSampler &uniform, ompl::RNG &rng) const;
         /// The wavefront in use; nullptr without the wavefront option.
         const std::shared_ptr<const WavefrontDistance> &wavefront() const
         {

@@ -51,7 +51,7 @@ namespace ompl_dirt
     }  // namespace
 
     DIRT::DIRT(const oc::SpaceInformationPtr &si)
-      : ob::Planner(si, "DIRT"), siC_(si.get()), bestCost_(kInfinity)
+      : ob::Planner(si, "DIRT"), siC_(si.get()), sharedBound_(kInfinity), bestCost_(kInfinity)
     {
         specs_.approximateSolutions = true;
         specs_.optimizingPaths = true;
@@ -72,6 +72,8 @@ namespace ompl_dirt
         declareParam<double>("state_cost_selection", this, &DIRT::setStateCostSelection,
                              &DIRT::getStateCostSelection, "0.:.1:1.");
         declareParam<bool>("informed_sampling", this, &DIRT::setInformedSampling, &DIRT::getInformedSampling, "0,1");
+        declareParam<bool>("direct_informed_sampling", this, &DIRT::setDirectInformedSampling,
+                           &DIRT::getDirectInformedSampling, "0,1");
         declareParam<double>("refinement_share", this, &DIRT::setRefinementShare, &DIRT::getRefinementShare,
                              "0.:.05:1.");
         declareParam<bool>("bounded_candidates", this, &DIRT::setBoundedCandidates, &DIRT::getBoundedCandidates,
@@ -81,6 +83,7 @@ namespace ompl_dirt
                            "0,1");
         declareParam<bool>("optimize_objective", this, &DIRT::setOptimizeObjective, &DIRT::getOptimizeObjective,
                            "0,1");
+        declareParam<unsigned int>("threads", this, &DIRT::setThreads, &DIRT::getThreads, "1:1:64");
         durationCost_ = std::make_shared<ControlDurationObjective>(si);
 
         addPlannerProgressProperty(properties::kBestCost.logName(),
@@ -113,6 +116,17 @@ namespace ompl_dirt
         refinementShare_ = share;
     }
 
+    void DIRT::setThreads(unsigned int threads)
+    {
+        if (threads < 1)
+            throw ompl::Exception(getName(), "threads must be at least 1");
+        if (threads != threads_)
+        {
+            threads_ = threads;
+            clear();
+        }
+    }
+
     void DIRT::setOptimizeObjective(bool optimize)
     {
         optimizeObjectiveChosen_ = true;
@@ -128,13 +142,14 @@ namespace ompl_dirt
     {
         const bool changed = pdef != pdef_;
         ob::Planner::setProblemDefinition(pdef);
-        if (changed && tree_ && !tree_->roots().empty())
+        if (changed && ((tree_ && !tree_->roots().empty()) || !team_.empty()))
             clear();
     }
 
     void DIRT::setHeuristic(HeuristicFn heuristic)
     {
         heuristic_ = std::move(heuristic);
+        informedSampler_ = nullptr;  // it was made for the old heuristic
         clear();
     }
 
@@ -219,6 +234,8 @@ namespace ompl_dirt
         if (optimizeObjective_ && optimizeObjectiveChosen_ && pdef_ && pdef_->hasOptimizationObjective())
             if (const std::string why = objectiveRefusal(*pdef_->getOptimizationObjective()); !why.empty())
                 refuse(why);
+        if (threads_ > 1 && observer_)
+            refuse("a maneuver-set observer needs threads = 1 (it would be called from several threads)");
         if (!heuristic_)
             OMPL_INFORM("%s: no heuristic set; bounding with %s and ordering maneuvers by the goal distance",
                         getName().c_str(), optimizeObjective_ ? "the objective's cost-to-go" : "0");
@@ -281,6 +298,8 @@ namespace ompl_dirt
     void DIRT::clear()
     {
         ob::Planner::clear();
+        team_.clear();
+        sharedBound_ = kInfinity;
         tree_.reset();
         tree_ = std::make_unique<dirt::Tree>(
             siC_, makeStateIndex<Node>(projection_,
@@ -425,7 +444,7 @@ namespace ompl_dirt
             tree_->pool().give(target);
             return tree_->roots().front();  // nothing active (cannot happen after a child was added): expand a root
         }
-        if (tree_->bestGoal() != nullptr && stateCostSelection_ > 0.0 && !neighbours_.empty() &&
+        if (hasCostBound() && stateCostSelection_ > 0.0 && !neighbours_.empty() &&
             rng_.uniform01() < stateCostSelection_)
         {
             Node *chosen = selectByStateAndCost(target);
@@ -447,7 +466,7 @@ namespace ompl_dirt
             return nearest;
         // Refinement: once a solution exists, sometimes take the node that reaches the target's neighbourhood
         // soonest (as SST's selection does); the uniform pick the rest of the time keeps every node selectable.
-        if (tree_->bestGoal() != nullptr && cheapestSelection_ > 0.0 && rng_.uniform01() < cheapestSelection_)
+        if (hasCostBound() && cheapestSelection_ > 0.0 && rng_.uniform01() < cheapestSelection_)
         {
             Node *cheapest = neighbours_.front().first;
             for (const auto &[n, d] : neighbours_)
@@ -465,7 +484,7 @@ namespace ompl_dirt
         // metric d(x, x_n) + max(0, g(n) - level): a node that reaches the target's neighbourhood too late counts as
         // far away by the excess.
         const double come = costToCome_ ? std::max(0.0, costToCome_(target)) : 0.0;
-        const double most = std::max(come, bestCost_ - std::max(0.0, bound_(target)));
+        const double most = std::max(come, costBound() - std::max(0.0, bound_(target)));
         const double level = std::isfinite(most) ? come + rng_.uniform01() * (most - come) : come;
         Node *chosen = neighbours_.front().first;
         double best = kInfinity;
@@ -497,11 +516,11 @@ namespace ompl_dirt
 
     bool DIRT::inInformedSet(const ob::State *state) const
     {
-        if (!tree_ || tree_->bestGoal() == nullptr || !bound_)
+        if (!tree_ || !hasCostBound() || !bound_)
             return true;
         const double come = costToCome_ ? costToCome_(state) : 0.0;
         const double lower = come + bound_(state);
-        return !(lower > bestCost_);  // a NaN bound excludes nothing
+        return !(lower > costBound());  // a NaN bound excludes nothing
     }
 
     void DIRT::sampleTarget(ob::State *target)
@@ -510,14 +529,23 @@ namespace ompl_dirt
         const double goalBias = getGoalBias();
         if (goal != nullptr && goalBias > 0 && goal->canSample() && rng_.uniform01() < goalBias)
         {
-            goal->sampleGoal(target);
+            if (leader_ != nullptr)
+            {
+                // The trees of a team share the goal, and OMPL's goals sample with an RNG of their own.
+                std::lock_guard<std::mutex> lock(leader_->teamMutex_);
+                goal->sampleGoal(target);
+            }
+            else
+                goal->sampleGoal(target);
             if (usable(target))  // a goal may hold states outside the bounds (an unwrapped angle)
                 return;
         }
-        const bool informed = informedSampling_ && tree_->bestGoal() != nullptr;
+        const bool informed = informedSampling_ && hasCostBound();
+        const bool direct = informed && directInformedSampling_ && informedSampler_;
         for (unsigned int attempt = 0; attempt < informedSamplingAttempts(); ++attempt)
         {
-            stateSampler_->sampleUniform(target);
+            if (!direct || !informedSampler_(target, costBound(), *stateSampler_, rng_))
+                stateSampler_->sampleUniform(target);
             if (!informed || inInformedSet(target))
                 return;
             ++stats_.informedRejections;
@@ -562,7 +590,7 @@ namespace ompl_dirt
         }
         // Best first last, so that pop_back() takes it; ties keep the sampler's order. Once a solution exists the
         // order can be f, the bound through the candidate, rather than the guide of its end state alone.
-        if (fOrderedBlossoms_ && tree_->bestGoal() != nullptr)
+        if (fOrderedBlossoms_ && hasCostBound())
             std::stable_sort(node->pending.begin(), node->pending.end(), [](const Candidate &a, const Candidate &b) {
                 return a.cost + a.h > b.cost + b.h;
             });
@@ -615,7 +643,7 @@ namespace ompl_dirt
             return false;
         }
         // a. branch and bound, with the child's heuristic; a candidate over the bound may keep a prefix within it
-        if (tree_->bestGoal() != nullptr && node->g + candidate.cost + candidate.h > bestCost_)
+        if (hasCostBound() && node->g + candidate.cost + candidate.h > costBound())
         {
             if (!boundedCandidates_ || !cutToBound(node, candidate))
             {
@@ -678,7 +706,7 @@ namespace ompl_dirt
                 cost = objective_->combineCosts(cost, objective_->motionCost(previous, scratch_));
             const double edgeCost = objective_ ? cost.value() : k * dt;
             const double h = bound_(scratch_);
-            if (!(std::isfinite(edgeCost) && node->g + edgeCost + h <= bestCost_))
+            if (!(std::isfinite(edgeCost) && node->g + edgeCost + h <= costBound()))
                 break;
             si_->copyState(candidate.end, scratch_);
             previous = candidate.end;
@@ -699,11 +727,11 @@ namespace ompl_dirt
     {
         // With duration as the cost, an edge from `node` costs steps * dt and the bound is admissible (>= 0), so no
         // edge longer than c* - g(node) can lead to a better solution: redraw such a duration within the room left.
-        if (!boundedCandidates_ || tree_->bestGoal() == nullptr || objective_)
+        if (!boundedCandidates_ || !hasCostBound() || objective_)
             return steps;
         const double dt = siC_->getPropagationStepSize();
         const unsigned int minSteps = siC_->getMinControlDuration();
-        const double room = std::floor((bestCost_ - node->g) / dt + 1e-9);
+        const double room = std::floor((costBound() - node->g) / dt + 1e-9);
         if (!(room >= minSteps))
             return 0;
         if (steps <= room)
@@ -741,8 +769,10 @@ namespace ompl_dirt
 
         const double now = stats_.planningTime + ompl::time::seconds(ompl::time::now() - solveStart_);
         stats_.recordSolution(stats_.iterations + 1, now, bestCost_);
+        if (leader_ != nullptr)
+            leader_->recordTeamSolution(stats_.iterations + 1, now, bestCost_);
         publishPath(node, false, 0.0);
-        tree_->branchAndBound(bestCost_);
+        tree_->branchAndBound(costBound());
     }
 
     void DIRT::publishPath(Node *node, bool approximate, double goalDistance)
@@ -761,7 +791,18 @@ namespace ompl_dirt
     ob::PlannerStatus DIRT::solve(const ob::PlannerTerminationCondition &ptc)
     {
         checkValidity();
+        if (threads_ > 1)
+            return solveWithTeam(ptc);
         solveStart_ = ompl::time::now();
+        if (!beginSolve())
+            return ob::PlannerStatus::INVALID_START;
+        iterate(ptc, maxIterations_);
+        stats_.planningTime += ompl::time::seconds(ompl::time::now() - solveStart_);
+        return finishSolve();
+    }
+
+    bool DIRT::beginSolve()
+    {
         if (tree_->roots().empty())
         {
             // Fresh random streams for a fresh tree: a run depends only on the global seed at its start.
@@ -780,11 +821,15 @@ namespace ompl_dirt
         if (tree_->roots().empty())
         {
             OMPL_ERROR("%s: there is no valid start state", getName().c_str());
-            return ob::PlannerStatus::INVALID_START;
+            return false;
         }
+        return true;
+    }
 
+    void DIRT::iterate(const ob::PlannerTerminationCondition &ptc, unsigned long long iterations)
+    {
         unsigned long long iterationsThisCall = 0;
-        while (!ptc && (maxIterations_ == 0 || iterationsThisCall < maxIterations_))
+        while (!ptc && (iterations == 0 || iterationsThisCall < iterations))
         {
             if (tree_->bestGoal() != nullptr && objective_ && objective_->isSatisfied(ob::Cost(bestCost_)))
                 break;
@@ -798,7 +843,10 @@ namespace ompl_dirt
             ++iterationsThisCall;
             progressIterations_.store(stats_.iterations, std::memory_order_relaxed);
         }
-        stats_.planningTime += ompl::time::seconds(ompl::time::now() - solveStart_);
+    }
+
+    ob::PlannerStatus DIRT::finishSolve()
+    {
         updateNodeCounts();
         stats_.peakResidentMemory = std::max(stats_.peakResidentMemory, peakResidentMemoryMiB().value_or(0.0));
 
@@ -843,17 +891,31 @@ namespace ompl_dirt
 
     std::size_t DIRT::treeSize() const
     {
-        return tree_ ? tree_->reachableSize() : 0;
+        std::size_t size = tree_ ? tree_->reachableSize() : 0;
+        for (const auto &member : team_)
+            size += member->treeSize();
+        return size;
     }
 
     bool DIRT::bestPathIntact() const
     {
-        return !tree_ || tree_->bestPathIntact();
+        return (!tree_ || tree_->bestPathIntact()) &&
+               std::all_of(team_.begin(), team_.end(), [](const auto &member) { return member->bestPathIntact(); });
     }
 
     void DIRT::getPlannerData(ob::PlannerData &data) const
     {
         ob::Planner::getPlannerData(data);
+        if (!team_.empty())
+        {
+            // Every tree of the team, and the team's statistics (mergeTeamStatistics() at the end of solve()).
+            for (const auto &member : team_)
+                if (member->tree_ && !member->tree_->roots().empty())
+                    addTreeToPlannerData(data, *siC_, member->tree_->roots(), member->tree_->bestGoal(),
+                                         [](const Node *n) { return n->inactive; });
+            stats_.writeProperties(data.properties);
+            return;
+        }
         if (!tree_ || tree_->roots().empty())
             return;
         addTreeToPlannerData(data, *siC_, tree_->roots(), tree_->bestGoal(),

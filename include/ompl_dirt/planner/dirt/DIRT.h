@@ -19,6 +19,7 @@
 #include <map>
 #include <string>
 #include <memory>
+#include <mutex>
 #include <vector>
 
 namespace ompl_dirt
@@ -35,6 +36,13 @@ namespace ompl_dirt
 
     /// Called for every node DIRT gives a maneuver set: its state, and the set (controls and steps).
     /// The pointers are valid during the call only.
+    /// Draws `state` uniformly from a set that holds every state whose cost-to-come plus heuristic is at most
+    /// `costBound` (a superset of DIRT's informed set; DIRT still rejects the states outside the informed set),
+    /// using `uniform` (a sampler of the whole space) and `rng` for the draws; false when it cannot, and DIRT then
+    /// samples the whole space. A problem's direct informed sampling hook (DIRT::setInformedSampler).
+    using InformedSamplerFn = std::function<bool(ompl::base::State *state, double costBound,
+                                                 ompl::base::StateSampler &uniform, ompl::RNG &rng)>;
+
     using ManeuverSetObserver = std::function<void(const ompl::base::State *, const std::vector<Maneuver> &)>;
 
     /**
@@ -201,6 +209,25 @@ namespace ompl_dirt
         void setCostToComeHeuristic(HeuristicFn costToCome)
         {
             costToCome_ = std::move(costToCome);
+            informedSampler_ = nullptr;  // it was made for the old bounds
+        }
+        /// Direct informed sampling: once a solution exists, selection targets come from `sampler` (a superset of
+        /// the informed set, see InformedSamplerFn), with rejection against the informed set as before, instead of
+        /// rejection sampling of the whole space. Empty: rejection sampling only. Used only with
+        /// informed_sampling and direct_informed_sampling on. Set it after the heuristic and the cost-to-come
+        /// heuristic: setting either drops it, since it depends on both. Does not clear the planner.
+        void setInformedSampler(InformedSamplerFn sampler)
+        {
+            informedSampler_ = std::move(sampler);
+        }
+        /// Whether selection targets come from the informed sampler when one is set (default true).
+        void setDirectInformedSampling(bool direct)
+        {
+            directInformedSampling_ = direct;
+        }
+        bool getDirectInformedSampling() const
+        {
+            return directInformedSampling_;
         }
         /// Whether `state` is in the current informed set (always true before the first solution).
         bool inInformedSet(const ompl::base::State *state) const;
@@ -263,6 +290,24 @@ namespace ompl_dirt
         {
             return samplerAllocator_;
         }
+        /// How many trees grow at once, each in a thread of its own (default 1: one tree in the calling thread).
+        /// With n > 1, solve() grows n independent trees (their own random streams, maneuver samplers and
+        /// statistics) in rounds of kTeamRoundIterations iterations each; between rounds the trees share the best
+        /// cost any of them has found, which every tree then uses for branch and bound, informed sampling and
+        /// selection. Each tree publishes its solutions to the problem definition when it finds them.
+        /// max_iterations is the budget of all trees together. Seeded runs with an iteration budget give the same
+        /// trees for the same n (not the same as with another n); with goal_bias > 0 the goal's own sampler is
+        /// shared, so only a goal that samples deterministically keeps that. The problem's goal, propagator and
+        /// validity checker must be safe to use from several threads (OMPL's ParallelPlan asks the same); a
+        /// maneuver-set observer is refused with n > 1. Clears the planner.
+        void setThreads(unsigned int threads);
+        unsigned int getThreads() const
+        {
+            return threads_;
+        }
+        /// Iterations each tree runs between two exchanges of the best cost when threads > 1.
+        static constexpr unsigned int kTeamRoundIterations = 256;
+
         /// Observe every maneuver set given to a node (e.g. to record training data).
         void setManeuverSetObserver(ManeuverSetObserver observer)
         {
@@ -317,6 +362,25 @@ namespace ompl_dirt
         bool endsInGoal(unsigned int step, const ompl::base::State *state) const;
         int dominanceClassOf(const ompl::base::State *state) const;
         bool usable(const ompl::base::State *state) const;
+        bool beginSolve();
+        void iterate(const ompl::base::PlannerTerminationCondition &ptc, unsigned long long iterations);
+        ompl::base::PlannerStatus finishSolve();
+        /// The best cost known to this tree: its own, or a smaller one another tree of its team found.
+        double costBound() const
+        {
+            return bestCost_ < sharedBound_ ? bestCost_ : sharedBound_;
+        }
+        bool hasCostBound() const
+        {
+            return costBound() < std::numeric_limits<double>::infinity();
+        }
+        // Several trees (threads > 1, planner/dirt/DirtTeam.cpp).
+        ompl::base::PlannerStatus solveWithTeam(const ompl::base::PlannerTerminationCondition &ptc);
+        std::unique_ptr<DIRT> makeTeamMember();
+        void copySettingsTo(DIRT &member) const;
+        void shareBound(double bound);
+        void recordTeamSolution(unsigned long long ownIterations, double time, double cost);
+        void mergeTeamStatistics();
         void startTree(const ompl::base::State *start);
         void resolveCost();
         void updateNodeCounts();
@@ -337,6 +401,8 @@ namespace ompl_dirt
         bool boundedCandidates_ = false;
         bool fOrderedBlossoms_ = false;
         bool goalTruncation_ = true;
+        bool directInformedSampling_ = true;
+        InformedSamplerFn informedSampler_;  ///< the problem's direct informed sampling; empty: rejection only
         HeuristicFn costToCome_;  ///< admissible cost-to-come bound for informed sampling; empty: 0
         HeuristicFn heuristic_;  ///< the user's; empty: the defaults resolved when a tree starts
         HeuristicFn bound_;      ///< admissible: f-values, branch and bound, dominance
@@ -355,6 +421,11 @@ namespace ompl_dirt
         ManeuverSamplerPtr maneuverSampler_;
         ManeuverSetObserver observer_;
 
+        unsigned int threads_ = 1;
+        std::vector<std::unique_ptr<DIRT>> team_;  ///< the trees when threads_ > 1 (this planner grows none)
+        DIRT *leader_ = nullptr;                    ///< in a team member: the planner whose team it is in
+        double sharedBound_;                        ///< the best cost of the team's other trees; +inf alone
+        std::mutex teamMutex_;                      ///< the leader's: its solution record and the goal's sampler
         std::unique_ptr<dirt::Tree> tree_;  ///< nodes, pool, index, best path (planner/dirt/DirtTree.h)
         ompl::base::StateSamplerPtr stateSampler_;
         ompl::RNG rng_;
