@@ -54,7 +54,7 @@ namespace ompl_dirt::benchmark
         return "machine: " + (cpu.empty() ? std::string("unknown CPU") : cpu) + ", " +
                std::to_string(std::thread::hardware_concurrency()) + " hardware threads; OMPL " + omplVersion() +
                " (OMPL_VERSION_VALUE " + std::to_string(OMPL_VERSION_VALUE) + "); ompl_dirt " + omplDirtVersion() +
-               "; build " + buildType() + "; planning is single-threaded";
+               "; build " + buildType() + "; one planning thread per planner unless it sets threads";
     }
 
     std::string loadDescription()

@@ -16,8 +16,9 @@ namespace ompl_dirt::benchmark
     /// The CPU model in `cpuInfo`, the text of ompl::machine::getCPUInfo() (lscpu's output on Linux), which OMPL's
     /// Benchmark logs as the experiment's "cpuinfo": its "Model name:" line; "" without one.
     std::string cpuModelOf(const std::string &cpuInfo);
-    /// "machine: <CPU>, N hardware threads; OMPL 1.5.2 (OMPL_VERSION_VALUE ...); build Release; planning is
-    /// single-threaded", the CPU from ompl::machine::getCPUInfo() ("unknown CPU" without a model name).
+    /// "machine: <CPU>, N hardware threads; OMPL 1.5.2 (OMPL_VERSION_VALUE ...); build Release; one planning thread
+    /// per planner unless it sets threads" (DIRT's threads parameter, in the planner's name), the CPU from
+    /// ompl::machine::getCPUInfo() ("unknown CPU" without a model name).
     std::string machineDescription();
     /// "load average: 0.39 0.12 0.03 (1, 5, 15 min)" (getloadavg()): how busy the machine was, which stretches wall
     /// times; "load average: unknown" without it.

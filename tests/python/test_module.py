@@ -105,6 +105,15 @@ def test_same_seed_same_plan_other_seed_other_plan():
     assert not np.array_equal(a.tree.states, c.tree.states)
 
 
+def test_dirt_on_two_threads_shares_the_budget_and_repeats():
+    world = ompl_dirt.load_world("Greedy")
+    a = ompl_dirt.plan(world, iterations=6000, seed=2, params={"threads": 2})
+    b = ompl_dirt.plan(world, iterations=6000, seed=2, params={"threads": 2})
+    assert a.exact and a.stats["iterations"] == 6000
+    assert a.cost == b.cost and np.array_equal(a.path, b.path)
+    assert np.array_equal(a.tree.states, b.tree.states)
+
+
 def test_stats_are_the_benchmark_database_columns(tmp_path):
     """One schema: plan()'s stats keys are the columns ompl_benchmark_statistics makes of DIRT's runs, integers
     where the database has integers."""
