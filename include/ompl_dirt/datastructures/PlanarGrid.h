@@ -1,6 +1,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -8,6 +9,14 @@
 
 namespace ompl_dirt
 {
+    /// Where a PlanarGrid entry is: its place in its cell's list, or in the overflow list. With the cell of its
+    /// point this gives the order forEachWithin() visits it in (PlanarGrid::visitOrder()).
+    struct GridPlace
+    {
+        bool overflow = false;
+        std::uint32_t slot = 0;
+    };
+
     /**
        Points of the plane with a payload, bucketed in square cells: O(1) insert, removal by a scan of one cell,
        radius and nearest queries that touch only nearby cells. A nearest-neighbour structure for planar
@@ -53,25 +62,44 @@ namespace ompl_dirt
             return cellSize_;
         }
 
-        void add(double x, double y, const T &item)
+        /// Adds `item` at (x, y) and returns its place.
+        GridPlace add(double x, double y, const T &item)
         {
             const int i = index(x), j = index(y);
             ++size_;
             if (!inside(i, j) && !grow(i, j))
             {
                 overflow_.push_back({x, y, item});
-                return;
+                return {true, static_cast<std::uint32_t>(overflow_.size() - 1)};
             }
-            cell(i, j).push_back({x, y, item});
+            std::vector<Entry> &entries = cell(i, j);
+            entries.push_back({x, y, item});
+            return {false, static_cast<std::uint32_t>(entries.size() - 1)};
         }
 
         /// Removes the item stored at (x, y); returns false if it is not there.
         bool remove(double x, double y, const T &item)
         {
+            return remove(x, y, item, [](const T &, GridPlace) {});
+        }
+        /// remove(), and moved(other, place) for the entry that took the removed one's place in its list, if any.
+        template <typename Moved>
+        bool remove(double x, double y, const T &item, Moved &&moved)
+        {
             const int i = index(x), j = index(y);
-            if (removeFrom(inside(i, j) ? cell(i, j) : overflow_, item))
+            const bool inArray = inside(i, j);
+            if (removeFrom(inArray ? cell(i, j) : overflow_, item, !inArray, moved))
                 return true;
-            return removeFrom(overflow_, item);  // added when the array could not grow to its cell
+            return inArray && removeFrom(overflow_, item, true, moved);  // added when the array could not grow
+        }
+
+        /// The key of the order forEachWithin() visits entries in, for the entry at (x, y) with `place`: the
+        /// cell's row, its column, the place in the cell; the overflow list after every cell.
+        std::array<std::int64_t, 3> visitOrder(double x, double y, GridPlace place) const
+        {
+            if (place.overflow)
+                return {std::numeric_limits<std::int64_t>::max(), 0, place.slot};
+            return {index(y), index(x), place.slot};
         }
 
         /// Calls visit(entry, distance) for every entry within `radius` of (x, y) (inclusive), cell by cell (rows
@@ -95,13 +123,23 @@ namespace ompl_dirt
         /// The entry nearest to (x, y); nullptr when empty.
         const Entry *nearest(double x, double y) const
         {
+            return nearestWhere(x, y, std::numeric_limits<double>::infinity(), [](const Entry &, double) { return true; });
+        }
+
+        /// The entry nearest to (x, y) among those within `radius` (inclusive, squared distances compared as
+        /// forEachWithin() compares them) for which accept(entry, squared distance) is true; nullptr when none is.
+        /// Only the cells up to the nearest accepted entry are looked at.
+        template <typename Accept>
+        const Entry *nearestWhere(double x, double y, double radius, Accept &&accept) const
+        {
             if (size_ == 0)
                 return nullptr;
             const Entry *best = nullptr;
+            const double r2 = radius * radius;
             double best2 = std::numeric_limits<double>::infinity();
             const auto consider = [&](const Entry &e) {
                 const double dx = e.x - x, dy = e.y - y, d2 = dx * dx + dy * dy;
-                if (d2 < best2)
+                if (d2 < best2 && d2 <= r2 && accept(e, d2))
                 {
                     best2 = d2;
                     best = &e;
@@ -121,7 +159,7 @@ namespace ompl_dirt
                 {
                     // Cells of ring k are at least (k - 1) cells away from (x, y).
                     const double gap = static_cast<double>(ring - 1) * cellSize_;
-                    if (best != nullptr && gap > 0 && gap * gap > best2)
+                    if (gap > 0 && gap * gap > std::min(best2, r2))
                         break;
                     const Wide iLo = std::max(ci - ring, i0), iHi = std::min(ci + ring, iMax);
                     for (Wide j = std::max(cj - ring, j0); j <= std::min(cj + ring, jMax); ++j)
@@ -247,7 +285,8 @@ namespace ompl_dirt
             return true;
         }
 
-        bool removeFrom(std::vector<Entry> &entries, const T &item)
+        template <typename Moved>
+        bool removeFrom(std::vector<Entry> &entries, const T &item, bool overflow, Moved &moved)
         {
             for (std::size_t k = 0; k < entries.size(); ++k)
                 if (entries[k].item == item)
@@ -255,6 +294,8 @@ namespace ompl_dirt
                     entries[k] = entries.back();
                     entries.pop_back();
                     --size_;
+                    if (k < entries.size())
+                        moved(entries[k].item, GridPlace{overflow, static_cast<std::uint32_t>(k)});
                     return true;
                 }
             return false;

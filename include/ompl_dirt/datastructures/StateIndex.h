@@ -7,12 +7,14 @@
 #include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
 
 #include <algorithm>
+#include <cmath>
 #include <array>
 #include <deque>
 #include <functional>
 #include <limits>
 #include <iostream>
 #include <memory>
+#include <type_traits>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -62,6 +64,17 @@ namespace ompl_dirt
         return closest;
     }
 
+    /// Whether an Item keeps its place in the planar grid (a member `gridPlace` of type GridPlace), so that answers
+    /// gathered elsewhere can be put into the order within() gives (PlanarStateIndex::sortInVisitOrder()).
+    template <class Item, class = void>
+    struct KeepsGridPlace : std::false_type
+    {
+    };
+    template <class Item>
+    struct KeepsGridPlace<Item, std::void_t<decltype(std::declval<Item &>().gridPlace)>> : std::true_type
+    {
+    };
+
     /// Euclidean distance of a planar projection, on a grid of square cells (PlanarGrid): O(1) add and remove.
     template <class Item>
     class PlanarStateIndex : public StateIndex<Item>
@@ -76,11 +89,55 @@ namespace ompl_dirt
             const auto p = projection_(item->state);
             item->px = p[0];
             item->py = p[1];
-            grid_.add(item->px, item->py, item);
+            const GridPlace place = grid_.add(item->px, item->py, item);
+            if constexpr (KeepsGridPlace<Item>::value)
+                item->gridPlace = place;
         }
         void remove(Item *item) override
         {
-            grid_.remove(item->px, item->py, item);
+            if constexpr (KeepsGridPlace<Item>::value)
+                grid_.remove(item->px, item->py, item, [](Item *moved, GridPlace place) { moved->gridPlace = place; });
+            else
+                grid_.remove(item->px, item->py, item);
+        }
+        /// The nearest item to the point (x, y) within `radius` for which accept(item, squared distance) is true,
+        /// with its distance (as within() gives it); {nullptr, inf} when there is none.
+        template <typename Accept>
+        std::pair<Item *, double> nearestWhere(double x, double y, double radius, Accept &&accept) const
+        {
+            const auto *entry = grid_.nearestWhere(x, y, radius, [&accept](const auto &e, double d2) { return accept(e.item, d2); });
+            if (entry == nullptr)
+                return {nullptr, std::numeric_limits<double>::infinity()};
+            const double dx = entry->x - x, dy = entry->y - y;
+            return {entry->item, std::sqrt(dx * dx + dy * dy)};
+        }
+        /// The planar projection of s.
+        std::array<double, 2> project(const ompl::base::State *s) const
+        {
+            return projection_(s);
+        }
+        double cellSize() const
+        {
+            return grid_.cellSize();
+        }
+        /// Puts (item, distance) pairs of indexed items into the order within() appends them in, and drops repeats
+        /// of an item: the first `ordered` pairs are in that order already (a within() answer), the rest in any.
+        void mergeInVisitOrder(std::vector<std::pair<Item *, double>> &items, std::size_t ordered) const
+        {
+            static_assert(KeepsGridPlace<Item>::value, "the items must keep their grid place");
+            if (items.size() <= ordered)
+                return;
+            keyed_.clear();
+            for (const auto &item : items)
+                keyed_.push_back({grid_.visitOrder(item.first->px, item.first->py, item.first->gridPlace), item});
+            const auto before = [](const Keyed &a, const Keyed &b) { return a.first < b.first; };
+            const auto middle = keyed_.begin() + static_cast<std::ptrdiff_t>(ordered);
+            std::sort(middle, keyed_.end(), before);
+            std::inplace_merge(keyed_.begin(), middle, keyed_.end(), before);
+            items.clear();
+            for (std::size_t k = 0; k < keyed_.size(); ++k)
+                if (k == 0 || keyed_[k].second.first != keyed_[k - 1].second.first)
+                    items.push_back(keyed_[k].second);
         }
         Item *nearest(const ompl::base::State *s) override
         {
@@ -104,8 +161,11 @@ namespace ompl_dirt
         }
 
     private:
+        using Keyed = std::pair<std::array<std::int64_t, 3>, std::pair<Item *, double>>;
+
         PlanarProjectionFn projection_;
         PlanarGrid<Item *> grid_;
+        mutable std::vector<Keyed> keyed_;  ///< scratch of mergeInVisitOrder()
     };
 
     /**

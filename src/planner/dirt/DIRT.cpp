@@ -84,6 +84,7 @@ namespace ompl_dirt
         declareParam<bool>("optimize_objective", this, &DIRT::setOptimizeObjective, &DIRT::getOptimizeObjective,
                            "0,1");
         declareParam<unsigned int>("threads", this, &DIRT::setThreads, &DIRT::getThreads, "1:1:64");
+        declareParam<bool>("region_index", this, &DIRT::setRegionIndex, &DIRT::getRegionIndex, "0,1");
         durationCost_ = std::make_shared<ControlDurationObjective>(si);
 
         addPlannerProgressProperty(properties::kBestCost.logName(),
@@ -290,6 +291,11 @@ namespace ompl_dirt
             guide_ = [region, goal](const ob::State *s) { return region->distanceGoal(s); };
     }
 
+    bool DIRT::usesRegionIndex() const
+    {
+        return regionIndex_ && tree_->regions() != nullptr;
+    }
+
     bool DIRT::usable(const ob::State *state) const
     {
         return finiteAndInBounds(*si_, valueLocations_, state);
@@ -432,7 +438,13 @@ namespace ompl_dirt
         }
         ob::State *target = tree_->pool().takeState();
         sampleTarget(target);
+        Node *chosen = usesRegionIndex() ? selectByRegions(target) : selectByRadius(target);
+        tree_->pool().give(target);
+        return chosen;
+    }
 
+    DIRT::Node *DIRT::selectByRadius(const ob::State *target)
+    {
         // The nearest node n* is the closest of the nodes within max_radius when there are any, so the index's
         // nearest query (which can scan far) is needed only when none is that close.
         collectNeighbours(target, tree_->maxRadius());
@@ -440,30 +452,79 @@ namespace ompl_dirt
         if (nearest == nullptr)
             nearest = tree_->index().nearest(target);
         if (nearest == nullptr)
-        {
-            tree_->pool().give(target);
             return tree_->roots().front();  // nothing active (cannot happen after a child was added): expand a root
-        }
         if (hasCostBound() && stateCostSelection_ > 0.0 && !neighbours_.empty() &&
             rng_.uniform01() < stateCostSelection_)
-        {
-            Node *chosen = selectByStateAndCost(target);
-            tree_->pool().give(target);
-            return chosen;
-        }
-        auto containing = std::remove_if(neighbours_.begin(), neighbours_.end(),
-                                         [](const auto &nd) { return nd.second > nd.first->radius; });
-        neighbours_.erase(containing, neighbours_.end());
+            return nearestInStateAndCost(drawCostLevel(target));
+        const auto outside = [](const auto &nd) { return nd.second > nd.first->radius; };
+        neighbours_.erase(std::remove_if(neighbours_.begin(), neighbours_.end(), outside), neighbours_.end());
         if (neighbours_.empty())
         {
             collectNeighbours(nearest->state, tree_->maxRadius());
-            containing = std::remove_if(neighbours_.begin(), neighbours_.end(),
-                                        [](const auto &nd) { return nd.second > nd.first->radius; });
-            neighbours_.erase(containing, neighbours_.end());
+            neighbours_.erase(std::remove_if(neighbours_.begin(), neighbours_.end(), outside), neighbours_.end());
         }
-        tree_->pool().give(target);
+        return neighbours_.empty() ? nearest : pickContaining();
+    }
+
+    DIRT::Node *DIRT::selectByRegions(const ob::State *target)
+    {
+        // selectByRadius()'s choice, with the same random draws, from the region index: the regions that contain
+        // the target, the nearest node, and for a selection in state x cost space only the nodes that can beat n*.
+        const PlanarStateIndex<Node> &planar = *tree_->planarIndex();
+        Node *nearest = tree_->index().nearest(target);
+        if (nearest == nullptr)
+            return tree_->roots().front();
+        const std::array<double, 2> p = planar.project(target);
+        const double dx = nearest->px - p[0], dy = nearest->py - p[1], d2 = dx * dx + dy * dy;
+        const double maxRadius = tree_->maxRadius();
+        const bool nodesWithinMaxRadius = d2 <= maxRadius * maxRadius;
+        if (nodesWithinMaxRadius)
+        {
+            // selectByRadius() takes the first of the nearest nodes in the index's order: the same among the few at
+            // n*'s distance (with a margin for the rounding of a square root squared).
+            collectNeighbours(target, RegionIndex<Node>::withMargin(std::sqrt(d2)));
+            keepWithin(p[0], p[1], maxRadius);
+            nearest = closestOf(neighbours_);
+        }
+        if (hasCostBound() && stateCostSelection_ > 0.0 && nodesWithinMaxRadius &&
+            rng_.uniform01() < stateCostSelection_)
+        {
+            // Only a node with d <= d(n*) + max(0, g(n*) - level) can beat n*.
+            const double level = drawCostLevel(target);
+            const double beat = std::sqrt(d2) + std::max(0.0, nearest->g - level);
+            collectNeighbours(target, std::min(maxRadius, RegionIndex<Node>::withMargin(beat)));
+            return nearestInStateAndCost(level);
+        }
+        collectContaining(p[0], p[1]);
         if (neighbours_.empty())
-            return nearest;
+            collectContaining(nearest->px, nearest->py);
+        return neighbours_.empty() ? nearest : pickContaining();
+    }
+
+    void DIRT::collectContaining(double x, double y)
+    {
+        // The regions that contain (x, y), as selectByRadius() finds them among the nodes within max_radius.
+        neighbours_.clear();
+        tree_->regions()->forEachContaining(x, y, [this](Node *n, double d) { neighbours_.emplace_back(n, d); });
+        tree_->planarIndex()->mergeInVisitOrder(neighbours_, 0);
+        keepWithin(x, y, tree_->maxRadius());
+    }
+
+    void DIRT::keepWithin(double x, double y, double radius)
+    {
+        // Exactly the nodes a within(x, y, radius) query gives: the index compares squared distances, and near the
+        // boundary the square root of one can round onto the radius either way.
+        const double r2 = radius * radius;
+        neighbours_.erase(std::remove_if(neighbours_.begin(), neighbours_.end(),
+                                         [x, y, r2](const auto &nd) {
+                                             const double dx = nd.first->px - x, dy = nd.first->py - y;
+                                             return !(dx * dx + dy * dy <= r2);
+                                         }),
+                          neighbours_.end());
+    }
+
+    DIRT::Node *DIRT::pickContaining()
+    {
         // Refinement: once a solution exists, sometimes take the node that reaches the target's neighbourhood
         // soonest (as SST's selection does); the uniform pick the rest of the time keeps every node selectable.
         if (hasCostBound() && cheapestSelection_ > 0.0 && rng_.uniform01() < cheapestSelection_)
@@ -477,15 +538,19 @@ namespace ompl_dirt
         return neighbours_[rng_.uniformInt(0, static_cast<int>(neighbours_.size()) - 1)].first;
     }
 
-    DIRT::Node *DIRT::selectByStateAndCost(const ob::State *target)
+    double DIRT::drawCostLevel(const ob::State *target)
     {
         // AO-x's selection in state x cost space: a cost level drawn between the least cost-to-come of the target and
-        // the most a path through it may cost, and the node within max_radius nearest to (target, level) in the
-        // metric d(x, x_n) + max(0, g(n) - level): a node that reaches the target's neighbourhood too late counts as
-        // far away by the excess.
+        // the most a path through it may cost.
         const double come = costToCome_ ? std::max(0.0, costToCome_(target)) : 0.0;
         const double most = std::max(come, costBound() - std::max(0.0, bound_(target)));
-        const double level = std::isfinite(most) ? come + rng_.uniform01() * (most - come) : come;
+        return std::isfinite(most) ? come + rng_.uniform01() * (most - come) : come;
+    }
+
+    DIRT::Node *DIRT::nearestInStateAndCost(double level) const
+    {
+        // The node of neighbours_ nearest to (target, level) in the metric d(x, x_n) + max(0, g(n) - level): a node
+        // that reaches the target's neighbourhood too late counts as far away by the excess.
         Node *chosen = neighbours_.front().first;
         double best = kInfinity;
         for (const auto &[n, d] : neighbours_)
@@ -745,10 +810,37 @@ namespace ompl_dirt
         // Leaves neighbours_ holding the active nodes within max(radius, max_radius) of the end state: every node
         // whose region could contain it (shrinkDominated and the pruning check use them).
         double radius = metric(candidate.end, parent->state);
+        if (usesRegionIndex())
+            return dominatedRadiusByRegions(candidate, f, radius);
         collectNeighbours(candidate.end, std::max(radius, tree_->maxRadius()));
         for (const auto &[n, d] : neighbours_)
             if (n->dominanceClass == candidate.dominanceClass && n->f() < f)
                 radius = std::min(radius, d);
+        return radius;
+    }
+
+    double DIRT::dominatedRadiusByRegions(const Candidate &candidate, double f, double radius)
+    {
+        // dominatedRadius()'s radius and, in neighbours_, in the same order, just the nodes of its neighbours that
+        // the pruning check and addChild() act on. Only a dominating node nearer than the radius lowers it: the
+        // nearest one, among the nodes the query within max(radius, max_radius) gives. Then the nodes within the
+        // new radius (only they can be swallowed by the new region) and those whose regions contain the end state
+        // (only they can swallow it, or be shrunk by it); a margin for the rounding of squared distances, and of
+        // those exactly the ones that query gives.
+        const PlanarStateIndex<Node> &planar = *tree_->planarIndex();
+        const std::array<double, 2> p = planar.project(candidate.end);
+        const double queried = std::max(radius, tree_->maxRadius()), queried2 = queried * queried;
+        const int dominanceClass = candidate.dominanceClass;
+        const auto dominating = planar.nearestWhere(
+            p[0], p[1], RegionIndex<Node>::withMargin(radius), [dominanceClass, f, queried2](const Node *n, double d2) {
+                return d2 <= queried2 && n->dominanceClass == dominanceClass && n->f() < f;
+            });
+        radius = std::min(radius, dominating.second);
+        collectNeighbours(candidate.end, RegionIndex<Node>::withMargin(radius));
+        const std::size_t ordered = neighbours_.size();
+        tree_->regions()->forEachContaining(p[0], p[1], [this](Node *n, double d) { neighbours_.emplace_back(n, d); });
+        planar.mergeInVisitOrder(neighbours_, ordered);
+        keepWithin(p[0], p[1], queried);
         return radius;
     }
 

@@ -80,6 +80,8 @@ namespace ompl_dirt::dirt
         n->steps = 0;
         n->g = n->h = n->guide = n->radius = n->px = n->py = 0;
         n->dominanceClass = 0;
+        n->gridPlace = {};
+        n->regionLevel = -1;
         n->parent = nullptr;
         n->blossomUsed = n->inactive = n->onBestPath = n->informedEdge = false;
         n->alive = true;
@@ -104,8 +106,25 @@ namespace ompl_dirt::dirt
     }
 
     Tree::Tree(const oc::SpaceInformation *si, std::unique_ptr<StateIndex<Node>> index)
-      : pool_(si), index_(std::move(index))
+      : pool_(si), index_(std::move(index)), planar_(dynamic_cast<const PlanarStateIndex<Node> *>(index_.get()))
     {
+        // Regions are planar discs: beside a planar index, with cells of level 0 an eighth of its cells.
+        if (planar_ != nullptr)
+            regions_ = std::make_unique<RegionIndex<Node>>(planar_->cellSize() / 8.0);
+    }
+
+    void Tree::index(Node *node)
+    {
+        index_->add(node);  // sets px, py
+        if (regions_)
+            regions_->add(node);
+    }
+
+    void Tree::unindex(Node *node)
+    {
+        index_->remove(node);
+        if (regions_)
+            regions_->remove(node);
     }
 
     Node *Tree::addRoot(ob::State *state, double h, double guide, int dominanceClass)
@@ -116,7 +135,7 @@ namespace ompl_dirt::dirt
         root->h = h;
         root->guide = guide;
         roots_.push_back(root);
-        index_->add(root);
+        index(root);
         return root;
     }
 
@@ -143,11 +162,16 @@ namespace ompl_dirt::dirt
         {
             if (!n->alive || n->inactive || n->dominanceClass != child->dominanceClass || !(f < n->f()))
                 continue;
-            n->radius = std::min(n->radius, d);
+            if (d < n->radius)
+            {
+                n->radius = d;
+                if (regions_)
+                    regions_->update(n);
+            }
             if (pruning && n->radius + d < child->radius)
                 deactivate(n);
         }
-        index_->add(child);
+        index(child);
         return child;
     }
 
@@ -166,7 +190,7 @@ namespace ompl_dirt::dirt
     void Tree::deactivate(Node *node)
     {
         node->inactive = true;
-        index_->remove(node);
+        unindex(node);
         freeUpwards(node);
     }
 
@@ -200,7 +224,7 @@ namespace ompl_dirt::dirt
             stack.pop_back();
             stack.insert(stack.end(), n->children.begin(), n->children.end());
             if (!n->inactive)
-                index_->remove(n);
+                unindex(n);
             free(n);
         }
     }
@@ -237,7 +261,7 @@ namespace ompl_dirt::dirt
                 if (!n->inactive)
                 {
                     n->inactive = true;
-                    index_->remove(n);
+                    unindex(n);
                 }
                 continue;
             }

@@ -5,6 +5,7 @@
 // dominates and deactivates the ones it swallows), freeing inactive leaves, the best path, branch and bound.
 // Private to the library (src/planner); DIRT.cpp keeps the parameters, the selection, the expansion and solve().
 
+#include "ompl_dirt/datastructures/RegionIndex.h"
 #include "ompl_dirt/datastructures/StateIndex.h"
 
 #include <ompl/base/State.h>
@@ -41,6 +42,8 @@ namespace ompl_dirt::dirt
         unsigned int steps = 0;
         double g = 0, h = 0, guide = 0, radius = 0;
         double px = 0, py = 0;  ///< planar projection, when the planar index is used
+        GridPlace gridPlace;    ///< its place in the planar index (PlanarStateIndex keeps it)
+        int regionLevel = -1;   ///< its level in the region index; -1: not in it
         int dominanceClass = 0;  ///< dominates, and is dominated by, only nodes of the same class
         Node *parent = nullptr;
         std::vector<Node *> children;
@@ -127,6 +130,16 @@ namespace ompl_dirt::dirt
         {
             return *index_;
         }
+        /// The planar index, when the tree's index is one; else nullptr.
+        const PlanarStateIndex<Node> *planarIndex() const
+        {
+            return planar_;
+        }
+        /// The active nodes by their dominance regions, beside a planar index; else nullptr.
+        const RegionIndex<Node> *regions() const
+        {
+            return regions_.get();
+        }
         const std::vector<Node *> &roots() const
         {
             return roots_;
@@ -177,12 +190,16 @@ namespace ompl_dirt::dirt
 
     private:
         void deactivate(Node *node);
+        void index(Node *node);
+        void unindex(Node *node);
         void freeUpwards(Node *node);
         void freeSubtree(Node *top);
         void free(Node *node);
 
         NodePool pool_;
         std::unique_ptr<StateIndex<Node>> index_;
+        const PlanarStateIndex<Node> *planar_ = nullptr;
+        std::unique_ptr<RegionIndex<Node>> regions_;
         FreeObserver onFree_;
         std::vector<Node *> roots_;
         Node *bestGoal_ = nullptr;

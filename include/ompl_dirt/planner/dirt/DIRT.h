@@ -305,6 +305,17 @@ namespace ompl_dirt
         {
             return threads_;
         }
+        /// With a planar region metric, find the regions that contain a point through an index over the regions
+        /// (RegionIndex) instead of filtering every node within max_radius (default true). Both give the same
+        /// nodes in the same order, so the same runs; the index visits far fewer nodes once the tree is large.
+        void setRegionIndex(bool regionIndex)
+        {
+            regionIndex_ = regionIndex;
+        }
+        bool getRegionIndex() const
+        {
+            return regionIndex_;
+        }
         /// Iterations each tree runs between two exchanges of the best cost when threads > 1.
         static constexpr unsigned int kTeamRoundIterations = 256;
 
@@ -340,7 +351,14 @@ namespace ompl_dirt
         using Candidate = dirt::Candidate;
 
         Node *selectNode();
-        Node *selectByStateAndCost(const ompl::base::State *target);
+        Node *selectByRadius(const ompl::base::State *target);
+        Node *selectByRegions(const ompl::base::State *target);
+        void collectContaining(double x, double y);
+        void keepWithin(double x, double y, double radius);
+        Node *pickContaining();
+        double drawCostLevel(const ompl::base::State *target);
+        Node *nearestInStateAndCost(double level) const;
+        bool usesRegionIndex() const;
         void sampleTarget(ompl::base::State *target);
         void giveManeuverSet(Node *node);
         bool expand(Node *node);
@@ -348,6 +366,7 @@ namespace ompl_dirt
         bool cutToBound(const Node *node, Candidate &candidate);
         unsigned int boundedSteps(const Node *node, unsigned int steps);
         double dominatedRadius(const Node *parent, const Candidate &candidate, double f);
+        double dominatedRadiusByRegions(const Candidate &candidate, double f, double radius);
         bool refineIncumbent();
         bool rollOutBestPath(std::size_t edge, unsigned int kind);
         void spliceRollout(Node *from);
@@ -422,6 +441,7 @@ namespace ompl_dirt
         ManeuverSetObserver observer_;
 
         unsigned int threads_ = 1;
+        bool regionIndex_ = true;
         std::vector<std::unique_ptr<DIRT>> team_;  ///< the trees when threads_ > 1 (this planner grows none)
         DIRT *leader_ = nullptr;                    ///< in a team member: the planner whose team it is in
         double sharedBound_;                        ///< the best cost of the team's other trees; +inf alone
