@@ -1,5 +1,6 @@
 // Kernels of the planning loop on the treaded vehicle: one propagation step, one 27-step maneuver,
-// one validity check (FCL alone and with the distance-grid pre-check; on the box worlds and on the depot map).
+// one validity check (FCL alone and with the distance-grid pre-check; on the box worlds and on two maps, at random
+// poses within their free space).
 // Run: build/benchmarks/ompl_dirt_microbenchmarks [--benchmark_min_time=0.2]
 #include "ompl_dirt/learning/LocalMaps.h"
 #include "ompl_dirt/learning/ManeuverNetwork.h"
@@ -31,6 +32,14 @@ namespace
                 return defaultWorld("Explore");
             case 2:
                 return generateRandomWorld(7, 0);
+            case 4:
+            {
+                // nav2's tb3_sandbox test map: an arena of 4 x 4 m amid unknown cells (blocked).
+                World sandbox = loadWorld(std::string(OMPL_DIRT_SOURCE_DIR) + "/tests/data/maps/tb3_sandbox.yaml");
+                setStart(sandbox, -1.7, 0.55, 0.0);
+                setGoal(sandbox, {1.9, 0.55}, 0.4);
+                return sandbox;
+            }
             default:
             {
                 // The shipped map, from its west aisle to its east end (the same as the unit tests').
@@ -44,7 +53,8 @@ namespace
 
     const char *worldLabel(int index)
     {
-        return index == 0 ? "Greedy" : index == 1 ? "Explore" : index == 2 ? "Random(7,0)" : "depot map";
+        return index == 0 ? "Greedy" : index == 1 ? "Explore" : index == 2 ? "Random(7,0)" : index == 3 ? "depot map"
+                                                                                                : "tb3_sandbox map";
     }
 
     /// A problem, a random control and a start state moving at a typical speed.
@@ -103,12 +113,31 @@ namespace
     }
     BENCHMARK(BM_PropagateManeuver27StepsWhileValid);
 
-    /// Poses uniformly in the world's bounds, fixed seed.
+    /// Where a world's free space lies: its bounds, or on a map the smallest rectangle holding its free cells (the
+    /// depot's is the whole map; the sandbox's the arena within the unknown cells around it).
+    AxisAlignedBounds freeSpaceBounds(const World &world)
+    {
+        if (!world.grid)
+            return {world.xMin, world.yMin, world.xMax, world.yMax};
+        const OccupancyGrid &grid = *world.grid;
+        AxisAlignedBounds area{world.xMax, world.yMax, world.xMin, world.yMin};
+        for (int j = 0; j < grid.height(); ++j)
+            for (int i = 0; i < grid.width(); ++i)
+                if (!grid.blocked(i, j))
+                {
+                    const double x = grid.origin().x + i * grid.resolution(), y = grid.origin().y + j * grid.resolution();
+                    area = {std::min(area.xMin, x), std::min(area.yMin, y), std::max(area.xMax, x + grid.resolution()),
+                            std::max(area.yMax, y + grid.resolution())};
+                }
+        return area;
+    }
+
+    /// Poses uniformly in the world's free space bounds, fixed seed.
     std::vector<std::array<double, 3>> randomPoses(const World &world, std::size_t count)
     {
+        const AxisAlignedBounds area = freeSpaceBounds(world);
         std::mt19937 rng(42);
-        std::uniform_real_distribution<double> ux(world.xMin, world.xMax), uy(world.yMin, world.yMax),
-            ut(-M_PI, M_PI);
+        std::uniform_real_distribution<double> ux(area.xMin, area.xMax), uy(area.yMin, area.yMax), ut(-M_PI, M_PI);
         std::vector<std::array<double, 3>> poses(count);
         for (auto &p : poses)
             p = {ux(rng), uy(rng), ut(rng)};
@@ -136,9 +165,10 @@ namespace
             bm.counters["grid_decided"] = static_cast<double>(c.gridFree + c.gridCollision) / c.calls;
         }
     }
-    // range(0) = 3 is the depot map: "FclOnly" is then the exact rectangle-versus-cells test alone.
-    BENCHMARK_TEMPLATE(BM_ValidityCheck, false)->Name("BM_ValidityCheck_FclOnly")->DenseRange(0, 3);
-    BENCHMARK_TEMPLATE(BM_ValidityCheck, true)->Name("BM_ValidityCheck_GridThenFcl")->DenseRange(0, 3);
+    // range(0) = 3 and 4 are the depot and tb3_sandbox maps: "FclOnly" is then the exact rectangle-versus-cells test
+    // alone.
+    BENCHMARK_TEMPLATE(BM_ValidityCheck, false)->Name("BM_ValidityCheck_FclOnly")->DenseRange(0, 4);
+    BENCHMARK_TEMPLATE(BM_ValidityCheck, true)->Name("BM_ValidityCheck_GridThenFcl")->DenseRange(0, 4);
     /// One curated set (M = 1000, N = 4) from random valid states of a world; range(0) picks the world,
     /// range(1) = 1 for exact step-by-step rollouts. Reports the per-phase breakdown as counters (us per set).
     void BM_CuratedSet(benchmark::State &bm)

@@ -9,7 +9,7 @@ namespace ompl_dirt
 {
     namespace
     {
-        // Float storage and rounding: keep verdicts strictly inside the exact decision boundary.
+        // Rounding in the distances and the offsets: keep verdicts strictly inside the exact decision boundary.
         constexpr double kMargin = 1e-4;
 
         /// Grid points along a side of `extent` metres (one more than the cells: points lie on cell corners).
@@ -89,20 +89,21 @@ namespace ompl_dirt
         if (!construction(world, resolution, cap).affordable())
             throw std::invalid_argument("ObstacleDistanceGrid: the grid of this world would be too large");
         const Layout layout = Layout::of(world, resolution);
+        quantum_ = cap / kCapLevel;
         xMin_ = layout.x0;
         yMin_ = layout.y0;
         resolution_ = layout.resolution;
         perPoint_ = 1.0 / resolution_;
         nx_ = static_cast<int>(layout.nx);
         ny_ = static_cast<int>(layout.ny);
-        distances_.assign(static_cast<std::size_t>(nx_) * ny_, static_cast<float>(cap));
+        std::vector<double> distances(static_cast<std::size_t>(nx_) * ny_, cap);
         if (world.grid)
         {
             // The points are the cell centres, so the transform's values are the distances at the points.
             slack_ = resolution_ * std::sqrt(0.5);
             const std::vector<float> centres = world.grid->blockedCentreDistances();
-            for (std::size_t c = 0; c < distances_.size(); ++c)
-                distances_[c] = static_cast<float>(std::clamp(centres[c] - slack_, 0.0, cap));
+            for (std::size_t c = 0; c < distances.size(); ++c)
+                distances[c] = std::clamp(centres[c] - slack_, 0.0, cap);
         }
         for (const OrientedBox &box : world.obstacles)
         {
@@ -115,31 +116,37 @@ namespace ompl_dirt
             for (int j = j0; j <= j1; ++j)
                 for (int i = i0; i <= i1; ++i)
                 {
-                    float &cell = distances_[static_cast<std::size_t>(j) * nx_ + i];
-                    const double d = box.distanceTo({xMin_ + i * resolution_, yMin_ + j * resolution_});
-                    cell = std::min(cell, static_cast<float>(std::min(d, cap)));
+                    double &d = distances[static_cast<std::size_t>(j) * nx_ + i];
+                    d = std::min(d, box.distanceTo({xMin_ + i * resolution_, yMin_ + j * resolution_}));
                 }
         }
+        levels_.resize(distances.size());
+        for (std::size_t c = 0; c < distances.size(); ++c)
+            levels_[c] = static_cast<std::uint8_t>(
+                std::clamp(std::floor(distances[c] / quantum_), 0.0, static_cast<double>(kCapLevel)));
     }
 
     double ObstacleDistanceGrid::distanceNear(double x, double y) const
     {
         const int i = nearestIndex(x, xMin_, perPoint_, nx_), j = nearestIndex(y, yMin_, perPoint_, ny_);
-        return distances_[static_cast<std::size_t>(j) * nx_ + i];
+        return levels_[static_cast<std::size_t>(j) * nx_ + i] * quantum_;
     }
 
     ObstacleDistanceGrid::Verdict ObstacleDistanceGrid::classify(double x, double y, double innerRadius,
                                                                  double outerRadius) const
     {
         const int i = nearestIndex(x, xMin_, perPoint_, nx_), j = nearestIndex(y, yMin_, perPoint_, ny_);
-        const double d = distances_[static_cast<std::size_t>(j) * nx_ + i];
-        // sqrt, not hypot: the offsets are far from overflow, and hypot's care costs more than the rest of a check.
+        const int level = levels_[static_cast<std::size_t>(j) * nx_ + i];
         const double dx = x - (xMin_ + i * resolution_), dy = y - (yMin_ + j * resolution_);
-        const double offset = std::sqrt(dx * dx + dy * dy);
-        // A value at the cap only bounds the distance from below.
-        if (d - offset > outerRadius + kMargin)
+        const double squaredOffset = dx * dx + dy * dy;
+        // The distance at (x, y) lies within the offset of the point's, which lies in
+        // [level quantum, (level + 1) quantum + slack]. Each verdict compares the offset with the room it leaves,
+        // squared (no square root); a level at the cap only bounds the distance from below.
+        const double roomToFree = level * quantum_ - outerRadius - kMargin;
+        if (roomToFree > 0 && squaredOffset < roomToFree * roomToFree)
             return Verdict::Free;
-        if (d < cap_ && d + slack_ + offset < innerRadius - kMargin)
+        const double roomToCollide = innerRadius - kMargin - (level + 1) * quantum_ - slack_;
+        if (level < kCapLevel && roomToCollide > 0 && squaredOffset < roomToCollide * roomToCollide)
             return Verdict::Collision;
         return Verdict::Unknown;
     }

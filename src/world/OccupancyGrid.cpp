@@ -10,39 +10,32 @@ namespace ompl_dirt
 {
     namespace
     {
-        /// One side of a rectangle from its lowest corner through a middle corner to its highest: x as a function of
-        /// y, convex on the left side and concave on the right, so that its extreme over an interval of y lies at an
-        /// end of the interval or at the middle corner. Where a piece is horizontal (an axis-aligned rectangle), x
-        /// is that piece's outer end.
+        /// One side of a rectangle from its lowest corner through a middle corner (the leftmost or the rightmost)
+        /// to its highest, as x of y: the left side is convex, the larger of the lines through its two edges, and
+        /// the right side concave, the smaller; so its extreme over an interval of y is its value at the middle
+        /// corner's y clamped to the interval, without a branch. A horizontal edge (an axis-aligned rectangle) is
+        /// the constant line through the middle corner, which the other edge's line dominates where it counts.
         class RectangleSide
         {
         public:
             RectangleSide(const Point2 &low, const Point2 &middle, const Point2 &high, bool left)
-              : low_(low), middle_(middle), high_(high), left_(left)
+              : middle_(middle), left_(left)
             {
                 lowerSlope_ = middle.y > low.y ? (middle.x - low.x) / (middle.y - low.y) : 0.0;
                 upperSlope_ = high.y > middle.y ? (high.x - middle.x) / (high.y - middle.y) : 0.0;
             }
 
-            /// x at y, for y from the lowest corner's to the highest corner's.
-            double xAt(double y) const
+            /// The least x (left side) or the greatest (right side) over y in [yLow, yHigh], an interval within
+            /// the rectangle's extent in y.
+            double extremeOver(double yLow, double yHigh) const
             {
-                if (y <= middle_.y)
-                    return middle_.y > low_.y ? low_.x + (y - low_.y) * lowerSlope_ : outer(low_.x, middle_.x);
-                return high_.y > middle_.y ? middle_.x + (y - middle_.y) * upperSlope_ : outer(middle_.x, high_.x);
-            }
-            const Point2 &middle() const
-            {
-                return middle_;
+                const double dy = std::clamp(middle_.y, yLow, yHigh) - middle_.y;
+                const double lower = middle_.x + dy * lowerSlope_, upper = middle_.x + dy * upperSlope_;
+                return left_ ? std::max(lower, upper) : std::min(lower, upper);
             }
 
         private:
-            double outer(double a, double b) const
-            {
-                return left_ ? std::min(a, b) : std::max(a, b);
-            }
-
-            Point2 low_, middle_, high_;
+            Point2 middle_;
             bool left_;
             double lowerSlope_, upperSlope_;
         };
@@ -170,7 +163,8 @@ namespace ompl_dirt
 
     bool OccupancyGrid::blockedAt(const Point2 &p) const
     {
-        const double i = std::floor((p.x - origin_.x) / resolution_), j = std::floor((p.y - origin_.y) / resolution_);
+        // On the grid the quotients are >= 0, so truncation is their floor.
+        const double i = (p.x - origin_.x) / resolution_, j = (p.y - origin_.y) / resolution_;
         if (!(i >= 0 && j >= 0 && i < width_ && j < height_))
             return false;
         return blocked(static_cast<int>(i), static_cast<int>(j));
@@ -178,9 +172,13 @@ namespace ompl_dirt
 
     bool OccupancyGrid::touchesBlocked(const OrientedBox &box) const
     {
+        return rectangleTouchesBlocked(box.corners());
+    }
+
+    bool OccupancyGrid::rectangleTouchesBlocked(const std::array<Point2, 4> &c) const
+    {
         // The corners go round the rectangle, so the lowest and the highest are opposite, and the other two lie on
         // either side between them.
-        const std::array<Point2, 4> c = box.corners();
         std::size_t lowest = 0;
         for (std::size_t k = 1; k < c.size(); ++k)
             if (c[k].y < c[lowest].y)
@@ -194,26 +192,16 @@ namespace ompl_dirt
         const double perCell = 1.0 / resolution_;
         int j0, j1;
         cellsMeeting(bottom.y, top.y, origin_.y, perCell, height_, j0, j1);
-        // Each row's x-interval: the sides at the row's lower and upper edges (the upper one is the next row's
-        // lower one) and a middle corner within the row.
-        double yLow = std::max(origin_.y + j0 * resolution_, bottom.y);
-        double leftAtLow = left.xAt(yLow), rightAtLow = right.xAt(yLow);
         for (int j = j0; j <= j1; ++j)
         {
+            // The part of the rectangle within row j spans the sides' extremes over the row's y-interval.
+            const double yLow = std::max(origin_.y + j * resolution_, bottom.y);
             const double yHigh = std::min(origin_.y + (j + 1) * resolution_, top.y);
-            const double leftAtHigh = left.xAt(yHigh), rightAtHigh = right.xAt(yHigh);
-            double low = std::min(leftAtLow, leftAtHigh), high = std::max(rightAtLow, rightAtHigh);
-            if (left.middle().y >= yLow && left.middle().y <= yHigh)
-                low = std::min(low, left.middle().x);
-            if (right.middle().y >= yLow && right.middle().y <= yHigh)
-                high = std::max(high, right.middle().x);
             int i0, i1;
-            cellsMeeting(low, high, origin_.x, perCell, width_, i0, i1);
+            cellsMeeting(left.extremeOver(yLow, yHigh), right.extremeOver(yLow, yHigh), origin_.x, perCell, width_,
+                         i0, i1);
             if (i0 <= i1 && anyBlockedInRow(j, i0, i1))
                 return true;
-            yLow = yHigh;
-            leftAtLow = leftAtHigh;
-            rightAtLow = rightAtHigh;
         }
         return false;
     }

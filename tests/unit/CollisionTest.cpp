@@ -549,7 +549,9 @@ namespace ompl_dirt
             const double x = world.xMin + cell(rng) * resolution, y = world.yMin + cell(rng) * resolution;
             double exact = cap;
             for (const OrientedBox &box : world.obstacles) exact = std::min(exact, box.distanceTo({x, y}));
-            ASSERT_NEAR(grid.distanceNear(x, y), exact, 1e-6) << x << ", " << y;
+            // Stored in steps of quantum(), rounded down: a lower bound within one step.
+            ASSERT_LE(grid.distanceNear(x, y), exact + 1e-12) << x << ", " << y;
+            ASSERT_GT(grid.distanceNear(x, y), exact - grid.quantum() - 1e-12) << x << ", " << y;
             // Any point within half a cell rounds to that grid point.
             ASSERT_EQ(grid.distanceNear(x + 0.4 * resolution, y - 0.4 * resolution), grid.distanceNear(x, y));
         }

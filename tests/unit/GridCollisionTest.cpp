@@ -119,6 +119,57 @@ TEST(GridCollision, SandboxDecisionsEqualTheBruteForceReference)
     expectExactDecisions(open, {-3.5, -3.5, 3.5, 3.5}, 3, 0.05);
 }
 
+namespace
+{
+    /// Poses whose centre lies within `reach` (m) of a blocked cell's centre, seeded: the states the distance
+    /// grid's centre test leaves to the pieces of the body and to the exact test of their halves.
+    std::vector<Pose> posesNearBlockedCells(const OccupancyGrid &grid, double reach, std::size_t count, unsigned seed)
+    {
+        const std::vector<float> distances = grid.blockedCentreDistances();
+        std::vector<std::size_t> near;
+        for (std::size_t c = 0; c < distances.size(); ++c)
+            if (distances[c] > 0.0f && distances[c] <= reach)
+                near.push_back(c);
+        std::mt19937 rng(seed);
+        std::uniform_int_distribution<std::size_t> pick(0, near.size() - 1);
+        std::uniform_real_distribution<double> within(0.0, 1.0), ut(-M_PI, M_PI);
+        std::vector<Pose> poses(count);
+        const double r = grid.resolution();
+        for (Pose &p : poses)
+        {
+            const std::size_t c = near[pick(rng)];
+            const double i = static_cast<double>(c % static_cast<std::size_t>(grid.width()));
+            const double j = static_cast<double>(c / static_cast<std::size_t>(grid.width()));
+            p = {grid.origin().x + (i + within(rng)) * r, grid.origin().y + (j + within(rng)) * r, ut(rng)};
+        }
+        return poses;
+    }
+}  // namespace
+
+TEST(GridCollision, NearWallsTheScreenedCheckEqualsTheReference)
+{
+    for (const World &world : {depotProblemWorld(), sandboxProblemWorld()})
+    {
+        const TreadedVehicleProblem screened(world);
+        std::size_t touching = 0;
+        for (const Pose &p : posesNearBlockedCells(*world.grid, 0.6, 20000, 7))
+        {
+            const OrientedBox body{{p.x, p.y}, kFootprint.length, kFootprint.width, p.theta};
+            const bool reference = referenceTouches(*world.grid, body);
+            touching += reference;
+            const bool valid = world.inBounds({p.x, p.y}) && !reference;
+            ASSERT_EQ(screened.validityChecker().isPoseValid(p.x, p.y, p.theta), valid)
+                << world.name << " at " << p.x << ", " << p.y << ", " << p.theta;
+        }
+        // Both answers are common there, and the pieces and the halves decide a share of them.
+        EXPECT_GT(touching, 20000u / 10) << world.name;
+        EXPECT_LT(touching, 20000u * 9 / 10) << world.name;
+        const ValidityCheckCounters counters = screened.validityChecker().counters();
+        EXPECT_GT(counters.fclCalls, 0u) << world.name;
+        EXPECT_GT(counters.gridFree + counters.gridCollision, counters.calls / 4) << world.name;
+    }
+}
+
 TEST(GridCollision, TouchingCountsAndSpaceOffTheGridIsFree)
 {
     // One occupied cell, [0, 0.5] x [0, 0.5], in a 4 x 4 map from (-1, -1).
@@ -176,6 +227,8 @@ TEST(GridCollision, DistanceGridBoundsTheDistanceToBlockedSquares)
         const double stored = distances.distanceNear(p.x, p.y);
         EXPECT_LE(stored, truth + 1e-5) << i << ", " << j;
         if (truth < 0.9)
-            EXPECT_GE(stored + distances.slack(), truth - 1e-5) << i << ", " << j;
+        {
+            EXPECT_GE(stored + distances.slack() + distances.quantum(), truth - 1e-5) << i << ", " << j;
+        }
     }
 }

@@ -2,6 +2,7 @@
 
 #include "ompl_dirt/world/World.h"
 
+#include <cstdint>
 #include <vector>
 
 namespace ompl_dirt
@@ -51,7 +52,9 @@ namespace ompl_dirt
         /// construction().affordable().
         ObstacleDistanceGrid(const World &world, double resolution, double cap);
 
-        /// Distance (m) from grid point nearest to p to the nearest obstacle, clipped at cap.
+        /// A lower bound of the distance (m) from the grid point nearest to p to the nearest obstacle, clipped at
+        /// cap: within quantum() below the distance the point's lower bound gives (and for a grid, within slack()
+        /// more).
         double distanceNear(double x, double y) const;
 
         Verdict classify(double x, double y, double innerRadius, double outerRadius) const;
@@ -66,10 +69,20 @@ namespace ompl_dirt
         {
             return slack_;
         }
+        /// The step of the stored distances (m): cap / kCapLevel.
+        double quantum() const
+        {
+            return quantum_;
+        }
 
     private:
-        double xMin_, yMin_, resolution_, perPoint_, cap_, slack_ = 0.0;
+        /// The stored level of a point at the cap or beyond: one byte a point, so that a map's points stay within
+        /// a core's cache (185 kB for the depot's, four times less than as floats).
+        static constexpr int kCapLevel = 255;
+
+        double xMin_, yMin_, resolution_, perPoint_, cap_, quantum_, slack_ = 0.0;
         int nx_, ny_;
-        std::vector<float> distances_;
+        /// Per point, the largest level k with k quantum() <= the lower bound of its distance, at most kCapLevel.
+        std::vector<std::uint8_t> levels_;
     };
 }  // namespace ompl_dirt

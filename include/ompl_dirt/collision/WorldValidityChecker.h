@@ -77,23 +77,36 @@ namespace ompl_dirt
         }
 
     private:
+        /// The body's centre (m) and the unit vector along its long axis.
+        struct BodyFrame
+        {
+            double x, y, ux, uy;
+        };
+
         bool inBounds(double x, double y) const;
         bool bodyCollides(double x, double y, double theta) const;
-        /// The distance grid's verdict on the body at (x, y, theta): first by the discs around and inside the
-        /// body's centre; where they cannot tell, by kCoveringDiscs discs that cover equal pieces of the body along
-        /// its long axis (free when all are clear) and the two inscribed discs at the ends of that axis (in
-        /// collision when one is hit).
-        ObstacleDistanceGrid::Verdict screen(double x, double y, double theta) const;
+        /// The distance grid's verdict on the body at (x, y, theta) from the discs around and inside its centre
+        /// alone: most states of a roomy world end here, before any trigonometry.
+        ObstacleDistanceGrid::Verdict screenCentre(double x, double y) const;
+        /// The halves of the body's pieces that the distance grid cannot clear: the body is cut into kPieces equal
+        /// pieces along its long axis, each covered by a disc of coverRadius_ and, where that disc is not clear,
+        /// halved across the axis, each half covered by a disc of halfRadius_. Bit 2 k + s stands for half s of
+        /// piece k (s = 0 on the right of the long axis); 0 means the whole body is clear.
+        unsigned unclearedHalves(const BodyFrame &body) const;
+        /// Whether one of the two inscribed discs at the ends of the long axis certainly meets an obstacle.
+        bool inscribedDiscCollides(const BodyFrame &body) const;
+        /// The exact test of the halves in `halves` (bits as unclearedHalves()) against the grid's blocked cells.
+        bool halvesTouchBlocked(const BodyFrame &body, unsigned halves) const;
 
         World world_;
         Footprint footprint_;
         double innerRadius_, outerRadius_;
-        /// Along the body's long axis (the heading when length >= width): the centres of the covering discs lie
-        /// coverOffsets_ from the body's centre and have the radius coverRadius_; the inscribed discs of
-        /// innerRadius_ lie +-innerOffset_ from it.
-        static constexpr int kCoveringDiscs = 4;
-        double coverOffsets_[kCoveringDiscs];
-        double coverRadius_, innerOffset_;
+        /// Along the body's long axis (the heading when length >= width): piece k's centre lies pieceCentres_[k]
+        /// from the body's centre, its halves' centres halfWidth_ / 2 to either side; the inscribed discs of
+        /// innerRadius_ lie +-innerOffset_ from the centre.
+        static constexpr int kPieces = 4;
+        double pieceCentres_[kPieces];
+        double pieceLength_, halfWidth_, coverRadius_, halfRadius_, innerOffset_;
         double axisTurn_;  ///< angle from the heading to the long axis (0 or pi / 2)
         FclWorldCollision fcl_;
         std::optional<ObstacleDistanceGrid> grid_;

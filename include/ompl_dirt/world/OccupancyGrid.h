@@ -2,6 +2,7 @@
 
 #include "ompl_dirt/world/Geometry.h"
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -94,6 +95,9 @@ namespace ompl_dirt
         /// x-interval the rectangle covers in each row of cells it spans, looked up in a bit per cell (a 600 x 300
         /// map's bits take 24 kB, so they stay in cache). `box` must be finite.
         bool touchesBlocked(const OrientedBox &box) const;
+        /// The same for the rectangle whose corners go round it in `corners` (either way round), for a caller that
+        /// has them without the trigonometry of OrientedBox::corners().
+        bool rectangleTouchesBlocked(const std::array<Point2, 4> &corners) const;
 
         /// The Euclidean distance (m) from each cell's centre to the centre of the nearest blocked cell, row-major
         /// like the cells (0 in a blocked cell, +infinity everywhere when no cell is blocked): an exact distance
