@@ -481,9 +481,9 @@ namespace
                                       ", not 0 (free), 1 (occupied) or 2 (unknown)");
             codes.push_back(static_cast<std::uint8_t>(v));
         }
-        const std::vector<double> corner = numbersOf(origin, 2, 2, "origin (x, y)", "grid_world()");
+        const std::vector<double> pose = numbersOf(origin, 2, 3, "origin (x, y) or (x, y, yaw)", "grid_world()");
         return gridWorld(codes, static_cast<int>(cells.shape(1)), static_cast<int>(cells.shape(0)), resolution,
-                         {corner[0], corner[1]}, name, unknownIsFree);
+                         {pose[0], pose[1]}, name, unknownIsFree, pose.size() == 3 ? pose[2] : 0.0);
     }
 
     World loadWorldArgument(const std::string &spec, bool unknownIsFree)
@@ -600,7 +600,8 @@ PYBIND11_MODULE(ompl_dirt, m)
           "A world whose obstacles are an occupancy grid: `cells` a height x width array of 0 (free), 1 (occupied) "
           "and 2 (unknown; blocked unless unknown_is_free), row 0 the lowest (y smallest) as in a ROS "
           "OccupancyGrid (np.flipud() an image's rows); `resolution` the cell side (m), `origin` the (x, y) of "
-          "cell (0, 0)'s lower-left corner. No start or goal: give them to plan().");
+          "cell (0, 0)'s lower-left corner, or (x, y, yaw) to turn the map about it by yaw (rad) as a ROS map's "
+          "origin pose does. No start or goal: give them to plan().");
     m.def(
         "random_world", [](std::uint64_t seed, std::uint64_t index) { return generateRandomWorld(seed, index); },
         py::arg("seed"), py::arg("index"), "The random training world of that seed and index.");

@@ -49,6 +49,14 @@ namespace ompl_dirt
             }
         };
 
+        /// `box` in the frame of the points: the map's, turned from the world's when the map is.
+        OrientedBox inLayoutFrame(const World &world, const OrientedBox &box)
+        {
+            if (!world.grid || !world.grid->turned())
+                return box;
+            return {world.grid->toMapFrame(box.centre), box.sizeX, box.sizeY, box.yaw - world.grid->yaw()};
+        }
+
         /// Grid points from `low` to `high` (m), clipped to the `count` points from `origin`, as the constructor
         /// loops over them.
         double pointsBetween(double low, double high, double origin, double resolution, int count)
@@ -72,7 +80,7 @@ namespace ompl_dirt
         const double r = layout.resolution;
         for (const OrientedBox &box : world.obstacles)
         {
-            const AxisAlignedBounds b = box.boundingBox();
+            const AxisAlignedBounds b = inLayoutFrame(world, box).boundingBox();
             cost.obstacleCellVisits +=
                 pointsBetween(b.xMin - cap, b.xMax + cap + r, layout.x0, r, static_cast<int>(layout.nx)) *
                 pointsBetween(b.yMin - cap, b.yMax + cap + r, layout.y0, r, static_cast<int>(layout.ny));
@@ -105,9 +113,12 @@ namespace ompl_dirt
             for (std::size_t c = 0; c < distances.size(); ++c)
                 distances[c] = std::clamp(centres[c] - slack_, 0.0, cap);
         }
-        for (const OrientedBox &box : world.obstacles)
+        if (world.grid && world.grid->turned())
+            turnedMap_ = world.grid;
+        for (const OrientedBox &worldBox : world.obstacles)
         {
             // Grid points lie on cell corners here, so the upper indices round up.
+            const OrientedBox box = inLayoutFrame(world, worldBox);
             const AxisAlignedBounds b = box.boundingBox();
             const int i0 = clampedCellIndex(b.xMin - cap, xMin_, resolution_, nx_);
             const int i1 = clampedCellIndex(b.xMax + cap + resolution_, xMin_, resolution_, nx_);
@@ -128,6 +139,7 @@ namespace ompl_dirt
 
     double ObstacleDistanceGrid::distanceNear(double x, double y) const
     {
+        toLayoutFrame(x, y);
         const int i = nearestIndex(x, xMin_, perPoint_, nx_), j = nearestIndex(y, yMin_, perPoint_, ny_);
         return levels_[static_cast<std::size_t>(j) * nx_ + i] * quantum_;
     }
@@ -135,6 +147,7 @@ namespace ompl_dirt
     ObstacleDistanceGrid::Verdict ObstacleDistanceGrid::classify(double x, double y, double innerRadius,
                                                                  double outerRadius) const
     {
+        toLayoutFrame(x, y);
         const int i = nearestIndex(x, xMin_, perPoint_, nx_), j = nearestIndex(y, yMin_, perPoint_, ny_);
         const int level = levels_[static_cast<std::size_t>(j) * nx_ + i];
         const double dx = x - (xMin_ + i * resolution_), dy = y - (yMin_ + j * resolution_);

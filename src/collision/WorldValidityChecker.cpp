@@ -99,7 +99,7 @@ namespace ompl_dirt
 
     bool WorldValidityChecker::inBounds(double x, double y) const
     {
-        return x >= world_.xMin && x <= world_.xMax && y >= world_.yMin && y <= world_.yMax;
+        return world_.inBounds({x, y});
     }
 
     bool WorldValidityChecker::isValid(const ompl::base::State *state) const

@@ -173,10 +173,15 @@ namespace ompl_dirt
             const std::vector<std::uint8_t> png = mapPng(grid);
             if (png.empty())
                 return;
-            const AxisAlignedBounds extent = grid.extent();
+            // The image covers the map's frame; a turned map turns it about the origin (the world group's y points
+            // up, so a positive angle turns counter-clockwise as the yaw does).
+            const AxisAlignedBounds extent = grid.frameExtent();
             os << "<image id=\"map\" x=\"" << extent.xMin << "\" y=\"" << extent.yMin << "\" width=\""
-               << extent.xMax - extent.xMin << "\" height=\"" << extent.yMax - extent.yMin
-               << "\" preserveAspectRatio=\"none\" style=\"image-rendering:pixelated\" "
+               << extent.xMax - extent.xMin << "\" height=\"" << extent.yMax - extent.yMin << "\" ";
+            if (grid.turned())
+                os << "transform=\"rotate(" << grid.yaw() * 180.0 / M_PI << " " << grid.origin().x << " "
+                   << grid.origin().y << ")\" ";
+            os << "preserveAspectRatio=\"none\" style=\"image-rendering:pixelated\" "
                << "xlink:href=\"data:image/png;base64," << base64(png) << "\"/>\n";
         }
 

@@ -76,9 +76,13 @@ namespace ompl_dirt
         if (world_.grid)
             for (int j = 0; j < rasterHeight_; ++j)
                 for (int i = 0; i < rasterWidth_; ++i)
-                    if (world_.grid->blockedAt({world_.xMin + (i + 0.5) * rasterResolution_,
-                                                world_.yMin + (j + 0.5) * rasterResolution_}))
+                {
+                    // Off a turned map counts as out of bounds, which occupiedAt() reads as occupied.
+                    const Point2 centre{world_.xMin + (i + 0.5) * rasterResolution_,
+                                        world_.yMin + (j + 0.5) * rasterResolution_};
+                    if (world_.grid->blockedAt(centre) || !world_.inBounds(centre))
                         raster_[static_cast<std::size_t>(j) * rasterWidth_ + i] = 1;
+                }
     }
 
     bool LocalMapExtractor::occupiedAt(double x, double y) const

@@ -106,9 +106,18 @@ namespace ompl_dirt
     }  // namespace
 
     OccupancyGrid::OccupancyGrid(int width, int height, double resolution, const Point2 &origin,
-                                 std::vector<CellState> cells, bool unknownIsFree)
-      : width_(width), height_(height), resolution_(resolution), origin_(origin), unknownIsFree_(unknownIsFree)
+                                 std::vector<CellState> cells, bool unknownIsFree, double yaw)
+      : width_(width)
+      , height_(height)
+      , resolution_(resolution)
+      , origin_(origin)
+      , unknownIsFree_(unknownIsFree)
+      , yaw_(yaw)
+      , cos_(std::cos(yaw))
+      , sin_(std::sin(yaw))
     {
+        if (!std::isfinite(yaw))
+            throw std::invalid_argument("OccupancyGrid: the yaw must be finite");
         if (width < 1 || height < 1 || static_cast<double>(width) * height > static_cast<double>(kMaxCells))
             throw std::invalid_argument("OccupancyGrid: " + std::to_string(width) + " x " + std::to_string(height) +
                                         " cells; each side >= 1 and at most " + std::to_string(kMaxCells) +
@@ -161,8 +170,33 @@ namespace ompl_dirt
         return false;
     }
 
-    bool OccupancyGrid::blockedAt(const Point2 &p) const
+    AxisAlignedBounds OccupancyGrid::extent() const
     {
+        const AxisAlignedBounds frame = frameExtent();
+        if (!turned())
+            return frame;
+        AxisAlignedBounds world{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+                                -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+        for (const Point2 &corner : {Point2{frame.xMin, frame.yMin}, Point2{frame.xMax, frame.yMin},
+                                     Point2{frame.xMax, frame.yMax}, Point2{frame.xMin, frame.yMax}})
+        {
+            const Point2 p = toWorld(corner);
+            world = {std::min(world.xMin, p.x), std::min(world.yMin, p.y), std::max(world.xMax, p.x),
+                     std::max(world.yMax, p.y)};
+        }
+        return world;
+    }
+
+    bool OccupancyGrid::onGrid(const Point2 &p) const
+    {
+        const Point2 q = toMapFrame(p);
+        const AxisAlignedBounds frame = frameExtent();
+        return q.x >= frame.xMin && q.x <= frame.xMax && q.y >= frame.yMin && q.y <= frame.yMax;
+    }
+
+    bool OccupancyGrid::blockedAt(const Point2 &world) const
+    {
+        const Point2 p = toMapFrame(world);
         // On the grid the quotients are >= 0, so truncation is their floor.
         const double i = (p.x - origin_.x) / resolution_, j = (p.y - origin_.y) / resolution_;
         if (!(i >= 0 && j >= 0 && i < width_ && j < height_))
@@ -175,7 +209,15 @@ namespace ompl_dirt
         return rectangleTouchesBlocked(box.corners());
     }
 
-    bool OccupancyGrid::rectangleTouchesBlocked(const std::array<Point2, 4> &c) const
+    bool OccupancyGrid::rectangleTouchesBlocked(const std::array<Point2, 4> &corners) const
+    {
+        if (!turned())
+            return frameRectangleTouchesBlocked(corners);
+        return frameRectangleTouchesBlocked({toMapFrame(corners[0]), toMapFrame(corners[1]), toMapFrame(corners[2]),
+                                             toMapFrame(corners[3])});
+    }
+
+    bool OccupancyGrid::frameRectangleTouchesBlocked(const std::array<Point2, 4> &c) const
     {
         // The corners go round the rectangle, so the lowest and the highest are opposite, and the other two lie on
         // either side between them.

@@ -40,6 +40,7 @@ namespace ompl_dirt
             std::string image;
             double resolution = 0;
             Point2 origin;
+            double yaw = 0;  ///< rad, the turn of the map's frame about the origin
             bool negate = false;
             double occupiedThreshold = 0, freeThreshold = 0;
             MapMode mode = MapMode::Trinary;
@@ -99,8 +100,7 @@ namespace ompl_dirt
                 if (!value.IsSequence() || value.size() != 3)
                     failKey(source, key, "expected [x, y, yaw]");
                 header.origin = {number(value[0], key, source), number(value[1], key, source)};
-                if (number(value[2], key, source) != 0.0)
-                    failKey(source, key, "yaw " + value[2].Scalar() + " is not 0: rotated maps are not supported");
+                header.yaw = number(value[2], key, source);
             }
             else if (key == "negate")
             {
@@ -431,7 +431,7 @@ namespace ompl_dirt
             try
             {
                 return OccupancyGrid(pixels.width, pixels.height, header.resolution, header.origin, std::move(cells),
-                                     options.unknownIsFree);
+                                     options.unknownIsFree, header.yaw);
             }
             catch (const std::invalid_argument &e)
             {

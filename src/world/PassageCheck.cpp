@@ -49,7 +49,7 @@ namespace ompl_dirt
                     {
                         const Point2 c = centre(i, j);
                         if (c.x - world.xMin < margin || world.xMax - c.x < margin || c.y - world.yMin < margin ||
-                            world.yMax - c.y < margin)
+                            world.yMax - c.y < margin || !world.inBounds(c))
                             blocked_[index(i, j)] = 1;
                     }
                 for (const OrientedBox &box : world.obstacles) block(box, margin);
@@ -112,7 +112,8 @@ namespace ompl_dirt
                 for (int j = 0; j < ny_; ++j)
                     for (int i = 0; i < nx_; ++i)
                     {
-                        const Point2 c = centre(i, j);
+                        // In the map's frame, where its cells are axis-aligned squares.
+                        const Point2 c = map.toMapFrame(centre(i, j));
                         const int mi = clampedCellIndex(c.x, map.origin().x, r, map.width());
                         const int mj = clampedCellIndex(c.y, map.origin().y, r, map.height());
                         const Point2 m{map.origin().x + (mi + 0.5) * r, map.origin().y + (mj + 0.5) * r};

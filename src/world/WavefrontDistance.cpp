@@ -60,8 +60,12 @@ namespace ompl_dirt
         if (world.grid)
             for (int j = 0; j < ny_; ++j)
                 for (int i = 0; i < nx_; ++i)
-                    if (world.grid->blockedAt({xMin_ + (i + 0.5) * resolution_, yMin_ + (j + 0.5) * resolution_}))
+                {
+                    // Off a turned map (in the corners of its bounds) the vehicle's centre may not go.
+                    const Point2 centre{xMin_ + (i + 0.5) * resolution_, yMin_ + (j + 0.5) * resolution_};
+                    if (world.grid->blockedAt(centre) || !world.inBounds(centre))
                         blocked[static_cast<std::size_t>(j) * nx_ + i] = 1;
+                }
         blocked_ = static_cast<std::size_t>(std::count(blocked.begin(), blocked.end(), 1));
 
         // Seeds: the free cells whose centre is in the disc, and the cell holding the centre (a disc smaller than a

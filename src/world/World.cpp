@@ -333,7 +333,7 @@ namespace ompl_dirt
     }
 
     World gridWorld(const std::vector<std::uint8_t> &cells, int width, int height, double resolution,
-                    const Point2 &origin, const std::string &name, bool unknownIsFree)
+                    const Point2 &origin, const std::string &name, bool unknownIsFree, double yaw)
     {
         std::vector<CellState> states(cells.size());
         for (std::size_t c = 0; c < cells.size(); ++c)
@@ -345,7 +345,8 @@ namespace ompl_dirt
         }
         try
         {
-            return gridWorld(OccupancyGrid(width, height, resolution, origin, std::move(states), unknownIsFree), name);
+            return gridWorld(OccupancyGrid(width, height, resolution, origin, std::move(states), unknownIsFree, yaw),
+                             name);
         }
         catch (const std::invalid_argument &e)
         {

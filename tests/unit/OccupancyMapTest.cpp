@@ -264,8 +264,10 @@ TEST(OccupancyMap, RefusesMalformedYamlNamingTheKey)
     expectRefused(replaced(kGoodYaml, "[0.0, 0.0, 0]", "[0.0, 0.0]"), kGoodPgm, "'origin': expected [x, y, yaw]");
     expectRefused(replaced(kGoodYaml, "[0.0, 0.0, 0]", "{x: 0}"), kGoodPgm, "'origin': expected [x, y, yaw]");
     expectRefused(replaced(kGoodYaml, "[0.0, 0.0, 0]", "[0.0, .inf, 0]"), kGoodPgm, "'origin'");
-    expectRefused(replaced(kGoodYaml, "[0.0, 0.0, 0]", "[0.0, 0.0, 0.5]"), kGoodPgm,
-                  "'origin': yaw 0.5 is not 0: rotated maps are not supported");
+    expectRefused(replaced(kGoodYaml, "[0.0, 0.0, 0]", "[0.0, 0.0, .nan]"), kGoodPgm,
+                  "'origin': '.nan' is not a finite number");
+    expectRefused(replaced(kGoodYaml, "[0.0, 0.0, 0]", "[0.0, 0.0, east]"), kGoodPgm,
+                  "'origin': 'east' is not a number");
     expectRefused(replaced(kGoodYaml, "negate: 0", "negate: 2"), kGoodPgm, "'negate': '2' is not 0 or 1");
     expectRefused(replaced(kGoodYaml, "0.65", "1.5"), kGoodPgm, "'occupied_thresh': '1.5' is not from 0 to 1");
     expectRefused(replaced(kGoodYaml, "0.65", "nan"), kGoodPgm, "'occupied_thresh'");
@@ -277,6 +279,26 @@ TEST(OccupancyMap, RefusesMalformedYamlNamingTheKey)
     expectRefused(kGoodYaml + "negate: 1\n", kGoodPgm, "'negate' given twice");
     expectRefused(std::string(kMaxMapYamlBytes + 1, '#'), kGoodPgm, "at most");
     expectRefused(std::string(3000, '['), kGoodPgm, "not valid YAML");
+}
+
+TEST(OccupancyMap, TheOriginsYawTurnsTheMap)
+{
+    // Two occupied pixels of six, so that the cells' look-up is seen to follow the turn.
+    const std::string pgm = std::string("P5\n3 2\n255\n") + std::string("\xfe\x00\xfe\xfe\xfe\x00", 6);
+    const OccupancyGrid grid =
+        parseOccupancyMap(replaced(kGoodYaml, "[0.0, 0.0, 0]", "[1.0, 2.0, 0.5]"), pgm, "turned.yaml");
+    EXPECT_EQ(grid.blockedCount(), 2u);
+    EXPECT_TRUE(grid.turned());
+    EXPECT_DOUBLE_EQ(grid.yaw(), 0.5);
+    // Cell (0, 0)'s centre lies half a cell along the turned axes from the origin.
+    const Point2 centre = grid.cellCentre(0, 0);
+    const double half = 0.5 * grid.resolution();
+    EXPECT_NEAR(centre.x, 1.0 + half * (std::cos(0.5) - std::sin(0.5)), 1e-12);
+    EXPECT_NEAR(centre.y, 2.0 + half * (std::sin(0.5) + std::cos(0.5)), 1e-12);
+    for (int j = 0; j < grid.height(); ++j)
+        for (int i = 0; i < grid.width(); ++i)
+            EXPECT_EQ(grid.blockedAt(grid.cellCentre(i, j)), grid.blocked(i, j)) << i << ", " << j;
+    EXPECT_FALSE(parseOccupancyMap(kGoodYaml, kGoodPgm, "plain.yaml").turned());
 }
 
 TEST(OccupancyMap, RefusesBadImagesNamingTheProblem)

@@ -3,6 +3,7 @@
 #include "ompl_dirt/world/World.h"
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace ompl_dirt
@@ -15,7 +16,8 @@ namespace ompl_dirt
     /// |d(p) - d(c)| <= |p - c| for the nearest grid point c.
     ///
     /// In a world with an occupancy grid the points are the map's cell centres, spaced by the map's resolution
-    /// (the `resolution` argument is not used), and the blocked cells count as obstacles: their distance comes from
+    /// (the `resolution` argument is not used) in the map's frame (turned with it), and the blocked cells count as
+    /// obstacles: their distance comes from
     /// the grid's distance transform between cell centres, which bounds the distance to the blocked squares within
     /// r / sqrt(2) (slack()). The stored value is the lower bound, and slack() is added for the upper one.
     class ObstacleDistanceGrid
@@ -80,6 +82,18 @@ namespace ompl_dirt
         /// a core's cache (185 kB for the depot's, four times less than as floats).
         static constexpr int kCapLevel = 255;
 
+        /// World coordinates in the frame of the points (a turned map's).
+        void toLayoutFrame(double &x, double &y) const
+        {
+            if (!turnedMap_)
+                return;
+            const Point2 q = turnedMap_->toMapFrame({x, y});
+            x = q.x;
+            y = q.y;
+        }
+
+        /// The world's map when it is turned: the points lie in its frame. Null otherwise.
+        std::shared_ptr<const OccupancyGrid> turnedMap_;
         double xMin_, yMin_, resolution_, perPoint_, cap_, quantum_, slack_ = 0.0;
         int nx_, ny_;
         /// Per point, the largest level k with k quantum() <= the lower bound of its distance, at most kCapLevel.

@@ -19,13 +19,17 @@ namespace ompl_dirt
     };
 
     /**
-       A map of square cells, as a mapping run gives it. Cell (i, j), column i = 0 .. width - 1 along x and row
-       j = 0 .. height - 1 along y, is the closed square [x0 + i r, x0 + (i + 1) r] x [y0 + j r, y0 + (j + 1) r],
-       where (x0, y0) is the origin (the lower-left corner of cell (0, 0)) and r the resolution. Row 0 is the lowest
-       (the order of a ROS OccupancyGrid message; an image's row 0 is its top, and the map loader flips it).
+       A map of square cells, as a mapping run gives it. Cell (i, j), column i = 0 .. width - 1 along the map's x
+       axis and row j = 0 .. height - 1 along its y axis, is the closed square [x0 + i r, x0 + (i + 1) r] x
+       [y0 + j r, y0 + (j + 1) r] of the map's frame, where (x0, y0) is the origin (the lower-left corner of cell
+       (0, 0)) and r the resolution. Row 0 is the lowest (the order of a ROS OccupancyGrid message; an image's row 0
+       is its top, and the map loader flips it). The map's frame is the world's turned by yaw() about the origin,
+       as a ROS map's origin pose places it: a world point p lies at origin + R(-yaw) (p - origin) in the map's
+       frame (toMapFrame()). Every method taking world points makes that turn itself.
 
        A cell is blocked, an obstacle to planning, when it is occupied, or unknown and unknownIsFree() is false.
-       Space outside the grid is no obstacle: the world's bounds keep the vehicle's centre on the grid.
+       Space outside the grid is no obstacle: the world's bounds keep the vehicle's centre on the grid (for a turned
+       map, World::inBounds() asks onGrid() too).
 
        A plain value: copies share the immutable cells, so a copy costs a reference count. Thread-safe to read.
     */
@@ -41,9 +45,10 @@ namespace ompl_dirt
         /// @param origin the lower-left corner of cell (0, 0) (m), finite
         /// @param cells width x height states, row-major from the lowest row: index j * width + i is cell (i, j)
         /// @param unknownIsFree whether unknown cells are free (else they are blocked)
+        /// @param yaw the turn of the map's frame from the world's about the origin (rad), finite
         /// Throws std::invalid_argument for any other argument.
         OccupancyGrid(int width, int height, double resolution, const Point2 &origin, std::vector<CellState> cells,
-                      bool unknownIsFree = false);
+                      bool unknownIsFree = false, double yaw = 0.0);
 
         int width() const
         {
@@ -65,11 +70,44 @@ namespace ompl_dirt
         {
             return unknownIsFree_;
         }
-        /// The rectangle the cells cover (m).
-        AxisAlignedBounds extent() const
+        /// The turn of the map's frame from the world's (rad), and whether it is other than 0.
+        double yaw() const
+        {
+            return yaw_;
+        }
+        bool turned() const
+        {
+            return yaw_ != 0.0;
+        }
+        /// The rectangle the cells cover in the map's frame (m).
+        AxisAlignedBounds frameExtent() const
         {
             return {origin_.x, origin_.y, origin_.x + width_ * resolution_, origin_.y + height_ * resolution_};
         }
+        /// The smallest world rectangle holding the cells (m): frameExtent() unless the map is turned.
+        AxisAlignedBounds extent() const;
+        /// The world point p in the map's frame, and back.
+        Point2 toMapFrame(const Point2 &p) const
+        {
+            if (!turned())
+                return p;
+            const double dx = p.x - origin_.x, dy = p.y - origin_.y;
+            return {origin_.x + cos_ * dx + sin_ * dy, origin_.y - sin_ * dx + cos_ * dy};
+        }
+        Point2 toWorld(const Point2 &q) const
+        {
+            if (!turned())
+                return q;
+            const double dx = q.x - origin_.x, dy = q.y - origin_.y;
+            return {origin_.x + cos_ * dx - sin_ * dy, origin_.y + sin_ * dx + cos_ * dy};
+        }
+        /// The world position of cell (i, j)'s centre.
+        Point2 cellCentre(int i, int j) const
+        {
+            return toWorld({origin_.x + (i + 0.5) * resolution_, origin_.y + (j + 0.5) * resolution_});
+        }
+        /// Whether the world point p lies on the closed rectangle of the cells.
+        bool onGrid(const Point2 &p) const;
 
         /// The state of cell (i, j), which must be on the grid.
         CellState state(int i, int j) const
@@ -87,7 +125,7 @@ namespace ompl_dirt
             return data_->blockedCount;
         }
 
-        /// Whether point p lies in a blocked cell (a point on the edge between two cells counts in the upper or
+        /// Whether the world point p lies in a blocked cell (a point on the edge between two cells counts in the upper or
         /// right one). False off the grid and for NaN.
         bool blockedAt(const Point2 &p) const;
 
@@ -126,10 +164,14 @@ namespace ompl_dirt
         }
         bool anyBlockedInRow(int j, int i0, int i1) const;
 
+        /// touchesBlocked() on corners in the map's frame.
+        bool frameRectangleTouchesBlocked(const std::array<Point2, 4> &corners) const;
+
         int width_, height_;
         double resolution_;
         Point2 origin_;
         bool unknownIsFree_;
+        double yaw_, cos_, sin_;
         std::shared_ptr<const Data> data_;
     };
 }  // namespace ompl_dirt

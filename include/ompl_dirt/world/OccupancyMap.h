@@ -25,10 +25,10 @@ namespace ompl_dirt
        Reads a map in the ROS map_server format (docs/world-format.md, "Occupancy-grid maps"): the YAML file at
        `yamlPath` with the keys image, resolution, origin, negate, occupied_thresh, free_thresh and mode, and the
        image it names (relative to the YAML file's folder): PGM (P2 or P5, 8 or 16 bits) or PNG (grey, grey +
-       alpha, RGB, RGBA, palette; 8 or 16 bits). Image row 0 is the top of the map: the grid's highest row.
-       Throws WorldFileError "<file>: <key or problem>" for every malformed input, an image beyond
-       OccupancyGrid::kMaxCells cells or kMaxMapImageBytes, and an origin yaw other than 0 (rotated maps are
-       not supported).
+       alpha, RGB, RGBA, palette; 8 or 16 bits). Image row 0 is the top of the map: the grid's highest row. The
+       origin's yaw turns the map about the origin, as map_server's origin pose does (OccupancyGrid::yaw()).
+       Throws WorldFileError "<file>: <key or problem>" for every malformed input, and for an image beyond
+       OccupancyGrid::kMaxCells cells or kMaxMapImageBytes.
     */
     OccupancyGrid loadOccupancyMap(const std::string &yamlPath, const OccupancyMapOptions &options = {});
 

@@ -64,9 +64,12 @@ namespace ompl_dirt
         {
             return yMax - yMin;
         }
+        /// Whether p lies within the bounds and, when the world's map is turned (its bounds then hold the map's
+        /// rectangle and the corners around it), on the map.
         bool inBounds(const Point2 &p) const
         {
-            return p.x >= xMin && p.x <= xMax && p.y >= yMin && p.y <= yMax;
+            return p.x >= xMin && p.x <= xMax && p.y >= yMin && p.y <= yMax &&
+                   (!grid || !grid->turned() || grid->onGrid(p));
         }
         /// The body at the start pose.
         OrientedBox startBody(const Footprint &footprint = {}) const
@@ -131,17 +134,19 @@ namespace ompl_dirt
     /// > 0. Throws WorldFileError prefixed by the world's name, and leaves the world as it was.
     void setGoal(World &world, const Point2 &centre, double radius);
 
-    /// A world whose obstacles are the blocked cells of `grid`: bounds = the grid's extent, no box, no start and no
-    /// goal. Throws WorldFileError (prefixed by `name`) for a grid longer than kMaxWorldSide a side.
+    /// A world whose obstacles are the blocked cells of `grid`: bounds = the grid's extent (for a turned grid, the
+    /// smallest rectangle holding it), no box, no start and no goal. Throws WorldFileError (prefixed by `name`) for a grid longer than kMaxWorldSide a side.
     World gridWorld(const OccupancyGrid &grid, const std::string &name = "map");
     /// The same from an array of cells, as an image or an array library holds a map: `cells` has width x height
     /// values, row-major from the lowest row (index j * width + i is the cell at column i, row j, whose lower-left
     /// corner is origin + (i, j) resolution), each 0 (free), 1 (occupied) or 2 (unknown, blocked unless
     /// `unknownIsFree`). `resolution` is the cell side (m). Throws WorldFileError prefixed by `name` for a wrong
     /// count or value, a resolution that is not finite and > 0, a non-finite origin, more than
-    /// OccupancyGrid::kMaxCells cells or more than kMaxWorldSide a side.
+    /// OccupancyGrid::kMaxCells cells or more than kMaxWorldSide a side. `yaw` (rad) turns the map about the origin
+    /// (OccupancyGrid).
     World gridWorld(const std::vector<std::uint8_t> &cells, int width, int height, double resolution,
-                    const Point2 &origin, const std::string &name = "map", bool unknownIsFree = false);
+                    const Point2 &origin, const std::string &name = "map", bool unknownIsFree = false,
+                    double yaw = 0.0);
 
     /// The evaluation worlds shipped with the library ("Greedy", "Explore"), embedded in it.
     std::vector<std::string> defaultWorldNames();
