@@ -1,5 +1,6 @@
 #include "ompl_dirt/world/OccupancyMap.h"
 
+#include <ompl/util/Console.h>
 #include <png.h>
 #include <yaml-cpp/yaml.h>
 
@@ -129,8 +130,10 @@ namespace ompl_dirt
                     failKey(source, key, scalarText(value) + " is not trinary, scale or raw");
             }
             else
-                fail(source, "unknown key '" + key +
-                                 "' (expected image, resolution, origin, negate, occupied_thresh, free_thresh, mode)");
+                // nav2's map_io reads the keys it knows and ignores the rest; so do we, but say so.
+                OMPL_WARN("%s: unknown key '%s' ignored (known: image, resolution, origin, negate, occupied_thresh, "
+                          "free_thresh, mode)",
+                          source.c_str(), key.c_str());
         }
 
         MapHeader parseHeader(const std::string &yamlText, const std::string &source)

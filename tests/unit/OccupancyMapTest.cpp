@@ -13,6 +13,7 @@
 #include <stb/stb_image.h>
 
 #include <gtest/gtest.h>
+#include <ompl/util/Console.h>
 
 #include <cmath>
 #include <cstring>
@@ -275,10 +276,29 @@ TEST(OccupancyMap, RefusesMalformedYamlNamingTheKey)
     expectRefused(replaced(kGoodYaml, "0.25", "0.9"), kGoodPgm, "'free_thresh' 0.900000 exceeds 'occupied_thresh'");
     expectRefused(kGoodYaml + "mode: bilevel\n", kGoodPgm, "'mode': 'bilevel' is not trinary, scale or raw");
     expectRefused(replaced(kGoodYaml, "m.pgm", "[a, b]"), kGoodPgm, "'image': expected the image file's name");
-    expectRefused(kGoodYaml + "colour: red\n", kGoodPgm, "unknown key 'colour'");
     expectRefused(kGoodYaml + "negate: 1\n", kGoodPgm, "'negate' given twice");
     expectRefused(std::string(kMaxMapYamlBytes + 1, '#'), kGoodPgm, "at most");
     expectRefused(std::string(3000, '['), kGoodPgm, "not valid YAML");
+}
+
+TEST(OccupancyMap, AnUnknownKeyIsIgnoredWithOneWarning)
+{
+    // As map_server ignores them (slam_toolbox and other tools write extra keys); one warning names file and key.
+    const OccupancyGrid plain = parseOccupancyMap(kGoodYaml, kGoodPgm, "plain.yaml");
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);  // another test of this process may have raised it
+    testing::internal::CaptureStderr();
+    const OccupancyGrid extra = parseOccupancyMap(kGoodYaml + "colour: red\nsaved_by: {tool: slam}\n", kGoodPgm,
+                                                  "extra.yaml");
+    const std::string warnings = testing::internal::GetCapturedStderr();
+    EXPECT_EQ(extra.width(), plain.width());
+    EXPECT_EQ(extra.blockedCount(), plain.blockedCount());
+    EXPECT_NE(warnings.find("extra.yaml: unknown key 'colour' ignored"), std::string::npos) << warnings;
+    EXPECT_NE(warnings.find("extra.yaml: unknown key 'saved_by' ignored"), std::string::npos) << warnings;
+    // A required key is still required, and a known key's value still checked, beside an unknown one.
+    expectRefused(replaced(kGoodYaml, "free_thresh: 0.25\n", "") + "colour: red\n", kGoodPgm,
+                  "missing key 'free_thresh'");
+    expectRefused(replaced(kGoodYaml, "negate: 0", "negate: 2") + "colour: red\n", kGoodPgm, "'negate'");
+    expectRefused(kGoodYaml + "colour: red\ncolour: blue\n", kGoodPgm, "'colour' given twice");
 }
 
 TEST(OccupancyMap, TheOriginsYawTurnsTheMap)

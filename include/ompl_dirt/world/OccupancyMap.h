@@ -27,8 +27,9 @@ namespace ompl_dirt
        image it names (relative to the YAML file's folder): PGM (P2 or P5, 8 or 16 bits) or PNG (grey, grey +
        alpha, RGB, RGBA, palette; 8 or 16 bits). Image row 0 is the top of the map: the grid's highest row. The
        origin's yaw turns the map about the origin, as map_server's origin pose does (OccupancyGrid::yaw()).
-       Throws WorldFileError "<file>: <key or problem>" for every malformed input, and for an image beyond
-       OccupancyGrid::kMaxCells cells or kMaxMapImageBytes.
+       A key it does not know is ignored with one OMPL_WARN naming the file and the key, as map_server ignores it.
+       Throws WorldFileError "<file>: <key or problem>" for every malformed input (a required key missing, a value
+       that is not valid), and for an image beyond OccupancyGrid::kMaxCells cells or kMaxMapImageBytes.
     */
     OccupancyGrid loadOccupancyMap(const std::string &yamlPath, const OccupancyMapOptions &options = {});
 
