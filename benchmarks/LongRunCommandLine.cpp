@@ -39,6 +39,7 @@ namespace ompl_dirt::longrun_tool
              ("a short run for CI: " + std::to_string(kQuickIterations) + " iterations unless --iterations is given")
                  .c_str())
             ("help", "print this help and exit");
+        cli::addProblemFlags(options);
         return options;
     }
 
@@ -75,6 +76,7 @@ namespace ompl_dirt::longrun_tool
             line.seed = static_cast<std::uint32_t>(cli::parseInteger("seed", *seed, 1, 4294967295ull));
         if (const auto models = text("models"))
             line.models = cli::requireNonEmpty("models", *models, "directory name");
+        line.problem = cli::readProblemFlags(vm);
         return line;
     }
 }  // namespace ompl_dirt::longrun_tool

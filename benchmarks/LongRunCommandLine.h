@@ -3,6 +3,8 @@
 // The command line of ompl_dirt_longrun: its flags and what they parse into. A library of its own
 // (ompl_dirt_longrun_command_line), linked by the tool and by its fuzz target (tests/fuzz/LongrunFlagsFuzzer.cpp).
 
+#include "common/ProblemArguments.h"
+
 #include <boost/program_options.hpp>
 
 #include <cstdint>
@@ -19,6 +21,7 @@ namespace ompl_dirt::longrun_tool
         unsigned long long iterations = 1000000;               ///< DIRT iterations per run
         std::uint32_t seed = 1;                                ///< OMPL's seed for every run
         std::string models;                                    ///< model directory; empty: the shipped models
+        cli::ProblemFlags problem;  ///< --vehicle, --integrator, --min-steps, --max-steps; resolved by the tool
     };
 
     boost::program_options::options_description optionsDescription();

@@ -54,13 +54,15 @@ int main(int argc, char **argv)
 {
     CommandLine line;
     std::string modelDirectory;
+    ompl_dirt::ProblemOptions problem;
     const int checked = cli::runReportingErrors(kProgram, kExitUsage, [&] {
         line = parseCommandLine(argc, argv);
         if (!line.help)
         {
             // Before the first run, not after an hour of runs.
+            problem = line.problem.resolve();
             for (const std::string &world : line.worlds)
-                ompl_dirt::loadWorldByPathOrName(world, {});
+                ompl_dirt::loadWorldByPathOrName(world, {problem.vehicle.bodyLength, problem.vehicle.bodyWidth});
             modelDirectory = ompl_dirt::learnedModels(line.models).directory;
             bm::requireSamplerModels(line.samplers, modelDirectory);
         }
@@ -83,7 +85,8 @@ int main(int argc, char **argv)
             {
                 std::cout << "run " << results.size() + 1 << "/" << runs << ": " << world << ", " << sampler << ", "
                           << line.iterations << " iterations" << std::endl;
-                results.push_back(bm::runLongRun({world, sampler, line.iterations, line.seed, modelDirectory}));
+                results.push_back(
+                    bm::runLongRun({world, sampler, line.iterations, line.seed, modelDirectory, problem}));
             }
         std::cout << "\n";
         bm::printLongRunTable(results, std::cout);

@@ -63,6 +63,7 @@ namespace ompl_dirt::collect_tool
             ("quiet", po::bool_switch(), "no progress output")
             ("help", "print this help and exit");
         // clang-format on
+        cli::addProblemFlags(options);
         return options;
     }
 
@@ -89,7 +90,8 @@ namespace ompl_dirt::collect_tool
             line.merge = cli::requireNonEmpty("merge", *merge, "file name");
             for (const char *flag :
                  {"out", "worlds", "seed", "iterations", "candidates", "map-size", "map-resolution", "map-offset",
-                  "heuristic-cap", "max-samples", "shard", "learner", "learner-mode"})
+                  "heuristic-cap", "max-samples", "shard", "learner", "learner-mode", "vehicle", "integrator",
+                  "min-steps", "max-steps"})
                 if (vm.count(flag))
                     throw UsageError(std::string("--merge takes input files, not --") + flag);
             if (vm["world-frame"].as<bool>())
@@ -146,6 +148,7 @@ namespace ompl_dirt::collect_tool
         }
         else if (vm.count("learner-mode"))
             throw UsageError("--learner-mode goes with --learner MODEL");
+        line.problem = cli::readProblemFlags(vm);
         if (const auto maxSamples = text("max-samples"))
             line.collect.maxSamples =
                 cli::parseInteger("max-samples", *maxSamples, 1, std::numeric_limits<long long>::max());

@@ -3,6 +3,7 @@
 // The command line of ompl_dirt_collect: its flags and what they parse into. A library of its own
 // (ompl_dirt_collect_command_line), linked by the tool and by its fuzz target (tests/fuzz/CollectFlagsFuzzer.cpp).
 
+#include "common/ProblemArguments.h"
 #include "common/Shard.h"
 #include "ompl_dirt/collection/DataCollection.h"
 
@@ -21,6 +22,7 @@ namespace ompl_dirt::collect_tool
         std::string merge;                ///< output file of --merge; collecting when empty
         std::vector<std::string> inputs;  ///< --merge inputs: files or directories of shards
         bool quiet = false;               ///< no progress output
+        cli::ProblemFlags problem;        ///< --vehicle and the maneuver flags; the tool resolves them into collect
     };
 
     /// The flags --help lists (not the positional inputs of --merge).

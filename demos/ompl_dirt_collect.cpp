@@ -203,7 +203,8 @@ namespace
 
     int collect(const CommandLine &line)
     {
-        const ompl_dirt::CollectionOptions &options = line.collect;
+        ompl_dirt::CollectionOptions options = line.collect;
+        options.problem = line.problem.resolve(options.problem);
         ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
         std::error_code error;
         if (fs::exists(options.directory, error) && !fs::is_directory(options.directory, error))

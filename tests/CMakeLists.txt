@@ -23,6 +23,7 @@ endif()
 
 # Command-line tools, run as a user would; every tool's usage errors are tested by ompl_dirt_usage_test().
 include(${CMAKE_CURRENT_SOURCE_DIR}/cli/UsageErrorTest.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/cli/ToolRunTest.cmake)
 if(OMPL_DIRT_BUILD_DEMOS)
     include(${CMAKE_CURRENT_SOURCE_DIR}/cli/CliTests.cmake OPTIONAL)
 endif()

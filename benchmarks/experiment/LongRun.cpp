@@ -89,7 +89,7 @@ namespace ompl_dirt::benchmark
         malloc_trim(0);
         const bool peakReset = resetPeakResidentMemory();
 
-        const ProblemOptions options;
+        const ProblemOptions &options = request.problem;
         const World world =
             loadWorldByPathOrName(request.world, {options.vehicle.bodyLength, options.vehicle.bodyWidth});
         TreadedVehicleProblem problem(world, options);

@@ -5,6 +5,7 @@
 // grows.
 
 #include "ompl_dirt/problem/PlannerFactory.h"
+#include "ompl_dirt/problem/TreadedVehicleProblem.h"
 
 #include <cstdint>
 #include <ostream>
@@ -21,6 +22,7 @@ namespace ompl_dirt::benchmark
         unsigned long long iterations = 1000000;
         std::uint32_t seed = 1;      ///< OMPL's seed, set before the problem is built
         std::string modelDirectory;  ///< fc.model and conv.model for the learned samplers, read by the run itself
+        ProblemOptions problem;      ///< the vehicle and the maneuver lengths
     };
 
     /// The iteration rate measured at one point of a run.

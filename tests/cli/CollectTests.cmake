@@ -229,6 +229,17 @@ function(ompl_dirt_collect_usage_test name error)
 endfunction()
 
 ompl_dirt_collect_usage_test(no_arguments "--out DIR is required" ARGS)
+# --vehicle as in ompl_dirt_plan: the problem of every world; a vehicle file that does not load is a usage error.
+ompl_dirt_collect_usage_test(vehicle_impossible "--vehicle: .*negative_track.yaml: track_width: '-0.6' is not above 0"
+                             ARGS --out data --worlds 0:1
+                                  --vehicle ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/vehicles/negative_track.yaml)
+ompl_dirt_collect_usage_test(vehicle_missing "--vehicle: no_such.yaml: no such vehicle file"
+                             ARGS --out data --worlds 0:1 --vehicle no_such.yaml)
+ompl_dirt_collect_usage_test(merge_vehicle "--merge takes input files, not --vehicle"
+                             ARGS --merge out.ods in.ods --vehicle ${PROJECT_SOURCE_DIR}/vehicles/paper.yaml)
+ompl_dirt_tool_run_test(cli_collect_vehicle ompl_dirt_collect LABEL cli OUTPUT "worlds: +0:1 seed 1: 1 collected"
+                        ARGS --out data --worlds 0:1 --iterations 150 --candidates 100 --quiet
+                             --vehicle ${PROJECT_SOURCE_DIR}/vehicles/paper.yaml)
 ompl_dirt_collect_usage_test(no_worlds "--worlds A:B is required" ARGS --out data)
 ompl_dirt_collect_usage_test(empty_range "--worlds: empty range '5:5'" ARGS --out data --worlds 5:5)
 ompl_dirt_collect_usage_test(reversed_range "--worlds: empty range '7:2'" ARGS --out data --worlds 7:2)

@@ -68,3 +68,15 @@ ompl_dirt_usage_test(longrun_missing_models ompl_dirt_longrun "--models: .*no_su
                      ARGS --sampler conv-all --models no_such_dir)
 ompl_dirt_usage_test(longrun_zero_seed ompl_dirt_longrun "--seed: '0'" LABEL benchmark ARGS --seed 0)
 ompl_dirt_usage_test(longrun_positional ompl_dirt_longrun "see --help" LABEL benchmark ARGS extra)
+# --vehicle as in ompl_dirt_plan: a vehicle file is read before the first run; one that does not load is a usage error.
+ompl_dirt_usage_test(longrun_vehicle_impossible ompl_dirt_longrun
+                     "--vehicle: .*negative_track.yaml: track_width: '-0.6' is not above 0" LABEL benchmark
+                     ARGS --vehicle ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/vehicles/negative_track.yaml)
+ompl_dirt_usage_test(longrun_vehicle_missing ompl_dirt_longrun "--vehicle: no_such.yaml: no such vehicle file"
+                     LABEL benchmark ARGS --vehicle no_such.yaml)
+ompl_dirt_usage_test(longrun_steps_reversed ompl_dirt_longrun "--min-steps \\(30\\) exceeds --max-steps \\(20\\)"
+                     LABEL benchmark ARGS --min-steps 30 --max-steps 20)
+ompl_dirt_tool_run_test(longrun_vehicle ompl_dirt_longrun LABEL benchmark
+                        OUTPUT "\\| Greedy \\| random \\| 1000 \\| [0-9.]+ \\|"
+                        ARGS --world Greedy --sampler random --iterations 1000
+                             --vehicle ${PROJECT_SOURCE_DIR}/vehicles/paper.yaml)

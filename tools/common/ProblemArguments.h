@@ -1,7 +1,7 @@
 #pragma once
 
 // The flags that set up a treaded-vehicle problem, the same in every tool that plans (ompl_dirt_plan,
-// ompl_dirt_benchmark): the vehicle file --vehicle and the problem options --integrator, --min-steps, --max-steps, and
+// ompl_dirt_benchmark, ompl_dirt_collect, ompl_dirt_longrun): the vehicle file --vehicle and the problem options --integrator, --min-steps, --max-steps, and
 // the start and goal (--start, --goal, --goal-radius, --heading-tolerance); --world, --models and --sampler are read
 // by the library's plan session (ompl_dirt/session/PlanSession.h).
 
