@@ -87,14 +87,7 @@ namespace ompl_dirt
         {
             if (std::filesystem::is_directory(status))
                 throw PlanError("world", "'" + spec + "' is a directory, not a world file");
-            const std::string extension = std::filesystem::path(spec).extension().string();
-            if (maps.unknownIsFree && (extension == ".yaml" || extension == ".yml"))
-            {
-                World world = loadMapWorld(spec, maps);
-                validateWorld(world, spec, footprint);
-                return world;
-            }
-            return loadWorld(spec, footprint);
+            return loadWorld(spec, footprint, maps);
         }
         for (const std::string &name : defaultWorldNames())
             if (equalsIgnoringCase(name, spec))

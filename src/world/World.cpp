@@ -251,11 +251,11 @@ namespace ompl_dirt
         return parseWorldText(buffer.str(), source, footprint);
     }
 
-    World loadWorld(const std::string &path, const Footprint &footprint)
+    World loadWorld(const std::string &path, const Footprint &footprint, const OccupancyMapOptions &maps)
     {
         if (isMapPath(path))
         {
-            World world = loadMapWorld(path);
+            World world = loadMapWorld(path, maps);
             validateWorld(world, path, footprint);
             return world;
         }

@@ -18,6 +18,14 @@ namespace ompl_dirt
         Unknown = 2
     };
 
+    /// How a map's cells become obstacles (loadOccupancyMap(), loadWorld()).
+    struct OccupancyMapOptions
+    {
+        /// Unknown cells (between the thresholds, or transparent in scale mode) are free; by default they are
+        /// blocked, since nobody has seen that the vehicle fits there.
+        bool unknownIsFree = false;
+    };
+
     /**
        A map of square cells, as a mapping run gives it. Cell (i, j), column i = 0 .. width - 1 along the map's x
        axis and row j = 0 .. height - 1 along its y axis, is the closed square [x0 + i r, x0 + (i + 1) r] x

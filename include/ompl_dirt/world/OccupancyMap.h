@@ -8,14 +8,6 @@
 
 namespace ompl_dirt
 {
-    /// How a map's cells become obstacles.
-    struct OccupancyMapOptions
-    {
-        /// Unknown cells (between the thresholds, or transparent in scale mode) are free; by default they are
-        /// blocked, since nobody has seen that the vehicle fits there.
-        bool unknownIsFree = false;
-    };
-
     /// The largest YAML text (1 MiB) and image file (256 MiB) a map may have: a map's YAML is a few lines, and the
     /// largest image of OccupancyGrid::kMaxCells cells, 16-bit RGBA and uncompressed, stays below this.
     constexpr std::size_t kMaxMapYamlBytes = std::size_t{1} << 20;

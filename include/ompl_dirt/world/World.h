@@ -93,9 +93,9 @@ namespace ompl_dirt
     /// `source` names the input in error messages. Throws WorldFileError.
     World parseWorld(std::istream &input, const std::string &source, const Footprint &footprint = {});
     World parseWorldText(const std::string &text, const std::string &source, const Footprint &footprint = {});
-    /// Reads a world file; a path ending in ".yaml" or ".yml" is read as an occupancy-grid map instead
-    /// (loadMapWorld(), world/OccupancyMap.h: unknown cells blocked, no start, no goal).
-    World loadWorld(const std::string &path, const Footprint &footprint = {});
+    /// Reads a world file; a path ending in ".yaml" or ".yml" is read as an occupancy-grid map instead, with `maps`
+    /// (loadMapWorld(), world/OccupancyMap.h: no start, no goal). The one place that tells a map from a world file.
+    World loadWorld(const std::string &path, const Footprint &footprint = {}, const OccupancyMapOptions &maps = {});
 
     /// Writes `world` in the text format; parseWorld() reads it back exactly (17 significant digits). Each of
     /// `comments` becomes a "# ..." line after the format line (line breaks in it become blanks). Throws
