@@ -88,9 +88,7 @@ namespace ompl_dirt::cli
             read.minControlSteps = parseControlSteps("min-steps", *steps);
         if (const auto steps = flagText(flags, "max-steps"))
             read.maxControlSteps = parseControlSteps("max-steps", *steps);
-        if (read.minControlSteps && read.maxControlSteps && *read.minControlSteps > *read.maxControlSteps)
-            throw UsageError("--min-steps (" + std::to_string(*read.minControlSteps) + ") exceeds --max-steps (" +
-                             std::to_string(*read.maxControlSteps) + ")");
+        // Whether min exceeds max is resolve()'s to say: one of the two may come from the vehicle file.
         return read;
     }
 

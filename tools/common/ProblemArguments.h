@@ -42,7 +42,7 @@ namespace ompl_dirt::cli
         ProblemOptions resolve(const ProblemOptions &base = {}) const;
     };
 
-    /// The problem flags; UsageError for a bad value.
+    /// The problem flags; UsageError for a bad value (min steps above max steps is found by ProblemFlags::resolve()).
     ProblemFlags readProblemFlags(const boost::program_options::variables_map &flags);
 
     /// Appends --start X,Y,THETA, --goal X,Y[,THETA], --goal-radius R and --heading-tolerance RAD, with their help.
