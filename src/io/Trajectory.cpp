@@ -22,20 +22,54 @@ namespace ompl_dirt
                 << "}\n";
         }
 
-        /// `result` = `start` under `control` for `duration` s, in whole propagation steps as the planners
-        /// propagate (SpaceInformation::propagate()) and then the rest of a step.
-        void propagateFor(const oc::SpaceInformation &si, const ompl::base::State *start,
-                          const oc::Control *control, double duration, ompl::base::State *result)
+        /// The states along one control segment at increasing times from its start: whole propagation steps as
+        /// the planners take them (SpaceInformation::propagate()), carried on from the last sample's instead of
+        /// from the segment's start, and then the rest of a step. Not copyable (it owns two states).
+        class SegmentWalker
         {
-            const double step = si.getPropagationStepSize();
-            const auto steps = static_cast<int>(std::floor(duration / step + 1e-9));
-            si.copyState(result, start);
-            if (steps > 0)
-                si.propagate(start, control, steps, result);
-            const double rest = duration - steps * step;
-            if (rest > 1e-12)
-                si.getStatePropagator()->propagate(result, control, rest, result);
-        }
+        public:
+            explicit SegmentWalker(const oc::SpaceInformation &si)
+              : si_(si), wholeSteps_(si.allocState()), sample_(si.allocState())
+            {
+            }
+            SegmentWalker(const SegmentWalker &) = delete;
+            SegmentWalker &operator=(const SegmentWalker &) = delete;
+            ~SegmentWalker()
+            {
+                si_.freeState(wholeSteps_);
+                si_.freeState(sample_);
+            }
+
+            void start(const ompl::base::State *state, const oc::Control *control)
+            {
+                si_.copyState(wholeSteps_, state);
+                control_ = control;
+                stepsDone_ = 0;
+            }
+
+            /// The state `offset` s after the segment's start; offsets must not decrease.
+            const ompl::base::State *at(double offset)
+            {
+                const double step = si_.getPropagationStepSize();
+                const auto steps = static_cast<int>(std::floor(offset / step + 1e-9));
+                if (steps > stepsDone_)
+                {
+                    si_.propagate(wholeSteps_, control_, steps - stepsDone_, wholeSteps_);
+                    stepsDone_ = steps;
+                }
+                si_.copyState(sample_, wholeSteps_);
+                const double rest = offset - steps * step;
+                if (rest > 1e-12)
+                    si_.getStatePropagator()->propagate(sample_, control_, rest, sample_);
+                return sample_;
+            }
+
+        private:
+            const oc::SpaceInformation &si_;
+            ompl::base::State *wholeSteps_, *sample_;
+            const oc::Control *control_ = nullptr;
+            int stepsDone_ = 0;
+        };
     }  // namespace
 
     std::vector<TrajectoryPoint> sampleTrajectory(const oc::PathControl &path, double period)
@@ -51,22 +85,21 @@ namespace ompl_dirt
         std::vector<TrajectoryPoint> samples;
         if (path.getStateCount() == 0)
             return samples;
-        ompl::base::State *scratch = si->allocState();
+        SegmentWalker walker(*si);
         double segmentStart = 0.0;
         std::size_t next = 0;  // index of the next sample time, next * period
         for (std::size_t k = 0; k < path.getControlCount(); ++k)
         {
             const double duration = path.getControlDuration(k);
             const double segmentEnd = segmentStart + duration;
+            walker.start(path.getState(k), path.getControl(k));
             for (; next * period < segmentEnd - 1e-12; ++next)
             {
                 const double t = next * period;
-                propagateFor(*si, path.getState(k), path.getControl(k), t - segmentStart, scratch);
-                samples.push_back({t, TreadedStateSpace::read(scratch)});
+                samples.push_back({t, TreadedStateSpace::read(walker.at(t - segmentStart))});
             }
             segmentStart = segmentEnd;
         }
-        si->freeState(scratch);
         samples.push_back({total, TreadedStateSpace::read(path.getState(path.getStateCount() - 1))});
         return samples;
     }

@@ -10,9 +10,12 @@
 #include <gtest/gtest.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/control/PathControl.h>
+#include <ompl/control/SpaceInformation.h>
 #include <ompl/util/Console.h>
 
 #include <cmath>
+#include <cstdint>
+#include <memory>
 #include <sstream>
 
 using namespace ompl_dirt;
@@ -78,16 +81,75 @@ TEST(PoseGoalTest, StartAndGoalChangesAreValidatedAndGoalHeadingsRoundTripInWorl
                      .goalTheta.has_value());
 }
 
+namespace
+{
+    /// A problem on the embedded world `name` that DIRT has solved within `iterations`, OMPL seeded with `seed`.
+    std::unique_ptr<TreadedVehicleProblem> solvedProblem(const std::string &name, std::uint32_t seed,
+                                                         unsigned int iterations)
+    {
+        ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+        reseedOmpl(seed);
+        auto problem = std::make_unique<TreadedVehicleProblem>(defaultWorld(name));
+        const auto dirt = makeDirt(*problem);
+        dirt->setMaxIterations(iterations);
+        problem->setup().setPlanner(dirt);
+        EXPECT_TRUE(problem->setup().solve(60.0));
+        return problem;
+    }
+
+    /// The trajectory as sampleTrajectory() first computed it: each sample propagated afresh from its segment's
+    /// start, in whole steps and then the rest of a step.
+    std::vector<TreadedState> samplesFromEachSegmentsStart(const ompl::control::PathControl &path, double period)
+    {
+        const auto *si = dynamic_cast<const ompl::control::SpaceInformation *>(path.getSpaceInformation().get());
+        ompl::base::State *state = si->allocState();
+        std::vector<TreadedState> samples;
+        double segmentStart = 0.0;
+        std::size_t next = 0;
+        for (std::size_t k = 0; k < path.getControlCount(); ++k)
+        {
+            const double segmentEnd = segmentStart + path.getControlDuration(k);
+            for (; next * period < segmentEnd - 1e-12; ++next)
+            {
+                const double offset = next * period - segmentStart, step = si->getPropagationStepSize();
+                const auto steps = static_cast<int>(std::floor(offset / step + 1e-9));
+                si->copyState(state, path.getState(k));
+                if (steps > 0)
+                    si->propagate(path.getState(k), path.getControl(k), steps, state);
+                if (offset - steps * step > 1e-12)
+                    si->getStatePropagator()->propagate(state, path.getControl(k), offset - steps * step, state);
+                samples.push_back(TreadedStateSpace::read(state));
+            }
+            segmentStart = segmentEnd;
+        }
+        si->freeState(state);
+        return samples;
+    }
+}  // namespace
+
+TEST(PoseGoalTest, ATrajectorySampledIncrementallyEqualsOneSampledFromEachSegmentsStart)
+{
+    const auto problem = solvedProblem("Explore", 5, 20000);
+    const ompl::control::PathControl &path = problem->setup().getSolutionPath();
+    // Periods shorter and longer than a step (0.1 s), and one that is not a multiple of it.
+    for (const double period : {0.03, 0.1, 0.25, 0.37, 2.0})
+    {
+        const std::vector<TrajectoryPoint> samples = sampleTrajectory(path, period);
+        const std::vector<TreadedState> reference = samplesFromEachSegmentsStart(path, period);
+        ASSERT_EQ(samples.size(), reference.size() + 1) << period;  // and the path's last state
+        for (std::size_t i = 0; i < reference.size(); ++i)
+        {
+            const TreadedState &a = samples[i].state, &b = reference[i];
+            ASSERT_TRUE(a.x == b.x && a.y == b.y && a.theta == b.theta && a.vLeft == b.vLeft && a.vRight == b.vRight)
+                << "period " << period << ", sample " << i;
+        }
+    }
+}
+
 TEST(PoseGoalTest, ATrajectoryIsThePathPropagatedEveryPeriod)
 {
-    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-    reseedOmpl(3);
-    TreadedVehicleProblem problem(defaultWorld("Greedy"));
-    const auto dirt = makeDirt(problem);
-    dirt->setMaxIterations(5000);
-    problem.setup().setPlanner(dirt);
-    ASSERT_TRUE(problem.setup().solve(30.0));
-    const ompl::control::PathControl &path = problem.setup().getSolutionPath();
+    const auto problem = solvedProblem("Greedy", 3, 5000);
+    const ompl::control::PathControl &path = problem->setup().getSolutionPath();
     const std::vector<TrajectoryPoint> samples = sampleTrajectory(path, 0.25);
     ASSERT_GE(samples.size(), 3u);
     for (std::size_t i = 0; i + 1 < samples.size(); ++i)
