@@ -1,5 +1,6 @@
 #include "ompl_dirt/world/OccupancyMap.h"
 
+#include <ompl/util/Console.h>
 #include <png.h>
 #include <yaml-cpp/yaml.h>
 
@@ -40,6 +41,7 @@ namespace ompl_dirt
             std::string image;
             double resolution = 0;
             Point2 origin;
+            double yaw = 0;  ///< rad, the turn of the map's frame about the origin
             bool negate = false;
             double occupiedThreshold = 0, freeThreshold = 0;
             MapMode mode = MapMode::Trinary;
@@ -99,8 +101,7 @@ namespace ompl_dirt
                 if (!value.IsSequence() || value.size() != 3)
                     failKey(source, key, "expected [x, y, yaw]");
                 header.origin = {number(value[0], key, source), number(value[1], key, source)};
-                if (number(value[2], key, source) != 0.0)
-                    failKey(source, key, "yaw " + value[2].Scalar() + " is not 0: rotated maps are not supported");
+                header.yaw = number(value[2], key, source);
             }
             else if (key == "negate")
             {
@@ -129,8 +130,10 @@ namespace ompl_dirt
                     failKey(source, key, scalarText(value) + " is not trinary, scale or raw");
             }
             else
-                fail(source, "unknown key '" + key +
-                                 "' (expected image, resolution, origin, negate, occupied_thresh, free_thresh, mode)");
+                // nav2's map_io reads the keys it knows and ignores the rest; so do we, but say so.
+                OMPL_WARN("%s: unknown key '%s' ignored (known: image, resolution, origin, negate, occupied_thresh, "
+                          "free_thresh, mode)",
+                          source.c_str(), key.c_str());
         }
 
         MapHeader parseHeader(const std::string &yamlText, const std::string &source)
@@ -431,7 +434,7 @@ namespace ompl_dirt
             try
             {
                 return OccupancyGrid(pixels.width, pixels.height, header.resolution, header.origin, std::move(cells),
-                                     options.unknownIsFree);
+                                     options.unknownIsFree, header.yaw);
             }
             catch (const std::invalid_argument &e)
             {

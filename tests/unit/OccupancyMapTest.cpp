@@ -13,6 +13,7 @@
 #include <stb/stb_image.h>
 
 #include <gtest/gtest.h>
+#include <ompl/util/Console.h>
 
 #include <cmath>
 #include <cstring>
@@ -264,8 +265,10 @@ TEST(OccupancyMap, RefusesMalformedYamlNamingTheKey)
     expectRefused(replaced(kGoodYaml, "[0.0, 0.0, 0]", "[0.0, 0.0]"), kGoodPgm, "'origin': expected [x, y, yaw]");
     expectRefused(replaced(kGoodYaml, "[0.0, 0.0, 0]", "{x: 0}"), kGoodPgm, "'origin': expected [x, y, yaw]");
     expectRefused(replaced(kGoodYaml, "[0.0, 0.0, 0]", "[0.0, .inf, 0]"), kGoodPgm, "'origin'");
-    expectRefused(replaced(kGoodYaml, "[0.0, 0.0, 0]", "[0.0, 0.0, 0.5]"), kGoodPgm,
-                  "'origin': yaw 0.5 is not 0: rotated maps are not supported");
+    expectRefused(replaced(kGoodYaml, "[0.0, 0.0, 0]", "[0.0, 0.0, .nan]"), kGoodPgm,
+                  "'origin': '.nan' is not a finite number");
+    expectRefused(replaced(kGoodYaml, "[0.0, 0.0, 0]", "[0.0, 0.0, east]"), kGoodPgm,
+                  "'origin': 'east' is not a number");
     expectRefused(replaced(kGoodYaml, "negate: 0", "negate: 2"), kGoodPgm, "'negate': '2' is not 0 or 1");
     expectRefused(replaced(kGoodYaml, "0.65", "1.5"), kGoodPgm, "'occupied_thresh': '1.5' is not from 0 to 1");
     expectRefused(replaced(kGoodYaml, "0.65", "nan"), kGoodPgm, "'occupied_thresh'");
@@ -273,10 +276,49 @@ TEST(OccupancyMap, RefusesMalformedYamlNamingTheKey)
     expectRefused(replaced(kGoodYaml, "0.25", "0.9"), kGoodPgm, "'free_thresh' 0.900000 exceeds 'occupied_thresh'");
     expectRefused(kGoodYaml + "mode: bilevel\n", kGoodPgm, "'mode': 'bilevel' is not trinary, scale or raw");
     expectRefused(replaced(kGoodYaml, "m.pgm", "[a, b]"), kGoodPgm, "'image': expected the image file's name");
-    expectRefused(kGoodYaml + "colour: red\n", kGoodPgm, "unknown key 'colour'");
     expectRefused(kGoodYaml + "negate: 1\n", kGoodPgm, "'negate' given twice");
     expectRefused(std::string(kMaxMapYamlBytes + 1, '#'), kGoodPgm, "at most");
     expectRefused(std::string(3000, '['), kGoodPgm, "not valid YAML");
+}
+
+TEST(OccupancyMap, AnUnknownKeyIsIgnoredWithOneWarning)
+{
+    // As map_server ignores them (slam_toolbox and other tools write extra keys); one warning names file and key.
+    const OccupancyGrid plain = parseOccupancyMap(kGoodYaml, kGoodPgm, "plain.yaml");
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);  // another test of this process may have raised it
+    testing::internal::CaptureStderr();
+    const OccupancyGrid extra = parseOccupancyMap(kGoodYaml + "colour: red\nsaved_by: {tool: slam}\n", kGoodPgm,
+                                                  "extra.yaml");
+    const std::string warnings = testing::internal::GetCapturedStderr();
+    EXPECT_EQ(extra.width(), plain.width());
+    EXPECT_EQ(extra.blockedCount(), plain.blockedCount());
+    EXPECT_NE(warnings.find("extra.yaml: unknown key 'colour' ignored"), std::string::npos) << warnings;
+    EXPECT_NE(warnings.find("extra.yaml: unknown key 'saved_by' ignored"), std::string::npos) << warnings;
+    // A required key is still required, and a known key's value still checked, beside an unknown one.
+    expectRefused(replaced(kGoodYaml, "free_thresh: 0.25\n", "") + "colour: red\n", kGoodPgm,
+                  "missing key 'free_thresh'");
+    expectRefused(replaced(kGoodYaml, "negate: 0", "negate: 2") + "colour: red\n", kGoodPgm, "'negate'");
+    expectRefused(kGoodYaml + "colour: red\ncolour: blue\n", kGoodPgm, "'colour' given twice");
+}
+
+TEST(OccupancyMap, TheOriginsYawTurnsTheMap)
+{
+    // Two occupied pixels of six, so that the cells' look-up is seen to follow the turn.
+    const std::string pgm = std::string("P5\n3 2\n255\n") + std::string("\xfe\x00\xfe\xfe\xfe\x00", 6);
+    const OccupancyGrid grid =
+        parseOccupancyMap(replaced(kGoodYaml, "[0.0, 0.0, 0]", "[1.0, 2.0, 0.5]"), pgm, "turned.yaml");
+    EXPECT_EQ(grid.blockedCount(), 2u);
+    EXPECT_TRUE(grid.turned());
+    EXPECT_DOUBLE_EQ(grid.yaw(), 0.5);
+    // Cell (0, 0)'s centre lies half a cell along the turned axes from the origin.
+    const Point2 centre = grid.cellCentre(0, 0);
+    const double half = 0.5 * grid.resolution();
+    EXPECT_NEAR(centre.x, 1.0 + half * (std::cos(0.5) - std::sin(0.5)), 1e-12);
+    EXPECT_NEAR(centre.y, 2.0 + half * (std::sin(0.5) + std::cos(0.5)), 1e-12);
+    for (int j = 0; j < grid.height(); ++j)
+        for (int i = 0; i < grid.width(); ++i)
+            EXPECT_EQ(grid.blockedAt(grid.cellCentre(i, j)), grid.blocked(i, j)) << i << ", " << j;
+    EXPECT_FALSE(parseOccupancyMap(kGoodYaml, kGoodPgm, "plain.yaml").turned());
 }
 
 TEST(OccupancyMap, RefusesBadImagesNamingTheProblem)

@@ -2,6 +2,8 @@
 
 #include "ompl_dirt/world/World.h"
 
+#include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace ompl_dirt
@@ -14,7 +16,8 @@ namespace ompl_dirt
     /// |d(p) - d(c)| <= |p - c| for the nearest grid point c.
     ///
     /// In a world with an occupancy grid the points are the map's cell centres, spaced by the map's resolution
-    /// (the `resolution` argument is not used), and the blocked cells count as obstacles: their distance comes from
+    /// (the `resolution` argument is not used) in the map's frame (turned with it), and the blocked cells count as
+    /// obstacles: their distance comes from
     /// the grid's distance transform between cell centres, which bounds the distance to the blocked squares within
     /// r / sqrt(2) (slack()). The stored value is the lower bound, and slack() is added for the upper one.
     class ObstacleDistanceGrid
@@ -51,7 +54,9 @@ namespace ompl_dirt
         /// construction().affordable().
         ObstacleDistanceGrid(const World &world, double resolution, double cap);
 
-        /// Distance (m) from grid point nearest to p to the nearest obstacle, clipped at cap.
+        /// A lower bound of the distance (m) from the grid point nearest to p to the nearest obstacle, clipped at
+        /// cap: within quantum() below the distance the point's lower bound gives (and for a grid, within slack()
+        /// more).
         double distanceNear(double x, double y) const;
 
         Verdict classify(double x, double y, double innerRadius, double outerRadius) const;
@@ -66,10 +71,32 @@ namespace ompl_dirt
         {
             return slack_;
         }
+        /// The step of the stored distances (m): cap / kCapLevel.
+        double quantum() const
+        {
+            return quantum_;
+        }
 
     private:
-        double xMin_, yMin_, resolution_, perPoint_, cap_, slack_ = 0.0;
+        /// The stored level of a point at the cap or beyond: one byte a point, so that a map's points stay within
+        /// a core's cache (185 kB for the depot's, four times less than as floats).
+        static constexpr int kCapLevel = 255;
+
+        /// World coordinates in the frame of the points (a turned map's).
+        void toLayoutFrame(double &x, double &y) const
+        {
+            if (!turnedMap_)
+                return;
+            const Point2 q = turnedMap_->toMapFrame({x, y});
+            x = q.x;
+            y = q.y;
+        }
+
+        /// The world's map when it is turned: the points lie in its frame. Null otherwise.
+        std::shared_ptr<const OccupancyGrid> turnedMap_;
+        double xMin_, yMin_, resolution_, perPoint_, cap_, quantum_, slack_ = 0.0;
         int nx_, ny_;
-        std::vector<float> distances_;
+        /// Per point, the largest level k with k quantum() <= the lower bound of its distance, at most kCapLevel.
+        std::vector<std::uint8_t> levels_;
     };
 }  // namespace ompl_dirt

@@ -8,14 +8,6 @@
 
 namespace ompl_dirt
 {
-    /// How a map's cells become obstacles.
-    struct OccupancyMapOptions
-    {
-        /// Unknown cells (between the thresholds, or transparent in scale mode) are free; by default they are
-        /// blocked, since nobody has seen that the vehicle fits there.
-        bool unknownIsFree = false;
-    };
-
     /// The largest YAML text (1 MiB) and image file (256 MiB) a map may have: a map's YAML is a few lines, and the
     /// largest image of OccupancyGrid::kMaxCells cells, 16-bit RGBA and uncompressed, stays below this.
     constexpr std::size_t kMaxMapYamlBytes = std::size_t{1} << 20;
@@ -25,10 +17,11 @@ namespace ompl_dirt
        Reads a map in the ROS map_server format (docs/world-format.md, "Occupancy-grid maps"): the YAML file at
        `yamlPath` with the keys image, resolution, origin, negate, occupied_thresh, free_thresh and mode, and the
        image it names (relative to the YAML file's folder): PGM (P2 or P5, 8 or 16 bits) or PNG (grey, grey +
-       alpha, RGB, RGBA, palette; 8 or 16 bits). Image row 0 is the top of the map: the grid's highest row.
-       Throws WorldFileError "<file>: <key or problem>" for every malformed input, an image beyond
-       OccupancyGrid::kMaxCells cells or kMaxMapImageBytes, and an origin yaw other than 0 (rotated maps are
-       not supported).
+       alpha, RGB, RGBA, palette; 8 or 16 bits). Image row 0 is the top of the map: the grid's highest row. The
+       origin's yaw turns the map about the origin, as map_server's origin pose does (OccupancyGrid::yaw()).
+       A key it does not know is ignored with one OMPL_WARN naming the file and the key, as map_server ignores it.
+       Throws WorldFileError "<file>: <key or problem>" for every malformed input (a required key missing, a value
+       that is not valid), and for an image beyond OccupancyGrid::kMaxCells cells or kMaxMapImageBytes.
     */
     OccupancyGrid loadOccupancyMap(const std::string &yamlPath, const OccupancyMapOptions &options = {});
 
