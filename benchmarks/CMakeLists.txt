@@ -30,16 +30,22 @@ ompl_dirt_add_tool_library(ompl_dirt_longrun_command_line SOURCES LongRunCommand
 ompl_dirt_add_tool(ompl_dirt_longrun ompl_dirt_longrun.cpp LIBRARIES ompl_dirt_longrun_command_line ompl_dirt_benchmarking
                    INSTALL)
 
-# The paper's table from the database ompl_benchmark_statistics makes (its plots: scripts/benchmark_frame.py --plots,
-# matplotlib). Reading the database (by column name), the statistics and the tables are a library of their own that
-# only the report links, so that the planning library does not depend on SQLite.
-find_package(SQLite3 REQUIRED)
-ompl_dirt_add_tool_library(ompl_dirt_report_lib
-                           SOURCES report/BenchmarkDatabase.cpp report/MarkdownReport.cpp report/RunStatistics.cpp
-                                   report/SqliteDatabase.cpp
-                           LIBRARIES ompl_dirt_cli ompl_dirt PRIVATE_LIBRARIES ompl_dirt_benchmarking SQLite::SQLite3)
-ompl_dirt_add_tool_library(ompl_dirt_report_command_line SOURCES ReportCommandLine.cpp LIBRARIES ompl_dirt_report_lib)
-ompl_dirt_add_tool(ompl_dirt_report ompl_dirt_report.cpp LIBRARIES ompl_dirt_report_command_line INSTALL)
+# The paper's table from the database ompl_benchmark_statistics makes: scripts/benchmark_report.py, in Python on the
+# run statistics of scripts/benchmark_frame.py (whose --plots draws the plots with matplotlib). The command
+# ompl_dirt_report runs it, here (benchmarks/ompl_dirt_report of the build tree) and installed (the scripts in
+# share/ompl_dirt/scripts).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(report_script ${PROJECT_SOURCE_DIR}/scripts/benchmark_report.py)
+configure_file(ompl_dirt_report.in ompl_dirt_report @ONLY FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE
+               GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+set(OMPL_DIRT_REPORT ${CMAKE_CURRENT_BINARY_DIR}/ompl_dirt_report CACHE INTERNAL "the ompl_dirt_report command")
+set(installed_scripts ${CMAKE_INSTALL_DATADIR}/ompl_dirt/scripts)
+file(RELATIVE_PATH bin_to_scripts ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_PREFIX}/${installed_scripts})
+set(report_script "$(dirname \"$0\")/${bin_to_scripts}/benchmark_report.py")
+configure_file(ompl_dirt_report.in installed/ompl_dirt_report @ONLY)
+install(PROGRAMS ${CMAKE_CURRENT_BINARY_DIR}/installed/ompl_dirt_report DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${PROJECT_SOURCE_DIR}/scripts/benchmark_frame.py ${PROJECT_SOURCE_DIR}/scripts/benchmark_report.py
+        DESTINATION ${installed_scripts})
 
 # DIRT as a drop-in against OMPL's RRT and KPIECE1 on the OMPL-style control problems.
 if(TARGET ompl_dirt_ompl_style)

@@ -5,7 +5,8 @@ report's plots.
     python3 scripts/benchmark_frame.py DB [--plots DIR [--markdown REPORT.md]] [--plot OUT.png] [--csv OUT.csv]
 
 prints one line per (experiment, planner): runs, solved runs, the median time and iterations to a first solution
-(an unsolved run counting as never, as ompl_dirt_report does) and the mean final cost of the solved runs.
+(an unsolved run counting as never) and the mean final cost of the solved runs, as ompl_dirt_report
+(benchmark_report.py) prints them.
 --plots writes the report's two SVG plots per experiment (world) into DIR: <world>_best_cost.svg, the median over
 runs of the duration of the solution each run holds over time, with a band from the runs' 25 % to 75 % quantile (a
 run without a solution counting as infinite), and <world>_success.svg, the fraction of runs with a solution by time
@@ -14,8 +15,10 @@ panels of every experiment side by side into one picture; --csv writes every run
 (python3-matplotlib).
 
 As a module: read_frame(db) gives every column of the runs table, joined with the experiment's and planner's names,
-as numpy arrays (NULL -> nan); summarize(frame) the table above; read_progress(db) the cost-over-time samples;
-experiments(frame, progress) the runs of each experiment and planner that the plots draw.
+as numpy arrays (NULL -> nan); read_progress(db) the cost-over-time samples; experiments(frame, progress) the
+runs of each experiment and planner that the report and the plots read; planner_summary(runs) the run statistics
+of one planner's runs, the one summary of the report's tables; summarize(frame) that summary per experiment and
+planner; cost_over_time(run, times) the solution a run holds at given times.
 """
 import argparse
 import csv
@@ -70,29 +73,6 @@ def _column(frame, name):
     return frame.get(name, np.full(n, math.nan))
 
 
-def summarize(frame):
-    """One dict per (experiment, planner), in order of appearance."""
-    keys = list(dict.fromkeys(zip(frame["experiment"], frame["planner"])))
-    solved = _column(frame, "solved") == 1
-    first_time = np.where(solved, _column(frame, "first_solution_time"), math.inf)
-    first_iterations = np.where(solved, _column(frame, "first_solution_iterations"), math.inf)
-    final_cost = _column(frame, "best_cost")
-    rows = []
-    for experiment, planner in keys:
-        mine = (frame["experiment"] == experiment) & (frame["planner"] == planner)
-        solved_mine = mine & solved
-        rows.append({
-            "experiment": experiment,
-            "planner": planner,
-            "runs": int(mine.sum()),
-            "solved": int(solved_mine.sum()),
-            "median_first_solution_time": float(np.median(first_time[mine])),
-            "median_first_solution_iterations": float(np.median(first_iterations[mine])),
-            "mean_final_cost": float(np.mean(final_cost[solved_mine])) if solved_mine.any() else math.nan,
-        })
-    return rows
-
-
 def read_run_progress(db):
     """{run id: (times, best costs)} from the progress table, by time (empty without one; a NULL cost is inf)."""
     with _connect(db) as connection:
@@ -118,35 +98,130 @@ def read_progress(db):
     return progress
 
 
+EDGE_KINDS = ("informed", "random")
+EDGE_OUTCOMES = ("accepted", "collision", "pruned", "branch_and_bound")
+
+
+def _edge_outcomes(frame, i, kind):
+    """{outcome: count} of DIRT's candidate edges of `kind` in run i; None when the run lacks one (not DIRT)."""
+    counts = [float(_column(frame, f"{kind}_edges_{outcome}")[i]) for outcome in EDGE_OUTCOMES]
+    return None if any(math.isnan(c) for c in counts) else dict(zip(EDGE_OUTCOMES, map(int, counts)))
+
+
 def experiments(frame, progress):
     """{experiment: {planner: [run]}} in order of appearance, `progress` as read_run_progress() gives it. A run is a
-    dict of the numbers the plots read: solved, time, first/best (time, cost), duration (inf when unsolved or
-    missing) and its progress (times, costs)."""
+    dict of the numbers the report and the plots read: solved, time, iterations, propagations, first/best
+    (time, cost) and iterations, duration (inf when unsolved or missing), its progress (times, costs) and DIRT's
+    edge outcomes per kind (None for other planners)."""
     none = (np.array([]), np.array([]))
     grouped = {}
     for i in range(len(frame["experiment"])):
         value = {name: float(_column(frame, name)[i]) for name in (
-            "time", "first_solution_time", "first_solution_cost", "best_solution_time", "best_solution_cost")}
+            "time", "iterations", "propagations", "first_solution_iterations", "first_solution_time",
+            "first_solution_cost", "best_solution_iterations", "best_solution_time", "best_solution_cost")}
         duration = float(_column(frame, "solution_duration")[i])
         run = {"solved": _column(frame, "solved")[i] == 1, "time": value["time"],
+               "iterations": value["iterations"], "propagations": value["propagations"],
                "first": (value["first_solution_time"], value["first_solution_cost"]),
                "best": (value["best_solution_time"], value["best_solution_cost"]),
+               "first_iterations": value["first_solution_iterations"],
+               "best_iterations": value["best_solution_iterations"],
                "duration": math.inf if math.isnan(duration) else duration,
-               "progress": progress.get(int(frame["id"][i]), none)}
+               "progress": progress.get(int(frame["id"][i]), none),
+               "edges": {kind: _edge_outcomes(frame, i, kind) for kind in EDGE_KINDS}}
         grouped.setdefault(frame["experiment"][i], {}).setdefault(frame["planner"][i], []).append(run)
     return grouped
 
 
-def first_solution_time(run):
-    """The planner's record of its first exact solution, else the first progress sample with a finite cost; inf when
-    the run did not solve, nan when a solved run says nothing about it (as ompl_dirt_report reads it)."""
+def _first_solution(run, index):
+    """The planner's record of its first exact solution (index 0: time, 1: cost), else the first progress sample
+    with a finite cost; inf when the run did not solve, nan when a solved run says nothing about it."""
     if not run["solved"]:
         return math.inf
-    if math.isfinite(run["first"][0]):
-        return run["first"][0]
+    if math.isfinite(run["first"][index]):
+        return run["first"][index]
     times, costs = run["progress"]
     finite = np.flatnonzero(np.isfinite(costs))
-    return float(times[finite[0]]) if len(finite) else math.nan
+    return float((times, costs)[index][finite[0]]) if len(finite) else math.nan
+
+
+def first_solution_time(run):
+    """The time of a run's first exact solution (_first_solution())."""
+    return _first_solution(run, 0)
+
+
+def first_solution_cost(run):
+    """The cost (duration, s) of a run's first exact solution, found as first_solution_time() finds its time."""
+    return _first_solution(run, 1)
+
+
+def median(values):
+    """The median; nan when `values` is empty or holds a nan (inf, an unsolved run, counts as the largest)."""
+    values = sorted(values)
+    if not values or any(math.isnan(v) for v in values):
+        return math.nan
+    n = len(values)
+    return values[n // 2] if n % 2 else 0.5 * (values[n // 2 - 1] + values[n // 2])
+
+
+def _total(values):
+    """The sum in order, one addition at a time (Python 3.12's sum() of floats compensates its rounding), so that
+    the statistics are the same numbers in every Python."""
+    total = 0.0
+    for v in values:
+        total += v
+    return total
+
+
+def _mean_over_solved(runs, value):
+    """The mean of the finite values of the solved runs; nan when none has one."""
+    values = [v for v in (value(run) for run in runs if run["solved"]) if math.isfinite(v)]
+    return _total(values) / len(values) if values else math.nan
+
+
+def _median_over_runs(runs, value):
+    """The median over all runs, an unsolved run counting as inf; nan when a solved run lacks the value."""
+    return median([value(run) if run["solved"] else math.inf for run in runs])
+
+
+def _rate_per_second(runs, count):
+    """A count over all run time: its total over the runs that have it and a time, divided by their total time."""
+    counted = [(run[count], run["time"]) for run in runs if math.isfinite(run[count]) and math.isfinite(run["time"])]
+    seconds = _total(t for _, t in counted)
+    return _total(c for c, _ in counted) / seconds if seconds > 0 else math.nan
+
+
+def planner_summary(runs):
+    """The run statistics of one planner's runs, the numbers of the report's tables: the paper's means over the
+    solved runs, medians over all runs (an unsolved run counting as never), the rates over all run time, and
+    DIRT's edge outcomes summed per kind (None when no run has them)."""
+    first_iterations = lambda run: run["first_iterations"] if run["first_iterations"] > 0 else math.nan
+    final_iterations = lambda run: run["best_iterations"] if run["best_iterations"] > 0 else math.nan
+    final_cost = lambda run: run["duration"]
+    edges = {}
+    for kind in EDGE_KINDS:
+        reported = [run["edges"][kind] for run in runs if run["edges"][kind] is not None]
+        edges[kind] = {o: sum(r[o] for r in reported) for o in EDGE_OUTCOMES} if reported else None
+    return {"runs": len(runs), "solved": sum(1 for run in runs if run["solved"]),
+            "mean_first_solution_iterations": _mean_over_solved(runs, first_iterations),
+            "mean_first_solution_cost": _mean_over_solved(runs, first_solution_cost),
+            "mean_final_solution_iterations": _mean_over_solved(runs, final_iterations),
+            "mean_final_cost": _mean_over_solved(runs, final_cost),
+            "median_first_solution_time": _median_over_runs(runs, first_solution_time),
+            "median_first_solution_iterations": _median_over_runs(runs, first_iterations),
+            "median_first_solution_cost": _median_over_runs(runs, first_solution_cost),
+            "median_final_cost": _median_over_runs(runs, final_cost),
+            "iterations_per_second": _rate_per_second(runs, "iterations"),
+            "propagations_per_second": _rate_per_second(runs, "propagations"),
+            "edges": edges}
+
+
+def summarize(frame, progress=None):
+    """planner_summary() of every (experiment, planner), in order of appearance, with the experiment and planner
+    names; `progress` (read_run_progress()) gives the first solutions of runs that did not record theirs."""
+    return [{"experiment": experiment, "planner": planner, **planner_summary(runs)}
+            for experiment, planners in experiments(frame, progress or {}).items()
+            for planner, runs in planners.items()]
 
 
 def cost_over_time(run, times):
@@ -330,13 +405,14 @@ def main(argv=None):
         frame = read_frame(args.db)
         if (args.plots or args.plot) and len(frame["experiment"]) == 0:
             raise ValueError("holds no benchmark runs")
-        grouped = experiments(frame, read_run_progress(args.db)) if args.plots or args.plot else {}
+        grouped = experiments(frame, read_run_progress(args.db))
     except (sqlite3.Error, ValueError) as error:
         print(f"benchmark_frame.py: error: {args.db}: {error}", file=sys.stderr)
         return 2
     print(f"{'experiment':<16} {'planner':<28} {'runs':>5} {'solved':>6} {'median t first (s)':>19} "
           f"{'median it first':>15} {'mean final cost':>15}")
-    for row in summarize(frame):
+    for row in (dict(planner_summary(runs), experiment=experiment, planner=planner)
+                for experiment, planners in grouped.items() for planner, runs in planners.items()):
         print(f"{row['experiment']:<16} {row['planner']:<28} {row['runs']:>5} {row['solved']:>6} "
               f"{row['median_first_solution_time']:>19.4g} {row['median_first_solution_iterations']:>15.6g} "
               f"{row['mean_final_cost']:>15.2f}")

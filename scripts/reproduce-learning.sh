@@ -35,7 +35,7 @@ fi
 start=$(date +%s)
 
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DOMPL_DIRT_BUILD_TRAINING=ON
-cmake --build build -j"$jobs" --target ompl_dirt_collect ompl_dirt_train ompl_dirt_benchmark ompl_dirt_report
+cmake --build build -j"$jobs" --target ompl_dirt_collect ompl_dirt_train ompl_dirt_benchmark
 
 data=()
 for round in $(seq 0 "$rounds"); do

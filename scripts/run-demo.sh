@@ -19,7 +19,7 @@ samplers="${SAMPLERS:-random,curated,fc-exploit,fc-all,conv-exploit,conv-all}"
 source scripts/lib/builds.sh
 source scripts/lib/report-plots.sh
 configure_demo_build build
-cmake --build build -j"$jobs" --target ompl_dirt_plan ompl_dirt_benchmark ompl_dirt_report ompl_dirt_python
+cmake --build build -j"$jobs" --target ompl_dirt_plan ompl_dirt_benchmark ompl_dirt_python
 mkdir -p results
 rm -f results/demo.*.log results/demo.db
 

@@ -40,7 +40,7 @@ CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo 
     -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" -DOMPL_DIRT_FUZZ=ON -DOMPL_DIRT_BUILD_TRAINING=OFF
 # Target:runs, sized so that the stage (build and runs) takes about 6 minutes on 2 cores (docs/fuzzing.md).
 fuzz_runs=(world:40000 map:20000 vehicle:20000 model:30000 dataset:5000 plan_flags:20000 collect_flags:20000
-           benchmark_flags:20000 report_flags:20000 conformance_flags:20000 train_flags:20000
+           benchmark_flags:20000 conformance_flags:20000 train_flags:20000
            longrun_flags:20000 worlds_flags:20000 benchmark_config:20000)
 fuzz_targets=()
 for entry in "${fuzz_runs[@]}"; do

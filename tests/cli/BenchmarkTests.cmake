@@ -27,7 +27,8 @@
 #       ompl_benchmark_statistics loads, and exit code 130 with a line naming it and --resume; --resume with another
 #       --runs or --seed is refused naming the difference; SIGTERM during the resumed run also stops with 130, and
 #       --resume then finishes.
-# The usage errors of both tools are ompl_dirt_usage_test()s (UsageErrorTest.cmake).
+# The benchmark's usage errors are ompl_dirt_usage_test()s (UsageErrorTest.cmake), the report's are in
+# tests/report/test_report.py.
 # Each test works in its own directory under the build tree, emptied first.
 
 if(CMAKE_SCRIPT_MODE_FILE)
@@ -628,7 +629,7 @@ endif()
 
 # ---- Declaring the tests ---------------------------------------------------------------------------------------
 
-if(NOT TARGET ompl_dirt_benchmark OR NOT TARGET ompl_dirt_report)
+if(NOT TARGET ompl_dirt_benchmark)
     return()
 endif()
 find_program(OMPL_DIRT_BENCHMARK_STATISTICS ompl_benchmark_statistics HINTS /usr/bin
@@ -643,7 +644,7 @@ set(ompl_dirt_plots -DPYTHON=${Python3_EXECUTABLE} -DFRAME=${PROJECT_SOURCE_DIR}
 if(OMPL_DIRT_BENCHMARK_STATISTICS)
     add_test(NAME benchmark_quick_pipeline
              COMMAND ${CMAKE_COMMAND} -DMODE=pipeline -DBENCHMARK=$<TARGET_FILE:ompl_dirt_benchmark>
-                     -DREPORT=$<TARGET_FILE:ompl_dirt_report> -DSTATISTICS=${OMPL_DIRT_BENCHMARK_STATISTICS}
+                     -DREPORT=${OMPL_DIRT_REPORT} -DSTATISTICS=${OMPL_DIRT_BENCHMARK_STATISTICS}
                      -DSQLITE3=${OMPL_DIRT_SQLITE3} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/benchmark/pipeline
                      ${ompl_dirt_plots} -P ${ompl_dirt_benchmark_script})
     set_tests_properties(benchmark_quick_pipeline PROPERTIES LABELS benchmark TIMEOUT 120)
@@ -685,15 +686,11 @@ add_test(NAME benchmark_time_budget
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/benchmark/time_budget -P ${ompl_dirt_benchmark_script})
 set_tests_properties(benchmark_time_budget PROPERTIES LABELS benchmark TIMEOUT 60)
 
-# ompl_dirt_benchmark_usage_test(<name> <tool target> <stderr regex>
-#                                [SETUP empty_file|text_file | SETUP drop_column DB <database> DROP_COLUMN <t.c>]
-#                                ARGS <arg>...): ompl_dirt_usage_test() with the input file input.db.
+# ompl_dirt_benchmark_usage_test(<name> <tool target> <stderr regex> ARGS <arg>...): ompl_dirt_usage_test() of label
+# benchmark.
 function(ompl_dirt_benchmark_usage_test name target error)
-    cmake_parse_arguments(PARSE_ARGV 3 test "" "SETUP;DB;DROP_COLUMN" "ARGS")
-    ompl_dirt_usage_test(benchmark_${name} ${target} "${error}" LABEL benchmark SETUP "${test_SETUP}"
-                         DEFINE FILE=input.db "DB=${test_DB}" "DROP_COLUMN=${test_DROP_COLUMN}"
-                                "SQLITE3=${OMPL_DIRT_SQLITE3}"
-                         ARGS ${test_ARGS})
+    cmake_parse_arguments(PARSE_ARGV 3 test "" "" "ARGS")
+    ompl_dirt_usage_test(benchmark_${name} ${target} "${error}" LABEL benchmark ARGS ${test_ARGS})
 endfunction()
 
 ompl_dirt_benchmark_usage_test(zero_runs ompl_dirt_benchmark "--runs: '0'" ARGS --runs 0)
@@ -764,23 +761,12 @@ ompl_dirt_benchmark_usage_test(shard_needs_budget ompl_dirt_benchmark
 ompl_dirt_benchmark_usage_test(shard_more_than_cells ompl_dirt_benchmark
                                "--shard 1/7: 6 \\(world, run\\) cells cannot fill 7 shards"
                                ARGS --shard 1/7 --planners dirt --runs 3)
-ompl_dirt_benchmark_usage_test(report_missing_db ompl_dirt_report "no database 'missing\\.db'" ARGS missing.db)
-ompl_dirt_benchmark_usage_test(report_empty_db ompl_dirt_report "not an ompl_benchmark_statistics database"
-                               SETUP empty_file ARGS input.db)
-ompl_dirt_benchmark_usage_test(report_text_file ompl_dirt_report "not an ompl_benchmark_statistics database"
-                               SETUP text_file ARGS input.db)
-ompl_dirt_benchmark_usage_test(report_no_db ompl_dirt_report "no database given" ARGS --markdown out.md)
-# The report reads columns by name: a database without a column OMPL always writes is an error naming the database
-# and the column (a run property a log lacks, e.g. runs.propagations, is not: report_data_old).
-if(OMPL_DIRT_SQLITE3)
-    foreach(column runs.time runs.solved experiments.name plannerConfigs.name)
-        string(REPLACE "." "_" test_name "report_missing_${column}")
-        set(error "'input\\.db' is not an ompl_benchmark_statistics database \\(no column ${column}\\)")
-        ompl_dirt_benchmark_usage_test(${test_name} ompl_dirt_report "${error}"
-                                       SETUP drop_column DB ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/report_propagations.db
-                                       DROP_COLUMN ${column} ARGS input.db)
-    endforeach()
-endif()
+# The report (scripts/benchmark_report.py) with pytest: its Markdown on the shipped databases byte for byte, its
+# usage errors and failures (tests/report/test_report.py).
+add_test(NAME report_tests
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/python/run_pytest.py ${PROJECT_SOURCE_DIR}/scripts
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}/tests/report)
+set_tests_properties(report_tests PROPERTIES LABELS benchmark TIMEOUT 120 SKIP_RETURN_CODE 77)
 
 # A database from a --quick run under load, whose best-cost plot has a y range of a rounding error: both plots must
 # still be drawn.
@@ -809,7 +795,7 @@ foreach(case old propagations)
     endif()
     add_test(NAME report_data_${case}
              COMMAND ${CMAKE_COMMAND} -DMODE=report_data -DCASE=${case} -DDB=${database}
-                     -DREPORT=$<TARGET_FILE:ompl_dirt_report> -DSQLITE3=${OMPL_DIRT_SQLITE3}
+                     -DREPORT=${OMPL_DIRT_REPORT} -DSQLITE3=${OMPL_DIRT_SQLITE3}
                      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/benchmark/report_data_${case}
                      ${ompl_dirt_plots} -P ${ompl_dirt_benchmark_script})
     set_tests_properties(report_data_${case} PROPERTIES LABELS benchmark TIMEOUT 30)

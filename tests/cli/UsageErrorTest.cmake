@@ -9,9 +9,7 @@
 #   is the test itself.
 # SETUP kinds:
 #   malformed_world   FILE: a world file whose 'bounds' line has three values instead of four;
-#   text_file         FILE: a text file that is neither a database nor a data file;
-#   empty_file        FILE: an empty file (an SQLite database without tables);
-#   drop_column       FILE: a copy of the database DB without the column DROP_COLUMN (table.column), SQLITE3.
+#   text_file         FILE: a text file that is neither a database nor a data file.
 
 if(CMAKE_SCRIPT_MODE_FILE)
     file(REMOVE_RECURSE "${WORK_DIR}")
@@ -21,26 +19,6 @@ if(CMAKE_SCRIPT_MODE_FILE)
                                        "start 0 0 0\ngoal 20 20 0.5\n")
     elseif(SETUP STREQUAL "text_file")
         file(WRITE "${WORK_DIR}/${FILE}" "Experiment Greedy\nnot a database, not a data file\n")
-    elseif(SETUP STREQUAL "empty_file")
-        file(WRITE "${WORK_DIR}/${FILE}" "")
-    elseif(SETUP STREQUAL "drop_column")
-        configure_file("${DB}" "${WORK_DIR}/${FILE}" COPYONLY)
-        string(REPLACE "." ";" table_and_column "${DROP_COLUMN}")
-        list(GET table_and_column 0 table)
-        list(GET table_and_column 1 column)
-        # OMPL's views read the runs table; SQLite refuses to drop a column a view uses.
-        execute_process(COMMAND "${SQLITE3}" "${FILE}" "SELECT name FROM sqlite_master WHERE type = 'view'"
-                        WORKING_DIRECTORY "${WORK_DIR}" RESULT_VARIABLE code OUTPUT_VARIABLE views)
-        string(REGEX MATCHALL "[^\n]+" views "${views}")
-        set(drop "")
-        foreach(view ${views})
-            string(APPEND drop "DROP VIEW ${view}; ")
-        endforeach()
-        execute_process(COMMAND "${SQLITE3}" "${FILE}" "${drop}ALTER TABLE ${table} DROP COLUMN ${column}"
-                        WORKING_DIRECTORY "${WORK_DIR}" RESULT_VARIABLE dropped)
-        if(NOT code STREQUAL "0" OR NOT dropped STREQUAL "0")
-            message(FATAL_ERROR "could not drop ${DROP_COLUMN} from a copy of ${DB}")
-        endif()
     elseif(DEFINED SETUP AND NOT SETUP STREQUAL "")
         message(FATAL_ERROR "UsageErrorTest.cmake: unknown SETUP '${SETUP}'")
     endif()

@@ -46,3 +46,8 @@ run(${CMAKE_COMMAND} -E env LD_LIBRARY_PATH=${prefix}/${LIBDIR} ${WORK_DIR}/cons
 if(INSTALLED_TOOL)
     run(${CMAKE_COMMAND} -E env --unset=LD_LIBRARY_PATH ${prefix}/${BINDIR}/${INSTALLED_TOOL} --help)
 endif()
+
+# The installed report finds its scripts in the prefix's share/ompl_dirt/scripts.
+if(EXISTS ${prefix}/${BINDIR}/ompl_dirt_report)
+    run(${prefix}/${BINDIR}/ompl_dirt_report ${REPORT_DB})
+endif()

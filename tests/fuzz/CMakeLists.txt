@@ -38,7 +38,7 @@ ompl_dirt_fuzz_target(model ModelFuzzer.cpp LIBRARIES ompl_dirt)
 ompl_dirt_fuzz_target(dataset DatasetFuzzer.cpp LIBRARIES ompl_dirt)
 
 # The tools' command lines, where the tool's folder is part of this build.
-foreach(tool plan collect worlds benchmark report conformance train longrun)
+foreach(tool plan collect worlds benchmark conformance train longrun)
     if(TARGET ompl_dirt_${tool}_command_line)
         string(SUBSTRING ${tool} 0 1 initial)
         string(TOUPPER ${initial} initial)

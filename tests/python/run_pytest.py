@@ -1,4 +1,5 @@
-"""Runs the Python module's pytest suite for ctest: run_pytest.py MODULE_DIR SOURCE_DIR BUILD_DIR.
+"""Runs a pytest suite for ctest: run_pytest.py MODULE_DIR SOURCE_DIR BUILD_DIR [TESTS], TESTS the folder of the
+tests (default tests/python, the Python module's suite; tests/report: the report's).
 
 pytest's exit code 5 ("no tests collected") is a failure here, not a pass: a suite that finds nothing has tested
 nothing. Without pytest the test is skipped (exit code 77, ctest's SKIP_RETURN_CODE), never passed.
@@ -24,7 +25,7 @@ def main():
     os.environ["OMPL_DIRT_SOURCE_DIR"] = source_dir
     os.environ["OMPL_DIRT_BUILD_DIR"] = build_dir
     os.environ["MPLBACKEND"] = "Agg"
-    tests = os.path.join(source_dir, "tests", "python")
+    tests = sys.argv[4] if len(sys.argv) > 4 else os.path.join(source_dir, "tests", "python")
     code = pytest.main(["-q", "-p", "no:cacheprovider", tests])
     if code == pytest.ExitCode.NO_TESTS_COLLECTED:
         print(f"pytest collected no tests in {tests}")
