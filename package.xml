@@ -2,7 +2,7 @@
 <?xml-model href="http://download.ros.org/schema/package_format3.xsd" schematypens="http://www.w3.org/2001/XMLSchema"?>
 <!-- Lets colcon (and rosdep) build ompl_dirt in a workspace as a plain CMake package. The version must equal
      project(VERSION) in CMakeLists.txt (test package_xml_version checks it). The benchmarks also need Google Benchmark
-     and SQLite 3; the CMake option OMPL_DIRT_BUILD_BENCHMARKS=OFF leaves them out. -->
+     (and their report Python 3 with numpy); the CMake option OMPL_DIRT_BUILD_BENCHMARKS=OFF leaves them out. -->
 <package format="3">
   <name>ompl_dirt</name>
   <version>0.1.0</version>

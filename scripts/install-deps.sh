@@ -11,7 +11,8 @@ packages=(
     libboost-program-options-dev
     libfcl-dev libccd-dev libeigen3-dev
     libgtest-dev libgmock-dev googletest libbenchmark-dev
-    libsqlite3-dev sqlite3
+    # SQLite's shell, with which the tests inspect and alter benchmark databases.
+    sqlite3
     # Occupancy-grid maps in the ROS map_server format: the YAML file and its PGM or PNG image.
     libyaml-cpp-dev libpng-dev
     # The unit tests decode the test map's PNG with stb_image, a decoder independent of the library's libpng reader.
