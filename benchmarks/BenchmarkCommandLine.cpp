@@ -120,12 +120,9 @@ namespace ompl_dirt::benchmark_tool
     CommandLine parseCommandLine(int argc, char **argv)
     {
         CommandLine line;
-        const po::variables_map vm = cli::parseFlags(argc, argv, optionsDescription());
-        if (vm.count("help"))
-        {
-            line.help = true;
+        const po::variables_map vm = cli::parseFlags(argc, argv, optionsDescription(), line.help);
+        if (line.help)
             return line;
-        }
         const auto text = [&vm](const char *flag) { return cli::flagText(vm, flag); };
         bm::BenchmarkOptions &o = line.options;
         o.models = learnedModels("");  // the shipped models, unless the file or --models name others

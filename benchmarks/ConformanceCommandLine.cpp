@@ -21,13 +21,10 @@ namespace ompl_dirt::conformance_tool
 
     CommandLine parseCommandLine(int argc, char **argv)
     {
-        const po::variables_map flags = cli::parseFlags(argc, argv, optionsDescription());
         CommandLine line;
-        if (flags.count("help"))
-        {
-            line.help = true;
+        const po::variables_map flags = cli::parseFlags(argc, argv, optionsDescription(), line.help);
+        if (line.help)
             return line;
-        }
         const bool quick = flags["quick"].as<bool>();
         const auto runsText = cli::flagText(flags, "runs");
         const auto iterationsText = cli::flagText(flags, "iterations");

@@ -40,7 +40,7 @@ namespace bm = ompl_dirt::benchmark;
 
 namespace
 {
-    using cli::kExitFailure, cli::kExitOk, cli::kExitUsage;
+    using cli::kExitOk;
     using ompl_dirt::benchmark_tool::CommandLine, ompl_dirt::benchmark_tool::optionsDescription,
         ompl_dirt::benchmark_tool::parseCommandLine;
 
@@ -107,7 +107,7 @@ int main(int argc, char **argv)
 {
     CommandLine line;
     // What fails before benchmarking (the command line, a world file) is the user's to fix: exit 2 for any error.
-    const int checked = cli::runReportingErrors(kProgram, kExitUsage, [&] {
+    const auto check = [&] {
         line = parseCommandLine(argc, argv);
         if (!line.help)
         {
@@ -115,16 +115,9 @@ int main(int argc, char **argv)
             bm::checkBeforeRunning(line.options, worlds.front());
             bm::checkResumable(line.options, worlds);
         }
-        return kExitOk;
-    });
-    if (checked != kExitOk)
-        return checked;
-    if (line.help)
-    {
-        printHelp(std::cout);
-        return kExitOk;
-    }
-    return cli::runReportingErrors(kProgram, kExitFailure, [&] {
+        return line.help;
+    };
+    return cli::runCheckedTool(kProgram, check, printHelp, [&] {
         ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
         bm::catchInterruptions();
         const bm::BenchmarkResult result = bm::runBenchmark(line.options, std::cout, bm::interruptRequested,

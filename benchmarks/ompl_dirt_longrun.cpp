@@ -25,7 +25,7 @@ namespace bm = ompl_dirt::benchmark;
 
 namespace
 {
-    using cli::kExitFailure, cli::kExitOk, cli::kExitUsage;
+    using cli::kExitOk;
     using ompl_dirt::longrun_tool::CommandLine, ompl_dirt::longrun_tool::optionsDescription,
         ompl_dirt::longrun_tool::parseCommandLine;
 
@@ -54,7 +54,7 @@ int main(int argc, char **argv)
 {
     CommandLine line;
     std::string modelDirectory;
-    const int checked = cli::runReportingErrors(kProgram, kExitUsage, [&] {
+    const auto check = [&] {
         line = parseCommandLine(argc, argv);
         if (!line.help)
         {
@@ -64,16 +64,9 @@ int main(int argc, char **argv)
             modelDirectory = ompl_dirt::learnedModels(line.models).directory;
             bm::requireSamplerModels(line.samplers, modelDirectory);
         }
-        return kExitOk;
-    });
-    if (checked != kExitOk)
-        return checked;
-    if (line.help)
-    {
-        printHelp(std::cout);
-        return kExitOk;
-    }
-    return cli::runReportingErrors(kProgram, kExitFailure, [&] {
+        return line.help;
+    };
+    return cli::runCheckedTool(kProgram, check, printHelp, [&] {
         ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
         const std::string loadBefore = bm::loadDescription();
         std::vector<bm::LongRunResult> results;

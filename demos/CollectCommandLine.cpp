@@ -73,12 +73,9 @@ namespace ompl_dirt::collect_tool
         all.add_options()("input", po::value<std::vector<std::string>>());
         po::positional_options_description positionals;
         positionals.add("input", -1);
-        const po::variables_map vm = cli::parseFlags(argc, argv, all, positionals);
-        if (vm.count("help"))
-        {
-            line.help = true;
+        const po::variables_map vm = cli::parseFlags(argc, argv, all, line.help, positionals);
+        if (line.help)
             return line;
-        }
         const auto text = [&vm](const char *flag) { return cli::flagText(vm, flag); };
         line.quiet = vm["quiet"].as<bool>();
         if (vm.count("input"))

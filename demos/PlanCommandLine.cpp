@@ -91,12 +91,9 @@ namespace ompl_dirt::plan_tool
             return line;
         }
 
-        const po::variables_map vm = cli::parseFlags(argc, argv, optionsDescription());
-        if (vm.count("help"))
-        {
-            line.help = true;
+        const po::variables_map vm = cli::parseFlags(argc, argv, optionsDescription(), line.help);
+        if (line.help)
             return line;
-        }
         const auto text = [&vm](const char *flag) { return cli::flagText(vm, flag); };
 
         if (const auto world = text("world"))

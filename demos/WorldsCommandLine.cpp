@@ -40,12 +40,9 @@ namespace ompl_dirt::worlds_tool
     CommandLine parseCommandLine(int argc, char **argv)
     {
         CommandLine line;
-        const po::variables_map vm = cli::parseFlags(argc, argv, optionsDescription());
-        if (vm.count("help"))
-        {
-            line.help = true;
+        const po::variables_map vm = cli::parseFlags(argc, argv, optionsDescription(), line.help);
+        if (line.help)
             return line;
-        }
         const auto text = [&vm](const char *flag) { return cli::flagText(vm, flag); };
         const auto out = text("out");
         if (!out) throw UsageError("--out DIR is required (see --help)");

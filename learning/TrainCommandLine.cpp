@@ -62,12 +62,9 @@ namespace ompl_dirt::train_tool
     CommandLine parseCommandLine(int argc, char **argv)
     {
         CommandLine line;
-        const po::variables_map vm = cli::parseFlags(argc, argv, optionsDescription());
-        if (vm.count("help"))
-        {
-            line.help = true;
+        const po::variables_map vm = cli::parseFlags(argc, argv, optionsDescription(), line.help);
+        if (line.help)
             return line;
-        }
         const auto text = [&vm](const char *flag) { return cli::flagText(vm, flag); };
         if (vm.count("data"))
             line.data = vm["data"].as<std::vector<std::string>>();

@@ -50,6 +50,22 @@ namespace ompl_dirt::cli
         std::cerr << program << ": error: " << line << std::endl;
     }
 
+    int runCheckedTool(const std::string &program, const std::function<bool()> &check,
+                       const std::function<void(std::ostream &)> &printHelp, const std::function<int()> &work)
+    {
+        bool help = false;
+        const int checked = runReportingErrors(program, kExitUsage, [&] {
+            help = check();
+            return kExitOk;
+        });
+        if (checked != kExitOk)
+            return checked;
+        if (!help)
+            return runReportingErrors(program, kExitFailure, work);
+        printHelp(std::cout);
+        return kExitOk;
+    }
+
     // ---- Flag values -----------------------------------------------------------------------------------------
 
     std::vector<std::string> parseNameList(const std::string &flag, const std::string &text,
@@ -199,6 +215,14 @@ namespace ompl_dirt::cli
         {
             throw UsageError(std::string(e.what()) + " (see --help)");
         }
+        return flags;
+    }
+
+    po::variables_map parseFlags(int argc, char **argv, const po::options_description &options, bool &help,
+                                 const po::positional_options_description &positionals)
+    {
+        po::variables_map flags = parseFlags(argc, argv, options, positionals);
+        help = flags.count("help") != 0;
         return flags;
     }
 

@@ -69,6 +69,12 @@ namespace ompl_dirt::cli
         }
     }
 
+    /// The main() of a tool that checks what it can before its work: `check` (the command line and what it names;
+    /// true when it asks for --help) ends the tool with kExitUsage on any error, as the user's to fix; then
+    /// `printHelp` writes the help to stdout, or `work` runs, an error of it ending the tool with kExitFailure.
+    int runCheckedTool(const std::string &program, const std::function<bool()> &check,
+                       const std::function<void(std::ostream &)> &printHelp, const std::function<int()> &work);
+
     // ---- Flag values -----------------------------------------------------------------------------------------
 
     /// What `check` returns; a PlanError it throws becomes the UsageError "--<option>: <detail>". For the library's
@@ -135,6 +141,12 @@ namespace ompl_dirt::cli
     /// are rejected. A syntax error (unknown flag, missing value, ...) is a UsageError ending in " (see --help)".
     boost::program_options::variables_map parseFlags(
         int argc, char **argv, const boost::program_options::options_description &options,
+        const boost::program_options::positional_options_description &positionals = {});
+
+    /// parseFlags() for a tool's parseCommandLine(): `help` tells whether the command line asks for --help, when the
+    /// caller reads nothing else of it.
+    boost::program_options::variables_map parseFlags(
+        int argc, char **argv, const boost::program_options::options_description &options, bool &help,
         const boost::program_options::positional_options_description &positionals = {});
 
     /// The text of a flag declared as po::value<std::string>(); nullopt when the command line lacks it.
