@@ -25,12 +25,7 @@ namespace ompl_dirt::benchmark
                 changes.push_back(parameter.name + "=" + parameter.value);
             if (options.heuristicSpeed != 0.0)
                 changes.push_back("heuristic_speed=" + cli::formatNumber(options.heuristicSpeed));
-            if (changes.empty())
-                return "";
-            std::string label;
-            for (const std::string &change : changes)
-                label += (label.empty() ? "[" : ",") + change;
-            return label + "]";
+            return changes.empty() ? "" : "[" + cli::join(changes, ",") + "]";
         }
 
         /// The parameters in `applied` with one entry per name, the last one set.

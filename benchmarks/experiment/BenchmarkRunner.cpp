@@ -139,15 +139,6 @@ namespace ompl_dirt::benchmark
             return options.budget ? *options.budget : options.timeFactor * meanDirtTime;
         }
 
-        /// "sst-rrt": the planner kinds in a log's name.
-        std::string kindsLabel(const std::vector<std::string> &kinds)
-        {
-            std::string label;
-            for (const std::string &kind : kinds)
-                label += (label.empty() ? "" : "-") + kind;
-            return label;
-        }
-
         /// "30 runs", or a shard's "runs 15 to 29 (shard 2/4)".
         std::string runsText(const BenchmarkOptions &options, const WorldEntry &entry)
         {
@@ -399,7 +390,7 @@ namespace ompl_dirt::benchmark
         const std::string base = logBase(options.log) + "." + entry.slug;
         const std::string end = (options.shard.sharded() ? "." + options.shard.label() : std::string()) + ".log";
         if (options.timeBudget)
-            return {base + "." + kindsLabel(options.planners) + end};
+            return {base + "." + cli::join(options.planners, "-") + end};
         std::vector<std::string> logs;
         if (options.has("dirt"))
             logs.push_back(base + ".dirt" + end);
@@ -407,7 +398,7 @@ namespace ompl_dirt::benchmark
         for (const PlannerKind *kind : timedPlanners(options))
             timed.push_back(kind->name);
         if (!timed.empty())
-            logs.push_back(base + "." + kindsLabel(timed) + end);
+            logs.push_back(base + "." + cli::join(timed, "-") + end);
         return logs;
     }
 
