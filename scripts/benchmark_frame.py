@@ -102,33 +102,32 @@ EDGE_KINDS = ("informed", "random")
 EDGE_OUTCOMES = ("accepted", "collision", "pruned", "branch_and_bound")
 
 
-def _edge_outcomes(frame, i, kind):
-    """{outcome: count} of DIRT's candidate edges of `kind` in run i; None when the run lacks one (not DIRT)."""
-    counts = [float(_column(frame, f"{kind}_edges_{outcome}")[i]) for outcome in EDGE_OUTCOMES]
-    return None if any(math.isnan(c) for c in counts) else dict(zip(EDGE_OUTCOMES, map(int, counts)))
+RUN_NUMBERS = ("solved", "time", "iterations", "propagations", "first_solution_iterations", "first_solution_time",
+               "first_solution_cost", "best_solution_iterations", "best_solution_time", "best_solution_cost",
+               "solution_duration") + tuple(f"{k}_edges_{o}" for k in EDGE_KINDS for o in EDGE_OUTCOMES)
 
 
 def experiments(frame, progress):
     """{experiment: {planner: [run]}} in order of appearance, `progress` as read_run_progress() gives it. A run is a
     dict of the numbers the report and the plots read: solved, time, iterations, propagations, first/best
     (time, cost) and iterations, duration (inf when unsolved or missing), its progress (times, costs) and DIRT's
-    edge outcomes per kind (None for other planners)."""
+    edge outcomes per kind, {outcome: count} (None for other planners, which lack them)."""
     none = (np.array([]), np.array([]))
+    columns = {name: _column(frame, name).tolist() for name in RUN_NUMBERS}
     grouped = {}
-    for i in range(len(frame["experiment"])):
-        value = {name: float(_column(frame, name)[i]) for name in (
-            "time", "iterations", "propagations", "first_solution_iterations", "first_solution_time",
-            "first_solution_cost", "best_solution_iterations", "best_solution_time", "best_solution_cost")}
-        duration = float(_column(frame, "solution_duration")[i])
-        run = {"solved": _column(frame, "solved")[i] == 1, "time": value["time"],
+    for i, run_id in enumerate(frame["id"].tolist()):
+        value = {name: column[i] for name, column in columns.items()}
+        edges = {kind: [value[f"{kind}_edges_{o}"] for o in EDGE_OUTCOMES] for kind in EDGE_KINDS}
+        run = {"solved": value["solved"] == 1, "time": value["time"],
                "iterations": value["iterations"], "propagations": value["propagations"],
                "first": (value["first_solution_time"], value["first_solution_cost"]),
                "best": (value["best_solution_time"], value["best_solution_cost"]),
                "first_iterations": value["first_solution_iterations"],
                "best_iterations": value["best_solution_iterations"],
-               "duration": math.inf if math.isnan(duration) else duration,
-               "progress": progress.get(int(frame["id"][i]), none),
-               "edges": {kind: _edge_outcomes(frame, i, kind) for kind in EDGE_KINDS}}
+               "duration": math.inf if math.isnan(value["solution_duration"]) else value["solution_duration"],
+               "progress": progress.get(int(run_id), none),
+               "edges": {kind: None if any(math.isnan(c) for c in counts) else
+                         dict(zip(EDGE_OUTCOMES, map(int, counts))) for kind, counts in edges.items()}}
         grouped.setdefault(frame["experiment"][i], {}).setdefault(frame["planner"][i], []).append(run)
     return grouped
 

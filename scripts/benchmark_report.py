@@ -323,7 +323,8 @@ def suite_table(experiments):
             count[planner] = count.get(planner, 0) + 1
     md = (f"\n## All {len(experiments)} experiments\n\n| Planner | experiments | NumSolns | FirstSolnIters | "
           "FirstSolnCost | FinalSolnCost | median time to first solution (s) | median iterations to first solution | "
-          "informed collision fraction | random collision fraction |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n")
+          "informed collision fraction | random collision fraction |\n"
+          "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n")
     for planner, runs in pooled.items():
         s = frame.planner_summary(runs)
         md += (f"| {text(planner)} | {count[planner]} | {s['solved']}/{s['runs']} | "
