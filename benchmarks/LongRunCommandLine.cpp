@@ -38,6 +38,10 @@ namespace ompl_dirt::longrun_tool
             ("quick", po::bool_switch(),
              ("a short run for CI: " + std::to_string(kQuickIterations) + " iterations unless --iterations is given")
                  .c_str())
+            ("param", po::value<std::vector<std::string>>()->value_name("NAME=VALUE"),
+             "set a parameter DIRT declares before each run's setup; repeatable, NAME or dirt.NAME, e.g. "
+             "region_index=0 (its maneuver_sampler is --sampler's, max_iterations the run's; the rates count the "
+             "calling thread's CPU time, so threads > 1 reads high)")
             ("help", "print this help and exit");
         cli::addProblemFlags(options);
         return options;
@@ -74,6 +78,11 @@ namespace ompl_dirt::longrun_tool
         if (const auto models = text("models"))
             line.models = cli::requireNonEmpty("models", *models, "directory name");
         line.problem = cli::readProblemFlags(vm);
+        if (vm.count("param"))
+            cli::flagChecked([&] {
+                line.parameters = parsePlannerParameters(vm["param"].as<std::vector<std::string>>(), {"dirt"}, false);
+                requireRunningKinds(line.parameters, {"dirt"}, "the long run");
+            });
         return line;
     }
 }  // namespace ompl_dirt::longrun_tool

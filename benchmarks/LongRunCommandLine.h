@@ -4,6 +4,7 @@
 // (ompl_dirt_longrun_command_line), linked by the tool and by its fuzz target (tests/fuzz/LongrunFlagsFuzzer.cpp).
 
 #include "common/ProblemArguments.h"
+#include "ompl_dirt/session/PlannerParameters.h"
 
 #include <boost/program_options.hpp>
 
@@ -22,6 +23,7 @@ namespace ompl_dirt::longrun_tool
         std::uint32_t seed = 1;                                ///< OMPL's seed for every run
         std::string models;                                    ///< model directory; empty: the shipped models
         cli::ProblemFlags problem;  ///< --vehicle, --integrator, --min-steps, --max-steps; resolved by the tool
+        std::vector<PlannerParameter> parameters;  ///< --param: DIRT's parameters, set before each run's setup
     };
 
     boost::program_options::options_description optionsDescription();

@@ -65,6 +65,7 @@ int main(int argc, char **argv)
                 ompl_dirt::loadWorldByPathOrName(world, {problem.vehicle.bodyLength, problem.vehicle.bodyWidth});
             modelDirectory = ompl_dirt::learnedModels(line.models).directory;
             bm::requireSamplerModels(line.samplers, modelDirectory);
+            cli::flagChecked([&] { bm::requireDirtParameters(line.parameters, problem); });
         }
         return line.help;
     };
@@ -79,10 +80,12 @@ int main(int argc, char **argv)
                 std::cout << "run " << results.size() + 1 << "/" << runs << ": " << world << ", " << sampler << ", "
                           << line.iterations << " iterations" << std::endl;
                 results.push_back(
-                    bm::runLongRun({world, sampler, line.iterations, line.seed, modelDirectory, problem}));
+                    bm::runLongRun({world, sampler, line.iterations, line.seed, modelDirectory, problem, line.parameters}));
             }
         std::cout << "\n";
         bm::printLongRunTable(results, std::cout);
+        if (!line.parameters.empty())
+            std::cout << "\nDIRT parameters: " << ompl_dirt::describePlannerParameters(line.parameters) << "\n";
         std::cout << "\n"
                   << bm::machineDescription() << "\n"
                   << "before the runs: " << loadBefore << "\nafter the runs: " << bm::loadDescription() << "\n";

@@ -5,6 +5,7 @@
 #include "ompl_dirt/planner/ProcessMemory.h"
 #include "ompl_dirt/problem/Seeding.h"
 #include "ompl_dirt/session/PlanSession.h"
+#include "ompl_dirt/session/PlannerTable.h"
 
 #include <ompl/base/PlannerTerminationCondition.h>
 
@@ -80,6 +81,14 @@ namespace ompl_dirt::benchmark
             }
     }
 
+    void requireDirtParameters(const std::vector<PlannerParameter> &parameters, const ProblemOptions &problem)
+    {
+        if (parameters.empty())
+            return;
+        TreadedVehicleProblem probe(defaultWorld("Greedy"), problem);
+        applyPlannerParameters(*makeDirt(probe), "dirt", parameters, reservedParameters());
+    }
+
     LongRunResult runLongRun(const LongRunRequest &request)
     {
         const auto wallStart = std::chrono::steady_clock::now();
@@ -95,6 +104,7 @@ namespace ompl_dirt::benchmark
         TreadedVehicleProblem problem(world, options);
         const std::shared_ptr<DIRT> dirt = makeDirt(problem, LearnedModels::fromDirectory(request.modelDirectory));
         selectSampler(*dirt, request.sampler);
+        applyPlannerParameters(*dirt, "dirt", request.parameters, reservedParameters());
         problem.setup().setPlanner(dirt);
         problem.setup().setup();
 

@@ -6,6 +6,7 @@
 
 #include "ompl_dirt/problem/PlannerFactory.h"
 #include "ompl_dirt/problem/TreadedVehicleProblem.h"
+#include "ompl_dirt/session/PlannerParameters.h"
 
 #include <cstdint>
 #include <ostream>
@@ -23,7 +24,12 @@ namespace ompl_dirt::benchmark
         std::uint32_t seed = 1;      ///< OMPL's seed, set before the problem is built
         std::string modelDirectory;  ///< fc.model and conv.model for the learned samplers, read by the run itself
         ProblemOptions problem;      ///< the vehicle and the maneuver lengths
+        std::vector<PlannerParameter> parameters;  ///< DIRT's, set before its setup
     };
+
+    /// PlanError "param" when DIRT on the treaded vehicle (with `problem`'s options) refuses one of `parameters`:
+    /// checked before the first run rather than at it.
+    void requireDirtParameters(const std::vector<PlannerParameter> &parameters, const ProblemOptions &problem);
 
     /// The iteration rate measured at one point of a run.
     struct RateSample

@@ -80,3 +80,10 @@ ompl_dirt_tool_run_test(longrun_vehicle ompl_dirt_longrun LABEL benchmark
                         OUTPUT "\\| Greedy \\| random \\| 1000 \\| [0-9.]+ \\|"
                         ARGS --world Greedy --sampler random --iterations 1000
                              --vehicle ${PROJECT_SOURCE_DIR}/vehicles/paper.yaml)
+ompl_dirt_usage_test(longrun_unknown_param ompl_dirt_longrun "--param: unknown parameter 'nope' for DIRT"
+                     LABEL benchmark ARGS --param nope=1)
+ompl_dirt_usage_test(longrun_reserved_param ompl_dirt_longrun "--param: .*maneuver_sampler" LABEL benchmark
+                     ARGS --param dirt.maneuver_sampler=curated)
+ompl_dirt_tool_run_test(longrun_param ompl_dirt_longrun LABEL benchmark
+                        OUTPUT "\\| Greedy \\| random \\| 1000 \\| [0-9.]+ \\|.*DIRT parameters: region_index=0"
+                        ARGS --world Greedy --sampler random --iterations 1000 --param region_index=0)
