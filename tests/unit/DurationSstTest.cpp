@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cmath>
+#include <thread>
 #include <limits>
 #include <memory>
 
@@ -186,6 +187,29 @@ TEST(CountingStatePropagatorTest, CountsEveryPropagationStep)
     si->freeState(start);
     si->freeState(through);
     si->freeState(direct);
+}
+
+TEST(CountingStatePropagatorTest, CountsTheStepsOfThreadsPropagatingAtOnce)
+{
+    // Two threads, each in a slot of its own: every step counted.
+    TreadedVehicleProblem problem(defaultWorld("Greedy"));
+    const oc::SpaceInformationPtr &si = problem.spaceInformation();
+    const auto counter = CountingStatePropagator::install(si);
+    const ob::State *start = problem.setup().getProblemDefinition()->getStartState(0);
+    const auto steps = [&si, start] {
+        ob::State *state = si->cloneState(start), *next = si->allocState();
+        oc::Control *control = si->allocControl();
+        si->nullControl(control);
+        for (int i = 0; i < 5000; ++i)
+            si->getStatePropagator()->propagate(state, control, si->getPropagationStepSize(), next);
+        si->freeControl(control);
+        si->freeState(state);
+        si->freeState(next);
+    };
+    std::thread other(steps);
+    steps();
+    other.join();
+    EXPECT_EQ(counter->count(), 10000u);
 }
 
 TEST(DurationSstTest, ANewProblemDefinitionStartsANewTree)

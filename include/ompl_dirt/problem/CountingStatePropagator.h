@@ -3,7 +3,9 @@
 #include <ompl/control/SpaceInformation.h>
 #include <ompl/control/StatePropagator.h>
 
+#include <array>
 #include <atomic>
+#include <cstddef>
 #include <memory>
 
 namespace ompl_dirt
@@ -14,9 +16,10 @@ namespace ompl_dirt
        propagation steps integrated, whichever planner asks for them. A benchmark installs it to compare planners
        by work done, not only by iterations, whose cost differs from planner to planner.
 
-       The count is exact with one planning thread. Several threads propagating at once may lose counts (a
-       relaxed load and store, no read-modify-write, so counting never slows or serialises propagation), but
-       never race undefinedly. Owns a shared pointer to the wrapped propagator.
+       Each thread counts in a slot of its own (a cache line each, so that threads propagating at once, as DIRT's
+       trees with threads > 1 do, never contend for one), with a relaxed load and store: exact as long as no two
+       threads that propagate at the same time have the same slot (the threads a process has made, modulo
+       kSlots); never a data race. Owns a shared pointer to the wrapped propagator.
     */
     class CountingStatePropagator : public ompl::control::StatePropagator
     {
@@ -38,7 +41,8 @@ namespace ompl_dirt
         void propagate(const ompl::base::State *state, const ompl::control::Control *control, double duration,
                        ompl::base::State *result) const override
         {
-            count_.store(count_.load(std::memory_order_relaxed) + 1, std::memory_order_relaxed);
+            std::atomic<unsigned long long> &count = slots_[threadSlot()].count;
+            count.store(count.load(std::memory_order_relaxed) + 1, std::memory_order_relaxed);
             propagator_->propagate(state, control, duration, result);
         }
         bool canPropagateBackward() const override
@@ -58,12 +62,18 @@ namespace ompl_dirt
         /// Calls of propagate() since construction or the last reset().
         unsigned long long count() const
         {
-            return count_.load(std::memory_order_relaxed);
+            unsigned long long total = 0;
+            for (const Slot &slot : slots_)
+                total += slot.count.load(std::memory_order_relaxed);
+            return total;
         }
         void reset()
         {
-            count_.store(0, std::memory_order_relaxed);
+            for (Slot &slot : slots_)
+                slot.count.store(0, std::memory_order_relaxed);
         }
+        /// Slots of counts, one per thread (modulo).
+        static constexpr std::size_t kSlots = 64;
         const ompl::control::StatePropagatorPtr &wrapped() const
         {
             return propagator_;
@@ -71,6 +81,18 @@ namespace ompl_dirt
 
     private:
         ompl::control::StatePropagatorPtr propagator_;
-        mutable std::atomic<unsigned long long> count_{0};
+        struct alignas(64) Slot
+        {
+            std::atomic<unsigned long long> count{0};
+        };
+        /// This thread's slot: threads are numbered in the order they first propagate through any counter.
+        static std::size_t threadSlot()
+        {
+            static std::atomic<std::size_t> threads{0};
+            thread_local const std::size_t slot = threads.fetch_add(1, std::memory_order_relaxed) % kSlots;
+            return slot;
+        }
+
+        mutable std::array<Slot, kSlots> slots_;
     };
 }  // namespace ompl_dirt
