@@ -161,7 +161,16 @@ namespace ompl_dirt
                 return ob::PlannerStatus::INVALID_START;
         }
         costDescription_ = team_.front()->costDescription_;
+        runTeamRounds(ptc);
+        const ob::PlannerStatus status = finishTeam();
+        stats_.planningTime += ompl::time::seconds(ompl::time::now() - solveStart_);
+        stats_.peakResidentMemory = std::max(stats_.peakResidentMemory, peakResidentMemoryMiB().value_or(0.0));
+        mergeTeamStatistics();
+        return status;
+    }
 
+    void DIRT::runTeamRounds(const ob::PlannerTerminationCondition &ptc)
+    {
         // This call's iteration budget, divided among the trees (0: none).
         std::vector<unsigned long long> budget(threads_, 0);
         for (unsigned int k = 0; k < threads_; ++k)
@@ -196,32 +205,33 @@ namespace ompl_dirt
             }
         };
         const ob::OptimizationObjectivePtr &objective = team_.front()->objective_;
+        RoundRunner runner(threads_);
+        for (;;)
         {
-            RoundRunner runner(threads_);
-            for (;;)
+            runner.run(round);
+            for (const std::exception_ptr &failure : failures)
+                if (failure)
+                    std::rethrow_exception(failure);
+            double best = kInfinity;
+            unsigned long long iterations = 0;
+            for (const auto &member : team_)
             {
-                runner.run(round);
-                for (const std::exception_ptr &failure : failures)
-                    if (failure)
-                        std::rethrow_exception(failure);
-                double best = kInfinity;
-                unsigned long long iterations = 0;
-                for (const auto &member : team_)
-                {
-                    best = std::min(best, member->bestCost_);
-                    iterations += member->stats_.iterations;
-                }
-                for (const auto &member : team_)
-                    member->shareBound(best);
-                progressIterations_.store(iterations, std::memory_order_relaxed);
-                const bool budgetLeft =
-                    maxIterations_ == 0 || std::any_of(budget.begin(), budget.end(), [](auto b) { return b > 0; });
-                const bool satisfied = objective && best < kInfinity && objective->isSatisfied(ob::Cost(best));
-                if (stopped.load(std::memory_order_relaxed) || ptc || !budgetLeft || satisfied)
-                    break;
+                best = std::min(best, member->bestCost_);
+                iterations += member->stats_.iterations;
             }
+            for (const auto &member : team_)
+                member->shareBound(best);
+            progressIterations_.store(iterations, std::memory_order_relaxed);
+            const bool budgetLeft =
+                maxIterations_ == 0 || std::any_of(budget.begin(), budget.end(), [](auto b) { return b > 0; });
+            const bool satisfied = objective && best < kInfinity && objective->isSatisfied(ob::Cost(best));
+            if (stopped.load(std::memory_order_relaxed) || ptc || !budgetLeft || satisfied)
+                break;
         }
+    }
 
+    ob::PlannerStatus DIRT::finishTeam()
+    {
         // An approximate solution only when no tree has an exact one: each tree offers its nearest node then.
         const bool exact = std::any_of(team_.begin(), team_.end(),
                                        [](const auto &member) { return member->tree_->bestGoal() != nullptr; });
@@ -236,9 +246,6 @@ namespace ompl_dirt
             if (member->finishSolve() == ob::PlannerStatus::APPROXIMATE_SOLUTION)
                 status = ob::PlannerStatus::APPROXIMATE_SOLUTION;
         }
-        stats_.planningTime += ompl::time::seconds(ompl::time::now() - solveStart_);
-        stats_.peakResidentMemory = std::max(stats_.peakResidentMemory, peakResidentMemoryMiB().value_or(0.0));
-        mergeTeamStatistics();
         return status;
     }
 

@@ -395,6 +395,8 @@ namespace ompl_dirt
         }
         // Several trees (threads > 1, planner/dirt/DirtTeam.cpp).
         ompl::base::PlannerStatus solveWithTeam(const ompl::base::PlannerTerminationCondition &ptc);
+        void runTeamRounds(const ompl::base::PlannerTerminationCondition &ptc);
+        ompl::base::PlannerStatus finishTeam();
         std::unique_ptr<DIRT> makeTeamMember();
         void copySettingsTo(DIRT &member) const;
         void shareBound(double bound);
