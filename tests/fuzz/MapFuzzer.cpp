@@ -19,15 +19,14 @@
 
 namespace
 {
-    /// The separating-axis test of `body` against every blocked cell: slow, and independent of the strip test.
+    /// The separating-axis test of `body` against every blocked cell, each a square turned by the map's yaw about
+    /// its centre in the world: slow, and independent of the strip test.
     bool touchesByBruteForce(const ompl_dirt::OccupancyGrid &grid, const ompl_dirt::OrientedBox &body)
     {
         const double r = grid.resolution();
         for (int j = 0; j < grid.height(); ++j)
             for (int i = 0; i < grid.width(); ++i)
-                if (grid.blocked(i, j) &&
-                    ompl_dirt::OrientedBox{{grid.origin().x + (i + 0.5) * r, grid.origin().y + (j + 0.5) * r}, r, r, 0}
-                        .intersects(body))
+                if (grid.blocked(i, j) && ompl_dirt::OrientedBox{grid.cellCentre(i, j), r, r, grid.yaw()}.intersects(body))
                     return true;
         return false;
     }
