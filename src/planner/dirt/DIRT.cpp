@@ -594,14 +594,13 @@ namespace ompl_dirt
         const double goalBias = getGoalBias();
         if (goal != nullptr && goalBias > 0 && goal->canSample() && rng_.uniform01() < goalBias)
         {
-            if (leader_ != nullptr)
             {
                 // The trees of a team share the goal, and OMPL's goals sample with an RNG of their own.
-                std::lock_guard<std::mutex> lock(leader_->teamMutex_);
+                std::unique_lock<std::mutex> lock;
+                if (leader_ != nullptr)
+                    lock = std::unique_lock<std::mutex>(leader_->teamMutex_);
                 goal->sampleGoal(target);
             }
-            else
-                goal->sampleGoal(target);
             if (usable(target))  // a goal may hold states outside the bounds (an unwrapped angle)
                 return;
         }

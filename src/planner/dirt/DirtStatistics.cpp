@@ -74,4 +74,19 @@ namespace ompl_dirt
         for (const DirtStatisticsField &field : dirtStatisticsSchema())
             properties[field.property.logName()] = field.text(*this);
     }
+    void DirtStatistics::addTreeCounts(const DirtStatistics &other)
+    {
+        iterations += other.iterations;
+        activeNodes += other.activeNodes;
+        inactiveNodes += other.inactiveNodes;
+        freedNodes += other.freedNodes;
+        maneuverSets += other.maneuverSets;
+        informedRejections += other.informedRejections;
+        refinementMoves += other.refinementMoves;
+        refinementImprovements += other.refinementImprovements;
+        refinementEdges += other.refinementEdges;
+        boundCutCandidates += other.boundCutCandidates;
+        informedEdges += other.informedEdges;
+        randomEdges += other.randomEdges;
+    }
 }  // namespace ompl_dirt

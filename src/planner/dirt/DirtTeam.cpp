@@ -277,21 +277,7 @@ namespace ompl_dirt
         merged.peakResidentMemory = stats_.peakResidentMemory;
         merged.iterations = 0;
         for (const auto &member : team_)
-        {
-            const DirtStatistics &s = member->stats_;
-            merged.iterations += s.iterations;
-            merged.activeNodes += s.activeNodes;
-            merged.inactiveNodes += s.inactiveNodes;
-            merged.freedNodes += s.freedNodes;
-            merged.maneuverSets += s.maneuverSets;
-            merged.informedRejections += s.informedRejections;
-            merged.refinementMoves += s.refinementMoves;
-            merged.refinementImprovements += s.refinementImprovements;
-            merged.refinementEdges += s.refinementEdges;
-            merged.boundCutCandidates += s.boundCutCandidates;
-            merged.informedEdges += s.informedEdges;
-            merged.randomEdges += s.randomEdges;
-        }
+            merged.addTreeCounts(member->stats_);
         stats_ = merged;
     }
 }  // namespace ompl_dirt

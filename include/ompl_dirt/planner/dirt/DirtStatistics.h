@@ -50,6 +50,9 @@ namespace ompl_dirt
         EdgeOutcomes informedEdges;  ///< candidates from informed maneuver sets
         EdgeOutcomes randomEdges;    ///< candidates from random maneuvers (random sets and the random tail)
 
+        /// Adds the counts of another tree (iterations, nodes, maneuver sets, redrawn targets, refinement, edges);
+        /// the solution record and the peak memory stay this one's.
+        void addTreeCounts(const DirtStatistics &other);
         /// Every field of dirtStatisticsSchema() as "<words>: <value>", one line each, in the schema's order (reals
         /// with 6 significant digits).
         std::string summary() const;
