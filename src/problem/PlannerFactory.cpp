@@ -1,6 +1,7 @@
 #include "ompl_dirt/problem/PlannerFactory.h"
 
 #include "ompl_dirt/problem/TreadedTimeBounds.h"
+#include "ompl_dirt/world/TimeHeuristic.h"
 
 #include <ompl/util/Exception.h>
 
@@ -88,21 +89,15 @@ namespace ompl_dirt
         {
             auto bounds = std::make_shared<const TreadedTimeBounds>(problem, options);
             dirt.setHeuristic([bounds](const ompl::base::State *s) { return bounds->costToGo(s); });
-            // Admissible cost-to-come for informed sampling, from the nearest start state.
-            dirt.setCostToComeHeuristic([&problem, bounds](const ompl::base::State *s) {
-                const ompl::base::ProblemDefinitionPtr &pdef = problem.setupPtr()->getProblemDefinition();
-                double least = std::numeric_limits<double>::infinity();
-                for (unsigned int i = 0; i < pdef->getStartStateCount(); ++i)
-                    least = std::min(least, bounds->costToCome(s, pdef->getStartState(i)));
-                return std::isfinite(least) ? least : 0.0;
+            // Admissible cost-to-come for informed sampling; DIRT takes the least over its start states.
+            dirt.setCostToComeHeuristic([bounds](const ompl::base::State *s, const ompl::base::State *start) {
+                return bounds->costToCome(s, start);
             });
-            // The informed set of one start is inside an ellipse around the start and the goal; with several
-            // starts DIRT samples the whole space and rejects.
-            dirt.setInformedSampler([&problem, bounds](ompl::base::State *state, double costBound,
-                                                       ompl::base::StateSampler &uniform, ompl::RNG &rng) {
-                const ompl::base::ProblemDefinitionPtr &pdef = problem.setupPtr()->getProblemDefinition();
-                return pdef->getStartStateCount() == 1 &&
-                       bounds->sampleInformed(state, pdef->getStartState(0), costBound, uniform, rng);
+            // The informed set of one start is inside an ellipse around the start and the goal (DIRT samples the
+            // whole space and rejects when its problem has several starts).
+            dirt.setInformedSampler([bounds](ompl::base::State *state, const ompl::base::State *start,
+                                             double costBound, ompl::base::StateSampler &uniform, ompl::RNG &rng) {
+                return bounds->sampleInformed(state, start, costBound, uniform, rng);
             });
         }
 
@@ -167,6 +162,15 @@ namespace ompl_dirt
     {
         const double topSpeed = maxPlanarSpeed(problem.options().vehicle);
         dirt.setPlanarRegionMetric(treadedPosition);
+        // No propagation step moves the body faster than the top planar speed (RK4 and Euler average speeds at
+        // most that), so a goal disc further than that allows is out of reach, whatever the controls.
+        dirt.setGoalReachTime([topSpeed](const ompl::base::Goal &goal, const ompl::base::State *s) {
+            const auto *disc = dynamic_cast<const GoalDisc *>(&goal);
+            if (disc == nullptr)
+                return 0.0;
+            const std::array<double, 2> p = treadedPosition(s);
+            return timeToGoalDisc({p[0], p[1]}, disc->centre(), disc->radius(), topSpeed);
+        });
         // The problem's objective (MinimumDurationObjective) is only a lower bound of the duration it reports.
         dirt.setOptimizeObjective(false);
         if (options.heuristicSpeed != 0.0)

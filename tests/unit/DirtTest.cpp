@@ -452,3 +452,93 @@ TEST_F(DirtTest, CheapestSelectionStartsAtTheFirstSolutionAndKeepsTheBestPath)
     EXPECT_TRUE(cheapest->dirt->params().setParam("cheapest_selection", "0.25"));
     EXPECT_DOUBLE_EQ(cheapest->dirt->getCheapestSelection(), 0.25);
 }
+
+TEST_F(DirtTest, GoalReachTimeNeverExceedsThePropagatedTimeToTheGoal)
+{
+    // The treaded vehicle's hook against the propagator itself: from random states, with random controls held for
+    // many steps, every step that lands in a goal disc comes no sooner than the hook allows. Discs are put along
+    // the way (at the state reached after a random number of steps), so that many steps land in them.
+    reseedOmpl(5);
+    TreadedVehicleProblem problem(defaultWorld("Explore"));
+    auto dirt = makeDirt(problem);
+    const auto si = problem.spaceInformation();
+    const double dt = si->getPropagationStepSize();
+    ompl::RNG rng(3);
+    ob::StateSamplerPtr states = si->allocStateSampler();
+    oc::ControlSamplerPtr controls = si->allocControlSampler();
+    ob::State *start = si->allocState();
+    ob::State *state = si->allocState();
+    oc::Control *control = si->allocControl();
+    unsigned int hits = 0;
+    for (int trial = 0; trial < 400; ++trial)
+    {
+        states->sampleUniform(start);
+        controls->sample(control);
+        si->propagate(start, control, rng.uniformInt(1, 60), state);
+        const TreadedState centre = TreadedStateSpace::read(state);
+        const GoalDisc goal(si, {centre.x, centre.y}, rng.uniformReal(0.05, 1.0));
+        const double reachTime = dirt->goalReachTime()(goal, start);
+        si->copyState(state, start);
+        for (unsigned int step = 1; step <= 80; ++step)
+        {
+            si->getStatePropagator()->propagate(state, control, dt, state);
+            if (goal.isSatisfied(state))
+            {
+                ++hits;
+                EXPECT_GE(step * dt, reachTime) << "trial " << trial << ", step " << step;
+            }
+        }
+    }
+    EXPECT_GT(hits, 1000u);  // the draws test the bound where it is tight
+    si->freeState(start);
+    si->freeState(state);
+    si->freeControl(control);
+}
+
+TEST_F(DirtTest, GoalReachTimeLeavesTheTreeAsItIs)
+{
+    // The hook only skips goal tests that cannot succeed: with and without it, the same seed gives the same tree,
+    // solution and edge outcomes, on both worlds and with a goal small enough that truncation decides.
+    for (const char *world : {"Greedy", "Explore"})
+    {
+        auto outcome = [world](bool hook) {
+            DirtRun run(defaultWorld(world), 21, 6000);
+            if (!hook)
+                run.dirt->setGoalReachTime(nullptr);
+            run.solve();
+            const DirtStatistics &s = run.dirt->statistics();
+            return std::make_tuple(s.activeNodes, s.inactiveNodes, s.freedNodes, s.bestSolutionCost,
+                                   s.firstSolutionIteration, s.randomEdges.accepted, s.randomEdges.collision,
+                                   s.randomEdges.pruned, s.randomEdges.branchAndBound);
+        };
+        EXPECT_EQ(outcome(true), outcome(false)) << world;
+    }
+}
+
+TEST_F(DirtTest, InformedSetIsAboutTheStartOfTheProblemDirtPlans)
+{
+    // DIRT given a problem definition of its own: its informed set (cost-to-come and the direct sampler) is about
+    // that problem's start, not the setup's, which is moved far away here.
+    DirtRun run(defaultWorld("Greedy"), 8, 8000);
+    oc::SimpleSetup &ss = run.problem->setup();
+    const ob::ProblemDefinitionPtr &setupProblem = ss.getProblemDefinition();
+    auto own = std::make_shared<ob::ProblemDefinition>(run.problem->spaceInformation());
+    own->addStartState(setupProblem->getStartState(0));
+    own->setGoal(setupProblem->getGoal());
+    ob::ScopedState<> elsewhere(run.problem->spaceInformation());
+    const TreadedState start = TreadedStateSpace::read(setupProblem->getStartState(0));
+    ob::StateSamplerPtr sampler = run.problem->spaceInformation()->allocStateSampler();
+    do
+        sampler->sampleUniform(elsewhere.get());
+    while (!run.problem->spaceInformation()->isValid(elsewhere.get()) ||
+           std::hypot(TreadedStateSpace::read(elsewhere.get()).x - start.x,
+                      TreadedStateSpace::read(elsewhere.get()).y - start.y) < 10.0);
+    setupProblem->clearStartStates();
+    setupProblem->addStartState(elsewhere);
+    run.dirt->setProblemDefinition(own);
+    ASSERT_EQ(run.dirt->solve(ob::plannerNonTerminatingCondition()), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_GT(run.dirt->statistics().solutionsFound, 1u);  // informed sampling ran after the first solution
+    auto *path = own->getSolutionPath()->as<oc::PathControl>();
+    for (const ob::State *s : path->getStates())
+        EXPECT_TRUE(run.dirt->inInformedSet(s));
+}

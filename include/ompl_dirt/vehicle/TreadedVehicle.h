@@ -1,5 +1,7 @@
 #pragma once
 
+#include "ompl_dirt/control/StateChecks.h"
+
 #include <ompl/base/spaces/RealVectorBounds.h>
 #include <ompl/base/StateSpace.h>
 #include <ompl/control/SpaceInformation.h>
@@ -42,8 +44,9 @@ namespace ompl_dirt
     };
 
     /// State space SE(2) x [-v_max, v_max]^2 with typed accessors.
-    /// Subspace 0 is SE(2) (position bounds from the world), subspace 1 holds (v_l, v_r).
-    class TreadedStateSpace : public ompl::base::CompoundStateSpace
+    /// Subspace 0 is SE(2) (position bounds from the world), subspace 1 holds (v_l, v_r). Its bounds are its
+    /// components' (ComponentwiseBoundsSpace), so planners check its states directly.
+    class TreadedStateSpace : public ompl::base::CompoundStateSpace, public ComponentwiseBoundsSpace
     {
     public:
         TreadedStateSpace(const ompl::base::RealVectorBounds &positionBounds, double maxTreadSpeed);

@@ -3,7 +3,6 @@
 #include "DirtTree.h"
 #include "../Infinity.h"
 #include "ompl_dirt/control/Propagation.h"
-#include "ompl_dirt/control/StateChecks.h"
 #include "ompl_dirt/planner/ControlDurationObjective.h"
 #include "ompl_dirt/planner/ProcessMemory.h"
 #include "ompl_dirt/planner/RunProperties.h"
@@ -27,6 +26,17 @@ namespace ompl_dirt
 {
     namespace
     {
+        /// How many steps of `dt` after a state the goal is surely out of reach, given a lower bound `reachTime` of
+        /// the time to it: the steps j with j dt < reachTime, at least 1 (the next step is tested) and at most
+        /// `steps`. The bound is shrunk by a relative 1e-9 against its own rounding.
+        unsigned int stepsOutOfReach(double reachTime, double dt, unsigned int steps)
+        {
+            const double out = std::floor(reachTime * (1.0 - 1e-9) / dt);
+            if (!(out >= 1.0))  // also a NaN
+                return 1;
+            return out >= steps ? steps : static_cast<unsigned int>(out);
+        }
+
         /// Iterations between two recomputations of max_radius over the active nodes (an O(nodes) scan).
         constexpr unsigned long long kRadiusBoundRefreshPeriod = 1024;
 
@@ -242,7 +252,7 @@ namespace ompl_dirt
                         getName().c_str(), optimizeObjective_ ? "the objective's cost-to-go" : "0");
         if (!regionMetric_)
             regionMetric_ = [si = si_.get()](const ob::State *a, const ob::State *b) { return si->distance(a, b); };
-        valueLocations_ = si_->getStateSpace()->getValueLocations();
+        usable_ = UsableStateCheck(si_);
         if (!tree_)
             clear();
     }
@@ -298,7 +308,7 @@ namespace ompl_dirt
 
     bool DIRT::usable(const ob::State *state) const
     {
-        return finiteAndInBounds(*si_, valueLocations_, state);
+        return usable_(state);
     }
 
     void DIRT::clear()
@@ -415,13 +425,20 @@ namespace ompl_dirt
         // step in the goal: a maneuver that passes through a small goal counts as reaching it.
         const oc::StatePropagatorPtr &propagator = siC_->getStatePropagator();
         const double dt = siC_->getPropagationStepSize();
+        const ob::Goal &goal = *pdef_->getGoal();
+        unsigned int nextTest = 1;  // the first step that may be in the goal, as far as the reach time tells
         propagator->propagate(from, candidate.control, dt, candidate.end);
         for (unsigned int k = 1; k < candidate.steps; ++k)
         {
-            if (usable(candidate.end) && endsInGoal(k, candidate.end))
+            if (k >= nextTest && usable(candidate.end))
             {
-                candidate.steps = k;
-                return;
+                if (endsInGoal(k, candidate.end))
+                {
+                    candidate.steps = k;
+                    return;
+                }
+                if (goalReachTime_)
+                    nextTest = k + stepsOutOfReach(goalReachTime_(goal, candidate.end), dt, candidate.steps);
             }
             propagator->propagate(candidate.end, candidate.control, dt, candidate.end);
         }
@@ -542,7 +559,7 @@ namespace ompl_dirt
     {
         // AO-x's selection in state x cost space: a cost level drawn between the least cost-to-come of the target and
         // the most a path through it may cost.
-        const double come = costToCome_ ? std::max(0.0, costToCome_(target)) : 0.0;
+        const double come = std::max(0.0, leastCostToCome(target));
         const double most = std::max(come, costBound() - std::max(0.0, bound_(target)));
         return std::isfinite(most) ? come + rng_.uniform01() * (most - come) : come;
     }
@@ -583,9 +600,18 @@ namespace ompl_dirt
     {
         if (!tree_ || !hasCostBound() || !bound_)
             return true;
-        const double come = costToCome_ ? costToCome_(state) : 0.0;
-        const double lower = come + bound_(state);
+        const double lower = leastCostToCome(state) + bound_(state);
         return !(lower > costBound());  // a NaN bound excludes nothing
+    }
+
+    double DIRT::leastCostToCome(const ob::State *state) const
+    {
+        if (!costToCome_)
+            return 0.0;
+        double least = kInfinity;
+        for (unsigned int i = 0; i < pdef_->getStartStateCount(); ++i)
+            least = std::min(least, costToCome_(state, pdef_->getStartState(i)));
+        return std::isfinite(least) ? least : 0.0;
     }
 
     void DIRT::sampleTarget(ob::State *target)
@@ -605,10 +631,10 @@ namespace ompl_dirt
                 return;
         }
         const bool informed = informedSampling_ && hasCostBound();
-        const bool direct = informed && directInformedSampling_ && informedSampler_;
+        const bool direct = informed && directInformedSampling_ && informedSampler_ && pdef_->getStartStateCount() == 1;
         for (unsigned int attempt = 0; attempt < informedSamplingAttempts(); ++attempt)
         {
-            if (!direct || !informedSampler_(target, costBound(), *stateSampler_, rng_))
+            if (!direct || !informedSampler_(target, pdef_->getStartState(0), costBound(), *stateSampler_, rng_))
                 stateSampler_->sampleUniform(target);
             if (!informed || inInformedSet(target))
                 return;

@@ -117,6 +117,7 @@ namespace ompl_dirt
         member.boundedCandidates_ = boundedCandidates_;
         member.fOrderedBlossoms_ = fOrderedBlossoms_;
         member.goalTruncation_ = goalTruncation_;
+        member.goalReachTime_ = goalReachTime_;
         member.regionIndex_ = regionIndex_;
         member.costToCome_ = costToCome_;
         member.informedSampler_ = informedSampler_;

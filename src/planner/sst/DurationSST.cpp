@@ -3,7 +3,6 @@
 #include "../Infinity.h"
 #include "ompl_dirt/planner/ControlDurationObjective.h"
 #include "ompl_dirt/planner/RunProperties.h"
-#include "ompl_dirt/control/StateChecks.h"
 #include "ompl_dirt/planner/TreePath.h"
 
 #include <ompl/base/goals/GoalSampleableRegion.h>
@@ -192,7 +191,7 @@ namespace ompl_dirt
     void DurationSST::setup()
     {
         ob::Planner::setup();
-        valueLocations_ = si_->getStateSpace()->getValueLocations();
+        usable_ = UsableStateCheck(si_);
     }
 
     void DurationSST::clear()
@@ -213,7 +212,7 @@ namespace ompl_dirt
 
     bool DurationSST::usable(const ob::State *state) const
     {
-        return finiteAndInBounds(*si_, valueLocations_, state);
+        return usable_(state);
     }
 
     void DurationSST::startTree(const ob::State *start)

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "ompl_dirt/control/Heuristic.h"
+#include "ompl_dirt/control/StateChecks.h"
 #include "ompl_dirt/planner/dirt/DirtStatistics.h"
 #include "ompl_dirt/datastructures/StateIndex.h"
 #include "ompl_dirt/samplers/ManeuverSampler.h"
@@ -36,12 +37,22 @@ namespace ompl_dirt
 
     /// Called for every node DIRT gives a maneuver set: its state, and the set (controls and steps).
     /// The pointers are valid during the call only.
-    /// Draws `state` uniformly from a set that holds every state whose cost-to-come plus heuristic is at most
-    /// `costBound` (a superset of DIRT's informed set; DIRT still rejects the states outside the informed set),
-    /// using `uniform` (a sampler of the whole space) and `rng` for the draws; false when it cannot, and DIRT then
-    /// samples the whole space. A problem's direct informed sampling hook (DIRT::setInformedSampler).
-    using InformedSamplerFn = std::function<bool(ompl::base::State *state, double costBound,
-                                                 ompl::base::StateSampler &uniform, ompl::RNG &rng)>;
+    /// Admissible lower bound of the cost from `start` (one of the start states of the problem definition DIRT plans)
+    /// to `state`. A problem's hook for informed sampling (DIRT::setCostToComeHeuristic).
+    using CostToComeFn = std::function<double(const ompl::base::State *state, const ompl::base::State *start)>;
+
+    /// Draws `state` uniformly from a set that holds every state whose cost-to-come from `start` (the only start
+    /// state of the problem definition DIRT plans) plus heuristic is at most `costBound` (a superset of DIRT's
+    /// informed set; DIRT still rejects the states outside the informed set), using `uniform` (a sampler of the
+    /// whole space) and `rng` for the draws; false when it cannot, and DIRT then samples the whole space. A
+    /// problem's direct informed sampling hook (DIRT::setInformedSampler).
+    using InformedSamplerFn = std::function<bool(ompl::base::State *state, const ompl::base::State *start,
+                                                 double costBound, ompl::base::StateSampler &uniform, ompl::RNG &rng)>;
+
+    /// A lower bound of the propagation time (s) from `state` to any state that satisfies `goal`, whatever the controls
+    /// and obstacles ignored (the treaded vehicle: the planar distance to its goal disc over the top planar speed);
+    /// 0 where none is known. A problem's hook for goal truncation (DIRT::setGoalReachTime).
+    using GoalReachTimeFn = std::function<double(const ompl::base::Goal &goal, const ompl::base::State *state)>;
 
     using ManeuverSetObserver = std::function<void(const ompl::base::State *, const std::vector<Maneuver> &)>;
 
@@ -190,6 +201,18 @@ namespace ompl_dirt
         {
             return goalTruncation_;
         }
+        /// With goal truncation, a maneuver's steps are tested against the goal only where `reachTime` (see
+        /// GoalReachTimeFn) lets them be in it: after a tested step in state s, the steps less than reachTime(s)
+        /// later are not. This saves the goal test and the usable-state check of most steps far from the goal;
+        /// the candidates are the same. Empty (default): every step is tested. Does not clear the planner.
+        void setGoalReachTime(GoalReachTimeFn reachTime)
+        {
+            goalReachTime_ = std::move(reachTime);
+        }
+        const GoalReachTimeFn &goalReachTime() const
+        {
+            return goalReachTime_;
+        }
         /// Anytime: once a solution exists, the probability that a selection is made in state x cost space (AO-x):
         /// a cost level is drawn between the target's least cost-to-come and c* - h(target), and the node within
         /// max_radius of the target with the least d + max(0, g - level) is expanded (regions play no part in it).
@@ -203,17 +226,19 @@ namespace ompl_dirt
         {
             return 100;
         }
-        /// Admissible lower bound of the cost from the start states to a state, for informed sampling (the
-        /// treaded vehicle: planar distance from the start over the top speed). Default: none, i.e. 0, so the
-        /// informed set is {x : h(x) <= c*}. Does not clear the planner (it only shapes the selection target).
-        void setCostToComeHeuristic(HeuristicFn costToCome)
+        /// Admissible lower bound of the cost from a start state to a state, for informed sampling (the treaded
+        /// vehicle: planar distance from the start over the top speed); DIRT takes the least over the start states
+        /// of the problem definition it plans (0 where that is not finite). Default: none, i.e. 0, so the informed
+        /// set is {x : h(x) <= c*}. Does not clear the planner (it only shapes the selection target).
+        void setCostToComeHeuristic(CostToComeFn costToCome)
         {
             costToCome_ = std::move(costToCome);
             informedSampler_ = nullptr;  // it was made for the old bounds
         }
         /// Direct informed sampling: once a solution exists, selection targets come from `sampler` (a superset of
         /// the informed set, see InformedSamplerFn), with rejection against the informed set as before, instead of
-        /// rejection sampling of the whole space. Empty: rejection sampling only. Used only with
+        /// rejection sampling of the whole space. Empty: rejection sampling only. Used only for a problem definition
+        /// with one start state, and only with
         /// informed_sampling and direct_informed_sampling on. Set it after the heuristic and the cost-to-come
         /// heuristic: setting either drops it, since it depends on both. Does not clear the planner.
         void setInformedSampler(InformedSamplerFn sampler)
@@ -381,6 +406,8 @@ namespace ompl_dirt
         bool endsInGoal(unsigned int step, const ompl::base::State *state) const;
         int dominanceClassOf(const ompl::base::State *state) const;
         bool usable(const ompl::base::State *state) const;
+        /// The cost-to-come bound of `state`: the least over the problem definition's start states; 0 without one.
+        double leastCostToCome(const ompl::base::State *state) const;
         bool beginSolve();
         void iterate(const ompl::base::PlannerTerminationCondition &ptc, unsigned long long iterations);
         ompl::base::PlannerStatus finishSolve();
@@ -422,16 +449,17 @@ namespace ompl_dirt
         bool boundedCandidates_ = false;
         bool fOrderedBlossoms_ = false;
         bool goalTruncation_ = true;
+        GoalReachTimeFn goalReachTime_;  ///< the problem's lower bound of the time to the goal; empty: none
         bool directInformedSampling_ = true;
         InformedSamplerFn informedSampler_;  ///< the problem's direct informed sampling; empty: rejection only
-        HeuristicFn costToCome_;  ///< admissible cost-to-come bound for informed sampling; empty: 0
+        CostToComeFn costToCome_;  ///< admissible cost-to-come bound for informed sampling; empty: 0
         HeuristicFn heuristic_;  ///< the user's; empty: the defaults resolved when a tree starts
         HeuristicFn bound_;      ///< admissible: f-values, branch and bound, dominance
         HeuristicFn guide_;      ///< orders candidates and triggers the greedy descent; empty: bound_ does
         ompl::base::OptimizationObjectivePtr objective_;      ///< set when optimising the problem's objective
         ompl::base::OptimizationObjectivePtr durationCost_;   ///< the objective solutions are reported in (duration)
         std::string costDescription_ = "duration";
-        std::vector<ompl::base::StateSpace::ValueLocation> valueLocations_;  ///< every real of a state
+        UsableStateCheck usable_;  ///< finite and within bounds, resolved for the space in setup()
         RegionMetricFn regionMetric_;
         DominanceClassFn dominanceClass_;
         PlanarProjectionFn projection_;

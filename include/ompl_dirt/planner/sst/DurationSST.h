@@ -1,5 +1,7 @@
 #pragma once
 
+#include "ompl_dirt/control/StateChecks.h"
+
 #include <ompl/base/Planner.h>
 #include <ompl/base/StateSampler.h>
 #include <ompl/control/ControlSampler.h>
@@ -141,7 +143,7 @@ namespace ompl_dirt
         ompl::base::StateSamplerPtr stateSampler_;
         ompl::control::ControlSamplerPtr controlSampler_;
         ompl::base::OptimizationObjectivePtr durationCost_;
-        std::vector<ompl::base::StateSpace::ValueLocation> valueLocations_;  ///< every real of a state
+        UsableStateCheck usable_;  ///< finite and within bounds, resolved for the space in setup()
         ompl::RNG rng_;
 
         std::vector<Node *> roots_;
