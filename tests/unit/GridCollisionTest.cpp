@@ -19,25 +19,6 @@ namespace
 {
     const Footprint kFootprint;
 
-    /// The body against each blocked cell's square by the separating-axis test, over every cell the body's
-    /// bounding box reaches, with a cell of margin.
-    bool referenceTouches(const OccupancyGrid &grid, const OrientedBox &body)
-    {
-        const AxisAlignedBounds b = body.boundingBox();
-        const double r = grid.resolution();
-        const int i0 = std::max(0, static_cast<int>(std::floor((b.xMin - grid.origin().x) / r)) - 1);
-        const int i1 = std::min(grid.width() - 1, static_cast<int>(std::floor((b.xMax - grid.origin().x) / r)) + 1);
-        const int j0 = std::max(0, static_cast<int>(std::floor((b.yMin - grid.origin().y) / r)) - 1);
-        const int j1 = std::min(grid.height() - 1, static_cast<int>(std::floor((b.yMax - grid.origin().y) / r)) + 1);
-        for (int j = j0; j <= j1; ++j)
-            for (int i = i0; i <= i1; ++i)
-                if (grid.blocked(i, j) &&
-                    OrientedBox{{grid.origin().x + (i + 0.5) * r, grid.origin().y + (j + 0.5) * r}, r, r, 0.0}
-                        .intersects(body))
-                    return true;
-        return false;
-    }
-
     /// Whether one of 31 x 21 points spread over the body (its edges included) lies in a blocked cell: it may miss
     /// a sliver of a cell, never invent one.
     bool sampledTouches(const OccupancyGrid &grid, const OrientedBox &body)
@@ -81,7 +62,7 @@ namespace
         for (const Pose &p : randomPoses(area, 20000, seed))
         {
             const OrientedBox body{{p.x, p.y}, kFootprint.length, kFootprint.width, p.theta};
-            const bool reference = referenceTouches(grid, body);
+            const bool reference = bruteForceTouches(grid, body);
             ASSERT_EQ(grid.touchesBlocked(body), reference) << world.name << " at " << p.x << ", " << p.y << ", "
                                                             << p.theta;
             const bool sampled = sampledTouches(grid, body);
@@ -155,7 +136,7 @@ TEST(GridCollision, NearWallsTheScreenedCheckEqualsTheReference)
         for (const Pose &p : posesNearBlockedCells(*world.grid, 0.6, 20000, 7))
         {
             const OrientedBox body{{p.x, p.y}, kFootprint.length, kFootprint.width, p.theta};
-            const bool reference = referenceTouches(*world.grid, body);
+            const bool reference = bruteForceTouches(*world.grid, body);
             touching += reference;
             const bool valid = world.inBounds({p.x, p.y}) && !reference;
             ASSERT_EQ(screened.validityChecker().isPoseValid(p.x, p.y, p.theta), valid)

@@ -1,4 +1,5 @@
-// The maps of the unit tests: the shipped depot map, the tb3_sandbox test map, and small maps written on the fly.
+// The maps of the unit tests: the shipped depot map, the tb3_sandbox test map, and small maps written on the fly;
+// the brute-force reference of the body against a map's blocked cells.
 #pragma once
 
 #include "ompl_dirt/world/OccupancyMap.h"
@@ -8,6 +9,7 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -22,6 +24,24 @@ namespace ompl_dirt::test
     inline std::string sandboxYaml()
     {
         return std::string(OMPL_DIRT_SOURCE_DIR) + "/tests/data/maps/tb3_sandbox.yaml";
+    }
+
+    /// The separating-axis test of `body` against the square of every blocked cell (turned with the map) near it:
+    /// slow, and independent of the row scan of OccupancyGrid::touchesBlocked().
+    inline bool bruteForceTouches(const OccupancyGrid &grid, const OrientedBox &body)
+    {
+        const double r = grid.resolution();
+        const double reach = 0.5 * std::hypot(body.sizeX, body.sizeY) + r;
+        const Point2 c = grid.toMapFrame(body.centre);
+        const int i0 = clampedCellIndex(c.x - reach, grid.origin().x, r, grid.width());
+        const int i1 = clampedCellIndex(c.x + reach, grid.origin().x, r, grid.width());
+        const int j0 = clampedCellIndex(c.y - reach, grid.origin().y, r, grid.height());
+        const int j1 = clampedCellIndex(c.y + reach, grid.origin().y, r, grid.height());
+        for (int j = j0; j <= j1; ++j)
+            for (int i = i0; i <= i1; ++i)
+                if (grid.blocked(i, j) && OrientedBox{grid.cellCentre(i, j), r, r, grid.yaw()}.intersects(body))
+                    return true;
+        return false;
     }
 
     /// The depot with a start in its west aisle and a goal at its east end, about 25 m apart.
