@@ -89,6 +89,24 @@ namespace ompl_dirt
         if (options.useDistanceGrid &&
             ObstacleDistanceGrid::construction(world, options.gridResolution, cap).affordable())
             grid_.emplace(world, options.gridResolution, cap);
+        if (grid_ && world_.grid && world_.obstacles.empty())
+        {
+            // Whole cells from the distance grid, as screenCentre() decides poses: Free where every body centred in
+            // the cell stays clear by the circumscribed radius, Blocked where the inscribed disc reaches a blocked
+            // cell (or the centre lies in one); the cells near walls between are left to the table's sets.
+            const OccupancyGrid &map = *world_.grid;
+            const double reach = map.resolution() * std::sqrt(0.5) + 1e-3;
+            const double farthest = outerRadius_ + reach;
+            const double nearest = innerRadius_ - reach - grid_->slack() - grid_->quantum();
+            using Verdict = FootprintVerdictTable::Verdict;
+            verdicts_ = std::make_unique<const FootprintVerdictTable>(world_.grid, footprint, [&](int i, int j) {
+                if (map.blocked(i, j))
+                    return Verdict::Blocked;
+                const Point2 c = map.cellCentre(i, j);
+                const double distance = grid_->distanceNear(c.x, c.y);
+                return distance > farthest ? Verdict::Free : distance < nearest ? Verdict::Blocked : Verdict::Exact;
+            });
+        }
     }
 
     ValidityCheckCounters WorldValidityChecker::counters() const
@@ -127,6 +145,18 @@ namespace ompl_dirt
         {
             counters_.fclCalls.increment();
             return !bodyCollides(x, y, theta);
+        }
+        if (verdicts_)
+        {
+            // One look-up decides nearly every pose on a map, without a branch on the answer.
+            const FootprintVerdictTable::Verdict verdict = verdicts_->verdict(x, y, theta);
+            if (verdict != FootprintVerdictTable::Verdict::Exact)
+            {
+                const bool free = verdict == FootprintVerdictTable::Verdict::Free;
+                counters_.gridFree.add(free);
+                counters_.gridCollision.add(!free);
+                return free;
+            }
         }
         switch (screenCentre(x, y))
         {

@@ -2,8 +2,9 @@
 // YAML text, a NUL byte, then the image's bytes (without a NUL, all of it is YAML and the image is empty). The
 // contract: every input is either rejected with a WorldFileError, or becomes a grid within OccupancyGrid::kMaxCells
 // whose world validates, whose exact body test agrees with the separating-axis test against every blocked cell at
-// the map's centre, and which, where a body fits at the centre, makes a problem whose start state is valid and whose
-// heuristic is finite, within memory and time limits.
+// the map's centre, and which, where a body fits at the centre, makes a problem whose start state is valid, whose
+// heuristic is finite and whose validity checker agrees with the brute-force test at poses around the centre, within
+// memory and time limits.
 
 #include "ompl_dirt/problem/TreadedVehicleProblem.h"
 #include "ompl_dirt/world/OccupancyMap.h"
@@ -77,5 +78,21 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
     const double toGo = problem.heuristic(start);
     if (!problem.spaceInformation()->isValid(start) || !std::isfinite(toGo) || toGo < 0)
         finding("an accepted map's start state is invalid (heuristic " + std::to_string(toGo) + ")");
+    if (static_cast<double>(grid.width()) * grid.height() > 65536)
+        return 0;
+    // The checker's decisions (distance screen, verdict table, exact test) at poses around the centre, the table's
+    // verdicts decided by the first of them, and then asked again.
+    const ompl_dirt::WorldValidityChecker &checker = problem.validityChecker();
+    const double step = 0.37 * grid.resolution();
+    for (int round = 0; round < 2; ++round)
+        for (int k = 0; k < 12; ++k)
+        {
+            const ompl_dirt::Point2 p{centre.x + (k % 4 - 1.5) * step * (k + 1), centre.y + (k / 4 - 1) * step * k};
+            const double theta = 0.7 + 0.53 * k;
+            const bool valid =
+                world.inBounds(p) && !touchesByBruteForce(grid, ompl_dirt::OrientedBox{p, 0.9, 0.6, theta});
+            if (checker.isPoseValid(p.x, p.y, theta) != valid)
+                finding("the validity checker disagrees with the brute-force body test");
+        }
     return 0;
 }

@@ -1,11 +1,13 @@
 #pragma once
 
 #include "ompl_dirt/collision/FclWorldCollision.h"
+#include "ompl_dirt/collision/FootprintVerdictTable.h"
 #include "ompl_dirt/collision/ObstacleDistanceGrid.h"
 
 #include <ompl/base/StateValidityChecker.h>
 
 #include <atomic>
+#include <memory>
 #include <optional>
 
 namespace ompl_dirt
@@ -34,7 +36,11 @@ namespace ompl_dirt
     public:
         void increment()
         {
-            value_.store(value_.load(std::memory_order_relaxed) + 1, std::memory_order_relaxed);
+            add(1);
+        }
+        void add(unsigned long long n)
+        {
+            value_.store(value_.load(std::memory_order_relaxed) + n, std::memory_order_relaxed);
         }
         unsigned long long value() const
         {
@@ -75,6 +81,12 @@ namespace ompl_dirt
         {
             return grid_.has_value();
         }
+        /// The verdicts per cell part and heading sector on a map, asked first (null: none, in a world without a
+        /// map or without the distance grid, or with boxes beside the map).
+        const FootprintVerdictTable *verdictTable() const
+        {
+            return verdicts_.get();
+        }
 
     private:
         /// The body's centre (m) and the unit vector along its long axis.
@@ -110,6 +122,8 @@ namespace ompl_dirt
         double axisTurn_;  ///< angle from the heading to the long axis (0 or pi / 2)
         FclWorldCollision fcl_;
         std::optional<ObstacleDistanceGrid> grid_;
+        /// On a map, the verdict of nearly every pose; the rest (Exact) go through the screens to the exact test.
+        std::unique_ptr<const FootprintVerdictTable> verdicts_;
         struct Counters
         {
             RelaxedCounter calls, outOfBounds, gridFree, gridCollision, fclCalls;
