@@ -10,7 +10,7 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <limits>
+#include <optional>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -174,26 +174,23 @@ namespace ompl_dirt::benchmark_tool
             o.runs = kQuickRuns;
             o.iterations = kQuickIterations;
         }
-        if (const auto seconds = text("time-budget"))
-        {
-            for (const char *flag : {"iterations", "time-factor", "budget"})
-                if (vm.count(flag))
-                    throw UsageError(std::string("--time-budget gives every planner the same wall time: it cannot "
-                                                 "be combined with --") + flag);
-            o.timeBudget = cli::parsePositiveNumber("time-budget", *seconds, 1e6);
+        // The values a configuration file's [benchmark] also sets (BenchmarkConfig.h).
+        const bool timeBudget = vm.count("time-budget") != 0;
+        bool otherBudget = false;
+        for (const BenchmarkSetting &setting : benchmarkSettings())
+            if (const auto value = setting.flag != nullptr ? text(setting.flag) : std::nullopt)
+            {
+                if (timeBudget && setting.excludedByTimeBudget)
+                    throw UsageError(timeBudgetConflict("--time-budget", std::string("--") + setting.flag));
+                otherBudget = otherBudget || setting.excludedByTimeBudget;
+                setting.set(o, setting.flag, *value);
+            }
+        if (timeBudget)
             o.budget.reset();
-        }
-        else if (vm.count("iterations") || vm.count("time-factor") || vm.count("budget"))
+        else if (otherBudget)
             o.timeBudget.reset();  // the flags' budgets over the file's time_budget
         if (vm.count("time-factor") && !vm.count("budget"))
             o.budget.reset();  // --time-factor over the file's fixed budget
-        if (const auto runs = text("runs"))
-            o.runs = static_cast<unsigned int>(cli::parseInteger("runs", *runs, 1, kMaxRuns));
-        if (const auto iterations = text("iterations"))
-            o.iterations = static_cast<unsigned int>(
-                cli::parseInteger("iterations", *iterations, 1, std::numeric_limits<unsigned int>::max()));
-        if (const auto seed = text("seed"))
-            o.seed = static_cast<std::uint32_t>(cli::parseInteger("seed", *seed, 1, kMaxSeed));
         if (const auto models = text("models"))
             o.models = learnedModels(cli::requireNonEmpty("models", *models, "directory name"));
         if (const auto spec = text("random-worlds"))
@@ -217,18 +214,8 @@ namespace ompl_dirt::benchmark_tool
                              std::to_string(o.problem.minControlSteps) + ") exceeds max_steps (" +
                              std::to_string(o.problem.maxControlSteps) + ")");
         o.problem = cli::readProblemFlags(vm).resolve(o.problem);
-        if (const auto factor = text("time-factor"))
-            o.timeFactor = cli::parsePositiveNumber("time-factor", *factor, 1e6);
-        if (const auto seconds = text("max-time"))
-            o.maxTime = cli::parsePositiveNumber("max-time", *seconds, 1e6);
-        if (const auto seconds = text("budget"))
-            o.budget = cli::parsePositiveNumber("budget", *seconds, 1e6);
-        if (const auto megabytes = text("mem-limit"))
-            o.memoryLimit = cli::parsePositiveNumber("mem-limit", *megabytes, 1e12);
         o.resume = vm["resume"].as<bool>();
         o.quiet = vm["quiet"].as<bool>();
-        if (const auto seconds = text("progress-interval"))
-            o.progressInterval = cli::parsePositiveNumber("progress-interval", *seconds, 10.0);
         if (const auto shard = text("shard"))
         {
             o.shard = cli::parseShard("shard", *shard);

@@ -78,11 +78,6 @@ namespace ompl_dirt::benchmark_tool
             {
                 return parsed([&](const std::string &key) { return cli::parseInteger(key, value(), min, max); });
             }
-            /// A maneuver length in propagation steps (min_steps, max_steps).
-            unsigned int steps() const
-            {
-                return parsed([&](const std::string &key) { return cli::parseControlSteps(key, value()); });
-            }
             /// The value as a path: relative to the directory of the configuration file.
             std::string path() const
             {
@@ -112,6 +107,13 @@ namespace ompl_dirt::benchmark_tool
                 const auto [earlier, inserted] = lines_.emplace(entry.key, entry.line);
                 if (!inserted)
                     Entry(file_, entry).fail("given twice (first at line " + std::to_string(earlier->second) + ")");
+            }
+
+            /// The line of `key`; nullopt when the section does not have it.
+            std::optional<unsigned int> line(const std::string &key) const
+            {
+                const auto found = lines_.find(key);
+                return found == lines_.end() ? std::nullopt : std::optional<unsigned int>(found->second);
             }
 
         private:
@@ -180,7 +182,6 @@ namespace ompl_dirt::benchmark_tool
                            bm::BenchmarkOptions &o)
         {
             KeySet keys(file);
-            std::optional<unsigned int> iterationsLine, timeBudgetLine, factorLine, budgetLine;
             std::optional<std::string> output;
             const std::string stem = fs::path(file.path).stem().string();
             // The vehicle file first, so that the section's integrator, min_steps and max_steps override it.
@@ -197,20 +198,19 @@ namespace ompl_dirt::benchmark_tool
                             entry.fail(e.what());
                         }
                     }
+            const std::vector<BenchmarkSetting> &settings = benchmarkSettings();
             for (const IniSection *section : sections)
                 for (const IniEntry &raw : section->entries)
                 {
                     keys.add(raw);
                     const Entry entry(file, raw);
                     const std::string &key = entry.key();
+                    const auto setting = std::find_if(settings.begin(), settings.end(),
+                                                      [&key](const BenchmarkSetting &s) { return key == s.key; });
                     if (key == "vehicle")
                         continue;  // read above
-                    if (key == "time_limit")
-                        o.maxTime = entry.positive(1e6);
-                    else if (key == "mem_limit")
-                        o.memoryLimit = entry.positive(1e12);
-                    else if (key == "run_count")
-                        o.runs = static_cast<unsigned int>(entry.integer(1, bm::kMaxRuns));
+                    if (setting != settings.end())
+                        entry.parsed([&](const std::string &name) { setting->set(o, name, entry.value()); });
                     else if (key == "output")
                     {
                         output = entry.path();
@@ -218,55 +218,26 @@ namespace ompl_dirt::benchmark_tool
                         if (!fs::is_directory(*output, error))
                             entry.fail("no directory '" + *output + "' for the logs");
                     }
-                    else if (key == "iterations")
-                    {
-                        o.iterations = static_cast<unsigned int>(
-                            entry.integer(1, std::numeric_limits<unsigned int>::max()));
-                        iterationsLine = raw.line;
-                    }
-                    else if (key == "seed")
-                        o.seed = static_cast<std::uint32_t>(entry.integer(1, bm::kMaxSeed));
-                    else if (key == "integrator")
-                        o.problem.vehicle.integrator =
-                            entry.parsed([&](const std::string &k) { return cli::parseIntegrator(k, entry.value()); });
-                    else if (key == "time_budget")
-                    {
-                        o.timeBudget = entry.positive(1e6);
-                        timeBudgetLine = raw.line;
-                    }
-                    else if (key == "time_factor")
-                    {
-                        o.timeFactor = entry.positive(1e6);
-                        factorLine = raw.line;
-                    }
-                    else if (key == "budget")
-                    {
-                        o.budget = entry.positive(1e6);
-                        budgetLine = raw.line;
-                    }
-                    else if (key == "min_steps")
-                        o.problem.minControlSteps = entry.steps();
-                    else if (key == "max_steps")
-                        o.problem.maxControlSteps = entry.steps();
-                    else if (key == "progress_interval")
-                        o.progressInterval = entry.positive(10.0);
                     else if (key == "models")
                     {
                         o.models = learnedModels(entry.path());
                         o.modelsOrigin = entry.at() + ": models";
                     }
                     else
-                        unknownKey(entry, "benchmark", "time_limit, mem_limit, run_count, output, iterations, seed, "
-                                                       "vehicle, integrator, time_budget, time_factor, budget, "
-                                                       "min_steps, max_steps, progress_interval, models");
+                    {
+                        std::vector<std::string> known;
+                        for (const BenchmarkSetting &s : settings)
+                            known.push_back(s.key);
+                        unknownKey(entry, "benchmark", cli::join(known) + ", output, vehicle, models");
+                    }
                 }
-            if (timeBudgetLine)
-                for (const auto &[line, key] : {std::pair{iterationsLine, "iterations"},
-                                                std::pair{factorLine, "time_factor"}, std::pair{budgetLine, "budget"}})
-                    if (line)
-                        throw UsageError(file.at(std::max(*line, *timeBudgetLine)) + ": time_budget gives every "
-                                         "planner the same wall time: it cannot be combined with " + key +
-                                         " (line " + std::to_string(std::min(*line, *timeBudgetLine)) + ")");
+            if (const std::optional<unsigned int> timeBudget = keys.line("time_budget"))
+                for (const BenchmarkSetting &setting : settings)
+                    if (const std::optional<unsigned int> line = keys.line(setting.key);
+                        line && setting.excludedByTimeBudget)
+                        throw UsageError(file.at(std::max(*line, *timeBudget)) + ": " +
+                                         timeBudgetConflict("time_budget", setting.key) + " (line " +
+                                         std::to_string(std::min(*line, *timeBudget)) + ")");
             o.log = (output ? (fs::path(*output) / (stem + ".log")).string() : stem + ".log");
         }
 
@@ -377,6 +348,66 @@ namespace ompl_dirt::benchmark_tool
             return sections;
         }
     }  // namespace
+
+    namespace
+    {
+        using Options = bm::BenchmarkOptions;
+
+        /// Sets `field` to a number > 0 and <= `max`.
+        template <class Field>
+        std::function<void(Options &, const std::string &, const std::string &)> positive(Field Options::*field,
+                                                                                          double max)
+        {
+            return [field, max](Options &o, const std::string &name, const std::string &value) {
+                o.*field = cli::parsePositiveNumber(name, value, max);
+            };
+        }
+
+        /// Sets `field` to an integer from `min` to `max`.
+        template <class Field>
+        std::function<void(Options &, const std::string &, const std::string &)>
+        integer(Field Options::*field, unsigned long long min, unsigned long long max)
+        {
+            return [field, min, max](Options &o, const std::string &name, const std::string &value) {
+                o.*field = static_cast<Field>(cli::parseInteger(name, value, min, max));
+            };
+        }
+    }  // namespace
+
+    const std::vector<BenchmarkSetting> &benchmarkSettings()
+    {
+        static const std::vector<BenchmarkSetting> settings = {
+            {"max-time", "time_limit", positive(&Options::maxTime, 1e6)},
+            {"mem-limit", "mem_limit", positive(&Options::memoryLimit, 1e12)},
+            {"runs", "run_count", integer(&Options::runs, 1, bm::kMaxRuns)},
+            {"iterations", "iterations", integer(&Options::iterations, 1, std::numeric_limits<unsigned int>::max()),
+             true},
+            {"seed", "seed", integer(&Options::seed, 1, bm::kMaxSeed)},
+            // The command line sets these three with the problem flags, over a --vehicle file's values.
+            {nullptr, "integrator",
+             [](Options &o, const std::string &name, const std::string &value) {
+                 o.problem.vehicle.integrator = cli::parseIntegrator(name, value);
+             }},
+            {"time-budget", "time_budget", positive(&Options::timeBudget, 1e6)},
+            {"time-factor", "time_factor", positive(&Options::timeFactor, 1e6), true},
+            {"budget", "budget", positive(&Options::budget, 1e6), true},
+            {nullptr, "min_steps",
+             [](Options &o, const std::string &name, const std::string &value) {
+                 o.problem.minControlSteps = cli::parseControlSteps(name, value);
+             }},
+            {nullptr, "max_steps",
+             [](Options &o, const std::string &name, const std::string &value) {
+                 o.problem.maxControlSteps = cli::parseControlSteps(name, value);
+             }},
+            {"progress-interval", "progress_interval", positive(&Options::progressInterval, 10.0)},
+        };
+        return settings;
+    }
+
+    std::string timeBudgetConflict(const std::string &timeBudget, const std::string &other)
+    {
+        return timeBudget + " gives every planner the same wall time: it cannot be combined with " + other;
+    }
 
     void applyBenchmarkConfig(const IniFile &file, bm::BenchmarkOptions &options)
     {

@@ -27,10 +27,30 @@
 #include "configuration/IniFile.h"
 #include "experiment/BenchmarkOptions.h"
 
+#include <functional>
 #include <string>
+#include <vector>
 
 namespace ompl_dirt::benchmark_tool
 {
+    /// A value that both a [benchmark] key and a flag set, parsed in this one place: `set` parses `value` with the
+    /// flag parsers (CommandLineSupport.h), whose errors name `name` ("--<name>: ..."), into the options.
+    struct BenchmarkSetting
+    {
+        const char *flag;  ///< without "--"; null for a key whose flag is a problem flag (ProblemArguments.h)
+        const char *key;
+        std::function<void(benchmark::BenchmarkOptions &options, const std::string &name, const std::string &value)>
+            set;
+        bool excludedByTimeBudget = false;  ///< a budget that time_budget (--time-budget) cannot be combined with
+    };
+
+    /// The settings, in the order the unknown-key error lists the [benchmark] keys.
+    const std::vector<BenchmarkSetting> &benchmarkSettings();
+
+    /// "<timeBudget> gives every planner the same wall time: it cannot be combined with <other>", the rule on
+    /// time_budget and --time-budget that the file and the flags both check.
+    std::string timeBudgetConflict(const std::string &timeBudget, const std::string &other);
+
     /// Sets what `file` says in `options`, keeping the rest: problems (one per [problem]), the [benchmark] values,
     /// and the planners of [planner] as options.instances, with options.planners their kinds. The log's base name
     /// becomes "<output>/<file stem>.log". configurationFile and configurationText are set to the file's.
