@@ -123,14 +123,21 @@ namespace ompl_dirt::benchmark
             return request;
         }
 
-        /// The mean "planning time" of the runs of the DIRT named `dirt` in `experiment`; NaN without one.
+        /// The mean "planning time" of the runs of the DIRT named `dirt` (without OMPL's "control_") in `experiment`,
+        /// a run without one left out; NaN without any.
         double meanPlanningTime(const Experiment &experiment, const std::string &dirt)
         {
-            const std::vector<double> times = dirtPlanningTimes(experiment, dirt);
             double sum = 0;
-            for (double t : times)
-                sum += t;
-            return times.empty() ? std::numeric_limits<double>::quiet_NaN() : sum / static_cast<double>(times.size());
+            std::size_t count = 0;
+            for (const ot::Benchmark::PlannerExperiment &planner : experiment.planners)
+                if (planner.name == "control_" + dirt)
+                    for (const ot::Benchmark::RunProperties &run : planner.runs)
+                        if (const auto time = run.find(P::kPlanningTime.logName()); time != run.end())
+                        {
+                            sum += std::stod(time->second);
+                            ++count;
+                        }
+            return count == 0 ? std::numeric_limits<double>::quiet_NaN() : sum / static_cast<double>(count);
         }
 
         /// The wall time of an SST or RRT run: --budget, else --time-factor x the mean DIRT planning time.

@@ -49,17 +49,6 @@ namespace ompl_dirt::benchmark
             [this](const ob::PlannerPtr &planner, ot::Benchmark::RunProperties &run) { record(*planner, run); });
     }
 
-    std::vector<double> dirtPlanningTimes(const ot::Benchmark::CompleteExperiment &experiment, const std::string &name)
-    {
-        std::vector<double> times;
-        for (const ot::Benchmark::PlannerExperiment &planner : experiment.planners)
-            if (planner.name == "control_" + name)
-                for (const ot::Benchmark::RunProperties &run : planner.runs)
-                    if (const auto time = run.find(P::kPlanningTime.logName()); time != run.end())
-                        times.push_back(std::stod(time->second));
-        return times;
-    }
-
     void RunRecorder::record(const ob::Planner &planner, ot::Benchmark::RunProperties &run)
     {
         const ob::ProblemDefinitionPtr &pdef = problem_.setup().getProblemDefinition();

@@ -9,8 +9,6 @@
 #include <cstdint>
 #include <functional>
 #include <set>
-#include <string>
-#include <vector>
 
 namespace ompl_dirt::benchmark
 {
@@ -43,9 +41,4 @@ namespace ompl_dirt::benchmark
         std::uint32_t runSeed_ = 0;
         std::set<const ompl::base::Planner *> stopsAtFirstSolution_;
     };
-
-    /// The "planning time" of every run of the DIRT planner named `name` ("DIRT-Random", without OMPL's "control_")
-    /// in `experiment`; a run without one is left out.
-    std::vector<double> dirtPlanningTimes(const ompl::tools::Benchmark::CompleteExperiment &experiment,
-                                          const std::string &name);
 }  // namespace ompl_dirt::benchmark
