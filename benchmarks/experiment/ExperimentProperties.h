@@ -8,45 +8,37 @@
 #include "ompl_dirt/planner/RunProperties.h"
 
 #include <string>
-#include <string_view>
 
 namespace ompl_dirt
 {
-    /// A property of an experiment (Benchmark::addExperimentParameter(words, type, value)). Plain literal data;
-    /// copyable.
-    class ExperimentProperty
+    /// A property of an experiment (Benchmark::addExperimentParameter(words, type, value)): words and a type as a
+    /// run property has them, but not one (its column is made otherwise). Plain literal data; copyable.
+    class ExperimentProperty : private RunProperty
     {
     public:
-        constexpr ExperimentProperty(std::string_view words, PropertyType type) : words_(words), type_(type) {}
+        using RunProperty::RunProperty;
+        /// "iteration budget INTEGER", as the log holds it.
+        using RunProperty::logName;
 
         /// The name as addExperimentParameter() takes it: "iteration budget".
         std::string name() const
         {
-            return std::string(words_);
+            return std::string(words());
         }
         /// Its type as addExperimentParameter() takes it: "INTEGER".
         const char *typeName() const
         {
-            return propertyTypeName(type_);
-        }
-        /// "iteration budget INTEGER", as the log holds it.
-        std::string logName() const
-        {
-            return name() + " " + typeName();
+            return propertyTypeName(type());
         }
         /// The column of the table experiments: "iterationbudget".
         std::string column() const
         {
             std::string name;
-            for (char c : words_)
+            for (char c : words())
                 if (c != ' ')
                     name += c == '-' ? '_' : c;
             return name;
         }
-
-    private:
-        std::string_view words_;
-        PropertyType type_;
     };
 
     namespace properties

@@ -17,6 +17,25 @@
 
 namespace ompl_dirt::benchmark
 {
+    namespace
+    {
+        /// The CPU model in `cpuInfo`, the text of ompl::machine::getCPUInfo() (lscpu's output on Linux), which
+        /// OMPL's Benchmark logs as the experiment's "cpuinfo": its "Model name:" line; "" without one.
+        std::string cpuModelOf(const std::string &cpuInfo)
+        {
+            std::istringstream in(cpuInfo);
+            std::string line;
+            const std::string field = "Model name:";
+            while (std::getline(in, line))
+                if (line.rfind(field, 0) == 0)
+                {
+                    const std::size_t start = line.find_first_not_of(" \t", field.size());
+                    return start == std::string::npos ? "" : line.substr(start);
+                }
+            return "";
+        }
+    }  // namespace
+
     std::string omplVersion()
     {
         const long version = OMPL_VERSION_VALUE;
@@ -32,20 +51,6 @@ namespace ompl_dirt::benchmark
     std::string buildType()
     {
         return OMPL_DIRT_BUILD_TYPE;
-    }
-
-    std::string cpuModelOf(const std::string &cpuInfo)
-    {
-        std::istringstream in(cpuInfo);
-        std::string line;
-        const std::string field = "Model name:";
-        while (std::getline(in, line))
-            if (line.rfind(field, 0) == 0)
-            {
-                const std::size_t start = line.find_first_not_of(" \t", field.size());
-                return start == std::string::npos ? "" : line.substr(start);
-            }
-        return "";
     }
 
     std::string machineDescription()

@@ -13,9 +13,6 @@ namespace ompl_dirt::benchmark
     std::string omplDirtVersion();
     /// The CMake build type of the tools ("Release", ...).
     std::string buildType();
-    /// The CPU model in `cpuInfo`, the text of ompl::machine::getCPUInfo() (lscpu's output on Linux), which OMPL's
-    /// Benchmark logs as the experiment's "cpuinfo": its "Model name:" line; "" without one.
-    std::string cpuModelOf(const std::string &cpuInfo);
     /// "machine: <CPU>, N hardware threads; OMPL 1.5.2 (OMPL_VERSION_VALUE ...); build Release; one planning thread
     /// per planner unless it sets threads" (DIRT's threads parameter, in the planner's name), the CPU from
     /// ompl::machine::getCPUInfo() ("unknown CPU" without a model name).
