@@ -10,8 +10,7 @@ target_compile_definitions(ompl_dirt_microbenchmarks PRIVATE OMPL_DIRT_SOURCE_DI
 # experiments are the library ompl_dirt_benchmarking (experiment/); the tool is its command line.
 ompl_dirt_add_tool_library(ompl_dirt_benchmarking
                            SOURCES experiment/BenchmarkLog.cpp experiment/BenchmarkPlanners.cpp
-                                   experiment/BenchmarkRunner.cpp experiment/BenchmarkSummary.cpp
-                                   experiment/Interruption.cpp experiment/LongRun.cpp experiment/Machine.cpp
+                                   experiment/BenchmarkRunner.cpp experiment/LongRun.cpp experiment/Machine.cpp
                                    experiment/ResumableExperiment.cpp experiment/RunProgress.cpp
                                    experiment/RunRecorder.cpp
                            LIBRARIES ompl_dirt_cli ompl_dirt)

@@ -15,28 +15,23 @@
 
 #include "BenchmarkCommandLine.h"
 #include "common/CommandLineSupport.h"
-#include "ompl_dirt/session/PlannerParameters.h"
-#include "common/ProblemArguments.h"
-#include "experiment/BenchmarkOptions.h"
-#include "experiment/BenchmarkPlanners.h"
 #include "experiment/BenchmarkRunner.h"
-#include "experiment/BenchmarkSummary.h"
-#include "experiment/Interruption.h"
+#include "experiment/ExperimentProperties.h"
 #include "experiment/Machine.h"
-#include "ompl_dirt/samplers/ManeuverSamplerRegistry.h"
 
 #include <ompl/util/Console.h>
 
-#include <boost/program_options.hpp>
-
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
 #include <iostream>
 #include <limits>
 #include <string>
 #include <vector>
 
-namespace po = boost::program_options;
 namespace cli = ompl_dirt::cli;
 namespace bm = ompl_dirt::benchmark;
+namespace ot = ompl::tools;
 
 namespace
 {
@@ -45,6 +40,7 @@ namespace
         ompl_dirt::benchmark_tool::parseCommandLine;
 
     constexpr const char *kProgram = "ompl_dirt_benchmark";
+    constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
     void printHelp(std::ostream &out)
     {
@@ -101,6 +97,86 @@ namespace
             << "             2 bad command line, unusable world file or nothing to --resume (one line on stderr);\n"
             << "             130 interrupted (the finished runs stay in the partial log).\n";
     }
+
+    /// A run's number `key`; NaN without one.
+    double numberOf(const ot::Benchmark::RunProperties &run, const std::string &key)
+    {
+        const auto it = run.find(key);
+        if (it == run.end() || it->second.empty())
+            return std::numeric_limits<double>::quiet_NaN();
+        try
+        {
+            return std::stod(it->second);
+        }
+        catch (const std::exception &)
+        {
+            return std::numeric_limits<double>::quiet_NaN();
+        }
+    }
+
+    std::string cell(double value, int decimals)
+    {
+        return cli::formatCell(value, decimals, "n/a", "none");
+    }
+
+    /// Per planner of the world's experiments: solved runs, the median time to the first exact solution and the
+    /// mean final cost of the solved runs.
+    void printSummary(const bm::WorldResult &result, std::ostream &out)
+    {
+        const bm::WorldEntry &entry = *result.entry;
+        out << "\n" << entry.world.name << " (" << entry.source << ")";
+        if (std::isfinite(result.meanDirtTime))
+            out << ": mean DIRT planning time " << cell(result.meanDirtTime, 4) << " s per run";
+        if (std::isfinite(result.budget))
+            out << ", SST/RRT budget " << cell(result.budget, 4) << " s per run";
+        out << "\n";
+        // The planner column fits the longest name, e.g. DIRT-Random[cheapest_selection=0,informed_sampling=0].
+        std::size_t width = 20;
+        for (const bm::ExperimentResult &experiment : result.experiments)
+            for (const ot::Benchmark::PlannerExperiment &planner : experiment.data.planners)
+                width = std::max(width, cli::plannerLabel(planner.name).size() + 2);
+        const auto nameWidth = static_cast<int>(width);
+        out << std::left << std::setw(nameWidth) << "planner" << std::setw(10) << "solved" << std::setw(30)
+            << "median first solution (s)"
+            << "mean final cost (s)\n";
+        namespace P = ompl_dirt::properties;
+        for (const bm::ExperimentResult &experiment : result.experiments)
+            for (const ot::Benchmark::PlannerExperiment &planner : experiment.data.planners)
+            {
+                std::size_t solved = 0;
+                double costSum = 0;
+                std::vector<double> firstTimes;
+                for (const ot::Benchmark::RunProperties &run : planner.runs)
+                {
+                    const bool exact = numberOf(run, P::kSolved.logName()) == 1.0;
+                    const double first = numberOf(run, P::kFirstSolutionTime.logName());
+                    // Unsolved as +inf: the median is finite only when at least half of the runs solved.
+                    firstTimes.push_back(exact && std::isfinite(first) ? first : kInfinity);
+                    if (exact)
+                    {
+                        ++solved;
+                        costSum += numberOf(run, P::kSolutionDuration.logName());
+                    }
+                }
+                const std::string solvedText = std::to_string(solved) + "/" + std::to_string(planner.runs.size());
+                out << std::left << std::setw(nameWidth) << cli::plannerLabel(planner.name) << std::setw(10)
+                    << solvedText << std::setw(30) << cell(cli::median(firstTimes), 4)
+                    << cell(solved > 0 ? costSum / static_cast<double>(solved) : kInfinity, 2) << "\n";
+            }
+        out << std::right;
+    }
+
+    /// "<program>: interrupted in run k of <planner> on <world>; ... --resume": where it stopped and how to go on.
+    void printInterruption(const bm::Interruption &interruption, std::ostream &out)
+    {
+        out << kProgram << ": interrupted in run " << interruption.run << " of " << interruption.planner << " on "
+            << interruption.world << "; "
+            << (interruption.partialLog.empty() ? "no run of that experiment had finished"
+                                                : "its finished runs are in " + interruption.partialLog)
+            << (interruption.resumable ? ". Run the same command with --resume to finish the benchmark."
+                                       : ". Nothing is left to resume: run the same command again to start over.")
+            << std::endl;
+    }
 }  // namespace
 
 int main(int argc, char **argv)
@@ -119,18 +195,18 @@ int main(int argc, char **argv)
     };
     return cli::runCheckedTool(kProgram, check, printHelp, [&] {
         ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-        bm::catchInterruptions();
-        const bm::BenchmarkResult result = bm::runBenchmark(line.options, std::cout, bm::interruptRequested,
+        cli::catchInterruptions();
+        const bm::BenchmarkResult result = bm::runBenchmark(line.options, std::cout, cli::interruptRequested,
                                                             line.options.quiet ? nullptr : &std::cerr);
         if (result.interruption)
         {
-            bm::printInterruption(*result.interruption, kProgram, std::cerr);
-            return bm::kExitInterrupted;
+            printInterruption(*result.interruption, std::cerr);
+            return cli::kExitInterrupted;
         }
         for (const bm::WorldResult &world : result.results)
-            bm::printSummary(world, std::cout);
+            printSummary(world, std::cout);
         std::cout << "\n" << bm::machineDescription() << "\n";
-        std::cout << "total wall time: " << bm::secondsCell(result.wallSeconds) << " s\n";
+        std::cout << "total wall time: " << cell(result.wallSeconds, 1) << " s\n";
         std::cout << "logs:";
         for (const bm::WorldResult &world : result.results)
             for (const bm::ExperimentResult &experiment : world.experiments)

@@ -22,7 +22,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <csignal>
 #include <cstdint>
 #include <filesystem>
 #include <iomanip>
@@ -39,19 +38,11 @@ namespace cli = ompl_dirt::cli;
 
 namespace
 {
-    using cli::kExitFailure, cli::kExitOk, cli::UsageError;
+    using cli::kExitFailure, cli::kExitInterrupted, cli::kExitOk, cli::UsageError;
 
     constexpr const char *kProgram = "ompl_dirt_collect";
     using ompl_dirt::collect_tool::CommandLine, ompl_dirt::collect_tool::optionsDescription,
         ompl_dirt::collect_tool::parseCommandLine;
-    constexpr int kExitInterrupted = 130;
-
-    /// Set by SIGINT/SIGTERM: the current world is abandoned (its partial file removed), finished shards stay.
-    volatile std::sig_atomic_t interrupted = 0;
-    extern "C" void onInterrupt(int)
-    {
-        interrupted = 1;
-    }
 
     void printHelp(std::ostream &out)
     {
@@ -214,11 +205,11 @@ namespace
             throw UsageError("--out: cannot create directory '" + options.directory + "': " + error.message());
 
         CollectProgress progress(options, cli::Progress::modeFor(line.quiet));
-        std::signal(SIGINT, onInterrupt);
-        std::signal(SIGTERM, onInterrupt);
+        // SIGINT or SIGTERM: the current world is abandoned (its partial file removed), finished shards stay.
+        cli::catchInterruptions();
         const auto start = std::chrono::steady_clock::now();
         const ompl_dirt::CollectionTotals totals =
-            ompl_dirt::collectData(options, progress.observer(), [] { return interrupted != 0; });
+            ompl_dirt::collectData(options, progress.observer(), cli::interruptRequested);
         progress.finish();
         if (totals.interruptedIn)
         {

@@ -1,5 +1,5 @@
 # What the command-line tools in demos/, benchmarks/ and learning/ share: usage errors and the exit codes of
-# main(), flag values, the world and problem flags, --param planner parameters, one plan, the path file, the
+# main(), interruptions, flag values, the world and problem flags, --param planner parameters, one plan, the path file, the
 # progress display, formatting. Tool
 # code, so a static library that is neither part of the planning library nor installed.
 add_library(ompl_dirt_cli STATIC CommandLineSupport.cpp ProblemArguments.cpp PlanOutputs.cpp

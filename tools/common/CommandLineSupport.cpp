@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <csignal>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -64,6 +65,27 @@ namespace ompl_dirt::cli
             return runReportingErrors(program, kExitFailure, work);
         printHelp(std::cout);
         return kExitOk;
+    }
+
+    namespace
+    {
+        volatile std::sig_atomic_t interrupted = 0;
+
+        extern "C" void onInterrupt(int)
+        {
+            interrupted = 1;
+        }
+    }  // namespace
+
+    void catchInterruptions()
+    {
+        std::signal(SIGINT, onInterrupt);
+        std::signal(SIGTERM, onInterrupt);
+    }
+
+    bool interruptRequested()
+    {
+        return interrupted != 0;
     }
 
     // ---- Flag values -----------------------------------------------------------------------------------------

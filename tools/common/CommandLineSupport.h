@@ -20,8 +20,9 @@
 
 namespace ompl_dirt::cli
 {
-    /// Exit codes of all tools; a tool may add its own (ompl_dirt_collect: 130 when interrupted).
-    constexpr int kExitOk = 0, kExitFailure = 1, kExitUsage = 2;
+    /// Exit codes of all tools; kExitInterrupted, as a shell reports a process ended by SIGINT, for a tool that
+    /// stopped its work at catchInterruptions()' request (ompl_dirt_collect, ompl_dirt_benchmark).
+    constexpr int kExitOk = 0, kExitFailure = 1, kExitUsage = 2, kExitInterrupted = 130;
 
     /// A command line or input file the user has to fix: runReportingErrors() exits with kExitUsage.
     class UsageError : public std::runtime_error
@@ -74,6 +75,13 @@ namespace ompl_dirt::cli
     /// `printHelp` writes the help to stdout, or `work` runs, an error of it ending the tool with kExitFailure.
     int runCheckedTool(const std::string &program, const std::function<bool()> &check,
                        const std::function<void(std::ostream &)> &printHelp, const std::function<int()> &work);
+
+    /// From now on SIGINT and SIGTERM set the flag that interruptRequested() reads instead of ending the process, so
+    /// that a long tool can stop where it can resume, keeping what it finished.
+    void catchInterruptions();
+
+    /// Whether SIGINT or SIGTERM arrived since catchInterruptions(). Safe to poll from any thread.
+    bool interruptRequested();
 
     // ---- Flag values -----------------------------------------------------------------------------------------
 
