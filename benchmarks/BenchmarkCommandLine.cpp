@@ -117,117 +117,123 @@ namespace ompl_dirt::benchmark_tool
         return options;
     }
 
+    namespace
+    {
+        /// What the flags other than --help set in `line`.
+        void readFlags(const po::variables_map &vm, CommandLine &line)
+        {
+            const auto text = [&vm](const char *flag) { return cli::flagText(vm, flag); };
+            bm::BenchmarkOptions &o = line.options;
+            o.models = learnedModels("");  // the shipped models, unless the file or --models name others
+
+            // The file first, then the flags over it.
+            if (const auto config = text("config"))
+            {
+                std::error_code error;
+                const auto names = dirtConfigurationNames();
+                if (!std::filesystem::exists(*config, error) &&
+                    std::find(names.begin(), names.end(), config->substr(0, config->find(','))) != names.end())
+                    throw UsageError("--config: no configuration file '" + *config + "'; DIRT's configurations are "
+                                     "--dirt-config " + *config);
+                readBenchmarkConfig(cli::requireNonEmpty("config", *config, "file name"), o);
+            }
+
+            if (vm.count("world") || vm.count("random-worlds"))
+                o.problems.clear();
+            if (vm.count("world"))
+                for (const std::string &world : vm["world"].as<std::vector<std::string>>())
+                {
+                    bm::ProblemSpec spec;
+                    spec.world = cli::requireNonEmpty("world", world, "file name");
+                    o.problems.push_back(spec);
+                }
+            if (vm.count("planners") || vm.count("sampler") || vm.count("dirt-config"))
+                o.instances.clear();
+            if (const auto planners = text("planners"))
+                o.planners = cli::parseNameList("planners", *planners, plannerKindNames(), "planner");
+            if (vm.count("param"))
+            {
+                cli::flagChecked([&] {
+                    o.parameters =
+                        parsePlannerParameters(vm["param"].as<std::vector<std::string>>(), plannerKindNames(), true);
+                    requireRunningKinds(o.parameters, o.planners,
+                                        o.instances.empty() ? "--planners"
+                                                            : "the [planner] section of " + o.configurationFile);
+                });
+            }
+            if (const auto samplers = text("sampler"))
+                o.samplers = cli::parseNameList("sampler", *samplers, cli::catalogSamplerNames(), "sampler");
+            if (const auto configurations = text("dirt-config"))
+                o.configurations =
+                    cli::parseNameList("dirt-config", *configurations, dirtConfigurationNames(), "configuration");
+            if (vm["quick"].as<bool>())
+            {
+                o.runs = kQuickRuns;
+                o.iterations = kQuickIterations;
+            }
+            // The values a configuration file's [benchmark] also sets (BenchmarkConfig.h).
+            const bool timeBudget = vm.count("time-budget") != 0;
+            bool otherBudget = false;
+            for (const BenchmarkSetting &setting : benchmarkSettings())
+                if (const auto value = setting.flag != nullptr ? text(setting.flag) : std::nullopt)
+                {
+                    if (timeBudget && setting.excludedByTimeBudget)
+                        throw UsageError(timeBudgetConflict("--time-budget", std::string("--") + setting.flag));
+                    otherBudget = otherBudget || setting.excludedByTimeBudget;
+                    setting.set(o, setting.flag, *value);
+                }
+            if (timeBudget)
+                o.budget.reset();
+            else if (otherBudget)
+                o.timeBudget.reset();  // the flags' budgets over the file's time_budget
+            if (vm.count("time-factor") && !vm.count("budget"))
+                o.budget.reset();  // --time-factor over the file's fixed budget
+            if (const auto models = text("models"))
+                o.models = learnedModels(cli::requireNonEmpty("models", *models, "directory name"));
+            if (const auto spec = text("random-worlds"))
+            {
+                const auto first = spec->find(':'), second = spec->rfind(':');
+                if (first == std::string::npos || second == first)
+                    throw UsageError("--random-worlds: '" + *spec + "' is not S:A:B");
+                const auto number = [&](const std::string &part) {
+                    return static_cast<std::uint32_t>(cli::parseInteger("random-worlds", part, 0, 4294967295ull));
+                };
+                o.randomWorlds = {number(spec->substr(0, first)), number(spec->substr(first + 1, second - first - 1)),
+                                  number(spec->substr(second + 1))};
+                if (o.randomWorlds[1] >= o.randomWorlds[2] || o.randomWorlds[2] - o.randomWorlds[1] > 1000)
+                    throw UsageError("--random-worlds: need A < B and at most 1000 worlds");
+            }
+            if (const auto log = text("log"))
+                o.log = cli::requireNonEmpty("log", *log, "file name");
+            if (!o.configurationFile.empty() && !vm.count("min-steps") && !vm.count("max-steps") &&
+                o.problem.minControlSteps > o.problem.maxControlSteps)
+                throw UsageError(o.configurationFile + ": [benchmark] min_steps (" +
+                                 std::to_string(o.problem.minControlSteps) + ") exceeds max_steps (" +
+                                 std::to_string(o.problem.maxControlSteps) + ")");
+            o.problem = cli::readProblemFlags(vm).resolve(o.problem);
+            o.resume = vm["resume"].as<bool>();
+            o.quiet = vm["quiet"].as<bool>();
+            if (const auto shard = text("shard"))
+            {
+                o.shard = cli::parseShard("shard", *shard);
+                if (o.shard.sharded() && !bm::timedPlanners(o).empty() && !o.budget && !o.timeBudget)
+                    throw UsageError("--shard with SST or RRT needs --budget S or --time-budget S: their default "
+                                     "budget is the mean DIRT time over all runs of a world, which one shard does not "
+                                     "know");
+            }
+            if (!o.has("dirt") && !bm::timedPlanners(o).empty() && !o.budget && !o.timeBudget)
+                throw UsageError("--planners without dirt needs --budget S or --time-budget S (the wall time of one "
+                                 "SST or RRT run; budget or time_budget in a configuration file's [benchmark])");
+
+            cli::requireParentDirectory("log", o.log);  // before benchmarking, not after an hour of it
+        }
+    }  // namespace
+
     CommandLine parseCommandLine(int argc, char **argv)
     {
-        CommandLine line;
-        const po::variables_map vm = cli::parseFlags(argc, argv, optionsDescription(), line.help);
-        if (line.help)
-            return line;
-        const auto text = [&vm](const char *flag) { return cli::flagText(vm, flag); };
-        bm::BenchmarkOptions &o = line.options;
-        o.models = learnedModels("");  // the shipped models, unless the file or --models name others
+        CommandLine line = cli::readCommandLine<CommandLine>(argc, argv, optionsDescription(), readFlags);
         for (int i = 1; i < argc; ++i)
-            o.commandLine += (i == 1 ? "" : " ") + std::string(argv[i]);
-
-        // The file first, then the flags over it.
-        if (const auto config = text("config"))
-        {
-            std::error_code error;
-            const auto names = dirtConfigurationNames();
-            if (!std::filesystem::exists(*config, error) &&
-                std::find(names.begin(), names.end(), config->substr(0, config->find(','))) != names.end())
-                throw UsageError("--config: no configuration file '" + *config + "'; DIRT's configurations are "
-                                 "--dirt-config " + *config);
-            readBenchmarkConfig(cli::requireNonEmpty("config", *config, "file name"), o);
-        }
-
-        if (vm.count("world") || vm.count("random-worlds"))
-            o.problems.clear();
-        if (vm.count("world"))
-            for (const std::string &world : vm["world"].as<std::vector<std::string>>())
-            {
-                bm::ProblemSpec spec;
-                spec.world = cli::requireNonEmpty("world", world, "file name");
-                o.problems.push_back(spec);
-            }
-        if (vm.count("planners") || vm.count("sampler") || vm.count("dirt-config"))
-            o.instances.clear();
-        if (const auto planners = text("planners"))
-            o.planners = cli::parseNameList("planners", *planners, plannerKindNames(), "planner");
-        if (vm.count("param"))
-        {
-            cli::flagChecked([&] {
-                o.parameters =
-                    parsePlannerParameters(vm["param"].as<std::vector<std::string>>(), plannerKindNames(), true);
-                requireRunningKinds(o.parameters, o.planners,
-                                    o.instances.empty() ? "--planners"
-                                                        : "the [planner] section of " + o.configurationFile);
-            });
-        }
-        if (const auto samplers = text("sampler"))
-            o.samplers = cli::parseNameList("sampler", *samplers, cli::catalogSamplerNames(), "sampler");
-        if (const auto configurations = text("dirt-config"))
-            o.configurations =
-                cli::parseNameList("dirt-config", *configurations, dirtConfigurationNames(), "configuration");
-        if (vm["quick"].as<bool>())
-        {
-            o.runs = kQuickRuns;
-            o.iterations = kQuickIterations;
-        }
-        // The values a configuration file's [benchmark] also sets (BenchmarkConfig.h).
-        const bool timeBudget = vm.count("time-budget") != 0;
-        bool otherBudget = false;
-        for (const BenchmarkSetting &setting : benchmarkSettings())
-            if (const auto value = setting.flag != nullptr ? text(setting.flag) : std::nullopt)
-            {
-                if (timeBudget && setting.excludedByTimeBudget)
-                    throw UsageError(timeBudgetConflict("--time-budget", std::string("--") + setting.flag));
-                otherBudget = otherBudget || setting.excludedByTimeBudget;
-                setting.set(o, setting.flag, *value);
-            }
-        if (timeBudget)
-            o.budget.reset();
-        else if (otherBudget)
-            o.timeBudget.reset();  // the flags' budgets over the file's time_budget
-        if (vm.count("time-factor") && !vm.count("budget"))
-            o.budget.reset();  // --time-factor over the file's fixed budget
-        if (const auto models = text("models"))
-            o.models = learnedModels(cli::requireNonEmpty("models", *models, "directory name"));
-        if (const auto spec = text("random-worlds"))
-        {
-            const auto first = spec->find(':'), second = spec->rfind(':');
-            if (first == std::string::npos || second == first)
-                throw UsageError("--random-worlds: '" + *spec + "' is not S:A:B");
-            const auto number = [&](const std::string &part) {
-                return static_cast<std::uint32_t>(cli::parseInteger("random-worlds", part, 0, 4294967295ull));
-            };
-            o.randomWorlds = {number(spec->substr(0, first)), number(spec->substr(first + 1, second - first - 1)),
-                              number(spec->substr(second + 1))};
-            if (o.randomWorlds[1] >= o.randomWorlds[2] || o.randomWorlds[2] - o.randomWorlds[1] > 1000)
-                throw UsageError("--random-worlds: need A < B and at most 1000 worlds");
-        }
-        if (const auto log = text("log"))
-            o.log = cli::requireNonEmpty("log", *log, "file name");
-        if (!o.configurationFile.empty() && !vm.count("min-steps") && !vm.count("max-steps") &&
-            o.problem.minControlSteps > o.problem.maxControlSteps)
-            throw UsageError(o.configurationFile + ": [benchmark] min_steps (" +
-                             std::to_string(o.problem.minControlSteps) + ") exceeds max_steps (" +
-                             std::to_string(o.problem.maxControlSteps) + ")");
-        o.problem = cli::readProblemFlags(vm).resolve(o.problem);
-        o.resume = vm["resume"].as<bool>();
-        o.quiet = vm["quiet"].as<bool>();
-        if (const auto shard = text("shard"))
-        {
-            o.shard = cli::parseShard("shard", *shard);
-            if (o.shard.sharded() && !bm::timedPlanners(o).empty() && !o.budget && !o.timeBudget)
-                throw UsageError("--shard with SST or RRT needs --budget S or --time-budget S: their default budget "
-                                 "is the mean DIRT time over all runs of a world, which one shard does not know");
-        }
-        if (!o.has("dirt") && !bm::timedPlanners(o).empty() && !o.budget && !o.timeBudget)
-            throw UsageError("--planners without dirt needs --budget S or --time-budget S (the wall time of one "
-                             "SST or RRT run; budget or time_budget in a configuration file's [benchmark])");
-
-        cli::requireParentDirectory("log", o.log);  // before benchmarking, not after an hour of it
+            line.options.commandLine += (i == 1 ? "" : " ") + std::string(argv[i]);
         return line;
     }
 }  // namespace ompl_dirt::benchmark_tool

@@ -19,25 +19,29 @@ namespace ompl_dirt::conformance_tool
         return options;
     }
 
+    namespace
+    {
+        /// What the flags other than --help set in `line`.
+        void readFlags(const po::variables_map &flags, CommandLine &line)
+        {
+            const bool quick = flags["quick"].as<bool>();
+            const auto runsText = cli::flagText(flags, "runs");
+            const auto iterationsText = cli::flagText(flags, "iterations");
+            line.runs = static_cast<std::uint32_t>(runsText ? cli::parseInteger("runs", *runsText, 1, 1000)
+                                                   : quick  ? 3
+                                                            : 20);
+            line.iterations = iterationsText ? cli::parseInteger("iterations", *iterationsText, 1, 100000000)
+                              : quick        ? 5000
+                                             : 20000;
+            const auto objectiveText = cli::flagText(flags, "objective-time");
+            line.objectiveSeconds = objectiveText ? cli::parsePositiveNumber("objective-time", *objectiveText, 3600.0)
+                                    : quick       ? 0.1
+                                                  : 1.0;
+        }
+    }  // namespace
+
     CommandLine parseCommandLine(int argc, char **argv)
     {
-        CommandLine line;
-        const po::variables_map flags = cli::parseFlags(argc, argv, optionsDescription(), line.help);
-        if (line.help)
-            return line;
-        const bool quick = flags["quick"].as<bool>();
-        const auto runsText = cli::flagText(flags, "runs");
-        const auto iterationsText = cli::flagText(flags, "iterations");
-        line.runs = static_cast<std::uint32_t>(runsText ? cli::parseInteger("runs", *runsText, 1, 1000)
-                                               : quick  ? 3
-                                                        : 20);
-        line.iterations = iterationsText ? cli::parseInteger("iterations", *iterationsText, 1, 100000000)
-                          : quick        ? 5000
-                                         : 20000;
-        const auto objectiveText = cli::flagText(flags, "objective-time");
-        line.objectiveSeconds = objectiveText ? cli::parsePositiveNumber("objective-time", *objectiveText, 3600.0)
-                                : quick       ? 0.1
-                                              : 1.0;
-        return line;
+        return cli::readCommandLine<CommandLine>(argc, argv, optionsDescription(), readFlags);
     }
 }  // namespace ompl_dirt::conformance_tool

@@ -47,42 +47,50 @@ namespace ompl_dirt::longrun_tool
         return options;
     }
 
+    namespace
+    {
+        /// What the flags other than --help set in `line`.
+        void readFlags(const po::variables_map &vm, CommandLine &line)
+        {
+            const auto text = [&vm](const char *flag) { return cli::flagText(vm, flag); };
+            if (vm["quick"].as<bool>())
+                line.iterations = kQuickIterations;
+            if (const auto iterations = text("iterations"))
+                line.iterations = cli::parseInteger("iterations", *iterations, kMinIterations, kMaxIterations);
+            line.samplers = cli::catalogSamplerNames();
+            // The default is the six samplers of the measured long runs (docs/benchmarks.md); the screened ones on
+            // request.
+            const auto screened = [](const std::string &name) {
+                const std::string suffix = "-screened";
+                return name.size() > suffix.size() &&
+                       name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
+            };
+            line.samplers.erase(std::remove_if(line.samplers.begin(), line.samplers.end(), screened),
+                                line.samplers.end());
+            if (const auto samplers = text("sampler"))
+                line.samplers = cli::parseNameList("sampler", *samplers, cli::catalogSamplerNames(), "sampler");
+            if (vm.count("world"))
+            {
+                line.worlds = vm["world"].as<std::vector<std::string>>();
+                for (const std::string &world : line.worlds)
+                    cli::requireNonEmpty("world", world, "file name");
+            }
+            if (const auto seed = text("seed"))
+                line.seed = static_cast<std::uint32_t>(cli::parseInteger("seed", *seed, 1, 4294967295ull));
+            if (const auto models = text("models"))
+                line.models = cli::requireNonEmpty("models", *models, "directory name");
+            line.problem = cli::readProblemFlags(vm);
+            if (vm.count("param"))
+                cli::flagChecked([&] {
+                    line.parameters =
+                        parsePlannerParameters(vm["param"].as<std::vector<std::string>>(), {"dirt"}, false);
+                    requireRunningKinds(line.parameters, {"dirt"}, "the long run");
+                });
+        }
+    }  // namespace
+
     CommandLine parseCommandLine(int argc, char **argv)
     {
-        CommandLine line;
-        const po::variables_map vm = cli::parseFlags(argc, argv, optionsDescription(), line.help);
-        if (line.help)
-            return line;
-        const auto text = [&vm](const char *flag) { return cli::flagText(vm, flag); };
-        if (vm["quick"].as<bool>())
-            line.iterations = kQuickIterations;
-        if (const auto iterations = text("iterations"))
-            line.iterations = cli::parseInteger("iterations", *iterations, kMinIterations, kMaxIterations);
-        line.samplers = cli::catalogSamplerNames();
-        // The default is the six samplers of the measured long runs (docs/benchmarks.md); the screened ones on request.
-        const auto screened = [](const std::string &name) {
-            const std::string suffix = "-screened";
-            return name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
-        };
-        line.samplers.erase(std::remove_if(line.samplers.begin(), line.samplers.end(), screened), line.samplers.end());
-        if (const auto samplers = text("sampler"))
-            line.samplers = cli::parseNameList("sampler", *samplers, cli::catalogSamplerNames(), "sampler");
-        if (vm.count("world"))
-        {
-            line.worlds = vm["world"].as<std::vector<std::string>>();
-            for (const std::string &world : line.worlds)
-                cli::requireNonEmpty("world", world, "file name");
-        }
-        if (const auto seed = text("seed"))
-            line.seed = static_cast<std::uint32_t>(cli::parseInteger("seed", *seed, 1, 4294967295ull));
-        if (const auto models = text("models"))
-            line.models = cli::requireNonEmpty("models", *models, "directory name");
-        line.problem = cli::readProblemFlags(vm);
-        if (vm.count("param"))
-            cli::flagChecked([&] {
-                line.parameters = parsePlannerParameters(vm["param"].as<std::vector<std::string>>(), {"dirt"}, false);
-                requireRunningKinds(line.parameters, {"dirt"}, "the long run");
-            });
-        return line;
+        return cli::readCommandLine<CommandLine>(argc, argv, optionsDescription(), readFlags);
     }
 }  // namespace ompl_dirt::longrun_tool

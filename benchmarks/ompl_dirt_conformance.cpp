@@ -9,7 +9,6 @@
 #include <ompl/control/planners/sst/SST.h>
 #include <ompl/util/Console.h>
 
-#include <boost/program_options.hpp>
 #include <algorithm>
 #include <iostream>
 #include <thread>
@@ -21,7 +20,6 @@
 
 namespace ob = ompl::base;
 namespace oc = ompl::control;
-namespace po = boost::program_options;
 namespace cli = ompl_dirt::cli;
 namespace conformance_tool = ompl_dirt::conformance_tool;
 using namespace ompl_dirt::ompl_style;
@@ -89,11 +87,11 @@ namespace
         const conformance_tool::CommandLine line = conformance_tool::parseCommandLine(argc, argv);
         if (line.help)
         {
-            std::cout << "Usage: " << kProgram << " [options]\n\n"
-                      << "Runs DIRT (defaults only), OMPL's RRT and KPIECE1 on the OMPL-style control problems to\n"
-                      << "their first exact solution within an iteration budget, then DIRT and OMPL's SST for the\n"
-                      << "same wall time with each problem's path-length objective; run k is seeded with k + 1.\n\n"
-                      << conformance_tool::optionsDescription();
+            cli::printUsage(std::cout, kProgram, {"[options]"},
+                            "Runs DIRT (defaults only), OMPL's RRT and KPIECE1 on the OMPL-style control problems to\n"
+                            "their first exact solution within an iteration budget, then DIRT and OMPL's SST for the\n"
+                            "same wall time with each problem's path-length objective; run k is seeded with k + 1.\n",
+                            conformance_tool::optionsDescription());
             return cli::kExitOk;
         }
         const std::uint32_t runs = line.runs;

@@ -33,20 +33,19 @@ namespace
 
     void printHelp(std::ostream &out)
     {
-        out << "Usage: " << kProgram << " [options]\n"
-            << "\n"
-            << "Runs DIRT for --iterations iterations per maneuver sampler and world, one run after another, and\n"
-            << "prints a Markdown table: the run's peak resident memory (VmHWM, MiB; reset before each run, or the\n"
-            << "process's since it started where the kernel does not allow that, as the line under the table says;\n"
-            << "one world and sampler per invocation gives every run a process of its own), DIRT's active,\n"
-            << "inactive and freed nodes, the best solution's duration, and the iteration rate at 5 %, 20 % and\n"
-            << "100 % of the run (50k, 200k and 1M iterations for a million): the iterations of a window of 1 % of\n"
-            << "the run ending there over the planning thread's CPU time in it, so that other work on the machine\n"
-            << "does not lower it. 'last / first' is the rate at the end over the rate at 5 %. Then the machine and\n"
-            << "its load average before and after the runs.\n"
-            << "\n"
-            << optionsDescription() << "\n"
-            << "Exit status: 0 all runs done; 1 a run failed; 2 bad command line or world (one line on stderr).\n";
+        cli::printUsage(
+            out, kProgram, {"[options]"},
+            "Runs DIRT for --iterations iterations per maneuver sampler and world, one run after another, and\n"
+            "prints a Markdown table: the run's peak resident memory (VmHWM, MiB; reset before each run, or the\n"
+            "process's since it started where the kernel does not allow that, as the line under the table says;\n"
+            "one world and sampler per invocation gives every run a process of its own), DIRT's active,\n"
+            "inactive and freed nodes, the best solution's duration, and the iteration rate at 5 %, 20 % and\n"
+            "100 % of the run (50k, 200k and 1M iterations for a million): the iterations of a window of 1 % of\n"
+            "the run ending there over the planning thread's CPU time in it, so that other work on the machine\n"
+            "does not lower it. 'last / first' is the rate at the end over the rate at 5 %. Then the machine and\n"
+            "its load average before and after the runs.\n",
+            optionsDescription(),
+            "Exit status: 0 all runs done; 1 a run failed; 2 bad command line or world (one line on stderr).\n");
     }
 }  // namespace
 

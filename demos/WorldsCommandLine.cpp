@@ -37,39 +37,43 @@ namespace ompl_dirt::worlds_tool
         return options;
     }
 
+    namespace
+    {
+        /// What the flags other than --help set in `line`.
+        void readFlags(const po::variables_map &vm, CommandLine &line)
+        {
+            const auto text = [&vm](const char *flag) { return cli::flagText(vm, flag); };
+            const auto out = text("out");
+            if (!out) throw UsageError("--out DIR is required (see --help)");
+            line.directory = cli::requireNonEmpty("out", *out, "directory name");
+            const auto worlds = text("worlds");
+            if (!worlds) throw UsageError("--worlds A:B is required (see --help)");
+            std::tie(line.begin, line.end) = cli::parseWorldRange("worlds", *worlds);
+            if (line.end - line.begin > kMaxWorlds)
+                throw UsageError("--worlds: '" + *worlds + "' holds more than 100000 worlds");
+            if (const auto seed = text("seed"))
+                line.seed = cli::parseInteger("seed", *seed, 0, std::numeric_limits<std::uint32_t>::max());
+            if (const auto family = text("family"))
+            {
+                if (*family == "hard")
+                    line.world.family = WorldFamily::Hard;
+                else if (*family != "scattered")
+                    cli::badValue("family", *family, "scattered or hard");
+            }
+            line.world.requirePassage = vm["passable"].as<bool>();
+            if (line.world.requirePassage && line.world.family == WorldFamily::Hard)
+                throw UsageError("--passable goes with the scattered family: hard worlds always have a way through");
+            if (const auto coverage = text("coverage"))
+            {
+                line.world.coverage = cli::parsePositiveNumber("coverage", *coverage, 0.9);
+                if (!(line.world.coverage < 0.9)) cli::badValue("coverage", *coverage, "a fraction > 0 and < 0.9");
+            }
+            line.quiet = vm["quiet"].as<bool>();
+        }
+    }  // namespace
+
     CommandLine parseCommandLine(int argc, char **argv)
     {
-        CommandLine line;
-        const po::variables_map vm = cli::parseFlags(argc, argv, optionsDescription(), line.help);
-        if (line.help)
-            return line;
-        const auto text = [&vm](const char *flag) { return cli::flagText(vm, flag); };
-        const auto out = text("out");
-        if (!out) throw UsageError("--out DIR is required (see --help)");
-        line.directory = cli::requireNonEmpty("out", *out, "directory name");
-        const auto worlds = text("worlds");
-        if (!worlds) throw UsageError("--worlds A:B is required (see --help)");
-        std::tie(line.begin, line.end) = cli::parseWorldRange("worlds", *worlds);
-        if (line.end - line.begin > kMaxWorlds)
-            throw UsageError("--worlds: '" + *worlds + "' holds more than 100000 worlds");
-        if (const auto seed = text("seed"))
-            line.seed = cli::parseInteger("seed", *seed, 0, std::numeric_limits<std::uint32_t>::max());
-        if (const auto family = text("family"))
-        {
-            if (*family == "hard")
-                line.world.family = WorldFamily::Hard;
-            else if (*family != "scattered")
-                cli::badValue("family", *family, "scattered or hard");
-        }
-        line.world.requirePassage = vm["passable"].as<bool>();
-        if (line.world.requirePassage && line.world.family == WorldFamily::Hard)
-            throw UsageError("--passable goes with the scattered family: hard worlds always have a way through");
-        if (const auto coverage = text("coverage"))
-        {
-            line.world.coverage = cli::parsePositiveNumber("coverage", *coverage, 0.9);
-            if (!(line.world.coverage < 0.9)) cli::badValue("coverage", *coverage, "a fraction > 0 and < 0.9");
-        }
-        line.quiet = vm["quiet"].as<bool>();
-        return line;
+        return cli::readCommandLine<CommandLine>(argc, argv, optionsDescription(), readFlags);
     }
 }  // namespace ompl_dirt::worlds_tool

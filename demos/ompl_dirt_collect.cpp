@@ -46,26 +46,24 @@ namespace
 
     void printHelp(std::ostream &out)
     {
-        out << "Usage: " << kProgram << " --out DIR --worlds A:B [options]\n"
-            << "       " << kProgram << " --merge OUT.ods INPUT...\n"
-            << "\n"
-            << "Collects training data for the learned maneuver sampler: runs DIRT with the curated sampler on the\n"
-            << "random training worlds A to B-1 and records every full maneuver set (" << ompl_dirt::kCollectedSetSize
-            << " maneuvers) the curator\n"
-            << "gives a node, with the state features and local maps there (format: docs/learning.md).\n"
-            << "Each world is written to its own shard when it is done; worlds whose shard exists are skipped, so\n"
-            << "an interrupted run resumes where it stopped and disjoint ranges can run in parallel into one DIR.\n"
-            << "A sweep: N processes (Slurm array tasks) with --shard 1/N ... N/N and one --out DIR, then\n"
-            << "--merge OUT.ods DIR (scripts/sweep.sh collect does both).\n"
-            << "Worlds without a valid planning problem are skipped and counted.\n"
-            << "With --learner MODEL a data-aggregation (DAgger) round: DIRT plans with that learned sampler, and\n"
-            << "each state it asks the sampler about is recorded with the curator's set for it (docs/learning.md).\n"
-            << "\n"
-            << "Progress goes to stderr: a bar on a terminal, else one line per world. A summary goes to stdout.\n"
-            << "\n"
-            << optionsDescription() << "\n"
-            << "Exit status: 0 done; 1 failure while collecting or writing; 2 bad command line, path or input file\n"
-            << "             (one line on stderr); 130 interrupted (the finished shards stay).\n";
+        cli::printUsage(
+            out, kProgram, {"--out DIR --worlds A:B [options]", "--merge OUT.ods INPUT..."},
+            "Collects training data for the learned maneuver sampler: runs DIRT with the curated sampler on the\n"
+            "random training worlds A to B-1 and records every full maneuver set (" +
+                std::to_string(ompl_dirt::kCollectedSetSize) + " maneuvers) the curator\n"
+            "gives a node, with the state features and local maps there (format: docs/learning.md).\n"
+            "Each world is written to its own shard when it is done; worlds whose shard exists are skipped, so\n"
+            "an interrupted run resumes where it stopped and disjoint ranges can run in parallel into one DIR.\n"
+            "A sweep: N processes (Slurm array tasks) with --shard 1/N ... N/N and one --out DIR, then\n"
+            "--merge OUT.ods DIR (scripts/sweep.sh collect does both).\n"
+            "Worlds without a valid planning problem are skipped and counted.\n"
+            "With --learner MODEL a data-aggregation (DAgger) round: DIRT plans with that learned sampler, and\n"
+            "each state it asks the sampler about is recorded with the curator's set for it (docs/learning.md).\n"
+            "\n"
+            "Progress goes to stderr: a bar on a terminal, else one line per world. A summary goes to stdout.\n",
+            optionsDescription(),
+            "Exit status: 0 done; 1 failure while collecting or writing; 2 bad command line, path or input file\n"
+            "             (one line on stderr); 130 interrupted (the finished shards stay).\n");
     }
 
     // ---- Formatting and progress -----------------------------------------------------------------------------

@@ -54,18 +54,18 @@ namespace
 
     void printHelp(std::ostream &out)
     {
-        out << "Usage: " << kProgram << " [options]\n"
-            << "\n"
-            << "Plans a treaded-vehicle problem with an OMPL control planner and prints the status\n"
-            << "(EXACT_SOLUTION, APPROXIMATE_SOLUTION, TIMEOUT, ...), the solution's duration, the planning time,\n"
-            << "the tree size and whether the solution passes PathControl::check().\n"
-            << "\n"
-            << "Without any argument it plans the embedded Greedy world with DIRT for 10 s and writes\n"
-            << kNoArgumentSvg << " in the current directory. With arguments, an SVG is written only with --svg.\n"
-            << "\n"
-            << optionsDescription() << "\n"
-            << "Exit status: 0 exact solution found; 1 no exact solution (approximate or none);\n"
-            << "             2 bad command line or unusable world file (one line on stderr).\n";
+        cli::printUsage(
+            out, kProgram, {"[options]"},
+            "Plans a treaded-vehicle problem with an OMPL control planner and prints the status\n"
+            "(EXACT_SOLUTION, APPROXIMATE_SOLUTION, TIMEOUT, ...), the solution's duration, the planning time,\n"
+            "the tree size and whether the solution passes PathControl::check().\n"
+            "\n"
+            "Without any argument it plans the embedded Greedy world with DIRT for 10 s and writes\n" +
+                std::string(kNoArgumentSvg) +
+                " in the current directory. With arguments, an SVG is written only with --svg.\n",
+            optionsDescription(),
+            "Exit status: 0 exact solution found; 1 no exact solution (approximate or none);\n"
+            "             2 bad command line or unusable world file (one line on stderr).\n");
     }
 
     // ---- Planning and report -------------------------------------------------------------------------------

@@ -29,17 +29,16 @@ namespace
 
     void printHelp(std::ostream &out)
     {
-        out << "Usage: " << kProgram << " --out DIR --worlds A:B [options]\n"
-            << "\n"
-            << "Writes the generated worlds A to B-1 of a seed as world files (docs/world-format.md), to benchmark\n"
-            << "with ompl_dirt_benchmark --world DIR/*.world. World k of seed S is always the same world. The\n"
-            << "scattered family is the training worlds' (random boxes covering a third of the workspace);\n"
-            << "--passable keeps only worlds with a way through for the vehicle, drawing a world again until one\n"
-            << "has (the search: docs/worlds.md). The hard family adds a trap and a narrow gap. Each file's\n"
-            << "comments record the family, seed, index and attempt, the coverage and the passage check.\n"
-            << "\n"
-            << optionsDescription() << "\n"
-            << "Exit status: 0 written; 1 a world could not be made or written; 2 bad command line.\n";
+        cli::printUsage(
+            out, kProgram, {"--out DIR --worlds A:B [options]"},
+            "Writes the generated worlds A to B-1 of a seed as world files (docs/world-format.md), to benchmark\n"
+            "with ompl_dirt_benchmark --world DIR/*.world. World k of seed S is always the same world. The\n"
+            "scattered family is the training worlds' (random boxes covering a third of the workspace);\n"
+            "--passable keeps only worlds with a way through for the vehicle, drawing a world again until one\n"
+            "has (the search: docs/worlds.md). The hard family adds a trap and a narrow gap. Each file's\n"
+            "comments record the family, seed, index and attempt, the coverage and the passage check.\n",
+            optionsDescription(),
+            "Exit status: 0 written; 1 a world could not be made or written; 2 bad command line.\n");
     }
 
     int writeWorlds(const CommandLine &line)

@@ -51,6 +51,16 @@ namespace ompl_dirt::cli
         std::cerr << program << ": error: " << line << std::endl;
     }
 
+    void printUsage(std::ostream &out, const std::string &program, const std::vector<std::string> &synopses,
+                    const std::string &about, const po::options_description &options, const std::string &exitStatus)
+    {
+        for (std::size_t i = 0; i < synopses.size(); ++i)
+            out << (i == 0 ? "Usage: " : "       ") << program << " " << synopses[i] << "\n";
+        out << "\n" << about << "\n" << options;
+        if (!exitStatus.empty())
+            out << "\n" << exitStatus;
+    }
+
     int runCheckedTool(const std::string &program, const std::function<bool()> &check,
                        const std::function<void(std::ostream &)> &printHelp, const std::function<int()> &work)
     {

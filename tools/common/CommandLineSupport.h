@@ -70,6 +70,12 @@ namespace ompl_dirt::cli
         }
     }
 
+    /// Prints a tool's --help: "Usage: <program> <synopsis>" (the further synopses on the lines under it), a blank
+    /// line, `about` (whole lines), a blank line, the flags, and after a blank line `exitStatus` unless it is empty.
+    void printUsage(std::ostream &out, const std::string &program, const std::vector<std::string> &synopses,
+                    const std::string &about, const boost::program_options::options_description &options,
+                    const std::string &exitStatus = "");
+
     /// The main() of a tool that checks what it can before its work: `check` (the command line and what it names;
     /// true when it asks for --help) ends the tool with kExitUsage on any error, as the user's to fix; then
     /// `printHelp` writes the help to stdout, or `work` runs, an error of it ending the tool with kExitFailure.
@@ -156,6 +162,19 @@ namespace ompl_dirt::cli
     boost::program_options::variables_map parseFlags(
         int argc, char **argv, const boost::program_options::options_description &options, bool &help,
         const boost::program_options::positional_options_description &positionals = {});
+
+    /// A tool's parseCommandLine(): a default CommandLine (a struct with a member `help`) and, unless the command
+    /// line asks for --help, `read(flags, line)`, which sets the rest of it from the flags (parseFlags()).
+    template <class CommandLine, class Read>
+    CommandLine readCommandLine(int argc, char **argv, const boost::program_options::options_description &options,
+                                Read read)
+    {
+        CommandLine line;
+        const boost::program_options::variables_map flags = parseFlags(argc, argv, options, line.help);
+        if (!line.help)
+            read(flags, line);
+        return line;
+    }
 
     /// The text of a flag declared as po::value<std::string>(); nullopt when the command line lacks it.
     std::optional<std::string> flagText(const boost::program_options::variables_map &flags, const char *flag);
