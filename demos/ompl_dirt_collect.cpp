@@ -22,7 +22,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <csignal>
 #include <cstdint>
 #include <filesystem>
 #include <iomanip>
@@ -39,42 +38,32 @@ namespace cli = ompl_dirt::cli;
 
 namespace
 {
-    using cli::kExitFailure, cli::kExitOk, cli::UsageError;
+    using cli::kExitFailure, cli::kExitInterrupted, cli::kExitOk, cli::UsageError;
 
     constexpr const char *kProgram = "ompl_dirt_collect";
     using ompl_dirt::collect_tool::CommandLine, ompl_dirt::collect_tool::optionsDescription,
         ompl_dirt::collect_tool::parseCommandLine;
-    constexpr int kExitInterrupted = 130;
-
-    /// Set by SIGINT/SIGTERM: the current world is abandoned (its partial file removed), finished shards stay.
-    volatile std::sig_atomic_t interrupted = 0;
-    extern "C" void onInterrupt(int)
-    {
-        interrupted = 1;
-    }
 
     void printHelp(std::ostream &out)
     {
-        out << "Usage: " << kProgram << " --out DIR --worlds A:B [options]\n"
-            << "       " << kProgram << " --merge OUT.ods INPUT...\n"
-            << "\n"
-            << "Collects training data for the learned maneuver sampler: runs DIRT with the curated sampler on the\n"
-            << "random training worlds A to B-1 and records every full maneuver set (" << ompl_dirt::kCollectedSetSize
-            << " maneuvers) the curator\n"
-            << "gives a node, with the state features and local maps there (format: docs/learning.md).\n"
-            << "Each world is written to its own shard when it is done; worlds whose shard exists are skipped, so\n"
-            << "an interrupted run resumes where it stopped and disjoint ranges can run in parallel into one DIR.\n"
-            << "A sweep: N processes (Slurm array tasks) with --shard 1/N ... N/N and one --out DIR, then\n"
-            << "--merge OUT.ods DIR (scripts/sweep.sh collect does both).\n"
-            << "Worlds without a valid planning problem are skipped and counted.\n"
-            << "With --learner MODEL a data-aggregation (DAgger) round: DIRT plans with that learned sampler, and\n"
-            << "each state it asks the sampler about is recorded with the curator's set for it (docs/learning.md).\n"
-            << "\n"
-            << "Progress goes to stderr: a bar on a terminal, else one line per world. A summary goes to stdout.\n"
-            << "\n"
-            << optionsDescription() << "\n"
-            << "Exit status: 0 done; 1 failure while collecting or writing; 2 bad command line, path or input file\n"
-            << "             (one line on stderr); 130 interrupted (the finished shards stay).\n";
+        cli::printUsage(
+            out, kProgram, {"--out DIR --worlds A:B [options]", "--merge OUT.ods INPUT..."},
+            "Collects training data for the learned maneuver sampler: runs DIRT with the curated sampler on the\n"
+            "random training worlds A to B-1 and records every full maneuver set (" +
+                std::to_string(ompl_dirt::kCollectedSetSize) + " maneuvers) the curator\n"
+            "gives a node, with the state features and local maps there (format: docs/learning.md).\n"
+            "Each world is written to its own shard when it is done; worlds whose shard exists are skipped, so\n"
+            "an interrupted run resumes where it stopped and disjoint ranges can run in parallel into one DIR.\n"
+            "A sweep: N processes (Slurm array tasks) with --shard 1/N ... N/N and one --out DIR, then\n"
+            "--merge OUT.ods DIR (scripts/sweep.sh collect does both).\n"
+            "Worlds without a valid planning problem are skipped and counted.\n"
+            "With --learner MODEL a data-aggregation (DAgger) round: DIRT plans with that learned sampler, and\n"
+            "each state it asks the sampler about is recorded with the curator's set for it (docs/learning.md).\n"
+            "\n"
+            "Progress goes to stderr: a bar on a terminal, else one line per world. A summary goes to stdout.\n",
+            optionsDescription(),
+            "Exit status: 0 done; 1 failure while collecting or writing; 2 bad command line, path or input file\n"
+            "             (one line on stderr); 130 interrupted (the finished shards stay).\n");
     }
 
     // ---- Formatting and progress -----------------------------------------------------------------------------
@@ -214,11 +203,11 @@ namespace
             throw UsageError("--out: cannot create directory '" + options.directory + "': " + error.message());
 
         CollectProgress progress(options, cli::Progress::modeFor(line.quiet));
-        std::signal(SIGINT, onInterrupt);
-        std::signal(SIGTERM, onInterrupt);
+        // SIGINT or SIGTERM: the current world is abandoned (its partial file removed), finished shards stay.
+        cli::catchInterruptions();
         const auto start = std::chrono::steady_clock::now();
         const ompl_dirt::CollectionTotals totals =
-            ompl_dirt::collectData(options, progress.observer(), [] { return interrupted != 0; });
+            ompl_dirt::collectData(options, progress.observer(), cli::interruptRequested);
         progress.finish();
         if (totals.interruptedIn)
         {

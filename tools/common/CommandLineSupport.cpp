@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <csignal>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -50,6 +51,16 @@ namespace ompl_dirt::cli
         std::cerr << program << ": error: " << line << std::endl;
     }
 
+    void printUsage(std::ostream &out, const std::string &program, const std::vector<std::string> &synopses,
+                    const std::string &about, const po::options_description &options, const std::string &exitStatus)
+    {
+        for (std::size_t i = 0; i < synopses.size(); ++i)
+            out << (i == 0 ? "Usage: " : "       ") << program << " " << synopses[i] << "\n";
+        out << "\n" << about << "\n" << options;
+        if (!exitStatus.empty())
+            out << "\n" << exitStatus;
+    }
+
     int runCheckedTool(const std::string &program, const std::function<bool()> &check,
                        const std::function<void(std::ostream &)> &printHelp, const std::function<int()> &work)
     {
@@ -64,6 +75,27 @@ namespace ompl_dirt::cli
             return runReportingErrors(program, kExitFailure, work);
         printHelp(std::cout);
         return kExitOk;
+    }
+
+    namespace
+    {
+        volatile std::sig_atomic_t interrupted = 0;
+
+        extern "C" void onInterrupt(int)
+        {
+            interrupted = 1;
+        }
+    }  // namespace
+
+    void catchInterruptions()
+    {
+        std::signal(SIGINT, onInterrupt);
+        std::signal(SIGTERM, onInterrupt);
+    }
+
+    bool interruptRequested()
+    {
+        return interrupted != 0;
     }
 
     // ---- Flag values -----------------------------------------------------------------------------------------

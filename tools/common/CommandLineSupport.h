@@ -20,8 +20,9 @@
 
 namespace ompl_dirt::cli
 {
-    /// Exit codes of all tools; a tool may add its own (ompl_dirt_collect: 130 when interrupted).
-    constexpr int kExitOk = 0, kExitFailure = 1, kExitUsage = 2;
+    /// Exit codes of all tools; kExitInterrupted, as a shell reports a process ended by SIGINT, for a tool that
+    /// stopped its work at catchInterruptions()' request (ompl_dirt_collect, ompl_dirt_benchmark).
+    constexpr int kExitOk = 0, kExitFailure = 1, kExitUsage = 2, kExitInterrupted = 130;
 
     /// A command line or input file the user has to fix: runReportingErrors() exits with kExitUsage.
     class UsageError : public std::runtime_error
@@ -69,11 +70,24 @@ namespace ompl_dirt::cli
         }
     }
 
+    /// Prints a tool's --help: "Usage: <program> <synopsis>" (the further synopses on the lines under it), a blank
+    /// line, `about` (whole lines), a blank line, the flags, and after a blank line `exitStatus` unless it is empty.
+    void printUsage(std::ostream &out, const std::string &program, const std::vector<std::string> &synopses,
+                    const std::string &about, const boost::program_options::options_description &options,
+                    const std::string &exitStatus = "");
+
     /// The main() of a tool that checks what it can before its work: `check` (the command line and what it names;
     /// true when it asks for --help) ends the tool with kExitUsage on any error, as the user's to fix; then
     /// `printHelp` writes the help to stdout, or `work` runs, an error of it ending the tool with kExitFailure.
     int runCheckedTool(const std::string &program, const std::function<bool()> &check,
                        const std::function<void(std::ostream &)> &printHelp, const std::function<int()> &work);
+
+    /// From now on SIGINT and SIGTERM set the flag that interruptRequested() reads instead of ending the process, so
+    /// that a long tool can stop where it can resume, keeping what it finished.
+    void catchInterruptions();
+
+    /// Whether SIGINT or SIGTERM arrived since catchInterruptions(). Safe to poll from any thread.
+    bool interruptRequested();
 
     // ---- Flag values -----------------------------------------------------------------------------------------
 
@@ -148,6 +162,19 @@ namespace ompl_dirt::cli
     boost::program_options::variables_map parseFlags(
         int argc, char **argv, const boost::program_options::options_description &options, bool &help,
         const boost::program_options::positional_options_description &positionals = {});
+
+    /// A tool's parseCommandLine(): a default CommandLine (a struct with a member `help`) and, unless the command
+    /// line asks for --help, `read(flags, line)`, which sets the rest of it from the flags (parseFlags()).
+    template <class CommandLine, class Read>
+    CommandLine readCommandLine(int argc, char **argv, const boost::program_options::options_description &options,
+                                Read read)
+    {
+        CommandLine line;
+        const boost::program_options::variables_map flags = parseFlags(argc, argv, options, line.help);
+        if (!line.help)
+            read(flags, line);
+        return line;
+    }
 
     /// The text of a flag declared as po::value<std::string>(); nullopt when the command line lacks it.
     std::optional<std::string> flagText(const boost::program_options::variables_map &flags, const char *flag);
