@@ -44,8 +44,23 @@ namespace ompl_dirt
             siC_->freeState(sampleToScratch_);
     }
 
+    RolloutBuffers::RolloutBuffers(const ob::SpaceInformation *si, std::size_t count, unsigned int steps)
+      : si_(si), steps_(steps), states_(count * steps, nullptr)
+    {
+        for (ob::State *&state : states_)
+            state = si_->allocState();
+    }
+
+    RolloutBuffers::~RolloutBuffers()
+    {
+        for (ob::State *state : states_)
+            si_->freeState(state);
+    }
+
     std::size_t ManeuverSampler::sampleManeuverSet(const ob::State *state, std::vector<Maneuver> &maneuvers)
     {
+        for (Maneuver &m : maneuvers)
+            m.rollout = nullptr;
         // A state with a non-finite or out-of-bounds component has no maneuvers: the implementations would turn
         // it into a local map index or a network input.
         if (maneuvers.empty() || !usable(state))
@@ -56,11 +71,15 @@ namespace ompl_dirt
         for (std::size_t i = 0; i < count; ++i)
             if (maneuvers[i].steps < siC_->getMinControlDuration() || maneuvers[i].steps > siC_->getMaxControlDuration())
                 throw ompl::Exception(name() + " maneuver sampler", "returned a duration outside the step range");
+        // Only the members returned carry a roll-out, and none when handing is off.
+        for (std::size_t i = handsRollouts_ ? count : 0; i < maneuvers.size(); ++i)
+            maneuvers[i].rollout = nullptr;
         return count;
     }
 
     void ManeuverSampler::sampleRandom(Maneuver &maneuver)
     {
+        maneuver.rollout = nullptr;
         sampleControl(maneuver.control);
         maneuver.steps = static_cast<unsigned int>(
             rng_.uniformInt(static_cast<int>(siC_->getMinControlDuration()), static_cast<int>(siC_->getMaxControlDuration())));

@@ -17,11 +17,44 @@
 
 namespace ompl_dirt
 {
-    /// A maneuver slot: a control (storage owned by the caller) held for `steps` propagation steps.
+    /// A maneuver slot: a control (storage owned by the caller) held for `steps` propagation steps, and the
+    /// sampler's roll-out of it when the sampler propagated it.
     struct Maneuver
     {
         ompl::control::Control *control = nullptr;
         unsigned int steps = 0;
+        /// Handed roll-out: `steps` states, rollout[k] the state after k + 1 propagation steps of `control` from the
+        /// set's state, exactly those SpaceInformation::propagate computes (the space information's propagator and
+        /// step size, one step at a time); nullptr when the sampler did not propagate the whole maneuver. Owned by
+        /// the sampler and valid until its next sampleManeuverSet() or sampleTo(). Not checked for validity: the
+        /// planner checks the states itself, as it would check its own.
+        const ompl::base::State *const *rollout = nullptr;
+    };
+
+    /// Roll-outs a sampler hands out: `count` sequences of up to `steps` states each, allocated at construction and
+    /// only written on the hot path. Not copyable or movable (the states belong to `si`'s space).
+    class RolloutBuffers
+    {
+    public:
+        RolloutBuffers(const ompl::base::SpaceInformation *si, std::size_t count, unsigned int steps);
+        ~RolloutBuffers();
+        RolloutBuffers(const RolloutBuffers &) = delete;
+        RolloutBuffers &operator=(const RolloutBuffers &) = delete;
+
+        /// Sequence i (< count()): `steps` states.
+        ompl::base::State *const *states(std::size_t i) const
+        {
+            return states_.data() + i * steps_;
+        }
+        std::size_t count() const
+        {
+            return steps_ == 0 ? 0 : states_.size() / steps_;
+        }
+
+    private:
+        const ompl::base::SpaceInformation *si_;
+        unsigned int steps_;
+        std::vector<ompl::base::State *> states_;
     };
 
     /// @anchor ManeuverSampler
@@ -40,11 +73,26 @@ namespace ompl_dirt
         /// Writes up to maneuvers.size() maneuvers for `state` into the given slots (their controls are
         /// preallocated by the caller) and returns how many it wrote. Fewer than asked is allowed (e.g. few
         /// collision-free candidates); 0 means none, always the answer for a state with a non-finite component or
-        /// outside the state space's bounds. Steps lie in the space information's duration range.
+        /// outside the state space's bounds. Steps lie in the space information's duration range. A member the
+        /// implementation propagated step by step from `state` for its whole duration carries those states
+        /// (Maneuver::rollout) when handsRollouts(); every other slot's rollout is nullptr.
         std::size_t sampleManeuverSet(const ompl::base::State *state, std::vector<Maneuver> &maneuvers);
 
-        /// One maneuver with the control uniform in the control bounds and the duration uniform in steps.
+        /// One maneuver with the control uniform in the control bounds and the duration uniform in steps (no
+        /// roll-out).
         void sampleRandom(Maneuver &maneuver);
+
+        /// Whether sampleManeuverSet() passes on the roll-outs its implementation made (default true). false: every
+        /// rollout is nullptr, so the planner propagates each maneuver itself; the sets are the same either way
+        /// (the reference the handed states are tested against).
+        void setHandsRollouts(bool hands)
+        {
+            handsRollouts_ = hands;
+        }
+        bool handsRollouts() const
+        {
+            return handsRollouts_;
+        }
 
         /// True if sampleManeuverSet() returns informed maneuvers (statistics tell them from random ones).
         virtual bool informed() const = 0;
@@ -79,7 +127,9 @@ namespace ompl_dirt
         /// (so setLocalSeed() fixes every draw); otherwise it uses the space's control sampler.
         void sampleControl(ompl::control::Control *control);
 
-        /// Implementations fill the slots; `maneuvers` is non-empty.
+        /// Implementations fill the slots; `maneuvers` is non-empty and every rollout in it nullptr. An
+        /// implementation sets a slot's rollout only to states it propagated from `state` with the control and step
+        /// count it returns in that slot, one propagation step at a time.
         virtual std::size_t doSampleManeuverSet(const ompl::base::State *state, std::vector<Maneuver> &maneuvers) = 0;
 
         /// Steers towards `dest`; the default samples the informed set and keeps the maneuver whose end state
@@ -96,6 +146,7 @@ namespace ompl_dirt
         /// Every real of `state` finite and the state within the space's bounds.
         bool usable(const ompl::base::State *state) const;
 
+        bool handsRollouts_ = true;
         std::vector<ompl::control::Control *> sampleToControls_;
         std::vector<Maneuver> sampleToSlots_;
         ompl::base::State *sampleToState_ = nullptr;

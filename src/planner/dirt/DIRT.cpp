@@ -345,7 +345,9 @@ namespace ompl_dirt
 
     void DIRT::propagateCandidate(const ob::State *from, Candidate &candidate)
     {
-        if (objective_)
+        if (candidate.rollout != nullptr)
+            readRollout(from, candidate);
+        else if (objective_)
         {
             // The objective summed over the steps, on exactly the states SpaceInformation::propagate computes.
             const oc::StatePropagatorPtr &propagator = siC_->getStatePropagator();
@@ -425,6 +427,38 @@ namespace ompl_dirt
             }
             propagator->propagate(candidate.end, candidate.control, dt, candidate.end);
         }
+    }
+
+    void DIRT::readRollout(const ob::State *from, Candidate &candidate)
+    {
+        // The states the paths above propagate, handed by the sampler: the same checks on the same states in the
+        // same order, without a propagation (the objective's sum, or the duration, and the goal truncation).
+        const ob::State *const *states = candidate.rollout;
+        ob::Cost cost = objective_ ? objective_->identityCost() : ob::Cost(0.0);
+        const ob::State *previous = from;
+        const ob::State *last = states[0];
+        candidate.usable = true;
+        for (unsigned int k = 1; k <= candidate.steps; ++k)
+        {
+            last = states[k - 1];
+            if (objective_)
+            {
+                candidate.usable = usable(last);
+                if (!candidate.usable)
+                    break;
+                cost = objective_->combineCosts(cost, objective_->motionCost(previous, last));
+            }
+            if (k < candidate.steps && goalTruncation_ && (objective_ || usable(last)) && endsInGoal(k, last))
+            {
+                candidate.steps = k;
+                break;
+            }
+            previous = last;
+        }
+        si_->copyState(candidate.end, last);
+        if (!objective_)
+            candidate.usable = usable(candidate.end);
+        candidate.cost = objective_ ? cost.value() : candidate.steps * siC_->getPropagationStepSize();
     }
 
     DIRT::Node *DIRT::selectNode()
@@ -640,6 +674,7 @@ namespace ompl_dirt
             Candidate c;
             c.control = setSlots_[i].control;
             c.steps = setSlots_[i].steps;
+            c.rollout = setSlots_[i].rollout;
             c.end = tree_->pool().takeState();
             c.informed = i < informed;
             propagateCandidate(node->state, c);
@@ -665,19 +700,18 @@ namespace ompl_dirt
 
     bool DIRT::expand(Node *node)
     {
-        if (!node->blossomUsed)
+        const bool newSet = !node->blossomUsed;
+        if (newSet)
             giveManeuverSet(node);
         if (!node->pending.empty())
         {
-            while (!node->pending.empty())
-            {
-                Candidate c = node->pending.back();
-                node->pending.pop_back();
-                if (tryCandidate(node, c))
-                    return true;
-                tree_->pool().give(c);  // a rejected candidate leaves the tree unchanged: try the next one
-            }
-            return false;
+            const bool accepted = tryPending(node);
+            // The sampler's next set overwrites the roll-outs: the candidates left propagate when they are tried.
+            // The node is still alive: a child was added to it, or the tree is unchanged.
+            if (newSet)
+                for (Candidate &c : node->pending)
+                    c.rollout = nullptr;
+            return accepted;
         }
         Candidate c;
         c.control = tree_->pool().takeControl();
@@ -695,6 +729,19 @@ namespace ompl_dirt
         if (tryCandidate(node, c))
             return true;
         tree_->pool().give(c);
+        return false;
+    }
+
+    bool DIRT::tryPending(Node *node)
+    {
+        while (!node->pending.empty())
+        {
+            Candidate c = node->pending.back();
+            node->pending.pop_back();
+            if (tryCandidate(node, c))
+                return true;
+            tree_->pool().give(c);  // a rejected candidate leaves the tree unchanged: try the next one
+        }
         return false;
     }
 
@@ -733,9 +780,7 @@ namespace ompl_dirt
                     return false;
                 }
         // d. validity of every propagation step
-        const unsigned int validSteps = propagateWhileValid(*siC_, node->state, candidate.control, candidate.steps,
-                                                            candidate.end, scratch_);
-        if (validSteps != candidate.steps)
+        if (validSteps(node, candidate) != candidate.steps)
         {
             ++outcome.collision;
             return false;
@@ -746,6 +791,21 @@ namespace ompl_dirt
             greedyNext_ = child;
         onGoalReached(child);
         return true;
+    }
+
+    unsigned int DIRT::validSteps(const Node *node, Candidate &candidate)
+    {
+        // Leaves the last valid state in candidate.end, as propagateWhileValid() does; a handed roll-out's states
+        // are checked in the same order, and its end state is already there.
+        if (candidate.rollout == nullptr)
+            return propagateWhileValid(*siC_, node->state, candidate.control, candidate.steps, candidate.end,
+                                       scratch_);
+        unsigned int valid = 0;
+        while (valid < candidate.steps && siC_->isValid(candidate.rollout[valid]))
+            ++valid;
+        if (valid < candidate.steps)
+            si_->copyState(candidate.end, valid == 0 ? node->state : candidate.rollout[valid - 1]);
+        return valid;
     }
 
     bool DIRT::cutToBound(const Node *node, Candidate &candidate)
@@ -763,16 +823,20 @@ namespace ompl_dirt
         const ob::State *previous = node->state;
         for (unsigned int k = 1; k < candidate.steps; ++k)
         {
-            propagator->propagate(previous, candidate.control, dt, scratch_);
-            if (!usable(scratch_))
+            const ob::State *state = scratch_;
+            if (candidate.rollout != nullptr)
+                state = candidate.rollout[k - 1];
+            else
+                propagator->propagate(previous, candidate.control, dt, scratch_);
+            if (!usable(state))
                 break;
             if (objective_)
-                cost = objective_->combineCosts(cost, objective_->motionCost(previous, scratch_));
+                cost = objective_->combineCosts(cost, objective_->motionCost(previous, state));
             const double edgeCost = objective_ ? cost.value() : k * dt;
-            const double h = bound_(scratch_);
+            const double h = bound_(state);
             if (!(std::isfinite(edgeCost) && node->g + edgeCost + h <= costBound()))
                 break;
-            si_->copyState(candidate.end, scratch_);
+            si_->copyState(candidate.end, state);
             previous = candidate.end;
             kept = k;
             keptCost = edgeCost;

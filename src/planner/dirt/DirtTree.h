@@ -33,6 +33,9 @@ namespace ompl_dirt::dirt
         bool usable = false;  ///< end state finite and within the space's bounds
         bool informed = false;
         int dominanceClass = 0;  ///< nodes dominate only nodes of their own class
+        /// The sampler's states after 1, 2, ... steps (Maneuver::rollout), read in place of propagating; set only
+        /// during the expansion that gave the maneuver set, nullptr otherwise (DIRT propagates).
+        const ompl::base::State *const *rollout = nullptr;
     };
 
     struct Node

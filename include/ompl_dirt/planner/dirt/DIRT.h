@@ -55,7 +55,11 @@ namespace ompl_dirt
        before falling back to random maneuvers (which keep it asymptotically optimal); branch and bound and
        region-containment pruning keep the tree small. Cost is control duration by default, or the problem's
        objective (optimize_objective).
-       The maneuver set comes from a ManeuverSampler (random, curated or learned).
+       The maneuver set comes from a ManeuverSampler (random, curated or learned). A member the sampler hands with
+       its roll-out (Maneuver::rollout: the screened learned samplers, the curated one) is not propagated again:
+       DIRT reads its states for the goal truncation, the cost and the end state when the set is given, and for the
+       validity check and a cut to the bound while that expansion lasts; a member tried in a later expansion is
+       propagated, as an unhanded one is. The checks and their order are the same either way.
        @par External documentation
        Z. Littlefield, K. E. Bekris, Efficient and Asymptotically Optimal Kinodynamic Motion Planning via
        Dominance-Informed Regions, IROS 2018.
@@ -362,6 +366,7 @@ namespace ompl_dirt
         void sampleTarget(ompl::base::State *target);
         void giveManeuverSet(Node *node);
         bool expand(Node *node);
+        bool tryPending(Node *node);
         bool tryCandidate(Node *node, Candidate &candidate);
         bool cutToBound(const Node *node, Candidate &candidate);
         unsigned int boundedSteps(const Node *node, unsigned int steps);
@@ -378,6 +383,8 @@ namespace ompl_dirt
         double metric(const ompl::base::State *a, const ompl::base::State *b) const;
         void propagateCandidate(const ompl::base::State *from, Candidate &candidate);
         void propagateToGoal(const ompl::base::State *from, Candidate &candidate);
+        void readRollout(const ompl::base::State *from, Candidate &candidate);
+        unsigned int validSteps(const Node *node, Candidate &candidate);
         bool endsInGoal(unsigned int step, const ompl::base::State *state) const;
         int dominanceClassOf(const ompl::base::State *state) const;
         bool usable(const ompl::base::State *state) const;
