@@ -139,15 +139,11 @@ namespace ompl_dirt
             bodyReach_ = static_cast<int>(std::ceil(std::hypot(body.length, body.width) / 2 / cell));
             nearOccupied_.assign(c.mapCells(), 0);
             rowFiltered_.assign(c.mapCells(), 0);
-            for (ob::State *&state : rollout_) state = si_->allocState();
+            rollouts_ = std::make_unique<RolloutBuffers>(si, c.setSize, si->getMaxControlDuration());
         }
     }
 
-    LearnedManeuverSampler::~LearnedManeuverSampler()
-    {
-        for (ob::State *state : rollout_)
-            if (state != nullptr) si_->freeState(state);
-    }
+    LearnedManeuverSampler::~LearnedManeuverSampler() = default;
 
     std::string LearnedManeuverSampler::name() const
     {
@@ -190,7 +186,7 @@ namespace ompl_dirt
     }
 
     bool LearnedManeuverSampler::hitsOccupiedCell(const ob::State *state, const TreadedState &start,
-                                                  const Maneuver &maneuver)
+                                                  const Maneuver &maneuver, ob::State *const *states)
     {
         const LocalMapParameters &maps = maps_->parameters();
         const double halfWindow = 0.5 * maps.size * maps.resolution;
@@ -206,17 +202,19 @@ namespace ompl_dirt
         const auto cell = [&](double offset) {
             return std::min(std::max(cellCoordinate(offset), 0.0), maps.size - 1.0);
         };
-        si_->copyState(rollout_[0], state);
-        for (unsigned int k = 0; k < steps; ++k)
+        bool inWindow = true;
+        const ob::State *previous = state;
+        for (unsigned int k = 0; k < steps; previous = states[k++])
         {
-            propagator.propagate(rollout_[0], maneuver.control, step, rollout_[1]);
-            std::swap(rollout_[0], rollout_[1]);
-            const TreadedState p = TreadedStateSpace::read(rollout_[0]);
+            // The planner takes these states as its own propagation's: the same propagator calls, out of place.
+            propagator.propagate(previous, maneuver.control, step, states[k]);
+            if (!inWindow) continue;  // beyond the window o_local knows nothing: the rest is only rolled out
+            const TreadedState p = TreadedStateSpace::read(states[k]);
             if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.theta)) return true;
             const double dx = p.x - centre.x, dy = p.y - centre.y;
             const double forward = cosine * dx + sine * dy, left = -sine * dx + cosine * dy;
-            if (std::abs(forward) >= halfWindow || std::abs(left) >= halfWindow)
-                return false;  // beyond the window o_local knows nothing
+            inWindow = std::abs(forward) < halfWindow && std::abs(left) < halfWindow;
+            if (!inWindow) continue;
             if (nearOccupied_[static_cast<std::size_t>(cell(forward) * maps.size + cell(left))] == 0)
                 continue;  // no occupied cell within the body's reach
             // The body's heading in the window's frame.
@@ -248,11 +246,16 @@ namespace ompl_dirt
             u[0] = std::min(std::max(m.leftAcceleration, controlLow_[0]), controlHigh_[0]);
             u[1] = std::min(std::max(m.rightAcceleration, controlLow_[1]), controlHigh_[1]);
             maneuvers[i].steps = m.steps;
-            if (screen_ && hitsOccupiedCell(state, s, maneuvers[i]))
+            if (screen_)
             {
-                sampleRandom(maneuvers[i]);  // a random member now: behind the informed ones
-                ++screenedOut_;
-                continue;
+                ob::State *const *states = rollouts_->states(i);
+                if (hitsOccupiedCell(state, s, maneuvers[i], states))
+                {
+                    sampleRandom(maneuvers[i]);  // a random member now: behind the informed ones
+                    ++screenedOut_;
+                    continue;
+                }
+                maneuvers[i].rollout = states;  // moves with the slot
             }
             std::swap(maneuvers[lastInformed_++], maneuvers[i]);  // the slots keep their controls, in a new order
         }

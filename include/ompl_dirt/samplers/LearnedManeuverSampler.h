@@ -35,7 +35,9 @@ namespace ompl_dirt
         /// that puts a point of the body (`screenFootprint`, sampled on a grid at most a cell apart, corners
         /// included) into an occupied cell of o_local, or reaches a state that is not finite, is replaced by a
         /// uniform random maneuver before the planner sees it. The replaced ones count as random members
-        /// (informedMembers()). Body points outside the window are not checked.
+        /// (informedMembers()). Body points outside the window are not checked. The members that pass are rolled out
+        /// to their end (beyond the window without checks) and handed to the planner with their states
+        /// (Maneuver::rollout), which it then does not propagate again.
         bool collisionScreen = false;
         /// The body the screen checks (the treaded vehicle's: 0.9 m x 0.6 m about its centre).
         Footprint screenFootprint;
@@ -113,8 +115,10 @@ namespace ompl_dirt
 
     private:
         /// Whether `maneuver` from `state` (read as `start`) puts a body point into an occupied cell of the last
-        /// o_local while its position is in the window, or reaches a state that is not finite.
-        bool hitsOccupiedCell(const ompl::base::State *state, const TreadedState &start, const Maneuver &maneuver);
+        /// o_local while its position is in the window, or reaches a state that is not finite. Writes the states of
+        /// its roll-out into `states` (maneuver.steps of them), all of them when it returns false.
+        bool hitsOccupiedCell(const ompl::base::State *state, const TreadedState &start, const Maneuver &maneuver,
+                              ompl::base::State *const *states);
         /// The row (of `forward`) or column (of `left`) of an offset from the window's centre, unbounded.
         double cellCoordinate(double offset) const;
         /// The occupied flag of the o_local cell at (`forward`, `left`) from the window's centre; false outside.
@@ -132,7 +136,7 @@ namespace ompl_dirt
         int bodyReach_ = 0;               ///< cells a body point can be from its position's cell, along an axis
         std::vector<unsigned char> nearOccupied_, rowFiltered_;  ///< N*N each (markNearOccupied())
         std::vector<float> features_, occupancy_, heuristic_, predicted_;
-        ompl::base::State *rollout_[2] = {nullptr, nullptr};  ///< the screen's states, allocated once
+        std::unique_ptr<RolloutBuffers> rollouts_;  ///< the screen's roll-outs: one per network member, max steps each
         std::size_t lastInformed_ = 0;
         unsigned long long screenedOut_ = 0;
     };
