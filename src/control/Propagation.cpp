@@ -23,4 +23,20 @@ namespace ompl_dirt
             si.copyState(result, from);
         return valid;
     }
+
+    unsigned int rollOutWhileValid(const oc::SpaceInformation &si, const ob::State *from, const oc::Control *control,
+                                   unsigned int steps, ob::State *const *states)
+    {
+        const oc::StatePropagatorPtr &propagator = si.getStatePropagator();
+        const double dt = si.getPropagationStepSize();
+        const ob::State *previous = from;
+        for (unsigned int k = 0; k < steps; ++k)
+        {
+            propagator->propagate(previous, control, dt, states[k]);
+            if (!si.isValid(states[k]))
+                return k;
+            previous = states[k];
+        }
+        return steps;
+    }
 }  // namespace ompl_dirt

@@ -81,7 +81,12 @@ namespace ompl_dirt
     CuratedManeuverSampler::CuratedManeuverSampler(const oc::SpaceInformation *si, HeuristicFn heuristic,
                                                    WorkspaceProjectionFn projection,
                                                    const CuratedSamplerOptions &options)
-      : ManeuverSampler(si), heuristic_(std::move(heuristic)), projection_(std::move(projection)), options_(options)
+      : ManeuverSampler(si)
+      , heuristic_(std::move(heuristic))
+      , projection_(std::move(projection))
+      , options_(options)
+      , rollouts_(si, options.exploratory + 1, options.maxSteps != 0 ? options.maxSteps : si->getMaxControlDuration())
+      , rolloutOwner_(options.exploratory + 1, 0)
     {
         options_.validate();
         if (!heuristic_ || !projection_)
@@ -206,10 +211,30 @@ namespace ompl_dirt
         if (validity_[i] < 0)
         {
             ++timings_.validityChecks;
-            const unsigned int valid = propagateWhileValid(*siC_, state, controls_[i], steps_[i], next_, scratch_);
-            validity_[i] = valid == steps_[i] ? 1 : 0;
+            if (keepRollouts_ && nextRollout_ < rollouts_.count())
+            {
+                // The states the planner would propagate: kept, in case the candidate is valid and chosen.
+                const unsigned int valid =
+                    rollOutWhileValid(*siC_, state, controls_[i], steps_[i], rollouts_.states(nextRollout_));
+                validity_[i] = valid == steps_[i] ? 1 : 0;
+                if (validity_[i] == 1)
+                    rolloutOwner_[nextRollout_++] = i;
+            }
+            else
+            {
+                const unsigned int valid = propagateWhileValid(*siC_, state, controls_[i], steps_[i], next_, scratch_);
+                validity_[i] = valid == steps_[i] ? 1 : 0;
+            }
         }
         return validity_[i] == 1;
+    }
+
+    void CuratedManeuverSampler::handRollouts(std::vector<Maneuver> &maneuvers) const
+    {
+        for (std::size_t k = 0; k < chosen_.size(); ++k)
+            for (std::size_t r = 0; r < nextRollout_; ++r)
+                if (rolloutOwner_[r] == chosen_[k])
+                    maneuvers[k].rollout = rollouts_.states(r);
     }
 
     std::size_t CuratedManeuverSampler::doSampleManeuverSet(const ob::State *state, std::vector<Maneuver> &maneuvers)
@@ -218,11 +243,16 @@ namespace ompl_dirt
         Clock::time_point start = timing_ ? Clock::now() : Clock::time_point();
         ++timings_.sets;
         chosen_.clear();
+        nextRollout_ = 0;
+        keepRollouts_ = options_.lazyValidity;
 
         const std::size_t exploit = bestScoringValid(state);
         lap(timing_, start, timings_.validity);
         if (exploit == controls_.size())
+        {
+            keepRollouts_ = false;
             return 0;
+        }
         chosen_.push_back(exploit);
 
         // Explore: greedy max-min dispersion from the exploit trajectory.
@@ -257,11 +287,13 @@ namespace ompl_dirt
         }
         lap(timing_, start, timings_.dispersion);
 
+        keepRollouts_ = false;
         for (std::size_t k = 0; k < chosen_.size(); ++k)
         {
             siC_->copyControl(maneuvers[k].control, controls_[chosen_[k]]);
             maneuvers[k].steps = steps_[chosen_[k]];
         }
+        handRollouts(maneuvers);
         return chosen_.size();
     }
 

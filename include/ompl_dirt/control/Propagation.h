@@ -13,4 +13,11 @@ namespace ompl_dirt
     unsigned int propagateWhileValid(const ompl::control::SpaceInformation &si, const ompl::base::State *from,
                                      const ompl::control::Control *control, unsigned int steps,
                                      ompl::base::State *result, ompl::base::State *scratch);
+
+    /// propagateWhileValid() that keeps every state: states[k] becomes the state after k + 1 steps from `from`
+    /// (`states` holds at least `steps` caller-owned states), up to and including the first invalid one. The states
+    /// and the validity checks are those of propagateWhileValid(). Returns the number of valid steps.
+    unsigned int rollOutWhileValid(const ompl::control::SpaceInformation &si, const ompl::base::State *from,
+                                   const ompl::control::Control *control, unsigned int steps,
+                                   ompl::base::State *const *states);
 }  // namespace ompl_dirt

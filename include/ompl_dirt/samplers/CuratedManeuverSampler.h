@@ -46,6 +46,8 @@ namespace ompl_dirt
     /// The online curator: from a state it propagates M random maneuvers, takes the valid one whose end state
     /// has the smallest heuristic (exploit), then N more by greedy max-min dispersion under
     /// trajectoryDistance(). Work buffers are allocated once; the set is built without allocation.
+    /// With lazy validity, every member of a set was rolled out step by step for its validity check: those states
+    /// are handed to the planner with it (Maneuver::rollout).
     /// As a DirectedControlSampler, sampleTo() returns the valid candidate whose end is closest to the target.
     class CuratedManeuverSampler : public ManeuverSampler
     {
@@ -110,6 +112,8 @@ namespace ompl_dirt
         void rollOutCandidates(const ompl::base::State *state, const ompl::base::State *target);
         /// The valid candidate with the lowest score (M when none is valid).
         std::size_t bestScoringValid(const ompl::base::State *state);
+        /// Gives the chosen members their roll-outs, where their validity checks kept them.
+        void handRollouts(std::vector<Maneuver> &maneuvers) const;
 
         HeuristicFn heuristic_;
         WorkspaceProjectionFn projection_;
@@ -124,6 +128,12 @@ namespace ompl_dirt
         std::vector<signed char> validity_;               ///< M: -1 unknown, 0 invalid, 1 valid
         std::vector<double> minDistance_;                 ///< M: to the chosen set
         std::vector<std::size_t> chosen_;
+        /// The roll-outs of the valid candidates checked while a set is built (lazy validity: each is chosen right
+        /// after its check): exploratory + 1 of them, and the candidate each belongs to (M: none).
+        RolloutBuffers rollouts_;
+        std::vector<std::size_t> rolloutOwner_;
+        std::size_t nextRollout_ = 0;
+        bool keepRollouts_ = false;  ///< inside doSampleManeuverSet() with lazy validity
         ompl::base::State *work_ = nullptr, *next_ = nullptr, *scratch_ = nullptr;
         CurationTimings timings_;
         bool timing_ = false;
