@@ -275,11 +275,11 @@ namespace
         ->ReportAggregatesOnly(true)
         ->Unit(benchmark::kMicrosecond);
 
-    /// What DIRT pays for one learned set on Greedy: local maps + forward + controls. range(0) = 0 FC / 1 Conv,
+    /// What the sampler costs for one learned set on Greedy: local maps + forward + controls (+ the screen). range(0) = 0 FC / 1 Conv,
     /// range(1) = 0 Exploit / 1 All, range(2) = 1 with the collision screen, range(3) = the maps of model format 1's
     /// shipped models (0: 16 x 16 cells of 0.25 m about the robot) or of the v2 models (1: 24 x 24 cells of 0.25 m
     /// centred 1.5 m ahead, models/README.md).
-    void BM_LearnedSet(benchmark::State &bm)
+    void runLearnedSet(benchmark::State &bm, bool endStates)
     {
         TreadedVehicleProblem problem(defaultWorld("Greedy"));
         ModelConfig config;
@@ -296,6 +296,7 @@ namespace
                                        std::make_shared<const ManeuverNetworkModel>(randomModel(config, 1)),
                                        bm.range(1) == 0 ? LearnedMode::Exploit : LearnedMode::All,
                                        maxPlanarSpeed(problem.options().vehicle), options);
+        sampler.setHandsRollouts(!endStates || bm.range(4) != 0);
         const auto &si = problem.spaceInformation();
         std::vector<ompl::control::Control *> controls;
         std::vector<Maneuver> slots;
@@ -304,21 +305,48 @@ namespace
             controls.push_back(si->allocControl());
             slots.push_back({controls.back(), 0});
         }
-        ompl::base::State *state = si->allocState();
+        ompl::base::State *state = si->allocState(), *end = si->allocState();
         const auto poses = randomPoses(problem.world(), 4096);
         std::size_t i = 0;
         for (auto _ : bm)
         {
             const auto &p = poses[i++ & 4095];
             TreadedStateSpace::write({p[0], p[1], p[2], 0.3, 0.4}, state);
-            benchmark::DoNotOptimize(sampler.sampleManeuverSet(state, slots));
+            const std::size_t count = sampler.sampleManeuverSet(state, slots);
+            benchmark::DoNotOptimize(count);
+            for (std::size_t k = 0; endStates && k < count; ++k)
+            {
+                // DIRT's giveManeuverSet(): a handed member's end state is read, any other one's propagated.
+                if (slots[k].rollout != nullptr)
+                    si->copyState(end, slots[k].rollout[slots[k].steps - 1]);
+                else
+                    si->propagate(state, slots[k].control, static_cast<int>(slots[k].steps), end);
+                benchmark::DoNotOptimize(end);
+            }
         }
         bm.SetLabel(sampler.name() + " N=" + std::to_string(config.maps.size));
         for (auto *c : controls)
             si->freeControl(c);
         si->freeState(state);
+        si->freeState(end);
+    }
+
+    void BM_LearnedSet(benchmark::State &bm)
+    {
+        runLearnedSet(bm, false);
     }
     BENCHMARK(BM_LearnedSet)->ArgsProduct({{0, 1}, {0, 1}, {0, 1}, {0, 1}})->Unit(benchmark::kMicrosecond);
+
+    /// BM_LearnedSet and the end states DIRT then needs: propagated for every member the sampler did not roll out,
+    /// read from the roll-outs the collision screen hands (Maneuver::rollout). What a set costs DIRT. range(4) = 0:
+    /// the sampler hands no roll-out (setHandsRollouts(false)), every member is propagated again.
+    void BM_LearnedSetWithEndStates(benchmark::State &bm)
+    {
+        runLearnedSet(bm, true);
+    }
+    BENCHMARK(BM_LearnedSetWithEndStates)
+        ->ArgsProduct({{0, 1}, {1}, {0, 1}, {1}, {0, 1}})
+        ->Unit(benchmark::kMicrosecond);
     /// 20,000 DIRT-Random iterations on a world, with the planar grid index (range(1) = 0) or OMPL's GNAT under
     /// the same planar metric (range(1) = 1): what node removal on pruning costs in each.
     void BM_DirtIterations(benchmark::State &bm)

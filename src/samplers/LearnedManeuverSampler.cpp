@@ -165,24 +165,36 @@ namespace ompl_dirt
 
     void LearnedManeuverSampler::markNearOccupied()
     {
-        const int n = static_cast<int>(maps_->parameters().size);
+        // The square max filter as a running count of the occupied cells in the window [j - reach, j + reach] of
+        // each row, then of the marked cells in the window of rows of each column: two passes of N x N cells,
+        // whatever the reach (the filter cell by cell cost a sixth of a screened set).
+        const int n = static_cast<int>(maps_->parameters().size), reach = bodyReach_;
         const auto at = [n](int i, int j) { return static_cast<std::size_t>(i) * n + j; };
         for (int i = 0; i < n; ++i)
+        {
+            const auto occupied = [this, &at, i](int j) { return occupancy_[at(i, j)] > 0.5f ? 1 : 0; };
+            int count = 0;
+            for (int k = 0; k <= std::min(reach, n - 1); ++k)
+                count += occupied(k);
             for (int j = 0; j < n; ++j)
             {
-                unsigned char any = 0;
-                for (int k = std::max(0, j - bodyReach_); k <= std::min(n - 1, j + bodyReach_) && !any; ++k)
-                    any = occupancy_[at(i, k)] > 0.5f ? 1 : 0;
-                rowFiltered_[at(i, j)] = any;
+                rowFiltered_[at(i, j)] = count > 0 ? 1 : 0;
+                if (j + reach + 1 < n) count += occupied(j + reach + 1);
+                if (j - reach >= 0) count -= occupied(j - reach);
             }
-        for (int i = 0; i < n; ++i)
-            for (int j = 0; j < n; ++j)
+        }
+        for (int j = 0; j < n; ++j)
+        {
+            int count = 0;
+            for (int k = 0; k <= std::min(reach, n - 1); ++k)
+                count += rowFiltered_[at(k, j)];
+            for (int i = 0; i < n; ++i)
             {
-                unsigned char any = 0;
-                for (int k = std::max(0, i - bodyReach_); k <= std::min(n - 1, i + bodyReach_) && !any; ++k)
-                    any = rowFiltered_[at(k, j)];
-                nearOccupied_[at(i, j)] = any;
+                nearOccupied_[at(i, j)] = count > 0 ? 1 : 0;
+                if (i + reach + 1 < n) count += rowFiltered_[at(i + reach + 1, j)];
+                if (i - reach >= 0) count -= rowFiltered_[at(i - reach, j)];
             }
+        }
     }
 
     bool LearnedManeuverSampler::hitsOccupiedCell(const ob::State *state, const TreadedState &start,
