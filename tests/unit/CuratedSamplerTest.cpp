@@ -2,9 +2,9 @@
 #include "ompl_dirt/problem/Seeding.h"
 #include "ompl_dirt/samplers/CuratedManeuverSampler.h"
 #include "ompl_dirt/world/RandomWorldGenerator.h"
+#include "PlanningTestSupport.h"
 
 #include <gtest/gtest.h>
-#include <ompl/control/planners/rrt/RRT.h>
 #include <ompl/util/Console.h>
 
 #include <random>
@@ -245,22 +245,10 @@ TEST(CuratedSamplerTest, BadOptionsAreRejected)
 TEST(CuratedSamplerTest, OmplControlRrtPlansWithItAsDirectedControlSampler)
 {
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-    reseedOmpl(4);
     TreadedVehicleProblem problem(defaultWorld("Greedy"));
     CuratedSamplerOptions options;
     options.candidates = 50;
-    const ManeuverSamplerAllocator allocator = curatedSamplerAllocator(problem, options);
-    problem.spaceInformation()->setDirectedControlSamplerAllocator(
-        [allocator](const oc::SpaceInformation *si) -> oc::DirectedControlSamplerPtr { return allocator(si); });
-    auto rrt = std::make_shared<oc::RRT>(problem.spaceInformation());
-    rrt->setGoalBias(0.05);
-    problem.setup().setPlanner(rrt);
-    // RRT counts no iterations; the exact-solution condition ends it, 120 s is only a safety cap.
-    const auto status = problem.setup().solve(ob::plannerOrTerminationCondition(
-        ob::exactSolnPlannerTerminationCondition(problem.setup().getProblemDefinition()),
-        ob::timedPlannerTerminationCondition(120.0)));
-    ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
-    EXPECT_TRUE(problem.setup().getSolutionPath().check());
+    test::expectRrtPlansWith(problem, curatedSamplerAllocator(problem, options));
 }
 
 TEST(CuratedSamplerTest, DirtWithTheCuratorReportsInformedEdgesAndObservesEverySet)

@@ -7,10 +7,10 @@
 #include "ompl_dirt/samplers/CuratedManeuverSampler.h"
 #include "ompl_dirt/samplers/LearnedManeuverSampler.h"
 #include "ompl_dirt/vehicle/TreadedVehicle.h"
+#include "PlanningTestSupport.h"
 
 #include <gtest/gtest.h>
 #include <ompl/base/PlannerData.h>
-#include <ompl/control/planners/rrt/RRT.h>
 #include <ompl/control/spaces/RealVectorControlSpace.h>
 #include <ompl/util/Console.h>
 
@@ -25,11 +25,7 @@ using namespace ompl_dirt;
 
 namespace
 {
-    const LearnedModels &shippedModels()
-    {
-        static const LearnedModels models = loadLearnedModels(std::string(OMPL_DIRT_SOURCE_DIR) + "/models");
-        return models;
-    }
+    using test::shippedModels;
 
     std::array<double, 5> reals(const ob::State *state)
     {
@@ -258,22 +254,10 @@ TEST(HandedRolloutTest, SameTreeWithBoundedCandidatesAndWithTwoThreads)
 TEST(HandedRolloutTest, OmplRrtPlansWithTheScreenedSampler)
 {
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-    reseedOmpl(4);
     TreadedVehicleProblem problem(defaultWorld("Greedy"));
     LearnedSamplerOptions options;
     options.collisionScreen = true;
-    const ManeuverSamplerAllocator allocator =
-        learnedSamplerAllocator(*problem.spaceInformation(), problem.world(), maxPlanarSpeed(problem.options().vehicle),
-                                shippedModels().fc, LearnedMode::All, options);
-    problem.spaceInformation()->setDirectedControlSamplerAllocator(
-        [allocator](const oc::SpaceInformation *si) -> oc::DirectedControlSamplerPtr { return allocator(si); });
-    auto rrt = std::make_shared<oc::RRT>(problem.spaceInformation());
-    rrt->setGoalBias(0.05);
-    problem.setup().setPlanner(rrt);
-    // RRT counts no iterations; the exact-solution condition ends it, 120 s is only a safety cap.
-    const auto status = problem.setup().solve(ob::plannerOrTerminationCondition(
-        ob::exactSolnPlannerTerminationCondition(problem.setup().getProblemDefinition()),
-        ob::timedPlannerTerminationCondition(120.0)));
-    ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
-    EXPECT_TRUE(problem.setup().getSolutionPath().check());
+    test::expectRrtPlansWith(problem, learnedSamplerAllocator(*problem.spaceInformation(), problem.world(),
+                                                              maxPlanarSpeed(problem.options().vehicle),
+                                                              shippedModels().fc, LearnedMode::All, options));
 }

@@ -1,6 +1,7 @@
 // DIRT with the shipped learned models (models/fc.model, models/conv.model).
 #include "ompl_dirt/problem/PlannerFactory.h"
 #include "ompl_dirt/problem/Seeding.h"
+#include "PlanningTestSupport.h"
 
 #include <gtest/gtest.h>
 #include <ompl/util/Console.h>
@@ -10,11 +11,7 @@ using namespace ompl_dirt;
 
 namespace
 {
-    const LearnedModels &shippedModels()
-    {
-        static const LearnedModels models = loadLearnedModels(std::string(OMPL_DIRT_SOURCE_DIR) + "/models");
-        return models;
-    }
+    using test::shippedModels;
 
     struct LearnedRun
     {
