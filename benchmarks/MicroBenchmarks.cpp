@@ -275,10 +275,10 @@ namespace
         ->ReportAggregatesOnly(true)
         ->Unit(benchmark::kMicrosecond);
 
-    /// What the sampler costs for one learned set on Greedy: local maps + forward + controls (+ the screen). range(0) = 0 FC / 1 Conv,
-    /// range(1) = 0 Exploit / 1 All, range(2) = 1 with the collision screen, range(3) = the maps of model format 1's
-    /// shipped models (0: 16 x 16 cells of 0.25 m about the robot) or of the v2 models (1: 24 x 24 cells of 0.25 m
-    /// centred 1.5 m ahead, models/README.md).
+    /// What the sampler costs for one learned set on Greedy: local maps + forward + controls (+ the screen).
+    /// range(0) = 0 FC / 1 Conv, range(1) = 0 Exploit / 1 All, range(2) = 1 with the collision screen, range(3) = the
+    /// maps of model format 1's shipped models (0: 16 x 16 cells of 0.25 m about the robot) or of the v2 models (1:
+    /// 24 x 24 cells of 0.25 m centred 1.5 m ahead, models/README.md).
     void runLearnedSet(benchmark::State &bm, bool endStates)
     {
         TreadedVehicleProblem problem(defaultWorld("Greedy"));
