@@ -642,6 +642,42 @@ TEST(LearnedSamplerTest, ASetAllocatesNothing)
         }
 }
 
+TEST(LearnedSamplerTest, SetsThatHandRollOutsAllocateNothing)
+{
+    // The screened sampler and the curator keep their roll-outs in buffers made with them.
+    for (const NetworkArchitecture arch : {NetworkArchitecture::FC, NetworkArchitecture::Conv})
+    {
+        LearnedFixture f(arch, LearnedMode::All);
+        LearnedSamplerOptions screened;
+        screened.collisionScreen = true;
+        f.sampler = std::make_unique<LearnedManeuverSampler>(f.problem.spaceInformation().get(), f.problem.world(),
+                                                             f.model, LearnedMode::All,
+                                                             maxPlanarSpeed(f.problem.options().vehicle), screened);
+        CuratedSamplerOptions options;
+        options.candidates = 100;
+        const ManeuverSamplerPtr curated =
+            curatedSamplerAllocator(f.problem, options)(f.problem.spaceInformation().get());
+        std::mt19937 rng(4);
+        f.randomValidState(rng);
+        for (ManeuverSampler *sampler : {static_cast<ManeuverSampler *>(f.sampler.get()), curated.get()})
+        {
+            sampler->sampleManeuverSet(f.state, f.slots);
+            std::size_t handed = 0;
+            EXPECT_EQ(allocationsDuring([&] {
+                          for (int i = 0; i < 10; ++i)
+                          {
+                              const std::size_t count = sampler->sampleManeuverSet(f.state, f.slots);
+                              for (std::size_t k = 0; k < count; ++k)
+                                  handed += f.slots[k].rollout != nullptr ? 1 : 0;
+                          }
+                      }),
+                      0)
+                << sampler->name();
+            EXPECT_GT(handed, 0u) << sampler->name();
+        }
+    }
+}
+
 TEST(LearnedSamplerTest, DirtWithRandomWeightsSolvesGreedy)
 {
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
