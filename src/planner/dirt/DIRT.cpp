@@ -455,6 +455,7 @@ namespace ompl_dirt
         const ob::State *previous = from;
         const ob::State *last = states[0];
         candidate.usable = true;
+        unsigned int nextTest = 1;  // without an objective, as in propagateToGoal()
         for (unsigned int k = 1; k <= candidate.steps; ++k)
         {
             last = states[k - 1];
@@ -465,10 +466,16 @@ namespace ompl_dirt
                     break;
                 cost = objective_->combineCosts(cost, objective_->motionCost(previous, last));
             }
-            if (k < candidate.steps && goalTruncation_ && (objective_ || usable(last)) && endsInGoal(k, last))
+            if (k < candidate.steps && goalTruncation_ && (objective_ || (k >= nextTest && usable(last))))
             {
-                candidate.steps = k;
-                break;
+                if (endsInGoal(k, last))
+                {
+                    candidate.steps = k;
+                    break;
+                }
+                if (!objective_ && goalReachTime_)
+                    nextTest = k + stepsOutOfReach(goalReachTime_(*pdef_->getGoal(), last),
+                                                   siC_->getPropagationStepSize(), candidate.steps);
             }
             previous = last;
         }
