@@ -143,6 +143,7 @@ namespace ompl_dirt
             };
             declareSwitch("wavefront_heuristic", &TimeBoundOptions::wavefront);
             declareSwitch("acceleration_heuristic", &TimeBoundOptions::acceleration);
+            declareSwitch("wavefront_clearance", &TimeBoundOptions::wavefrontClearance);
             auto sectors = std::make_shared<unsigned int>(0);
             dirt.params().declareParam<unsigned int>(
                 "motion_sectors",

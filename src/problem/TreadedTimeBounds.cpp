@@ -12,7 +12,7 @@ namespace ompl_dirt
 {
     TreadedTimeBounds::TreadedTimeBounds(const TreadedVehicleProblem &problem, const TimeBoundOptions &options)
       : problem_(problem),
-        wavefront_(options.wavefront ? problem.goalWavefront() : nullptr),
+        wavefront_(options.wavefront ? problem.goalWavefront(options.wavefrontClearance) : nullptr),
         acceleration_(options.acceleration && problem.options().vehicle.icrLongitudinal == 0.0),
         topSpeed_(maxPlanarSpeed(problem.options().vehicle)),
         maxAcceleration_(problem.options().vehicle.maxTreadAcceleration),

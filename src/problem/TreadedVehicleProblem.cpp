@@ -179,12 +179,25 @@ namespace ompl_dirt
         return timeToGoalDisc(planarPosition(state), goal_->centre(), goal_->radius(), speed);
     }
 
-    std::shared_ptr<const WavefrontDistance> TreadedVehicleProblem::goalWavefront() const
+    std::shared_ptr<const WavefrontDistance> TreadedVehicleProblem::goalWavefront(bool clearance) const
     {
         std::lock_guard<std::mutex> lock(wavefrontMutex_);
-        if (!wavefront_)
-            wavefront_ = std::make_shared<const WavefrontDistance>(world_, goal_->centre(), goal_->radius());
-        return wavefront_;
+        std::shared_ptr<const WavefrontDistance> &kept = clearance ? clearedWavefront_ : wavefront_;
+        if (!kept)
+            kept = std::make_shared<const WavefrontDistance>(world_, goal_->centre(), goal_->radius(), 0.0,
+                                                             clearance ? wavefrontClearance() : 0.0);
+        return kept;
+    }
+
+    double TreadedVehicleProblem::wavefrontClearance() const
+    {
+        // The body holds the disc of half its width (or length) about the state's position, so a valid state's
+        // position is that far from every obstacle; a point of the chord to the next step is at most half the
+        // chord, at most the top planar speed times the step, from one of them.
+        const TreadedVehicleParameters &vehicle = options_.vehicle;
+        const double inscribed = 0.5 * std::min(vehicle.bodyLength, vehicle.bodyWidth);
+        const double chord = maxPlanarSpeed(vehicle) * spaceInformation()->getPropagationStepSize();
+        return std::max(0.0, inscribed - 0.5 * chord - 1e-3);
     }
 
     double TreadedVehicleProblem::planarDistance(const ob::State *a, const ob::State *b)

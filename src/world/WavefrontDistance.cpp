@@ -1,5 +1,6 @@
 #include "ompl_dirt/world/WavefrontDistance.h"
 
+#include "ompl_dirt/world/OccupancyGrid.h"
 #include "ompl_dirt/world/TimeHeuristic.h"
 
 #include <algorithm>
@@ -39,13 +40,16 @@ namespace ompl_dirt
         }
     }  // namespace
 
-    WavefrontDistance::WavefrontDistance(const World &world, const Point2 &centre, double radius, double resolution)
+    WavefrontDistance::WavefrontDistance(const World &world, const Point2 &centre, double radius, double resolution,
+                                         double clearance)
       : xMin_(world.xMin), yMin_(world.yMin), resolution_(chooseResolution(world, resolution)), centre_(centre),
-        radius_(radius)
+        radius_(radius), clearance_(clearance)
     {
         const auto started = std::chrono::steady_clock::now();
         if (!(std::isfinite(centre.x) && std::isfinite(centre.y)) || !(radius >= 0.0 && std::isfinite(radius)))
             throw std::invalid_argument("wavefront: the target disc needs a finite centre and a radius >= 0");
+        if (!(clearance >= 0.0 && std::isfinite(clearance)))
+            throw std::invalid_argument("wavefront: the clearance must be finite and >= 0");
         const double nxCells = std::ceil(world.width() / resolution_), nyCells = std::ceil(world.height() / resolution_);
         if (!(nxCells >= 1 && nyCells >= 1) || nxCells * nyCells > 4.0 * static_cast<double>(kMaxCells))
             throw std::invalid_argument("wavefront: the world's bounds give no grid of a usable size");
@@ -66,6 +70,10 @@ namespace ompl_dirt
                     if (world.grid->blockedAt(centre) || !world.inBounds(centre))
                         blocked[static_cast<std::size_t>(j) * nx_ + i] = 1;
                 }
+        // A path point keeps the clearance; the centre of a cell it crosses is at most half a diagonal from it.
+        const double reach = clearance_ - 0.5 * std::sqrt(2.0) * resolution_;
+        if (reach > 0.0)
+            blockNearObstacles(world, reach, blocked);
         blocked_ = static_cast<std::size_t>(std::count(blocked.begin(), blocked.end(), 1));
 
         // Seeds: the free cells whose centre is in the disc, and the cell holding the centre (a disc smaller than a
@@ -80,14 +88,18 @@ namespace ompl_dirt
                 open.push({0.0f, c});
             }
         };
-        const OrientedBox discBox{centre, 2 * radius, 2 * radius, 0.0};
+        // With a clearance, a cell near the disc may be blocked although a path ends in the disc next to it: every
+        // free cell that holds a point of the disc (its centre within half a diagonal of the disc) is then a seed, so
+        // that the cell where a path ends is one.
+        const double seedRadius = clearance_ > 0.0 ? radius + 0.5 * std::sqrt(2.0) * resolution_ : radius;
+        const OrientedBox discBox{centre, 2 * seedRadius, 2 * seedRadius, 0.0};
         const AxisAlignedBounds b = discBox.boundingBox();
         const int i0 = clampedCellIndex(b.xMin, xMin_, resolution_, nx_), i1 = clampedCellIndex(b.xMax, xMin_, resolution_, nx_);
         const int j0 = clampedCellIndex(b.yMin, yMin_, resolution_, ny_), j1 = clampedCellIndex(b.yMax, yMin_, resolution_, ny_);
         for (int j = j0; j <= j1; ++j)
             for (int i = i0; i <= i1; ++i)
                 if (std::hypot(xMin_ + (i + 0.5) * resolution_ - centre.x, yMin_ + (j + 0.5) * resolution_ - centre.y) <=
-                    radius)
+                    seedRadius)
                     seed(i, j);
         if (world.inBounds(centre))
             seed(clampedCellIndex(centre.x, xMin_, resolution_, nx_), clampedCellIndex(centre.y, yMin_, resolution_, ny_));
@@ -119,6 +131,47 @@ namespace ompl_dirt
                 }
         }
         buildSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    }
+
+    void WavefrontDistance::blockNearObstacles(const World &world, double reach, std::vector<char> &blocked) const
+    {
+        const auto cellCentre = [this](int i, int j) {
+            return Point2{xMin_ + (i + 0.5) * resolution_, yMin_ + (j + 0.5) * resolution_};
+        };
+        for (const OrientedBox &box : world.obstacles)
+        {
+            const AxisAlignedBounds b = box.boundingBox();
+            const int i0 = clampedCellIndex(b.xMin - reach, xMin_, resolution_, nx_);
+            const int i1 = clampedCellIndex(b.xMax + reach, xMin_, resolution_, nx_);
+            const int j0 = clampedCellIndex(b.yMin - reach, yMin_, resolution_, ny_);
+            const int j1 = clampedCellIndex(b.yMax + reach, yMin_, resolution_, ny_);
+            for (int j = j0; j <= j1; ++j)
+                for (int i = i0; i <= i1; ++i)
+                    if (box.distanceTo(cellCentre(i, j)) < reach)
+                        blocked[static_cast<std::size_t>(j) * nx_ + i] = 1;
+        }
+        const OccupancyGrid *grid = world.grid.get();
+        if (grid == nullptr)
+            return;
+        const std::vector<float> nearest = grid->blockedCentreDistances();
+        const AxisAlignedBounds frame = grid->frameExtent();
+        for (int j = 0; j < ny_; ++j)
+            for (int i = 0; i < nx_; ++i)
+            {
+                // The map cell holding this cell's centre c, with centre m: the nearest blocked square is at most
+                // |c - m| + (m's distance to the nearest blocked centre) from c.
+                const Point2 c = cellCentre(i, j);
+                const Point2 q = grid->toMapFrame(c);
+                const double mi = std::floor((q.x - frame.xMin) / grid->resolution());
+                const double mj = std::floor((q.y - frame.yMin) / grid->resolution());
+                if (!(mi >= 0 && mj >= 0 && mi < grid->width() && mj < grid->height()))
+                    continue;
+                const std::size_t m = static_cast<std::size_t>(mj) * grid->width() + static_cast<std::size_t>(mi);
+                const Point2 mapCentre = grid->cellCentre(static_cast<int>(mi), static_cast<int>(mj));
+                const double upper = ompl_dirt::distance(c, mapCentre) + static_cast<double>(nearest[m]);
+                if (upper < reach)
+                    blocked[static_cast<std::size_t>(j) * nx_ + i] = 1;
+            }
     }
 
     double WavefrontDistance::distance(double x, double y) const

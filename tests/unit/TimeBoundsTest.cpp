@@ -103,6 +103,29 @@ TEST(WavefrontDistance, GoesAroundAWallAndStaysBelowTheWayAround)
     EXPECT_TRUE(std::isfinite(wave.distance(10, 5))) << "a point inside the wall gets the straight-line bound";
 }
 
+TEST(WavefrontDistance, WithAClearanceGoesAroundAGapNarrowerThanTheBody)
+{
+    // A wall across the world with a 0.3 m gap at y = 5, and a 1 m way over its top: the vehicle's clearance
+    // (0.264 m for the 0.6 m wide body) closes the gap, not the way over the top.
+    World w = openWorld();
+    w.obstacles.push_back({{10, 2.425}, 0.5, 4.85, 0.0});  // y in [0, 4.85]
+    w.obstacles.push_back({{10, 7.075}, 0.5, 3.85, 0.0});  // y in [5.15, 9]
+    const WavefrontDistance through(w, w.goalCentre, w.goalRadius);
+    const WavefrontDistance cleared(w, w.goalCentre, w.goalRadius, 0.0, 0.264);
+    EXPECT_DOUBLE_EQ(cleared.clearance(), 0.264);
+    EXPECT_GT(cleared.blockedCells(), through.blockedCells());
+    const double straight = distanceToDisc({2, 5}, w.goalCentre, w.goalRadius);
+    const double around = 2 * std::hypot(8.0, 4.5) - w.goalRadius;  // over (10, 9.5)
+    EXPECT_LT(through.distance(2, 5), straight + 0.5) << "without a clearance the bound goes through the gap";
+    EXPECT_GT(cleared.distance(2, 5), straight + 1.0) << "with it, around the wall";
+    EXPECT_LE(cleared.distance(2, 5), around);
+    // The goal disc's own cells stay seeds next to a wall: a goal against the wall is still reached.
+    const WavefrontDistance nearWall(w, {10.6, 2.0}, 0.3, 0.0, 0.264);
+    EXPECT_LT(nearWall.distance(12, 2), distanceToDisc({12, 2}, {10.6, 2.0}, 0.3) + 0.5);
+    EXPECT_THROW(WavefrontDistance(w, {1, 1}, 0.5, 0.0, -0.1), std::invalid_argument);
+    EXPECT_THROW(WavefrontDistance(w, {1, 1}, 0.5, 0.0, std::nan("")), std::invalid_argument);
+}
+
 TEST(WavefrontDistance, RefusesBadTargetsAndResolutions)
 {
     const World w = openWorld();
@@ -136,14 +159,15 @@ namespace
         problem.setup().setPlanner(dirt);
         problem.setup().setup();
         problem.setup().solve(ob::plannerNonTerminatingCondition());
-        ASSERT_TRUE(problem.setup().haveExactSolutionPath()) << world.name;
+        ASSERT_TRUE(problem.setup().haveExactSolutionPath()) << world.name << " obstacles " << world.obstacles.size() << " iterations " << dirt->statistics().iterations << " nodes " << dirt->statistics().activeNodes;
         oc::PathControl path = problem.setup().getSolutionPath();
         ASSERT_TRUE(path.check());
         path.interpolate();  // every propagation step
         const double dt = problem.spaceInformation()->getPropagationStepSize();
         const std::size_t n = path.getStateCount();
-        for (const TimeBoundOptions options : {TimeBoundOptions{false, false}, TimeBoundOptions{true, false},
-                                               TimeBoundOptions{false, true}, TimeBoundOptions{true, true}})
+        for (const TimeBoundOptions options :
+             {TimeBoundOptions{false, false}, TimeBoundOptions{true, false}, TimeBoundOptions{false, true},
+              TimeBoundOptions{true, true}, TimeBoundOptions{true, false, true}, TimeBoundOptions{true, true, true}})
         {
             const TreadedTimeBounds bounds(problem, options);
             for (std::size_t i = 0; i < n; ++i)
@@ -151,10 +175,10 @@ namespace
                 const double elapsed = static_cast<double>(i) * dt, left = static_cast<double>(n - 1 - i) * dt;
                 ASSERT_LE(bounds.costToGo(path.getState(i)), left + 1e-9)
                     << world.name << " state " << i << " wavefront " << options.wavefront << " acceleration "
-                    << options.acceleration;
+                    << options.acceleration << " clearance " << options.wavefrontClearance;
                 ASSERT_LE(bounds.costToCome(path.getState(i), path.getState(0)), elapsed + 1e-9)
                     << world.name << " state " << i << " wavefront " << options.wavefront << " acceleration "
-                    << options.acceleration;
+                    << options.acceleration << " clearance " << options.wavefrontClearance;
             }
         }
     }

@@ -21,6 +21,10 @@ namespace ompl_dirt
         /// (timeToCover), instead of the distance over the top speed. Applies when the vehicle has no side slip
         /// (x_v = 0), where the forward speed is the planar speed; ignored otherwise.
         bool acceleration = true;
+        /// The wavefront of the paths that keep the body's clearance (TreadedVehicleProblem::wavefrontClearance()):
+        /// cells nearer than that to an obstacle are blocked, so the wavefront goes around gaps narrower than the
+        /// body instead of through them. Applies with `wavefront`.
+        bool wavefrontClearance = true;
     };
 
     /**

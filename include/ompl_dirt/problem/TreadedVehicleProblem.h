@@ -142,8 +142,13 @@ namespace ompl_dirt
         /// The same at another speed (m/s): a larger one gives a weaker admissible heuristic.
         double heuristic(const ompl::base::State *state, double speed) const;
         /// The obstacle-aware distance to the goal disc (WavefrontDistance over the world), built on the first call
-        /// (thread-safe) and kept.
-        std::shared_ptr<const WavefrontDistance> goalWavefront() const;
+        /// (thread-safe) and kept. With `clearance`, the wavefront of the paths whose every point keeps the body's
+        /// clearance (WavefrontDistance's clearance: wavefrontClearance()), which closes gaps narrower than the body.
+        std::shared_ptr<const WavefrontDistance> goalWavefront(bool clearance = false) const;
+        /// The distance (m) every point of a path of valid states keeps from the obstacles, as the straight chords
+        /// between its propagation steps: half the body's width (the disc the body holds) less half the longest
+        /// chord of a step, less 1 mm for rounding; 0 when that is not positive.
+        double wavefrontClearance() const;
         /// Planar Euclidean distance between the two states' (x, y) (m): DIRT's region metric here.
         static double planarDistance(const ompl::base::State *a, const ompl::base::State *b);
 
@@ -155,6 +160,6 @@ namespace ompl_dirt
         std::shared_ptr<WorldValidityChecker> validity_;
         std::shared_ptr<GoalDisc> goal_;
         mutable std::mutex wavefrontMutex_;
-        mutable std::shared_ptr<const WavefrontDistance> wavefront_;
+        mutable std::shared_ptr<const WavefrontDistance> wavefront_, clearedWavefront_;
     };
 }  // namespace ompl_dirt

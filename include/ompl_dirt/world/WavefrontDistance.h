@@ -36,8 +36,13 @@ namespace ompl_dirt
         /// @param resolution cell size (m); 0 picks the finest of kFinestResolution and the size that keeps the grid
         ///        within kMaxCells, and in a world with a grid the map's resolution (times the smallest whole number
         ///        that keeps the grid within kMaxCells). Throws std::invalid_argument for a negative or non-finite
-        ///        resolution, a radius below 0, or a centre that is not finite.
-        WavefrontDistance(const World &world, const Point2 &centre, double radius, double resolution = 0.0);
+        ///        resolution, a radius below 0, a negative or non-finite clearance, or a centre that is not finite.
+        /// @param clearance (m) the least distance every point of the paths bounded keeps from the obstacles (0:
+        ///        none). The cells whose centre is nearer than that less half a cell's diagonal to an obstacle are
+        ///        blocked too, so that no such path visits them: this closes gaps the vehicle cannot pass. On a map
+        ///        the distance used is an upper bound, through the centre of the nearest blocked map cell.
+        WavefrontDistance(const World &world, const Point2 &centre, double radius, double resolution = 0.0,
+                          double clearance = 0.0);
 
         /// Lower bound (m) of the length of any collision-free path of the centre from (x, y) to the disc: at least
         /// the Euclidean distance; +infinity is never returned (a cell the wavefront did not reach, or a point off
@@ -52,7 +57,12 @@ namespace ompl_dirt
         {
             return distances_.size();
         }
-        /// Cells with a centre inside an obstacle, and cells the wavefront reached.
+        double clearance() const
+        {
+            return clearance_;
+        }
+        /// Cells with a centre inside an obstacle (or nearer to it than the clearance), and cells the wavefront
+        /// reached.
         std::size_t blockedCells() const
         {
             return blocked_;
@@ -68,10 +78,14 @@ namespace ompl_dirt
         }
 
     private:
+        /// Blocks the cells whose centre is nearer than `reach` to a box or to a blocked map cell.
+        void blockNearObstacles(const World &world, double reach, std::vector<char> &blocked) const;
+
         double xMin_, yMin_, resolution_;
         int nx_ = 0, ny_ = 0;
         Point2 centre_;
         double radius_;
+        double clearance_;
         std::vector<float> distances_;  ///< grid distance (m) per cell, row-major; +inf unreached or blocked
         std::size_t blocked_ = 0, reached_ = 0;
         double buildSeconds_ = 0.0;
