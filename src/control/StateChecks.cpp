@@ -17,8 +17,11 @@ namespace ompl_dirt
     {
         bool isPlainCompound(const ob::StateSpace &space)
         {
-            return typeid(space) == typeid(ob::CompoundStateSpace) || typeid(space) == typeid(ob::SE2StateSpace) ||
-                   dynamic_cast<const ComponentwiseBoundsSpace *>(&space) != nullptr;
+            if (typeid(space) == typeid(ob::CompoundStateSpace) || typeid(space) == typeid(ob::SE2StateSpace))
+                return true;
+            const auto *mark = dynamic_cast<const ComponentwiseBoundsSpace *>(&space);
+            return mark != nullptr && mark->markedType() == typeid(space) &&
+                   dynamic_cast<const ob::CompoundStateSpace *>(&space) != nullptr;
         }
 
         // RealVectorStateSpace::satisfiesBounds() of OMPL 1.5.2, with the finiteness test in the same pass (a NaN
@@ -82,6 +85,8 @@ namespace ompl_dirt
 
     bool UsableStateCheck::operator()(const ob::State *state) const
     {
+        if (si_ == nullptr)
+            return false;
         if (!direct_)
             return finiteAndInBounds(*si_, locations_, state);
         for (const Leaf &leaf : leaves_)

@@ -91,7 +91,7 @@ namespace ompl_dirt
         // With a clearance, a cell near the disc may be blocked although a path ends in the disc next to it: every
         // free cell that holds a point of the disc (its centre within half a diagonal of the disc) is then a seed, so
         // that the cell where a path ends is one.
-        const double seedRadius = clearance_ > 0.0 ? radius + 0.5 * std::sqrt(2.0) * resolution_ : radius;
+        const double seedRadius = reach > 0.0 ? radius + 0.5 * std::sqrt(2.0) * resolution_ : radius;
         const OrientedBox discBox{centre, 2 * seedRadius, 2 * seedRadius, 0.0};
         const AxisAlignedBounds b = discBox.boundingBox();
         const int i0 = clampedCellIndex(b.xMin, xMin_, resolution_, nx_), i1 = clampedCellIndex(b.xMax, xMin_, resolution_, nx_);

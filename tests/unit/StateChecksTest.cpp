@@ -148,6 +148,33 @@ TEST(UsableStateCheck, EqualsTheReferenceOnTheTreadedSpace)
     EXPECT_TRUE(UsableStateCheck(std::make_shared<ob::SpaceInformation>(space)).direct());
 }
 
+TEST(UsableStateCheck, ASubclassOfAMarkedSpaceIsCheckedTheGenericWay)
+{
+    // The mark vouches for TreadedStateSpace itself; a subclass may override its bounds test.
+    class NarrowTreadedSpace : public ompl_dirt::TreadedStateSpace
+    {
+    public:
+        using TreadedStateSpace::TreadedStateSpace;
+        bool satisfiesBounds(const ob::State *state) const override
+        {
+            return TreadedStateSpace::satisfiesBounds(state) && read(state).x < 0.0;
+        }
+    };
+    auto space = std::make_shared<NarrowTreadedSpace>(boundsOf(2), 0.7);
+    EXPECT_FALSE(UsableStateCheck(std::make_shared<ob::SpaceInformation>(space)).direct());
+    EXPECT_EQ(disagreements(space, 20000), 0);
+}
+
+TEST(UsableStateCheck, ADefaultBuiltCheckFindsNothingUsable)
+{
+    auto space = std::make_shared<ob::RealVectorStateSpace>(1);
+    space->setBounds(0.0, 1.0);
+    ob::State *state = space->allocState();
+    state->as<ob::RealVectorStateSpace::StateType>()->values[0] = 0.5;
+    EXPECT_FALSE(UsableStateCheck()(state));
+    space->freeState(state);
+}
+
 TEST(UsableStateCheck, SeesBoundsSetAfterItWasBuilt)
 {
     auto space = std::make_shared<ob::RealVectorStateSpace>(1);

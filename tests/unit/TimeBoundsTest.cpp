@@ -166,8 +166,9 @@ namespace
         const double dt = problem.spaceInformation()->getPropagationStepSize();
         const std::size_t n = path.getStateCount();
         for (const TimeBoundOptions options :
-             {TimeBoundOptions{false, false}, TimeBoundOptions{true, false}, TimeBoundOptions{false, true},
-              TimeBoundOptions{true, true}, TimeBoundOptions{true, false, true}, TimeBoundOptions{true, true, true}})
+             {TimeBoundOptions{false, false, false}, TimeBoundOptions{true, false, false},
+              TimeBoundOptions{false, true, false}, TimeBoundOptions{true, true, false},
+              TimeBoundOptions{true, false, true}, TimeBoundOptions{true, true, true}})
         {
             const TreadedTimeBounds bounds(problem, options);
             for (std::size_t i = 0; i < n; ++i)

@@ -3,6 +3,7 @@
 #include "ompl_dirt/util/Integers.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cctype>
 #include <cmath>
 #include <csignal>
@@ -79,11 +80,13 @@ namespace ompl_dirt::cli
 
     namespace
     {
-        volatile std::sig_atomic_t interrupted = 0;
+        // Lock-free, so that both the signal handler and any thread may touch it.
+        std::atomic<bool> interrupted{false};
+        static_assert(std::atomic<bool>::is_always_lock_free);
 
         extern "C" void onInterrupt(int)
         {
-            interrupted = 1;
+            interrupted.store(true);
         }
     }  // namespace
 
@@ -95,7 +98,7 @@ namespace ompl_dirt::cli
 
     bool interruptRequested()
     {
-        return interrupted != 0;
+        return interrupted.load();
     }
 
     // ---- Flag values -----------------------------------------------------------------------------------------

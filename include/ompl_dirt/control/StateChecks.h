@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cmath>
+#include <typeinfo>
 #include <vector>
 
 namespace ompl_dirt
@@ -31,6 +32,9 @@ namespace ompl_dirt
     {
     public:
         virtual ~ComponentwiseBoundsSpace() = default;
+        /// The class the mark is for (typeid of it): a subclass, which may override what the mark vouches for,
+        /// inherits the mark but is not that class, so it is checked the generic way.
+        virtual const std::type_info &markedType() const = 0;
     };
 
     /// finiteAndInBounds() resolved once for a state space: OMPL's RealVectorStateSpace and SO2StateSpace, and
@@ -39,7 +43,7 @@ namespace ompl_dirt
     /// override satisfiesBounds()) makes the whole check finiteAndInBounds(). The answers are the same; the direct
     /// check saves the virtual calls and the per-value address walk, which dominate a per-step goal test.
     /// Copyable; reads the space's bounds when called, so a later setBounds() is seen. Built after the space has all
-    /// its components (a planner's setup()).
+    /// its components (a planner's setup()); a default-built check finds no state usable.
     class UsableStateCheck
     {
     public:

@@ -52,6 +52,11 @@ namespace ompl_dirt
         TreadedStateSpace(const ompl::base::RealVectorBounds &positionBounds, double maxTreadSpeed);
 
         static TreadedState read(const ompl::base::State *state);
+
+        const std::type_info &markedType() const override
+        {
+            return typeid(TreadedStateSpace);
+        }
         static void write(const TreadedState &values, ompl::base::State *state);
     };
 

@@ -26,14 +26,14 @@ namespace ompl_dirt
 {
     namespace
     {
-        /// How many steps of `dt` after a state the goal is surely out of reach, given a lower bound `reachTime` of
-        /// the time to it: the steps j with j dt < reachTime, at least 1 (the next step is tested) and at most
-        /// `steps`. The bound is shrunk by a relative 1e-9 against its own rounding.
+        /// How many of the steps of `dt` after a state are surely out of the goal, given a lower bound `reachTime` of
+        /// the time to it: the steps j = 1, 2, ... with j dt < reachTime, at most `steps` (0 for a NaN). The bound is
+        /// shrunk by a relative 1e-9 against its own rounding and that of j dt.
         unsigned int stepsOutOfReach(double reachTime, double dt, unsigned int steps)
         {
             const double out = std::floor(reachTime * (1.0 - 1e-9) / dt);
             if (!(out >= 1.0))  // also a NaN
-                return 1;
+                return 0;
             return out >= steps ? steps : static_cast<unsigned int>(out);
         }
 
@@ -440,7 +440,7 @@ namespace ompl_dirt
                     return;
                 }
                 if (goalReachTime_)
-                    nextTest = k + stepsOutOfReach(goalReachTime_(goal, candidate.end), dt, candidate.steps);
+                    nextTest = k + 1 + stepsOutOfReach(goalReachTime_(goal, candidate.end), dt, candidate.steps);
             }
             propagator->propagate(candidate.end, candidate.control, dt, candidate.end);
         }
@@ -474,7 +474,7 @@ namespace ompl_dirt
                     break;
                 }
                 if (!objective_ && goalReachTime_)
-                    nextTest = k + stepsOutOfReach(goalReachTime_(*pdef_->getGoal(), last),
+                    nextTest = k + 1 + stepsOutOfReach(goalReachTime_(*pdef_->getGoal(), last),
                                                    siC_->getPropagationStepSize(), candidate.steps);
             }
             previous = last;
