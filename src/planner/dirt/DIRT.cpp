@@ -427,23 +427,29 @@ namespace ompl_dirt
         // step in the goal: a maneuver that passes through a small goal counts as reaching it.
         const oc::StatePropagatorPtr &propagator = siC_->getStatePropagator();
         const double dt = siC_->getPropagationStepSize();
-        const ob::Goal &goal = *pdef_->getGoal();
         unsigned int nextTest = 1;  // the first step that may be in the goal, as far as the reach time tells
         propagator->propagate(from, candidate.control, dt, candidate.end);
         for (unsigned int k = 1; k < candidate.steps; ++k)
         {
-            if (k >= nextTest && usable(candidate.end))
+            if (endsAtStep(k, candidate.end, candidate.steps, nextTest))
             {
-                if (endsInGoal(k, candidate.end))
-                {
-                    candidate.steps = k;
-                    return;
-                }
-                if (goalReachTime_)
-                    nextTest = k + 1 + stepsOutOfReach(goalReachTime_(goal, candidate.end), dt, candidate.steps);
+                candidate.steps = k;
+                return;
             }
             propagator->propagate(candidate.end, candidate.control, dt, candidate.end);
         }
+    }
+
+    bool DIRT::endsAtStep(unsigned int step, const ob::State *state, unsigned int steps, unsigned int &nextTest) const
+    {
+        if (step < nextTest || !usable(state))
+            return false;
+        if (endsInGoal(step, state))
+            return true;
+        if (goalReachTime_)
+            nextTest = step + 1 +
+                       stepsOutOfReach(goalReachTime_(*pdef_->getGoal(), state), siC_->getPropagationStepSize(), steps);
+        return false;
     }
 
     void DIRT::readRollout(const ob::State *from, Candidate &candidate)
@@ -466,16 +472,12 @@ namespace ompl_dirt
                     break;
                 cost = objective_->combineCosts(cost, objective_->motionCost(previous, last));
             }
-            if (k < candidate.steps && goalTruncation_ && (objective_ || (k >= nextTest && usable(last))))
+            // With an objective every step was found usable above and is tested, as in propagateCandidate().
+            if (k < candidate.steps && goalTruncation_ &&
+                (objective_ ? endsInGoal(k, last) : endsAtStep(k, last, candidate.steps, nextTest)))
             {
-                if (endsInGoal(k, last))
-                {
-                    candidate.steps = k;
-                    break;
-                }
-                if (!objective_ && goalReachTime_)
-                    nextTest = k + 1 + stepsOutOfReach(goalReachTime_(*pdef_->getGoal(), last),
-                                                   siC_->getPropagationStepSize(), candidate.steps);
+                candidate.steps = k;
+                break;
             }
             previous = last;
         }

@@ -74,6 +74,7 @@ namespace ompl_dirt
         for (const DirtStatisticsField &field : dirtStatisticsSchema())
             properties[field.property.logName()] = field.text(*this);
     }
+
     void DirtStatistics::addTreeCounts(const DirtStatistics &other)
     {
         iterations += other.iterations;

@@ -411,6 +411,11 @@ namespace ompl_dirt
         void readRollout(const ompl::base::State *from, Candidate &candidate);
         unsigned int validSteps(const Node *node, Candidate &candidate);
         bool endsInGoal(unsigned int step, const ompl::base::State *state) const;
+        /// Goal truncation's test of step `step` of a maneuver of `steps` steps, in `state`, without an objective:
+        /// true when the maneuver ends there. Steps before `nextTest` are not tested; a tested step moves
+        /// `nextTest` past the steps the goal reach time proves out of the goal.
+        bool endsAtStep(unsigned int step, const ompl::base::State *state, unsigned int steps,
+                        unsigned int &nextTest) const;
         int dominanceClassOf(const ompl::base::State *state) const;
         bool usable(const ompl::base::State *state) const;
         /// The cost-to-come bound of `state`: the least over the problem definition's start states; 0 without one.
